@@ -1,0 +1,17 @@
+//! The planning stack as actors: four levels, their scenarios, the three paths between them.
+//!
+//! * [`levels`]: Motion, Behavior, Role, Strategy (R-ARCH-3);
+//! * [`paths`]: control (switch, down), status (up one level), identification (ids, up to all
+//!   higher levels and out to the teammates);
+//! * [`level`]: the level actor, one active scenario at a time;
+//! * [`scenario`]: the scenario trait and the actor that runs one;
+//! * [`transparent`]: scenarios made of sub-scenarios (R-ARCH-2);
+//! * [`robot`]: one robot's four levels wired together.
+
+pub mod level;
+pub mod levels;
+pub mod params;
+pub mod paths;
+pub mod robot;
+pub mod scenario;
+pub mod transparent;

@@ -1,0 +1,33 @@
+//! `[planning]` configuration: the named parameters of the scenario library.
+//! Each is documented in `configs/defaults/planning.toml`.
+
+use serde::{Deserialize, Serialize};
+
+use crate::config::Validation;
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlanningParams {
+    /// R-EXT-3: deliver the fall straight from the real-time loop to the Role level.
+    pub fall_event: bool,
+    /// Weight of the old value when filtering measured object positions (R-BEH-11).
+    pub position_filter_old_weight: f64,
+    /// Period of the strategy's re-evaluation, seconds.
+    pub strategy_period_s: f64,
+}
+
+impl PlanningParams {
+    pub fn validate(&self, v: &mut Validation) {
+        v.range("position_filter_old_weight", self.position_filter_old_weight, 0.0, 0.99);
+        v.range("strategy_period_s", self.strategy_period_s, 0.01, 10.0);
+    }
+}
+
+impl Default for PlanningParams {
+    /// The values of `configs/defaults/planning.toml` (for tests that build robots by hand).
+    fn default() -> Self {
+        crate::config::default_layers()
+            .and_then(|layers| layers.section::<PlanningParams>("planning"))
+            .unwrap_or(PlanningParams { fall_event: true, position_filter_old_weight: 0.1, strategy_period_s: 0.5 })
+    }
+}

@@ -1,0 +1,3 @@
+//! Benchmarks behind `csbp bench …`. Each prints numbers with the baseline they compare to.
+
+pub mod core;

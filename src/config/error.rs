@@ -1,0 +1,70 @@
+//! Configuration errors: every one names the file, the key and what was expected.
+
+use std::path::PathBuf;
+
+#[derive(Debug, thiserror::Error)]
+pub enum ConfigError {
+    #[error("{file}: cannot read the file: {source}")]
+    Missing {
+        file: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("{file}: not valid TOML: {message}")]
+    Syntax { file: PathBuf, message: String },
+    #[error("{file}: key `{key}`: {message}")]
+    WrongType { file: PathBuf, key: String, message: String },
+    #[error("{file}: unknown key `{key}` (expected one of: {expected})")]
+    UnknownKey { file: PathBuf, key: String, expected: String },
+    #[error("{file}: key `{key}` is missing")]
+    MissingKey { file: PathBuf, key: String },
+    #[error("{file}: key `{key}` = {value}: out of range, expected {expected}")]
+    OutOfRange { file: PathBuf, key: String, value: String, expected: String },
+    #[error("{file}: key `{key}`: {message}")]
+    Invalid { file: PathBuf, key: String, message: String },
+}
+
+/// Collects range and consistency problems of a loaded section, by key path.
+#[derive(Debug, Default)]
+pub struct Validation {
+    problems: Vec<Problem>,
+}
+
+#[derive(Debug, Clone)]
+pub struct Problem {
+    pub key: String,
+    pub value: String,
+    pub expected: String,
+    /// A range problem (`OutOfRange`) or another rule (`Invalid`).
+    pub is_range: bool,
+}
+
+impl Validation {
+    /// Checks `low <= value <= high`.
+    pub fn range<T: PartialOrd + std::fmt::Display>(&mut self, key: &str, value: T, low: T, high: T) {
+        if !(value >= low && value <= high) {
+            self.problems.push(Problem {
+                key: key.to_string(),
+                value: value.to_string(),
+                expected: format!("{low} ..= {high}"),
+                is_range: true,
+            });
+        }
+    }
+
+    /// Records a rule that does not hold.
+    pub fn rule(&mut self, key: &str, holds: bool, message: &str) {
+        if !holds {
+            self.problems.push(Problem {
+                key: key.to_string(),
+                value: String::new(),
+                expected: message.to_string(),
+                is_range: false,
+            });
+        }
+    }
+
+    pub fn into_problems(self) -> Vec<Problem> {
+        self.problems
+    }
+}

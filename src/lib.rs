@@ -1,0 +1,20 @@
+//! csbp — Concurrent Scenario-Based Planning for teams of humanoid soccer robots.
+//!
+//! * [`actors`]: the four levels, their scenarios and the three paths (the planning stack);
+//! * [`hw`]: the hardware layer (servo bus, motions, walk engine, real-time actor);
+//! * [`net`]: team packets over UDP multicast, teammate proxies, GameController;
+//! * [`sim`]: the simulated KidSize world;
+//! * [`world`]: the per-robot world model every level reads;
+//! * [`config`], [`clock`], [`log`]: configuration, the one clock, the event log.
+
+pub mod actors;
+pub mod bench;
+pub mod cli;
+pub mod clock;
+pub mod config;
+pub mod hw;
+pub mod log;
+pub mod net;
+pub mod sim;
+pub mod telemetry;
+pub mod world;

@@ -1,0 +1,2 @@
+//! Network: team packets, transport, teammate proxies, GameController.
+pub mod config;

@@ -1,0 +1,89 @@
+//! What the perception side writes: the detections of one camera frame and the body sensors.
+
+use serde::{Deserialize, Serialize};
+
+use super::geometry::{BodyPosition, Pose};
+use crate::clock::Timestamp;
+
+/// A point in the image, normalised: (0, 0) is the image centre, ±1 the image borders
+/// (x to the right, y downwards).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct ImagePoint {
+    pub x: f64,
+    pub y: f64,
+}
+
+/// One detected object: where it is in the image and, projected, in the body frame.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Sighting {
+    pub image: ImagePoint,
+    pub body: BodyPosition,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+pub enum GoalColour {
+    Yellow,
+    Blue,
+}
+
+impl GoalColour {
+    pub fn other(self) -> GoalColour {
+        match self {
+            GoalColour::Yellow => GoalColour::Blue,
+            GoalColour::Blue => GoalColour::Yellow,
+        }
+    }
+}
+
+/// A goal seen in the image (its centre between the posts).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct GoalSighting {
+    pub colour: GoalColour,
+    pub sighting: Sighting,
+}
+
+/// One of the two coloured poles beside the half-way line.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct PoleSighting {
+    pub colour: GoalColour,
+    pub sighting: Sighting,
+}
+
+/// Another robot in view (team unknown to the camera model unless its marker is seen).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RobotSighting {
+    pub sighting: Sighting,
+}
+
+/// The robot's own feet, located in the image (used by Dribble and Kick, R-BEH-5/6).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FeetSighting {
+    pub left: BodyPosition,
+    pub right: BodyPosition,
+}
+
+/// The detections of one camera frame.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct Percepts {
+    /// When the image was taken.
+    pub frame_time: Timestamp,
+    pub ball: Option<Sighting>,
+    pub goals: Vec<GoalSighting>,
+    pub poles: Vec<PoleSighting>,
+    pub robots: Vec<RobotSighting>,
+    pub feet: Option<FeetSighting>,
+    /// Self-localisation (2009 profile only): the global pose in the team's field frame.
+    pub localisation: Option<Pose>,
+}
+
+/// Body sensors as the perception side last read them.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct BodySensors {
+    /// Head pan and tilt (radians) read back from the head servos.
+    pub head_pan: f64,
+    pub head_tilt: f64,
+    /// Summed foot pressure per foot, in newtons (left, right).
+    pub foot_pressure: [f64; 2],
+    /// The robot is lying on the floor (as detected by the real-time loop).
+    pub fallen: bool,
+}
