@@ -16,5 +16,6 @@ pub mod hw;
 pub mod log;
 pub mod net;
 pub mod sim;
+pub mod sim_runtime;
 pub mod telemetry;
 pub mod world;

@@ -18,7 +18,7 @@ use actix::{Actor, ActorFutureExt, Addr, AsyncContext, Context, Handler, Message
 use super::levels::{LevelKind, Motion};
 use super::paths::control::Switch;
 use super::paths::identification::{IdSet, IdUpdate, ScenarioId};
-use super::paths::status::{Report, Status, StatusUpdate};
+use super::paths::status::{Detail, Report, Status, StatusUpdate};
 use super::scenario::{Adopt, Ctx, Deliver, RobotShared, Scenario, ScenarioActor, StopScenario, Trigger};
 use crate::hw::body::{BodyCommand, BodyEvent};
 use crate::log::EventKind;
@@ -83,7 +83,13 @@ impl<L: LevelKind> LevelActor<L> {
         let generation = self.generation;
         let id = scenario.id();
         let scenario_ctx =
-            Ctx::<L> { shared: self.shared.clone(), downlink: self.downlink.clone(), ids: self.ids_below.clone() };
+            Ctx::<L> {
+                shared: self.shared.clone(),
+                downlink: self.downlink.clone(),
+                ids: self.ids_below.clone(),
+                level: ctx.address(),
+                generation,
+            };
         self.log(EventKind::Started(id.into()));
         // Status Active and the id are visible before the scenario's first reaction.
         self.report(id.into(), Report::new(Status::Active));
@@ -157,6 +163,26 @@ impl<L: LevelKind> Handler<Finished> for LevelActor<L> {
         self.log(EventKind::Stopped(running.id.into()));
         self.publish_id(None);
         self.report(running.id.into(), msg.report);
+    }
+}
+
+/// A running scenario reports a detail upward without ending (status stays Active).
+pub(crate) struct Interim {
+    pub generation: u64,
+    pub detail: Detail,
+}
+
+impl Message for Interim {
+    type Result = ();
+}
+
+impl<L: LevelKind> Handler<Interim> for LevelActor<L> {
+    type Result = ();
+    fn handle(&mut self, msg: Interim, _: &mut Context<Self>) {
+        if let Some(running) = self.running.as_ref().filter(|r| r.generation == msg.generation) {
+            let id = running.id.into();
+            self.report(id, Report::with(Status::Active, msg.detail));
+        }
     }
 }
 

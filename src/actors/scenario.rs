@@ -14,11 +14,11 @@ use std::time::Duration;
 use actix::{Actor, ActorContext, Addr, AsyncContext, Context, Handler, Message, SpawnHandle};
 use rand_chacha::ChaCha8Rng;
 
-use super::level::{Finished, IdChanged, LevelActor};
+use super::level::{Finished, IdChanged, Interim, LevelActor};
 use super::levels::{Behavior, LevelKind, Motion, Role, Strategy};
 use super::params::PlanningParams;
 use super::paths::identification::IdSet;
-use super::paths::status::{Report, StatusUpdate};
+use super::paths::status::{Detail, Report, StatusUpdate};
 use crate::clock::{Clock, Timestamp};
 use crate::config::RobotIdentity;
 use crate::hw::body::{BodyEvent, LyingPose};
@@ -105,6 +105,8 @@ pub struct Ctx<L: LevelKind> {
     pub(crate) shared: Rc<RobotShared>,
     pub(crate) downlink: L::Downlink,
     pub(crate) ids: Rc<RefCell<IdSet>>,
+    pub(crate) level: Addr<LevelActor<L>>,
+    pub(crate) generation: u64,
 }
 
 impl<L: LevelKind> Ctx<L> {
@@ -131,6 +133,12 @@ impl<L: LevelKind> Ctx<L> {
     pub fn log(&self) -> &EventLog {
         &self.shared.log
     }
+    /// Reports a status detail upward while the scenario keeps running (status Active), e.g. a
+    /// role's judgement that its robot cannot play (R-EXT-2).
+    pub fn report(&self, detail: Detail) {
+        self.level.do_send(Interim { generation: self.generation, detail });
+    }
+
     /// What this level commands: the body, or the level below.
     pub fn below(&self) -> &L::Downlink {
         &self.downlink

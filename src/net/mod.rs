@@ -1,2 +1,5 @@
 //! Network: team packets, transport, teammate proxies, GameController.
 pub mod config;
+pub mod auth;
+pub mod packet;
+pub mod transport;

@@ -1,0 +1,82 @@
+//! Get-up (R-BEH-3, seed §4.1.3): play a stand-up motion, then check with the foot sensors that
+//! the robot stands. Its id is PlayStatic(StandUpFromProne / StandUpFromSupine).
+//!
+//! | trigger | reaction |
+//! |---|---|
+//! | started | send `PlayStatic(motion)` |
+//! | body `Standing` | remember the feet carry the robot |
+//! | body `Fallen` | the robot is (still / again) down: forget `Standing` |
+//! | body `MotionFinished(motion)`, feet standing | Done(Success, TargetReached) |
+//! | `Standing` within `standing_check_timeout_s` after the motion | Done(Success, TargetReached) |
+//! | no `Standing` by then, or no `MotionFinished` by `static_motion_timeout_s` | Done(Failure) |
+
+use std::time::Duration;
+
+use super::timeout::{tick, Deadline};
+use crate::actors::levels::Motion;
+use crate::actors::paths::identification::MotionId;
+use crate::actors::paths::status::{Detail, Report, Status};
+use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
+use crate::hw::body::{BodyCommand, BodyEvent, StaticMotion};
+
+pub struct GetUp {
+    motion: StaticMotion,
+    standing: bool,
+    finished: bool,
+    deadline: Deadline,
+    tick_s: f64,
+}
+
+impl GetUp {
+    /// `motion`: StandUpFromProne or StandUpFromSupine.
+    pub fn new(motion: StaticMotion) -> Self {
+        GetUp { motion, standing: false, finished: false, deadline: Deadline::NONE, tick_s: 0.25 }
+    }
+
+    fn progress(&self, ctx: &Ctx<Motion>) -> Progress {
+        match (self.finished, self.standing) {
+            (true, true) => Progress::Done(Report::with(Status::Success, Detail::TargetReached)),
+            _ if self.deadline.expired(ctx.now()) => Progress::Done(Report::new(Status::Failure)),
+            _ => Progress::Running,
+        }
+    }
+}
+
+impl Scenario<Motion> for GetUp {
+    fn id(&self) -> MotionId {
+        MotionId::PlayStatic(self.motion)
+    }
+
+    fn tick_period(&self) -> Option<Duration> {
+        tick(self.tick_s)
+    }
+
+    fn react(&mut self, trigger: Trigger, ctx: &mut Ctx<Motion>) -> Progress {
+        match trigger {
+            Trigger::Started => {
+                let params = &ctx.params().motion;
+                self.tick_s = params.timeout_tick_s;
+                self.deadline = Deadline::after(ctx.now(), params.static_motion_timeout_s);
+                ctx.body().port().command(BodyCommand::PlayStatic(self.motion));
+                Progress::Running
+            }
+            Trigger::Body(BodyEvent::Standing) => {
+                self.standing = true;
+                self.progress(ctx)
+            }
+            Trigger::Body(BodyEvent::Fallen(_)) => {
+                self.standing = false;
+                self.progress(ctx)
+            }
+            Trigger::Body(BodyEvent::MotionFinished(m)) if m == self.motion => {
+                self.finished = true;
+                if !self.standing {
+                    self.deadline = Deadline::after(ctx.now(), ctx.params().motion.standing_check_timeout_s);
+                }
+                self.progress(ctx)
+            }
+            Trigger::Tick => self.progress(ctx),
+            _ => Progress::Running,
+        }
+    }
+}

@@ -1,0 +1,67 @@
+//! `[planning.motion]`: the named parameters of the Motion-level scenarios (R-MOT-*).
+//! Each is documented in `configs/defaults/planning.toml`.
+
+use serde::{Deserialize, Serialize};
+
+use crate::config::Validation;
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MotionParams {
+    /// Stand: how long to wait for `WalkStopped` before counting the robot as standing anyway
+    /// (a body that was not walking may not report it), seconds.
+    pub stop_walk_timeout_s: f64,
+    /// PlayStatic: a static motion that has not reported `MotionFinished` after this long has
+    /// failed (the body never answered), seconds.
+    pub static_motion_timeout_s: f64,
+    /// Head: the head counts as arrived when both read-back angles are within this of the
+    /// target, radians.
+    pub head_tolerance_rad: f64,
+    /// Head: give up waiting for the head after this long, seconds.
+    pub head_timeout_s: f64,
+    /// Arm test (R-BEH-3): the shoulder stiffness during the test (0 = minimal, 1 = full).
+    pub arm_test_shoulder_stiffness: f64,
+    /// Arm test: wait this long for the `ArmsTested` result after `RaiseArms` has finished, seconds.
+    pub arm_test_result_timeout_s: f64,
+    /// Get-up: after the stand-up motion the feet must report `Standing` within this long, seconds.
+    pub standing_check_timeout_s: f64,
+    /// Dynamic kick: it has failed if `DynamicKickFinished` has not come after this long, seconds.
+    pub dynamic_kick_timeout_s: f64,
+    /// Controlled fall: it has failed if the body has not reported lying after this long, seconds.
+    pub controlled_fall_timeout_s: f64,
+    /// Tick period of the motion scenarios that wait with a timeout, seconds.
+    pub timeout_tick_s: f64,
+}
+
+impl MotionParams {
+    pub fn validate(&self, v: &mut Validation) {
+        v.range("motion.stop_walk_timeout_s", self.stop_walk_timeout_s, 0.1, 30.0);
+        v.range("motion.static_motion_timeout_s", self.static_motion_timeout_s, 0.5, 60.0);
+        v.range("motion.head_tolerance_rad", self.head_tolerance_rad, 0.001, 0.5);
+        v.range("motion.head_timeout_s", self.head_timeout_s, 0.05, 10.0);
+        v.range("motion.arm_test_shoulder_stiffness", self.arm_test_shoulder_stiffness, 0.0, 1.0);
+        v.range("motion.arm_test_result_timeout_s", self.arm_test_result_timeout_s, 0.05, 10.0);
+        v.range("motion.standing_check_timeout_s", self.standing_check_timeout_s, 0.05, 10.0);
+        v.range("motion.dynamic_kick_timeout_s", self.dynamic_kick_timeout_s, 0.1, 10.0);
+        v.range("motion.controlled_fall_timeout_s", self.controlled_fall_timeout_s, 0.1, 10.0);
+        v.range("motion.timeout_tick_s", self.timeout_tick_s, 0.01, 2.0);
+    }
+}
+
+impl Default for MotionParams {
+    /// The values of `configs/defaults/planning.toml` (checked by a test).
+    fn default() -> Self {
+        MotionParams {
+            stop_walk_timeout_s: 3.0,
+            static_motion_timeout_s: 12.0,
+            head_tolerance_rad: 0.05,
+            head_timeout_s: 1.0,
+            arm_test_shoulder_stiffness: 0.1,
+            arm_test_result_timeout_s: 1.0,
+            standing_check_timeout_s: 1.0,
+            dynamic_kick_timeout_s: 2.0,
+            controlled_fall_timeout_s: 3.0,
+            timeout_tick_s: 0.25,
+        }
+    }
+}

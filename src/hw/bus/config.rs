@@ -1,0 +1,34 @@
+//! `[hardware.servo_bus]`: how the controller talks to the servos.
+
+use serde::{Deserialize, Serialize};
+
+use crate::config::Validation;
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ServoBusConfig {
+    /// How long to wait for a status packet after an instruction, µs.
+    pub response_timeout_us: u32,
+    /// Further tries after a missing or damaged answer (0 = one try only).
+    pub retries: u8,
+    /// The status return level the servos are set to: 0 only PING answers, 1 PING and READ,
+    /// 2 every instruction.
+    pub status_return_level: u8,
+    /// The servos' return delay time, µs (written in 2 µs units to address 5).
+    pub return_delay_us: u32,
+}
+
+impl ServoBusConfig {
+    pub fn validate(&self, v: &mut Validation) {
+        v.range("response_timeout_us", self.response_timeout_us, 100, 1_000_000);
+        v.range("retries", self.retries, 0, 10);
+        v.range("status_return_level", self.status_return_level, 0, 2);
+        v.range("return_delay_us", self.return_delay_us, 0, 508);
+        v.rule("return_delay_us", self.return_delay_us % 2 == 0, "an even number (2 µs units)");
+    }
+
+    /// The return delay register value (2 µs units).
+    pub fn return_delay_register(&self) -> u8 {
+        (self.return_delay_us / 2).min(254) as u8
+    }
+}

@@ -1,0 +1,320 @@
+//! An in-process chain of emulated servos that speaks the same protocol 1.0 bytes as real ones.
+//!
+//! * [`EmulatedChain::handle`] takes instruction bytes (any split) and appends the status
+//!   bytes the servos send — the serial emulator (`csbp servo-emulator`) serves exactly this;
+//! * [`ServoBus`] is implemented in process through the same bytes (encode → handle → decode);
+//! * time only advances through [`EmulatedChain::step`]: the simulator owns the clock;
+//! * physics and faults: [`EmulatedChain::set_blocked`], [`EmulatedChain::set_external_load`],
+//!   [`EmulatedChain::set_failed`], [`EmulatedChain::set_present_position`].
+//!
+//! Servo-side rules (protocol notes §2): broadcast instructions are executed and never
+//! answered; the status return level of each servo decides what it answers; a damaged
+//! instruction addressed to a servo is answered with the checksum bit; an unknown or
+//! malformed instruction with the instruction bit.
+
+use std::time::Duration;
+
+use crate::hw::dynamixel::decoder::DecodeEvent;
+use crate::hw::dynamixel::instruction::sync_entries;
+use crate::hw::dynamixel::status::encode_status;
+use crate::hw::dynamixel::{Decoder, ErrorBits, Instruction, InstructionError, PacketBuffer, BROADCAST_ID};
+use crate::hw::servo::model::ServoModel;
+
+use super::emulated_servo::{EmulatedServo, FaultMode};
+use super::transaction::{BusStatistics, Link, Transactor};
+use super::{BusError, ServoBus};
+
+/// A hook named a servo that is not on the chain.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+#[error("no emulated servo with id {0} on the chain")]
+pub struct UnknownServo(pub u8);
+
+/// The servos of the chain (the servo side of the line).
+#[derive(Debug, Clone, Default)]
+struct Servos {
+    list: Vec<EmulatedServo>,
+}
+
+impl Servos {
+    fn find(&mut self, id: u8) -> Option<&mut EmulatedServo> {
+        self.list.iter_mut().find(|s| s.id() == id)
+    }
+
+    /// Executes one instruction frame and appends the answers to `replies`.
+    fn execute(&mut self, id: u8, parsed: Result<Instruction<'_>, InstructionError>, replies: &mut Vec<u8>) {
+        let mut packet = PacketBuffer::new();
+        match parsed {
+            Ok(Instruction::SyncWrite { address, data_length, entries }) => {
+                for (target, data) in sync_entries(data_length, entries) {
+                    if let Some(servo) = self.find(target).filter(|s| s.fault() != Some(FaultMode::NoAnswer)) {
+                        // Errors of a SYNC_WRITE have nobody to be told to: the write is dropped.
+                        let _refused = servo.write(address, data);
+                    }
+                }
+            }
+            parsed if id == BROADCAST_ID => {
+                for servo in self.list.iter_mut().filter(|s| s.fault() != Some(FaultMode::NoAnswer)) {
+                    let _unanswered = apply(servo, &parsed);
+                }
+            }
+            parsed => {
+                let Some(servo) = self.find(id) else { return };
+                if servo.fault() == Some(FaultMode::NoAnswer) {
+                    return;
+                }
+                let (errors, data) = apply(servo, &parsed);
+                let level = servo.status_return_level();
+                let answers = match parsed {
+                    Ok(Instruction::Ping) => true,
+                    Ok(Instruction::Read { .. }) => level >= 1,
+                    _ => level >= 2,
+                };
+                if !answers {
+                    return;
+                }
+                let errors = ErrorBits(errors.0 | servo.persistent_errors().0);
+                let parameters = match (data, parsed) {
+                    (Some((address, length)), _) => servo.read(address, length).unwrap_or(&[]),
+                    _ => &[],
+                };
+                // The id answers after the instruction: a RESET or a WRITE of the id changes it.
+                if encode_status(servo.id(), errors, parameters, &mut packet).is_ok() {
+                    push_reply(&packet, servo.fault() == Some(FaultMode::CorruptChecksum), replies);
+                }
+            }
+        }
+    }
+
+    /// A damaged instruction for `id`: the servo answers with the checksum bit.
+    fn damaged(&mut self, id: u8, replies: &mut Vec<u8>) {
+        let Some(servo) = self.find(id) else { return };
+        if servo.fault() == Some(FaultMode::NoAnswer) || servo.status_return_level() == 0 {
+            return;
+        }
+        let errors = ErrorBits(ErrorBits::CHECKSUM | servo.persistent_errors().0);
+        let mut packet = PacketBuffer::new();
+        if encode_status(id, errors, &[], &mut packet).is_ok() {
+            push_reply(&packet, servo.fault() == Some(FaultMode::CorruptChecksum), replies);
+        }
+    }
+}
+
+/// Executes an instruction on one servo: the error bits it causes and, for READ, what to send.
+fn apply(servo: &mut EmulatedServo, parsed: &Result<Instruction<'_>, InstructionError>) -> (ErrorBits, Option<(u8, u8)>) {
+    let outcome = match parsed {
+        Ok(Instruction::Ping) => Ok(()),
+        Ok(Instruction::Read { address, length }) => match servo.read(*address, *length) {
+            Ok(_) => return (ErrorBits::NONE, Some((*address, *length))),
+            Err(bits) => Err(bits),
+        },
+        Ok(Instruction::Write { address, data }) => servo.write(*address, data),
+        Ok(Instruction::RegWrite { address, data }) => servo.reg_write(*address, data),
+        Ok(Instruction::Action) => servo.action(),
+        Ok(Instruction::Reset) => {
+            servo.reset();
+            Ok(())
+        }
+        // Handled by the chain; one servo alone never gets it.
+        Ok(Instruction::SyncWrite { .. }) => Ok(()),
+        Err(_) => Err(ErrorBits(ErrorBits::INSTRUCTION)),
+    };
+    (outcome.err().unwrap_or(ErrorBits::NONE), None)
+}
+
+fn push_reply(packet: &PacketBuffer, corrupt: bool, replies: &mut Vec<u8>) {
+    let start = replies.len();
+    replies.extend_from_slice(packet.as_bytes());
+    if corrupt {
+        if let Some(last) = replies.get_mut(start + packet.as_bytes().len().saturating_sub(1)) {
+            *last = !*last;
+        }
+    }
+}
+
+/// The emulated chain.
+#[derive(Debug)]
+pub struct EmulatedChain {
+    servos: Servos,
+    /// Servo side: instruction bytes may arrive split across `handle` calls.
+    decoder: Decoder,
+    /// Client side of the in-process [`ServoBus`].
+    client: Transactor,
+    /// Answers not yet read by the in-process client (capacity kept: no allocation per call).
+    pending: Vec<u8>,
+    read_offset: usize,
+}
+
+impl EmulatedChain {
+    /// A chain of servos at the given ids, factory-set (1 Mbps, status return level 2, torque
+    /// off, at the centre position 512).
+    pub fn new(servos: &[(u8, ServoModel)]) -> Self {
+        let list = servos.iter().map(|(id, model)| EmulatedServo::new(*model, *id)).collect();
+        Self {
+            servos: Servos { list },
+            decoder: Decoder::new(),
+            client: Transactor::new(0, 2),
+            pending: Vec::with_capacity(4096),
+            read_offset: 0,
+        }
+    }
+
+    /// The status return level the in-process client assumes (the servos' own level is in
+    /// their control tables; set both alike).
+    pub fn set_client_status_return_level(&mut self, level: u8) {
+        self.client = Transactor::new(0, level);
+    }
+
+    /// Bytes in from the line; the servos' answers are appended to `replies`.
+    pub fn handle(&mut self, input: &[u8], replies: &mut Vec<u8>) {
+        let mut rest = input;
+        loop {
+            let taken = self.decoder.feed(rest);
+            rest = rest.get(taken..).unwrap_or(&[]);
+            while let Some(event) = self.decoder.next_event() {
+                match event {
+                    DecodeEvent::Frame(frame) => self.servos.execute(frame.id, frame.as_instruction(), replies),
+                    DecodeEvent::BadChecksum { id, .. } => self.servos.damaged(id, replies),
+                }
+            }
+            if rest.is_empty() {
+                return;
+            }
+            if taken == 0 {
+                self.decoder.reset();
+            }
+        }
+    }
+
+    /// Advances every servo by `dt`.
+    pub fn step(&mut self, dt: Duration) {
+        for servo in &mut self.servos.list {
+            servo.step(dt);
+        }
+    }
+
+    /// The servo at `id`.
+    pub fn servo(&self, id: u8) -> Option<&EmulatedServo> {
+        self.servos.list.iter().find(|s| s.id() == id)
+    }
+
+    /// Every servo, in the order given at creation.
+    pub fn servos(&self) -> impl Iterator<Item = &EmulatedServo> {
+        self.servos.list.iter()
+    }
+
+    fn servo_mut(&mut self, id: u8) -> Result<&mut EmulatedServo, UnknownServo> {
+        self.servos.find(id).ok_or(UnknownServo(id))
+    }
+
+    /// The joint is blocked (by the floor, say): from the side it is on now it cannot pass
+    /// `limit`. `None` frees it.
+    pub fn set_blocked(&mut self, id: u8, limit: Option<u16>) -> Result<(), UnknownServo> {
+        self.servo_mut(id)?.set_block(limit);
+        Ok(())
+    }
+
+    /// An external torque on the joint, as a signed fraction of the model's maximum torque
+    /// (positive towards position 1023), clamped to −1..=1.
+    pub fn set_external_load(&mut self, id: u8, load: f64) -> Result<(), UnknownServo> {
+        self.servo_mut(id)?.set_external_load(load);
+        Ok(())
+    }
+
+    /// Injects a fault; `None` repairs the servo.
+    pub fn set_failed(&mut self, id: u8, fault: Option<FaultMode>) -> Result<(), UnknownServo> {
+        self.servo_mut(id)?.set_fault(fault);
+        Ok(())
+    }
+
+    /// Puts the joint at `position` (a hand moving a limp limb, or a start pose).
+    pub fn set_present_position(&mut self, id: u8, position: u16) -> Result<(), UnknownServo> {
+        self.servo_mut(id)?.set_present_position(position);
+        Ok(())
+    }
+
+    /// Counters of the in-process client.
+    pub fn statistics(&self) -> BusStatistics {
+        self.client.statistics()
+    }
+
+    fn transact(&mut self, id: u8, instruction: Instruction<'_>, out: &mut [u8]) -> Result<(), BusError> {
+        let mut link = LoopLink {
+            servos: &mut self.servos,
+            decoder: &mut self.decoder,
+            pending: &mut self.pending,
+            read_offset: &mut self.read_offset,
+        };
+        self.client.transact(&mut link, id, instruction, out)
+    }
+}
+
+/// The in-process line: what the client sends is handled at once, the answers wait in
+/// `pending` until the client reads them.
+struct LoopLink<'a> {
+    servos: &'a mut Servos,
+    decoder: &'a mut Decoder,
+    pending: &'a mut Vec<u8>,
+    read_offset: &'a mut usize,
+}
+
+impl Link for LoopLink<'_> {
+    fn discard_input(&mut self) -> Result<(), BusError> {
+        self.pending.clear();
+        *self.read_offset = 0;
+        Ok(())
+    }
+
+    fn send(&mut self, bytes: &[u8]) -> Result<(), BusError> {
+        self.decoder.feed(bytes);
+        while let Some(event) = self.decoder.next_event() {
+            match event {
+                DecodeEvent::Frame(frame) => self.servos.execute(frame.id, frame.as_instruction(), self.pending),
+                DecodeEvent::BadChecksum { id, .. } => self.servos.damaged(id, self.pending),
+            }
+        }
+        Ok(())
+    }
+
+    fn start_response(&mut self) {}
+
+    fn receive(&mut self, buffer: &mut [u8]) -> Result<usize, BusError> {
+        let available = self.pending.get(*self.read_offset..).unwrap_or(&[]);
+        let count = available.len().min(buffer.len());
+        if let (Some(target), Some(source)) = (buffer.get_mut(..count), available.get(..count)) {
+            target.copy_from_slice(source);
+        }
+        *self.read_offset += count;
+        Ok(count)
+    }
+}
+
+impl ServoBus for EmulatedChain {
+    fn ping(&mut self, id: u8) -> Result<(), BusError> {
+        self.transact(id, Instruction::Ping, &mut [])
+    }
+
+    fn read(&mut self, id: u8, address: u8, out: &mut [u8]) -> Result<(), BusError> {
+        let length = u8::try_from(out.len()).map_err(|_| BusError::Request { reason: "READ of more than 255 bytes" })?;
+        self.transact(id, Instruction::Read { address, length }, out)
+    }
+
+    fn write(&mut self, id: u8, address: u8, data: &[u8]) -> Result<(), BusError> {
+        self.transact(id, Instruction::Write { address, data }, &mut [])
+    }
+
+    fn reg_write(&mut self, id: u8, address: u8, data: &[u8]) -> Result<(), BusError> {
+        self.transact(id, Instruction::RegWrite { address, data }, &mut [])
+    }
+
+    fn action(&mut self, id: u8) -> Result<(), BusError> {
+        self.transact(id, Instruction::Action, &mut [])
+    }
+
+    fn reset(&mut self, id: u8) -> Result<(), BusError> {
+        self.transact(id, Instruction::Reset, &mut [])
+    }
+
+    fn sync_write_raw(&mut self, address: u8, data_length: u8, entries: &[u8]) -> Result<(), BusError> {
+        self.transact(BROADCAST_ID, Instruction::SyncWrite { address, data_length, entries }, &mut [])
+    }
+}

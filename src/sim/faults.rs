@@ -1,0 +1,237 @@
+//! Fault injection: scheduled faults from the config (`[faults] schedule`) and from `--fault`.
+//!
+//! Spec grammar (times in seconds of match time, robots as `<team>:<number>`, team `blue`/`red`):
+//!
+//! | spec | effect |
+//! |---|---|
+//! | `kill:blue:2@120` | robot blue 2 is powered off at 120 s (lies still, sends nothing) |
+//! | `revive:blue:2@150` | it is powered on again, standing where it lies |
+//! | `push:red:1@30` | a push: it falls (with `physics.push_fall_probability`) |
+//! | `blind:blue:3@200` or `blind:blue:3@200-260` | its camera sees nothing from 200 s (to 260 s) |
+//! | `loss:0.3@60` | packet-loss rate 0.3 for every packet from 60 s on |
+//! | `partition:1,2\|3@100-160` | no packets between robots {1,2} and {3} of each team (prefix `blue:` for one team) |
+//! | `servo:blue:2:14@90` | servo id 14 of blue 2 stops answering at 90 s |
+
+use serde::{Deserialize, Serialize};
+
+use crate::config::TeamColour;
+
+/// A robot named by team colour and number.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+pub struct RobotRef {
+    pub team: TeamColourKey,
+    pub number: u8,
+}
+
+/// `TeamColour` with an order (for sorting fault lists deterministically).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+pub enum TeamColourKey {
+    Blue,
+    Red,
+}
+
+impl From<TeamColour> for TeamColourKey {
+    fn from(c: TeamColour) -> Self {
+        match c {
+            TeamColour::Blue => TeamColourKey::Blue,
+            TeamColour::Red => TeamColourKey::Red,
+        }
+    }
+}
+
+/// What a fault does.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum FaultKind {
+    Kill(RobotRef),
+    Revive(RobotRef),
+    Push(RobotRef),
+    /// Camera blind from the fault's time to `until_s` (None: for the rest of the match).
+    Blind { robot: RobotRef, until_s: Option<f64> },
+    /// Packet-loss rate from the fault's time on.
+    Loss(f64),
+    /// No packets between the two sets of robot numbers until `until_s` (one team or both).
+    Partition { team: Option<TeamColourKey>, left: Vec<u8>, right: Vec<u8>, until_s: f64 },
+    /// A servo stops answering.
+    Servo { robot: RobotRef, servo_id: u8 },
+}
+
+/// One scheduled fault.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FaultSpec {
+    pub at_s: f64,
+    pub kind: FaultKind,
+    /// The spec as written (logged when the fault fires).
+    pub text: String,
+}
+
+impl FaultSpec {
+    /// Parses a spec string such as `kill:blue:2@120`; errors say what was wrong and where.
+    pub fn parse(spec: &str) -> Result<FaultSpec, String> {
+        let text = spec.trim();
+        let (body, time) = text
+            .rsplit_once('@')
+            .ok_or_else(|| format!("fault `{text}`: missing `@<time>` (e.g. `kill:blue:2@120`)"))?;
+        let (at_s, until_s) = parse_time(text, time)?;
+        let mut parts = body.split(':');
+        let kind_word = parts.next().unwrap_or_default();
+        let args: Vec<&str> = parts.collect();
+        let no_range = |kind: &str| match until_s {
+            Some(_) => Err(format!("fault `{text}`: `{kind}` takes one time, not a range")),
+            None => Ok(()),
+        };
+        let kind = match kind_word {
+            "kill" | "revive" | "push" => {
+                no_range(kind_word)?;
+                let robot = parse_robot(text, &args, 2)?;
+                match kind_word {
+                    "kill" => FaultKind::Kill(robot),
+                    "revive" => FaultKind::Revive(robot),
+                    _ => FaultKind::Push(robot),
+                }
+            }
+            "blind" => FaultKind::Blind { robot: parse_robot(text, &args, 2)?, until_s },
+            "loss" => {
+                no_range("loss")?;
+                let [rate] = args.as_slice() else {
+                    return Err(format!("fault `{text}`: expected `loss:<rate>@<time>`"));
+                };
+                let p: f64 = rate.parse().map_err(|_| format!("fault `{text}`: loss rate `{rate}` is not a number"))?;
+                if !(0.0..=1.0).contains(&p) {
+                    return Err(format!("fault `{text}`: loss rate {p} is outside 0 ..= 1"));
+                }
+                FaultKind::Loss(p)
+            }
+            "partition" => {
+                let until_s = until_s.ok_or_else(|| {
+                    format!("fault `{text}`: a partition needs a time range `@<t1>-<t2>`")
+                })?;
+                let (team, sets) = match args.as_slice() {
+                    [sets] => (None, *sets),
+                    [team, sets] => (Some(parse_team(text, team)?), *sets),
+                    _ => return Err(format!("fault `{text}`: expected `partition:[<team>:]1,2|3@t1-t2`")),
+                };
+                let (left, right) = sets
+                    .split_once('|')
+                    .ok_or_else(|| format!("fault `{text}`: a partition needs two sets separated by `|`"))?;
+                let (left, right) = (parse_numbers(text, left)?, parse_numbers(text, right)?);
+                if left.iter().any(|n| right.contains(n)) {
+                    return Err(format!("fault `{text}`: a robot cannot be on both sides of a partition"));
+                }
+                FaultKind::Partition { team, left, right, until_s }
+            }
+            "servo" => {
+                no_range("servo")?;
+                if args.len() != 3 {
+                    return Err(format!("fault `{text}`: expected `servo:<team>:<robot>:<servo id>@<time>`"));
+                }
+                let robot = parse_robot(text, &args[..2], 2)?;
+                let servo_id: u8 =
+                    args[2].parse().map_err(|_| format!("fault `{text}`: servo id `{}` is not 0..=253", args[2]))?;
+                if servo_id > 253 {
+                    return Err(format!("fault `{text}`: servo id {servo_id} is not 0..=253"));
+                }
+                FaultKind::Servo { robot, servo_id }
+            }
+            other => {
+                return Err(format!(
+                    "fault `{text}`: unknown kind `{other}` (expected kill, revive, push, blind, loss, partition, servo)"
+                ))
+            }
+        };
+        Ok(FaultSpec { at_s, kind, text: text.to_string() })
+    }
+}
+
+fn parse_time(text: &str, time: &str) -> Result<(f64, Option<f64>), String> {
+    let number = |s: &str| -> Result<f64, String> {
+        let t: f64 = s.trim().parse().map_err(|_| format!("fault `{text}`: time `{s}` is not a number of seconds"))?;
+        if !(t.is_finite() && t >= 0.0) {
+            return Err(format!("fault `{text}`: time {t} must be a finite number of seconds ≥ 0"));
+        }
+        Ok(t)
+    };
+    match time.split_once('-') {
+        None => Ok((number(time)?, None)),
+        Some((from, to)) => {
+            let (from, to) = (number(from)?, number(to)?);
+            if to <= from {
+                return Err(format!("fault `{text}`: time range {from}-{to} must end after it starts"));
+            }
+            Ok((from, Some(to)))
+        }
+    }
+}
+
+fn parse_team(text: &str, team: &str) -> Result<TeamColourKey, String> {
+    match team {
+        "blue" => Ok(TeamColourKey::Blue),
+        "red" => Ok(TeamColourKey::Red),
+        other => Err(format!("fault `{text}`: team `{other}` is not `blue` or `red`")),
+    }
+}
+
+fn parse_robot(text: &str, args: &[&str], expected: usize) -> Result<RobotRef, String> {
+    if args.len() != expected {
+        return Err(format!("fault `{text}`: expected `<team>:<robot number>` after the kind"));
+    }
+    let team = parse_team(text, args[0])?;
+    let number: u8 = args[1].parse().map_err(|_| format!("fault `{text}`: robot `{}` is not a number 1..=11", args[1]))?;
+    if !(1..=11).contains(&number) {
+        return Err(format!("fault `{text}`: robot {number} is not a number 1..=11"));
+    }
+    Ok(RobotRef { team, number })
+}
+
+fn parse_numbers(text: &str, list: &str) -> Result<Vec<u8>, String> {
+    let mut numbers = Vec::new();
+    for item in list.split(',') {
+        let n: u8 = item
+            .trim()
+            .parse()
+            .map_err(|_| format!("fault `{text}`: robot `{item}` in the partition is not a number 1..=11"))?;
+        if !(1..=11).contains(&n) {
+            return Err(format!("fault `{text}`: robot {n} in the partition is not a number 1..=11"));
+        }
+        numbers.push(n);
+    }
+    Ok(numbers)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_kind_parses() {
+        let blue2 = RobotRef { team: TeamColourKey::Blue, number: 2 };
+        assert_eq!(FaultSpec::parse("kill:blue:2@120").map(|f| (f.at_s, f.kind)), Ok((120.0, FaultKind::Kill(blue2))));
+        assert_eq!(FaultSpec::parse("revive:blue:2@150").map(|f| f.kind), Ok(FaultKind::Revive(blue2)));
+        assert_eq!(FaultSpec::parse("loss:0.3@10").map(|f| f.kind), Ok(FaultKind::Loss(0.3)));
+        assert_eq!(
+            FaultSpec::parse("partition:1,2|3@100-160").map(|f| f.kind),
+            Ok(FaultKind::Partition { team: None, left: vec![1, 2], right: vec![3], until_s: 160.0 })
+        );
+        assert_eq!(
+            FaultSpec::parse("servo:red:1:14@5.5").map(|f| (f.at_s, f.kind)),
+            Ok((5.5, FaultKind::Servo { robot: RobotRef { team: TeamColourKey::Red, number: 1 }, servo_id: 14 }))
+        );
+        assert_eq!(
+            FaultSpec::parse("blind:blue:2@1-2").map(|f| f.kind),
+            Ok(FaultKind::Blind { robot: blue2, until_s: Some(2.0) })
+        );
+    }
+
+    #[test]
+    fn bad_specs_say_what_is_wrong() {
+        let err = |s: &str| FaultSpec::parse(s).err().unwrap_or_default();
+        assert!(err("kill:blue:2").contains("missing `@<time>`"));
+        assert!(err("kill:green:2@1").contains("team `green`"));
+        assert!(err("kill:blue:x@1").contains("robot `x`"));
+        assert!(err("loss:1.5@1").contains("outside 0 ..= 1"));
+        assert!(err("partition:1|2@5").contains("time range"));
+        assert!(err("partition:1,2|2@5-6").contains("both sides"));
+        assert!(err("explode:blue:1@3").contains("unknown kind `explode`"));
+        assert!(err("push:blue:1@abc").contains("time `abc`"));
+        assert!(err("blind:blue:1@5-4").contains("must end after"));
+    }
+}

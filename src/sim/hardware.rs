@@ -1,0 +1,63 @@
+//! What the simulator needs of a robot's hardware layer, as one small capability trait: the
+//! motion engine commanding the emulated servo chain over the servo bus, cycle by cycle, and the
+//! physics hooks the world imposes on the chain. `sim::engine_body` implements it with the real
+//! `hw::engine::MotionEngine` and `hw::bus::emulated::EmulatedChain`.
+
+use serde::{Deserialize, Serialize};
+
+use crate::hw::body::{BodyCommand, BodyEvent, Side, StaticMotion};
+use crate::hw::walk::fall::BodyInputs;
+
+/// A sole centre in the body frame (metres: x forwards, y left, z up from the hips) and the
+/// foot's yaw (radians), from the forward kinematics of the leg servos' present positions.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct FootPoint {
+    pub x: f64,
+    pub y: f64,
+    pub z: f64,
+    pub yaw: f64,
+}
+
+/// The displacement the walk intends in one cycle (body frame at the cycle start).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct IntendedOdometry {
+    pub forward: f64,
+    pub left: f64,
+    pub turn: f64,
+}
+
+/// What the hardware did in one cycle, as read back from the servos.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct HardwareState {
+    pub left_foot: FootPoint,
+    pub right_foot: FootPoint,
+    /// Head pan and tilt (radians, tilt positive down) from the head servos' present positions.
+    pub head_pan: f64,
+    pub head_tilt: f64,
+    pub intended: IntendedOdometry,
+    /// The static motion being played, if one.
+    pub playing: Option<StaticMotion>,
+    /// A dynamic kick in progress with this foot.
+    pub dynamic_kick: Option<Side>,
+    /// Mean |present load| share (0..1) of the leg servos.
+    pub leg_load: f64,
+}
+
+/// The hardware layer of one simulated robot.
+pub trait BodyHardware {
+    /// A command from the Motion level (through the world's body port).
+    fn command(&mut self, command: BodyCommand);
+
+    /// One body cycle of `dt` seconds with the body sensors `inputs`: the engine runs and
+    /// commands the bus, the emulated servos move. Events are appended to `events`.
+    fn cycle(&mut self, dt: f64, inputs: &BodyInputs, events: &mut Vec<BodyEvent>) -> HardwareState;
+
+    /// The floor holds the arms: a blocked shoulder cannot move its arm forwards (prone robot).
+    fn set_arms_blocked(&mut self, left: bool, right: bool);
+
+    /// Power off (every servo limp and silent) or on again.
+    fn set_powered(&mut self, powered: bool);
+
+    /// A servo stops answering on the bus.
+    fn fail_servo(&mut self, servo_id: u8);
+}

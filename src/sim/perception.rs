@@ -1,0 +1,198 @@
+//! The camera model per generation profile: which objects a robot sees in a frame, where in the
+//! image and where in its body frame, with range limits, noise growing with distance, detection
+//! misses and occlusion by robots. Ground truth goes in; only [`Percepts`] come out.
+//!
+//! Camera geometry: the camera sits `camera_height` above the floor, turned by the head pan
+//! (yaw, from the head servo's present position) and tilted down by the head tilt. The lens is
+//! equidistant (a fisheye maps angle linearly to image position): image x = −(bearing − pan) /
+//! (fov_h / 2), image y = (depression − tilt) / (fov_v / 2); ±1 are the image borders.
+
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::StandardNormal;
+
+use super::config::{CameraConfig, FieldConfig};
+use super::field::{AbsolutePose, AbsolutePosition, Field};
+use crate::clock::Timestamp;
+use crate::world::percepts::{FeetSighting, GoalSighting, ImagePoint, PoleSighting, RobotSighting};
+use crate::world::{BodyPosition, Percepts, Sighting};
+
+/// Where the head points, read back from the head servos.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HeadAngles {
+    pub pan: f64,
+    /// Positive: looking down.
+    pub tilt: f64,
+}
+
+/// The ground truth one frame is taken from.
+pub struct Scene<'a> {
+    pub field: &'a Field,
+    /// The ball, when it is on the field (not being replaced).
+    pub ball: Option<AbsolutePosition>,
+    pub ball_radius: f64,
+    /// Every other robot on the field: centre and footprint radius.
+    pub robots: &'a [(AbsolutePosition, f64)],
+}
+
+/// What the viewing robot brings to a frame.
+pub struct Viewer {
+    pub pose: AbsolutePose,
+    pub head: HeadAngles,
+    /// Its own feet in its body frame (forward kinematics).
+    pub feet: Option<(BodyPosition, BodyPosition)>,
+}
+
+/// The camera of one robot.
+pub struct Camera {
+    pub config: CameraConfig,
+}
+
+/// How an object looks from the camera: bearing in the body frame, distance, depression.
+struct View {
+    body: (f64, f64),
+    distance: f64,
+    bearing: f64,
+}
+
+impl Camera {
+    pub fn new(config: &CameraConfig) -> Camera {
+        Camera { config: config.clone() }
+    }
+
+    /// The period between two frames.
+    pub fn frame_period_ms(&self) -> u64 {
+        (1000.0 / self.config.fps).round().max(1.0) as u64
+    }
+
+    fn view(&self, viewer: &Viewer, point: AbsolutePosition) -> View {
+        let body = viewer.pose.absolute_to_body(point);
+        View { body, distance: body.0.hypot(body.1), bearing: body.1.atan2(body.0) }
+    }
+
+    /// Image point of a floor point at `depression` below the horizon, or None when outside.
+    fn image(&self, viewer: &Viewer, bearing: f64, depression: f64) -> Option<ImagePoint> {
+        let (half_h, half_v) = (self.config.fov_horizontal / 2.0, self.config.fov_vertical / 2.0);
+        let x = -crate::world::geometry::normalize_angle(bearing - viewer.head.pan) / half_h;
+        let y = (depression - viewer.head.tilt) / half_v;
+        (x.abs() <= 1.0 && y.abs() <= 1.0).then_some(ImagePoint { x, y })
+    }
+
+    /// Image point of a vertical object from the floor up to `height`, at its visible part.
+    fn image_of_upright(&self, viewer: &Viewer, view: &View, height: f64) -> Option<ImagePoint> {
+        let h = self.config.camera_height;
+        let bottom = (h / view.distance).atan();
+        let top = -((height - h) / view.distance).atan();
+        let half_v = self.config.fov_vertical / 2.0;
+        let (low, high) = (viewer.head.tilt - half_v, viewer.head.tilt + half_v);
+        if bottom < low || top > high {
+            return None;
+        }
+        let centre = ((bottom.min(high) + top.max(low)) / 2.0).clamp(low, high);
+        self.image(viewer, view.bearing, centre)
+    }
+
+    /// Is the line of sight to `view` blocked by a robot nearer than it?
+    fn occluded(&self, viewer: &Viewer, view: &View, scene: &Scene, skip: Option<usize>) -> bool {
+        scene.robots.iter().enumerate().any(|(index, &(centre, radius))| {
+            if Some(index) == skip {
+                return false;
+            }
+            let robot = self.view(viewer, centre);
+            if robot.distance >= view.distance || robot.distance <= radius {
+                return false;
+            }
+            let half_width = (radius / robot.distance).asin();
+            crate::world::geometry::normalize_angle(view.bearing - robot.bearing).abs() < half_width
+        })
+    }
+
+    /// Noisy body-frame position of a seen object.
+    fn measure(&self, view: &View, max_range: f64, rng: &mut ChaCha8Rng) -> BodyPosition {
+        let mut sigma = self.config.noise_base + self.config.noise_per_metre * view.distance;
+        if view.distance > max_range / 2.0 {
+            sigma *= 1.0 + self.config.edge_noise * (2.0 * view.distance / max_range - 1.0);
+        }
+        let nx: f64 = rng.sample(StandardNormal);
+        let ny: f64 = rng.sample(StandardNormal);
+        BodyPosition::new(view.body.0 + sigma * nx, view.body.1 + sigma * ny)
+    }
+
+    fn detected(&self, rng: &mut ChaCha8Rng) -> bool {
+        rng.gen::<f64>() < self.config.detection_probability
+    }
+
+    fn in_range(&self, view: &View, max_range: f64) -> bool {
+        view.distance >= self.config.min_range && view.distance <= max_range
+    }
+
+    /// One frame. Random numbers are drawn in a fixed order (deterministic per seed).
+    pub fn frame(&self, at: Timestamp, viewer: &Viewer, scene: &Scene, rng: &mut ChaCha8Rng) -> Percepts {
+        let mut percepts = Percepts { frame_time: at, ..Percepts::default() };
+        let h = self.config.camera_height;
+        let field_config: &FieldConfig = &scene.field.config;
+
+        if let Some(ball) = scene.ball {
+            let view = self.view(viewer, ball);
+            let depression = ((h - scene.ball_radius) / view.distance.max(1e-6)).atan();
+            let hit = self.detected(rng);
+            let measured = self.measure(&view, self.config.ball_max_range, rng);
+            if hit && self.in_range(&view, self.config.ball_max_range) && !self.occluded(viewer, &view, scene, None) {
+                if let Some(image) = self.image(viewer, view.bearing, depression) {
+                    percepts.ball = Some(Sighting { image, body: measured });
+                }
+            }
+        }
+
+        for goal in &scene.field.goals {
+            let view = self.view(viewer, goal.centre);
+            let hit = self.detected(rng);
+            let measured = self.measure(&view, self.config.goal_max_range, rng);
+            if hit && self.in_range(&view, self.config.goal_max_range) && !self.occluded(viewer, &view, scene, None) {
+                if let Some(image) = self.image_of_upright(viewer, &view, field_config.goal_height) {
+                    percepts.goals.push(GoalSighting { colour: goal.colour, sighting: Sighting { image, body: measured } });
+                }
+            }
+        }
+
+        for &(colour, pole) in &scene.field.poles {
+            let view = self.view(viewer, pole);
+            let hit = self.detected(rng);
+            let measured = self.measure(&view, self.config.pole_max_range, rng);
+            if hit && self.in_range(&view, self.config.pole_max_range) && !self.occluded(viewer, &view, scene, None) {
+                if let Some(image) = self.image_of_upright(viewer, &view, field_config.pole_height) {
+                    percepts.poles.push(PoleSighting { colour, sighting: Sighting { image, body: measured } });
+                }
+            }
+        }
+
+        for (index, &(centre, _)) in scene.robots.iter().enumerate() {
+            let view = self.view(viewer, centre);
+            let hit = self.detected(rng);
+            let measured = self.measure(&view, self.config.robot_max_range, rng);
+            if hit
+                && self.in_range(&view, self.config.robot_max_range)
+                && !self.occluded(viewer, &view, scene, Some(index))
+            {
+                let depression = (h / view.distance.max(1e-6)).atan();
+                if let Some(image) = self.image(viewer, view.bearing, depression) {
+                    percepts.robots.push(RobotSighting { sighting: Sighting { image, body: measured } });
+                }
+            }
+        }
+
+        if let Some((left, right)) = viewer.feet {
+            let nl: f64 = rng.sample(StandardNormal);
+            let nr: f64 = rng.sample(StandardNormal);
+            let looking_down = viewer.head.tilt >= self.config.feet_min_tilt && viewer.head.pan.abs() < 0.5;
+            if looking_down && self.config.fov_horizontal > 0.0 {
+                let s = self.config.noise_base;
+                percepts.feet = Some(FeetSighting {
+                    left: BodyPosition::new(left.x + s * nl, left.y),
+                    right: BodyPosition::new(right.x + s * nr, right.y),
+                });
+            }
+        }
+        percepts
+    }
+}

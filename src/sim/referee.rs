@@ -1,0 +1,278 @@
+//! The simulated referee: GameController states INITIAL, READY, SET, PLAYING, FINISHED; kick-off,
+//! goals, two halves with a break and a side change, the ball out of the field placed back, a
+//! robot that left the field penalised for a while.
+//!
+//! It only decides; the world carries out its [`RefereeAction`]s and sends its
+//! [`RefereeState`] to the robots as GameController packets (see `sim::game_controller`).
+
+use std::collections::BTreeMap;
+
+use super::config::{FieldConfig, RefereeConfig};
+use super::field::{AbsolutePosition, Exit, TeamEnd};
+use crate::config::TeamColour;
+use crate::world::percepts::GoalColour;
+use crate::world::GamePhase;
+
+/// One team as the referee knows it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RefereeTeam {
+    /// GameController team number.
+    pub number: u8,
+    pub colour: TeamColour,
+    pub end: TeamEnd,
+    pub score: u8,
+}
+
+/// The game as the GameController would send it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RefereeState {
+    pub phase: GamePhase,
+    pub first_half: bool,
+    /// Team index (0 home, 1 away) with the kick-off.
+    pub kick_off: usize,
+    /// Seconds left in the half.
+    pub seconds_remaining: i32,
+    pub teams: [RefereeTeam; 2],
+    /// Penalised robots: (team index, robot number) → match time (ms) they come back.
+    pub penalties: BTreeMap<(usize, u8), u64>,
+    pub packet_number: u8,
+}
+
+/// What the world must do for the referee.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RefereeAction {
+    /// The phase changed.
+    Phase(GamePhase),
+    /// Goal for team index `team`.
+    Goal { team: usize },
+    /// Put the ball here, at rest.
+    PlaceBall(AbsolutePosition),
+    /// The ball left the field: it is being replaced until the next `PlaceBall`.
+    BallOut,
+    /// Take the robot off the field (it left it).
+    Remove { team: usize, number: u8 },
+    /// Put a penalised robot back on the touch line at this point, facing into the field.
+    Return { team: usize, number: u8, at: AbsolutePosition, heading: f64 },
+    /// Ends swapped (half time).
+    SidesSwapped,
+    /// The match is over.
+    MatchOver,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Stage {
+    Initial { until: u64 },
+    Ready { until: u64 },
+    Set { until: u64 },
+    Playing,
+    /// Ball out, being replaced at `until` to this point.
+    BallOut { until: u64, to: AbsolutePosition },
+    Break { until: u64 },
+    Finished,
+}
+
+/// What the referee sees of the world this tick.
+pub struct Observation<'a> {
+    pub ball: AbsolutePosition,
+    pub ball_exit: Option<Exit>,
+    /// Team index of the robot that touched the ball last.
+    pub last_touch_team: Option<usize>,
+    /// (team index, robot number, position) of every robot on the field.
+    pub robots: &'a [(usize, u8, AbsolutePosition)],
+}
+
+pub struct Referee {
+    config: RefereeConfig,
+    field: FieldConfig,
+    pub state: RefereeState,
+    stage: Stage,
+    remaining_ms: u64,
+    next_packet_ms: u64,
+}
+
+fn ms(seconds: f64) -> u64 {
+    (seconds * 1000.0).round() as u64
+}
+
+impl Referee {
+    /// Home (index 0) attacks yellow in the first half and kicks off.
+    pub fn new(config: &RefereeConfig, field: &FieldConfig, home: (u8, TeamColour), away: (u8, TeamColour)) -> Self {
+        let team = |(number, colour), attacks| RefereeTeam { number, colour, end: TeamEnd { attacks }, score: 0 };
+        Referee {
+            config: config.clone(),
+            field: field.clone(),
+            state: RefereeState {
+                phase: GamePhase::Initial,
+                first_half: true,
+                kick_off: 0,
+                seconds_remaining: config.half_duration_s.round() as i32,
+                teams: [team(home, GoalColour::Yellow), team(away, GoalColour::Blue)],
+                penalties: BTreeMap::new(),
+                packet_number: 0,
+            },
+            stage: Stage::Initial { until: ms(config.initial_s) },
+            remaining_ms: ms(config.half_duration_s),
+            next_packet_ms: 0,
+        }
+    }
+
+    pub fn finished(&self) -> bool {
+        self.stage == Stage::Finished
+    }
+
+    /// The ball is being replaced (out of the field on purpose).
+    pub fn replacing_ball(&self) -> bool {
+        matches!(self.stage, Stage::BallOut { .. } | Stage::Ready { .. } | Stage::Break { .. })
+    }
+
+    pub fn penalised(&self, team: usize, number: u8) -> bool {
+        self.state.penalties.contains_key(&(team, number))
+    }
+
+    /// A GameController packet is due at `now_ms` (every `packet_period_s`).
+    pub fn packet_due(&mut self, now_ms: u64) -> bool {
+        if now_ms < self.next_packet_ms {
+            return false;
+        }
+        self.next_packet_ms = now_ms + ms(self.config.packet_period_s).max(1);
+        self.state.packet_number = self.state.packet_number.wrapping_add(1);
+        true
+    }
+
+    fn enter(&mut self, stage: Stage, actions: &mut Vec<RefereeAction>) {
+        self.stage = stage;
+        let phase = match stage {
+            Stage::Initial { .. } => GamePhase::Initial,
+            Stage::Ready { .. } => GamePhase::Ready,
+            Stage::Set { .. } => GamePhase::Set,
+            Stage::Playing | Stage::BallOut { .. } => GamePhase::Playing,
+            Stage::Break { .. } | Stage::Finished => GamePhase::Finished,
+        };
+        if phase != self.state.phase {
+            self.state.phase = phase;
+            actions.push(RefereeAction::Phase(phase));
+        }
+    }
+
+    /// Advances the game by `dt_ms` to `now_ms`.
+    pub fn step(&mut self, now_ms: u64, dt_ms: u64, seen: &Observation) -> Vec<RefereeAction> {
+        let mut actions = Vec::new();
+        self.penalties(now_ms, seen, &mut actions);
+        // The stage table: what ends each stage, and what follows it.
+        match self.stage {
+            Stage::Initial { until } if now_ms >= until => {
+                self.enter(Stage::Ready { until: now_ms + ms(self.config.ready_s) }, &mut actions)
+            }
+            Stage::Ready { until } if now_ms >= until => {
+                actions.push(RefereeAction::PlaceBall(AbsolutePosition::new(0.0, 0.0)));
+                self.enter(Stage::Set { until: now_ms + ms(self.config.set_s) }, &mut actions)
+            }
+            Stage::Set { until } if now_ms >= until => self.enter(Stage::Playing, &mut actions),
+            Stage::Playing | Stage::BallOut { .. } => self.play(now_ms, dt_ms, seen, &mut actions),
+            Stage::Break { until } if now_ms >= until => {
+                for team in self.state.teams.iter_mut() {
+                    team.end = team.end.swapped();
+                }
+                self.state.first_half = false;
+                self.state.kick_off = 1;
+                self.remaining_ms = ms(self.config.half_duration_s);
+                actions.push(RefereeAction::SidesSwapped);
+                self.enter(Stage::Initial { until: now_ms + ms(self.config.initial_s) }, &mut actions);
+            }
+            _ => {}
+        }
+        self.state.seconds_remaining = (self.remaining_ms / 1000) as i32;
+        actions
+    }
+
+    fn play(&mut self, now_ms: u64, dt_ms: u64, seen: &Observation, actions: &mut Vec<RefereeAction>) {
+        self.remaining_ms = self.remaining_ms.saturating_sub(dt_ms);
+        if self.remaining_ms == 0 {
+            if self.state.first_half {
+                self.enter(Stage::Break { until: now_ms + ms(self.config.half_time_break_s) }, actions);
+            } else {
+                self.enter(Stage::Finished, actions);
+                actions.push(RefereeAction::MatchOver);
+            }
+            return;
+        }
+        if let Stage::BallOut { until, to } = self.stage {
+            if now_ms >= until {
+                actions.push(RefereeAction::PlaceBall(to));
+                self.stage = Stage::Playing;
+            }
+            return;
+        }
+        match seen.ball_exit {
+            None => {}
+            Some(Exit::Goal(colour)) => {
+                let scorer = if self.state.teams[0].end.attacks == colour { 0 } else { 1 };
+                self.state.teams[scorer].score = self.state.teams[scorer].score.saturating_add(1);
+                self.state.kick_off = 1 - scorer;
+                actions.push(RefereeAction::Goal { team: scorer });
+                actions.push(RefereeAction::BallOut);
+                self.enter(Stage::Ready { until: now_ms + ms(self.config.goal_pause_s + self.config.ready_s) }, actions);
+            }
+            Some(exit) => {
+                let to = self.placement(exit, seen);
+                actions.push(RefereeAction::BallOut);
+                self.stage = Stage::BallOut { until: now_ms + ms(self.config.ball_out_delay_s), to };
+            }
+        }
+    }
+
+    /// Where the ball goes back after leaving the field (see `configs/sim/referee.toml`).
+    fn placement(&self, exit: Exit, seen: &Observation) -> AbsolutePosition {
+        let (hl, hw) = (self.field.length / 2.0, self.field.width / 2.0);
+        let ball = seen.ball;
+        match exit {
+            Exit::TouchLine => {
+                // Back towards the own goal of the team that touched it last.
+                let back = match seen.last_touch_team {
+                    Some(team) if self.state.teams[team].end.attacks == GoalColour::Yellow => -1.0,
+                    Some(_) => 1.0,
+                    None => 0.0,
+                };
+                let x = (ball.x + back * self.config.throw_in_back).clamp(-hl, hl);
+                AbsolutePosition::new(x, hw.copysign(ball.y))
+            }
+            Exit::GoalLine(colour) => {
+                let defenders = if self.state.teams[0].end.attacks == colour { 1 } else { 0 };
+                let sign = if colour == GoalColour::Yellow { 1.0 } else { -1.0 };
+                if seen.last_touch_team == Some(defenders) {
+                    AbsolutePosition::new(sign * (hl - self.config.corner_inset), hw.copysign(ball.y))
+                } else {
+                    AbsolutePosition::new(sign * (hl - self.field.penalty_mark_distance), 0.0)
+                }
+            }
+            Exit::Goal(_) => AbsolutePosition::new(0.0, 0.0),
+        }
+    }
+
+    fn penalties(&mut self, now_ms: u64, seen: &Observation, actions: &mut Vec<RefereeAction>) {
+        let (hl, hw) = (self.field.length / 2.0, self.field.width / 2.0);
+        for &(team, number, at) in seen.robots {
+            let outside = at.x.abs() > hl + self.field.border || at.y.abs() > hw + self.field.border;
+            if outside && !self.state.penalties.contains_key(&(team, number)) {
+                self.state.penalties.insert((team, number), now_ms + ms(self.config.robot_out_penalty_s));
+                actions.push(RefereeAction::Remove { team, number });
+            }
+        }
+        let due: Vec<(usize, u8)> =
+            self.state.penalties.iter().filter(|(_, &until)| until <= now_ms).map(|(&k, _)| k).collect();
+        for (team, number) in due {
+            self.state.penalties.remove(&(team, number));
+            // Back on the touch line in the own half, facing into the field.
+            let own = if self.state.teams[team].end.attacks == GoalColour::Yellow { -1.0 } else { 1.0 };
+            let side = if number % 2 == 0 { 1.0 } else { -1.0 };
+            let at = AbsolutePosition::new(own * hl / 2.0, side * hw);
+            let heading = -side * std::f64::consts::FRAC_PI_2;
+            actions.push(RefereeAction::Return { team, number, at, heading });
+        }
+    }
+
+    /// Seconds until a penalised robot returns (for the packet).
+    pub fn seconds_till_unpenalised(&self, team: usize, number: u8, now_ms: u64) -> u8 {
+        self.state.penalties.get(&(team, number)).map_or(0, |&until| (until.saturating_sub(now_ms) / 1000).min(255) as u8)
+    }
+}
