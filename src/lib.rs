@@ -8,6 +8,7 @@
 //! * [`config`], [`clock`], [`log`]: configuration, the one clock, the event log.
 
 pub mod actors;
+pub mod arena;
 pub mod bench;
 pub mod cli;
 pub mod clock;
@@ -18,4 +19,5 @@ pub mod net;
 pub mod sim;
 pub mod sim_runtime;
 pub mod telemetry;
+pub mod viewer;
 pub mod world;

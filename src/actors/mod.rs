@@ -8,10 +8,14 @@
 //! * [`transparent`]: scenarios made of sub-scenarios (R-ARCH-2);
 //! * [`robot`]: one robot's four levels wired together.
 
+pub mod behavior;
 pub mod level;
 pub mod levels;
+pub mod motion;
 pub mod params;
 pub mod paths;
 pub mod robot;
+pub mod role;
 pub mod scenario;
+pub mod strategy;
 pub mod transparent;

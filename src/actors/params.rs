@@ -14,12 +14,24 @@ pub struct PlanningParams {
     pub position_filter_old_weight: f64,
     /// Period of the strategy's re-evaluation, seconds.
     pub strategy_period_s: f64,
+    /// `[planning.role]`: the Role-level scenarios (R-ROLE-*).
+    pub role: crate::actors::role::RoleParams,
+    /// `[planning.strategy]`: the Strategy-level scenarios (R-STR-*).
+    pub strategy: crate::actors::strategy::StrategyParams,
+    /// `[planning.motion]`: the Motion-level scenarios (R-MOT-*).
+    pub motion: crate::actors::motion::MotionParams,
+    /// `[planning.behavior]`: the behaviors (R-BEH-*).
+    pub behavior: crate::actors::behavior::BehaviorParams,
 }
 
 impl PlanningParams {
     pub fn validate(&self, v: &mut Validation) {
         v.range("position_filter_old_weight", self.position_filter_old_weight, 0.0, 0.99);
         v.range("strategy_period_s", self.strategy_period_s, 0.01, 10.0);
+        self.role.validate(v);
+        self.strategy.validate(v);
+        self.motion.validate(v);
+        self.behavior.validate(v);
     }
 }
 
@@ -28,6 +40,14 @@ impl Default for PlanningParams {
     fn default() -> Self {
         crate::config::default_layers()
             .and_then(|layers| layers.section::<PlanningParams>("planning"))
-            .unwrap_or(PlanningParams { fall_event: true, position_filter_old_weight: 0.1, strategy_period_s: 0.5 })
+            .unwrap_or_else(|_| PlanningParams {
+                fall_event: true,
+                position_filter_old_weight: 0.1,
+                strategy_period_s: 0.5,
+                role: crate::actors::role::RoleParams::fallback(),
+                strategy: crate::actors::strategy::StrategyParams::fallback(),
+                motion: crate::actors::motion::MotionParams::default(),
+                behavior: crate::actors::behavior::BehaviorParams::default(),
+            })
     }
 }

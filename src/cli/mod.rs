@@ -4,6 +4,8 @@
 use clap::{Parser, Subcommand};
 
 pub mod bench;
+pub mod servo_emulator;
+pub mod viewer_demo;
 
 /// csbp — Concurrent Scenario-Based Planning for humanoid soccer robots.
 #[derive(Debug, Parser)]
@@ -17,11 +19,18 @@ pub struct Cli {
 pub enum Command {
     /// Benchmarks, printed as numbers with their baselines.
     Bench(bench::Args),
+    /// Serve an emulated Dynamixel servo chain on a pseudo-terminal or a serial device.
+    ServoEmulator(servo_emulator::Args),
+    /// The live viewer fed by a small demo match (for trying the page and the browser test).
+    #[command(hide = true)]
+    ViewerDemo(viewer_demo::Args),
 }
 
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Some(Command::Bench(args)) => bench::run(args),
+        Some(Command::ServoEmulator(args)) => servo_emulator::run(args),
+        Some(Command::ViewerDemo(args)) => viewer_demo::run(args),
         None => default_job(),
     }
 }

@@ -22,4 +22,19 @@ pub enum MatchEvent {
     Invariant(String),
     /// A fault was injected (its description).
     Fault(String),
+    /// A hardware hazard, e.g. a stand-up motion played that does not match the lying pose.
+    Hazard(String),
+    /// The ball left the field (it is being replaced).
+    BallOut,
+    /// The referee put the ball back at this absolute position (centimetres).
+    BallPlaced { x_cm: i32, y_cm: i32 },
+    /// The robot was penalised (taken off the field).
+    Penalised,
+    /// The penalised robot is back on the field.
+    Unpenalised,
+    /// A stand-up motion ended with the robot still down.
+    StandUpFailed,
+    /// A periodic sample of the simulator's ground truth (absolute frame): the ball (cm) and
+    /// every robot (x cm, y cm, heading in milliradians), in world order.
+    GroundTruth { ball: (i32, i32), robots: Vec<(i32, i32, i32)> },
 }

@@ -66,6 +66,9 @@ pub struct NetworkConfig {
 pub struct GameControllerConfig {
     /// UDP port the GameController broadcasts its data on.
     pub port: u16,
+    /// Also join this multicast group for GameController packets ("": broadcast/unicast only;
+    /// the simulated referee of `csbp world` sends to a group so every robot process hears it).
+    pub listen_group: String,
     /// UDP port of the GameController for our return messages.
     pub return_port: u16,
     /// Return messages (ALIVE) per second.
@@ -114,6 +117,11 @@ impl NetworkConfig {
         v.range("malformed_warning_interval_s", self.malformed_warning_interval_s, 0.1, 3600.0);
         let gc = &self.gamecontroller;
         v.range("gamecontroller.port", gc.port, 1, 65535);
+        v.rule(
+            "gamecontroller.listen_group",
+            gc.listen_group.is_empty() || gc.listen_group.parse::<std::net::Ipv4Addr>().is_ok_and(|a| a.is_multicast()),
+            "\"\" or an IPv4 multicast address (224.0.0.0/4)",
+        );
         v.range("gamecontroller.return_port", gc.return_port, 1, 65535);
         v.range("gamecontroller.return_rate_hz", gc.return_rate_hz, 0.1, 10.0);
         v.range("gamecontroller.source_timeout_s", gc.source_timeout_s, 0.5, 60.0);

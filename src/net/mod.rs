@@ -3,3 +3,5 @@ pub mod config;
 pub mod auth;
 pub mod packet;
 pub mod transport;
+pub mod team;
+pub mod gamecontroller;

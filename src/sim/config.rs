@@ -166,6 +166,7 @@ pub struct InvariantConfig {
     pub stuck_behavior_s: f64,
     pub stuck_progress_m: f64,
     pub log_first: u32,
+    pub truth_log_period_s: f64,
 }
 
 /// `[faults]`: the fault schedule, as `--fault` spec strings.
@@ -389,5 +390,6 @@ impl InvariantConfig {
         v.range("stuck_behavior_s", self.stuck_behavior_s, 1.0, 3600.0);
         v.range("stuck_progress_m", self.stuck_progress_m, 0.0, 10.0);
         v.range("log_first", self.log_first, 0, 1000);
+        v.range("truth_log_period_s", self.truth_log_period_s, 0.02, 3600.0);
     }
 }

@@ -116,6 +116,10 @@ impl Referee {
         }
     }
 
+    pub fn players_per_team(&self) -> u8 {
+        self.config.players_per_team
+    }
+
     pub fn finished(&self) -> bool {
         self.stage == Stage::Finished
     }

@@ -49,19 +49,8 @@ impl MotionParams {
 }
 
 impl Default for MotionParams {
-    /// The values of `configs/defaults/planning.toml` (checked by a test).
+    /// The values of the compiled-in `configs/defaults/planning.toml`.
     fn default() -> Self {
-        MotionParams {
-            stop_walk_timeout_s: 3.0,
-            static_motion_timeout_s: 12.0,
-            head_tolerance_rad: 0.05,
-            head_timeout_s: 1.0,
-            arm_test_shoulder_stiffness: 0.1,
-            arm_test_result_timeout_s: 1.0,
-            standing_check_timeout_s: 1.0,
-            dynamic_kick_timeout_s: 2.0,
-            controlled_fall_timeout_s: 3.0,
-            timeout_tick_s: 0.25,
-        }
+        crate::actors::behavior::params::compiled_default("planning.motion")
     }
 }

@@ -65,6 +65,25 @@ impl RoleParams {
         p.x.is_finite() && p.y.is_finite() && p.x.abs() <= self.field_half_length_m && p.y.abs() <= self.field_half_width_m
     }
 
+    /// The values of `configs/defaults/planning.toml`, for when that file cannot be read
+    /// (a test keeps the two equal).
+    pub fn fallback() -> Self {
+        let at = FieldPosition::new;
+        RoleParams {
+            field_half_length_m: 3.0,
+            field_half_width_m: 2.0,
+            shot_distance_m: 1.5,
+            dribble_margin_m: 0.3,
+            supporter_go_to_ball_min_m: 0.8,
+            loop_guard_ends: 8,
+            tick_s: 1.0,
+            kick_off_ours: vec![at(-0.25, 0.0), at(-0.8, 0.9), at(-0.8, -0.9)],
+            kick_off_theirs: vec![at(-0.8, 0.0), at(-1.2, 0.9), at(-1.2, -0.9)],
+            keeper_position: at(-2.8, 0.0),
+            defender_spots: vec![at(-2.2, 0.0), at(-1.6, 0.8), at(-1.6, -0.8)],
+        }
+    }
+
     /// The opponent goal's centre in the field frame.
     pub fn opponent_goal(&self) -> FieldPosition {
         FieldPosition::new(self.field_half_length_m, 0.0)
@@ -80,6 +99,30 @@ pub fn by_robot_number(table: &[FieldPosition], number: u8) -> FieldPosition {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_fallback_is_the_defaults_file_and_valid() {
+        let layers = crate::config::default_layers().expect("defaults parse");
+        let planning: crate::actors::params::PlanningParams = layers.section("planning").expect("planning parses");
+        assert_eq!(planning.role, RoleParams::fallback());
+        let mut v = Validation::default();
+        planning.role.validate(&mut v);
+        assert!(v.into_problems().is_empty());
+    }
+
+    #[test]
+    fn positions_outside_the_field_or_in_the_opponent_half_are_rejected() {
+        let mut params = RoleParams::fallback();
+        params.kick_off_ours[0] = FieldPosition::new(0.5, 0.0);
+        params.defender_spots.clear();
+        params.keeper_position = FieldPosition::new(-3.5, 0.0);
+        let mut v = Validation::default();
+        params.validate(&mut v);
+        let keys: Vec<String> = v.into_problems().into_iter().map(|p| p.key).collect();
+        assert!(keys.contains(&"role.kick_off_ours".to_string()), "{keys:?}");
+        assert!(keys.contains(&"role.defender_spots".to_string()), "{keys:?}");
+        assert!(keys.contains(&"role.keeper_position".to_string()), "{keys:?}");
+    }
 
     #[test]
     fn robots_beyond_the_table_take_its_last_entry() {

@@ -1,4 +1,5 @@
-//! `[hardware.servo_bus]`: how the controller talks to the servos.
+//! `[hardware.servo_bus]`: how the controller talks to the servos. Validation keys carry the
+//! `servo_bus.` prefix (the section is always nested in `[hardware]`).
 
 use serde::{Deserialize, Serialize};
 
@@ -20,11 +21,11 @@ pub struct ServoBusConfig {
 
 impl ServoBusConfig {
     pub fn validate(&self, v: &mut Validation) {
-        v.range("response_timeout_us", self.response_timeout_us, 100, 1_000_000);
-        v.range("retries", self.retries, 0, 10);
-        v.range("status_return_level", self.status_return_level, 0, 2);
-        v.range("return_delay_us", self.return_delay_us, 0, 508);
-        v.rule("return_delay_us", self.return_delay_us % 2 == 0, "an even number (2 µs units)");
+        v.range("servo_bus.response_timeout_us", self.response_timeout_us, 100, 1_000_000);
+        v.range("servo_bus.retries", self.retries, 0, 10);
+        v.range("servo_bus.status_return_level", self.status_return_level, 0, 2);
+        v.range("servo_bus.return_delay_us", self.return_delay_us, 0, 508);
+        v.rule("servo_bus.return_delay_us", self.return_delay_us % 2 == 0, "an even number (2 µs units)");
     }
 
     /// The return delay register value (2 µs units).

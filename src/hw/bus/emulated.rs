@@ -18,7 +18,9 @@ use crate::hw::dynamixel::decoder::DecodeEvent;
 use crate::hw::dynamixel::instruction::sync_entries;
 use crate::hw::dynamixel::status::encode_status;
 use crate::hw::dynamixel::{Decoder, ErrorBits, Instruction, InstructionError, PacketBuffer, BROADCAST_ID};
+use crate::hw::servo::control_table::address;
 use crate::hw::servo::model::ServoModel;
+use crate::hw::servo::BodyProfile;
 
 use super::emulated_servo::{EmulatedServo, FaultMode};
 use super::transaction::{BusStatistics, Link, Transactor};
@@ -62,8 +64,10 @@ impl Servos {
                 if servo.fault() == Some(FaultMode::NoAnswer) {
                     return;
                 }
-                let (errors, data) = apply(servo, &parsed);
+                // The level in force when the instruction arrived decides (a WRITE of the level
+                // itself is answered under the old one).
                 let level = servo.status_return_level();
+                let (errors, data) = apply(servo, &parsed);
                 let answers = match parsed {
                     Ok(Instruction::Ping) => true,
                     Ok(Instruction::Read { .. }) => level >= 1,
@@ -156,6 +160,22 @@ impl EmulatedChain {
             pending: Vec::with_capacity(4096),
             read_offset: 0,
         }
+    }
+
+    /// The chain of a body profile, each servo's angle limits set to its joint range and its
+    /// goal and present position at the centre of that range.
+    pub fn from_profile(profile: &BodyProfile) -> Self {
+        let mut chain = Self::new(&profile.chain());
+        for spec in &profile.servo {
+            if let Some(servo) = chain.servos.find(spec.id) {
+                let centre = spec.min_position / 2 + spec.max_position / 2;
+                servo.set_angle_limits(spec.min_position, spec.max_position);
+                servo.set_present_position(centre);
+                let _in_range = servo.write(address::GOAL_POSITION, &centre.to_le_bytes());
+                servo.set_torque(false);
+            }
+        }
+        chain
     }
 
     /// The status return level the in-process client assumes (the servos' own level is in

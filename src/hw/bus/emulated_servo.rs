@@ -139,8 +139,8 @@ impl EmulatedServo {
         self.fault = fault;
         let (temperature, voltage) = match fault {
             Some(FaultMode::Overheating) => (self.byte(address::TEMPERATURE_LIMIT).saturating_add(5), 120),
-            Some(FaultMode::InputVoltage) => (40, self.byte(address::LOW_VOLTAGE_LIMIT).saturating_sub(5)),
-            _ => (40, 120),
+            Some(FaultMode::InputVoltage) => (32, self.byte(address::LOW_VOLTAGE_LIMIT).saturating_sub(5)),
+            _ => (32, 120),
         };
         self.set_byte(address::PRESENT_TEMPERATURE, temperature);
         self.set_byte(address::PRESENT_VOLTAGE, voltage);
@@ -162,6 +162,15 @@ impl EmulatedServo {
     pub(crate) fn set_present_position(&mut self, position: u16) {
         self.position = f64::from(position.min(POSITION_MAX));
         self.set_word(address::PRESENT_POSITION, position.min(POSITION_MAX));
+    }
+
+    pub(crate) fn set_angle_limits(&mut self, cw: u16, ccw: u16) {
+        self.set_word(address::CW_ANGLE_LIMIT, cw.min(POSITION_MAX));
+        self.set_word(address::CCW_ANGLE_LIMIT, ccw.min(POSITION_MAX));
+    }
+
+    pub(crate) fn set_torque(&mut self, on: bool) {
+        self.set_byte(address::TORQUE_ENABLE, u8::from(on));
     }
 
     /// Alarm shutdown: a fault whose bit is in address 18 takes the torque off.

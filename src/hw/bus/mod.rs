@@ -7,6 +7,7 @@
 pub mod config;
 pub mod emulated;
 pub mod emulated_servo;
+pub mod pty;
 pub mod serial;
 pub mod transaction;
 

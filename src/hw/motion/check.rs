@@ -99,16 +99,20 @@ impl Motion {
                     step: number,
                     servo: servo.clone(),
                 })?;
-                let degrees = as_number(value)
-                    .filter(|d| (POSITION_RANGE_DEG.0..=POSITION_RANGE_DEG.1).contains(d))
-                    .ok_or_else(|| MotionError::BadPosition {
+                // Inside the servo's range and the joint's mechanical range of the profile
+                // (a quarter of a position step of slack for the two-decimal degrees).
+                let (low, high) = body.angle_range_deg(index);
+                let (low, high) = (low.max(POSITION_RANGE_DEG.0) - 0.08, high.min(POSITION_RANGE_DEG.1) + 0.08);
+                let degrees = as_number(value).filter(|d| (low..=high).contains(d)).ok_or_else(|| {
+                    MotionError::BadPosition {
                         file: path(),
                         step: number,
                         servo: servo.clone(),
                         value: value.to_string(),
-                        min: POSITION_RANGE_DEG.0,
-                        max: POSITION_RANGE_DEG.1,
-                    })?;
+                        min: (low * 100.0).round() / 100.0,
+                        max: (high * 100.0).round() / 100.0,
+                    }
+                })?;
                 if let Some(slot) = positions.get_mut(column) {
                     *slot = degrees.to_radians();
                 }

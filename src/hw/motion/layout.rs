@@ -8,6 +8,7 @@
 //! The goal position is `512 + direction · angle + offset` in position steps.
 
 use crate::hw::servo::model::{position_to_radians, radians_to_position, ServoModel};
+use crate::hw::servo::profile::BodyProfile;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct BodyLayout {
@@ -18,23 +19,27 @@ pub struct BodyLayout {
     pub models: Vec<ServoModel>,
     /// +1 or −1: the servo's mounting direction relative to the anatomical angle.
     pub directions: Vec<f64>,
+    /// The joint's mechanical range (positions).
+    pub limits: Vec<(u16, u16)>,
+    /// The servo moves a leg (a fault there stops the walk; elsewhere it does not).
+    pub is_leg: Vec<bool>,
 }
 
 /// What checking motion and offset files needs of the body.
 pub type ServoNames = BodyLayout;
 
 impl BodyLayout {
-    /// From (name, id, model, direction) per servo, in profile order.
-    pub fn new(profile: u16, servos: impl IntoIterator<Item = (String, u8, ServoModel, f64)>) -> BodyLayout {
-        let mut layout =
-            BodyLayout { profile, names: Vec::new(), ids: Vec::new(), models: Vec::new(), directions: Vec::new() };
-        for (name, id, model, direction) in servos {
-            layout.names.push(name);
-            layout.ids.push(id);
-            layout.models.push(model);
-            layout.directions.push(if direction < 0.0 { -1.0 } else { 1.0 });
+    /// The layout of a body profile (a mirrored servo turns the other way).
+    pub fn from_profile(body: &BodyProfile) -> BodyLayout {
+        BodyLayout {
+            profile: u16::from(body.generation),
+            names: body.servo.iter().map(|s| s.name.clone()).collect(),
+            ids: body.servo.iter().map(|s| s.id).collect(),
+            models: body.servo.iter().map(|s| s.model).collect(),
+            directions: body.servo.iter().map(|s| if s.inverted { -1.0 } else { 1.0 }).collect(),
+            limits: body.servo.iter().map(|s| (s.min_position, s.max_position)).collect(),
+            is_leg: body.servo.iter().map(|s| s.limb.is_leg()).collect(),
         }
-        layout
     }
 
     pub fn len(&self) -> usize {
@@ -61,9 +66,26 @@ impl BodyLayout {
         self.directions.get(index).copied().unwrap_or(1.0)
     }
 
-    /// The goal position of servo `index` for an anatomical angle plus the robot's offset.
+    /// The goal position of servo `index` for an anatomical angle plus the robot's offset,
+    /// kept inside the joint's mechanical range.
     pub fn position_of(&self, index: usize, angle: f64, offset: f64) -> u16 {
-        radians_to_position(self.direction(index) * angle + offset)
+        let position = radians_to_position(self.direction(index) * angle + offset);
+        match self.limits.get(index) {
+            Some(&(low, high)) if low <= high => position.clamp(low, high),
+            _ => position,
+        }
+    }
+
+    /// The anatomical angle range (degrees) of servo `index` with no offset.
+    pub fn angle_range_deg(&self, index: usize) -> (f64, f64) {
+        let (low, high) = self.limits.get(index).copied().unwrap_or((0, 1023));
+        let a = self.angle_of(index, low, 0.0).to_degrees();
+        let b = self.angle_of(index, high, 0.0).to_degrees();
+        (a.min(b), a.max(b))
+    }
+
+    pub fn is_leg(&self, index: usize) -> bool {
+        self.is_leg.get(index).copied().unwrap_or(false)
     }
 
     /// The anatomical angle of servo `index` at `position`, the robot's offset removed.

@@ -11,6 +11,7 @@ use crate::hw::body::StaticMotion;
 /// All seven static motions of a body, in [`StaticMotion::ALL`] order.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MotionLibrary {
+    profile: u16,
     motions: Vec<Motion>,
 }
 
@@ -31,12 +32,17 @@ impl MotionLibrary {
             }
             motions.push(checked);
         }
-        Ok(MotionLibrary { motions })
+        Ok(MotionLibrary { profile: body.profile, motions })
     }
 
     /// The library of the motion files shipped with csbp (`configs/motions/` of the source tree).
     pub fn shipped(body: &ServoNames) -> Result<MotionLibrary, MotionError> {
         MotionLibrary::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/motions"), body)
+    }
+
+    /// The body profile the motions were checked against.
+    pub fn profile(&self) -> u16 {
+        self.profile
     }
 
     pub fn index_of(motion: StaticMotion) -> usize {

@@ -108,7 +108,8 @@ pub fn register_covering(address: u8) -> Option<&'static Register> {
 }
 
 /// The factory control table of a model with the given id (baud 1 = 1 Mbps, return delay
-/// 250 = 500 µs, status return level 2, angle limits 0..1023, torque off, goal = centre).
+/// 250 = 500 µs, status return level 2, angle limits 0..1023, torque off, goal = centre,
+/// 12.0 V, 32 °C).
 pub fn factory_table(model: ServoModel, id: u8) -> [u8; TABLE_LENGTH] {
     let mut table = [0u8; TABLE_LENGTH];
     let mut set = |address: u8, size: u8, value: u16| {
@@ -141,7 +142,7 @@ pub fn factory_table(model: ServoModel, id: u8) -> [u8; TABLE_LENGTH] {
     set(address::TORQUE_LIMIT, 2, 1023);
     set(address::PRESENT_POSITION, 2, 512);
     set(address::PRESENT_VOLTAGE, 1, 120);
-    set(address::PRESENT_TEMPERATURE, 1, 40);
+    set(address::PRESENT_TEMPERATURE, 1, 32);
     set(address::PUNCH, 2, 32);
     table
 }

@@ -97,7 +97,7 @@ impl ServoModel {
         (60.0f64).to_radians() / self.seconds_per_60_degrees()
     }
 
-    /// No-load speed in moving-speed units (≈ 459 AX-12, 539 RX-28, 479 RX-64).
+    /// No-load speed in moving-speed units (≈ 460 AX-12, 539 RX-28, 479 RX-64).
     pub fn no_load_speed_units(self) -> u16 {
         let rpm = 60.0 / (6.0 * self.seconds_per_60_degrees());
         (rpm / SPEED_UNIT_RPM).round() as u16
@@ -175,9 +175,9 @@ mod tests {
 
     #[test]
     fn no_load_speeds_follow_the_data_sheet() {
-        // 0.167 s/60° = 59.9 rpm = 539.6 units for the RX-28.
-        assert_eq!(ServoModel::Rx28.no_load_speed_units(), 540);
-        assert_eq!(ServoModel::Ax12.no_load_speed_units(), 459);
+        // 0.167 s/60° = 59.88 rpm = 539.5 units for the RX-28.
+        assert_eq!(ServoModel::Rx28.no_load_speed_units(), 539);
+        assert_eq!(ServoModel::Ax12.no_load_speed_units(), 460);
         assert_eq!(ServoModel::Rx64.no_load_speed_units(), 479);
         assert!(ServoModel::Rx28.no_load_speed_radians_per_second() > ServoModel::Ax12.no_load_speed_radians_per_second());
     }

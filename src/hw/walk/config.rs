@@ -11,6 +11,9 @@ pub struct WalkConfig {
     /// The inertia of a walk request is the share of the previous filtered command kept per
     /// this period (seconds); the filter is thereby independent of the loop rate.
     pub inertia_period_s: f64,
+    /// A walk started from another posture (e.g. the straight idle position) first moves the
+    /// legs into the walking stance over this time (seconds).
+    pub stance_transition_s: f64,
     pub gen2009: GaitParameters,
     pub gen2008: GaitParameters,
 }
@@ -18,6 +21,7 @@ pub struct WalkConfig {
 impl WalkConfig {
     pub fn validate(&self, v: &mut Validation) {
         v.range("walk.inertia_period_s", self.inertia_period_s, 0.001, 1.0);
+        v.range("walk.stance_transition_s", self.stance_transition_s, 0.0, 5.0);
         self.gen2009.validate(v, "walk.gen2009");
         self.gen2008.validate(v, "walk.gen2008");
     }

@@ -118,6 +118,15 @@ impl FallDetector {
         self.unloaded_for = 0.0;
     }
 
+    /// How the robot would lie if it fell now, from where its weight last was.
+    pub fn guess(&self) -> LyingPose {
+        if self.toes_share >= 0.5 {
+            LyingPose::Prone
+        } else {
+            LyingPose::Supine
+        }
+    }
+
     /// One cycle: Some(pose) when the robot is falling.
     pub fn observe(&mut self, config: &FallConfig, inputs: &BodyInputs, dt: f64) -> Option<LyingPose> {
         if config.use_tilt {
@@ -141,7 +150,7 @@ impl FallDetector {
         self.unloaded_for += dt.max(0.0);
         if self.unloaded_for >= config.unloaded_time_s {
             self.unloaded_for = 0.0;
-            return Some(if self.toes_share >= 0.5 { LyingPose::Prone } else { LyingPose::Supine });
+            return Some(self.guess());
         }
         None
     }

@@ -184,13 +184,17 @@ impl Gait {
 
     /// Abandons the gait at once (a static motion or a fall takes over the legs).
     pub fn halt(&mut self) {
-        let kick = self.kick_requested.take();
         *self = Gait::new();
-        drop(kick);
     }
 
+    /// A dynamic kick with `side` at that foot's next swing; from a stand the robot kicks at
+    /// once and stands again after the kick.
     pub fn request_kick(&mut self, gait: &GaitParameters, side: Side) {
         self.kick_requested = Some(side);
+        if self.mode == Mode::Stopping {
+            self.mode = Mode::Walking;
+            self.stop_after_kick = true;
+        }
         if self.mode == Mode::Standing {
             self.mode = Mode::Walking;
             self.steps_done = 0;

@@ -1,0 +1,116 @@
+//! What every moving behavior shares: turning errors into walk requests (before the central
+//! filter of the walk engine), the motor schema, and commanding the Motion level without
+//! restarting what runs (R-ARCH-7).
+
+use nalgebra::Vector2;
+
+use super::motor_schema;
+use super::params::{MotorSchemaParams, WalkGains};
+use crate::actors::levels::{Behavior, Motion};
+use crate::actors::motion::{Stand, Walk};
+use crate::actors::paths::identification::Level;
+use crate::actors::paths::status::{Report, Status};
+use crate::actors::scenario::{Ctx, Scenario, Trigger};
+use crate::hw::body::WalkRequest;
+use crate::world::BodyPosition;
+
+/// The walk request for a wished (forward, sideways) error and rotation error:
+/// f, s proportional, |(f, s)| ≤ max_speed, then bent by the motor schema; r proportional and
+/// limited.
+pub fn request(
+    gains: &WalkGains,
+    forward: f64,
+    sideways: f64,
+    rotation: f64,
+    obstacles: &[BodyPosition],
+    schema: &MotorSchemaParams,
+) -> WalkRequest {
+    let mut v = Vector2::new(gains.forward_gain * forward, gains.sideways_gain * sideways);
+    if v.norm() > gains.max_speed {
+        v *= gains.max_speed / v.norm();
+    }
+    let v = motor_schema::avoid(v, obstacles, schema);
+    WalkRequest {
+        forward: finite(v.x),
+        sideways: finite(v.y),
+        rotation: finite((gains.rotation_gain * rotation).clamp(-gains.max_rotation, gains.max_rotation)),
+        inertia: gains.inertia,
+    }
+}
+
+fn finite(x: f64) -> f64 {
+    if x.is_finite() {
+        x
+    } else {
+        0.0
+    }
+}
+
+/// The motion level's Fallen reaches a behavior as a status from below (R-ARCH-6).
+pub fn fallen(trigger: &Trigger) -> bool {
+    matches!(trigger, Trigger::Below(update) if update.from == Level::Motion && update.report.status == Status::Fallen)
+}
+
+/// A status from the motion level: (id, report).
+pub fn motion_status(trigger: &Trigger) -> Option<(crate::actors::paths::identification::ScenarioId, Report)> {
+    match trigger {
+        Trigger::Below(update) if update.from == Level::Motion => Some((update.id, update.report)),
+        _ => None,
+    }
+}
+
+/// What this behavior last asked of the legs; switches only on a change, so a running walk is
+/// given a new speed (same id: adopted) and a stand is not stopped again and again.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum Legs {
+    #[default]
+    Unknown,
+    Walking(WalkRequest),
+    Standing,
+    /// A motion of its own (a kick, a stand-up motion, ortho-dribble).
+    Other,
+}
+
+impl Legs {
+    pub fn walk(&mut self, ctx: &Ctx<Behavior>, request: WalkRequest) {
+        if *self != Legs::Walking(request) {
+            ctx.motion().switch(Box::new(Walk::new(request)));
+            *self = Legs::Walking(request);
+        }
+    }
+
+    pub fn stand(&mut self, ctx: &Ctx<Behavior>) {
+        if *self != Legs::Standing {
+            ctx.motion().switch(Box::new(Stand::new()));
+            *self = Legs::Standing;
+        }
+    }
+
+    pub fn play(&mut self, ctx: &Ctx<Behavior>, motion: Box<dyn Scenario<Motion>>) {
+        ctx.motion().switch(motion);
+        *self = Legs::Other;
+    }
+
+    pub fn walking(&self) -> bool {
+        matches!(self, Legs::Walking(_))
+    }
+}
+
+/// Holding a point with hysteresis (R-ARCH-9): stand once within `stop` (and the heading
+/// within `heading_tolerance`), walk again only beyond `restart`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Hold {
+    holding: bool,
+}
+
+impl Hold {
+    /// Whether to stand (true) or walk (false).
+    pub fn update(&mut self, distance: f64, heading_error: f64, stop: f64, restart: f64, heading_tolerance: f64) -> bool {
+        self.holding = if self.holding {
+            distance <= restart && heading_error.abs() <= 2.0 * heading_tolerance
+        } else {
+            distance <= stop && heading_error.abs() <= heading_tolerance
+        };
+        self.holding
+    }
+}

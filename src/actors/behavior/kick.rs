@@ -1,0 +1,223 @@
+//! Kick (R-BEH-6, seed §4.1.6, fig. 4.13): started at the shot distance with no obstacle ahead.
+//! Choose the left or right foot by the ball position relative to the feet; filter the ball
+//! (new = 0.9·measured + 0.1·old, first sample as is); feet from the image, constant fallback
+//! positions when not seen for long. isBallKickableLeft/Right: |target − ball| within a
+//! per-axis constant; several consecutive positive checks before the kick; otherwise
+//! reposition. Success after the kick motion; early end on ball lost, ball too far, fallen.
+//!
+//! Against the thesis' failure modes (R-ARCH-9):
+//! * left/right oscillation for a ball near the centre line: the foot choice has hysteresis
+//!   (switch only `switch_margin` beyond the centre line) and is locked while confirming;
+//! * repositioning deadlock: inside the kickable window the robot stops at once (zero speed,
+//!   high inertia), and after `relax_after_s` the window widens by `relax_per_s` per second.
+//!
+//! | phase | situation | reaction |
+//! |---|---|---|
+//! | any | Fallen from the motion level | Done(Fallen) |
+//! | positioning | ball not seen for `ball.lost_s` | Done(Failure, BallLost) |
+//! | positioning | ball farther than `ball_too_far` | Done(Failure, BallTooFar) |
+//! | positioning | kickable `confirmations` frames in a row | stop walking (static) / kick (dynamic) |
+//! | positioning | kickable | stand still in place, count |
+//! | positioning | not kickable | reset the count, reposition |
+//! | stopping | the walk stopped | play the static kick |
+//! | kicking | kick motion ended with Success | Done(Success, Kicked) |
+//! | kicking | kick motion failed | Done(Failure) |
+
+use super::ball::{seen_within, PositionFilter};
+use super::drive::{fallen, motion_status, request, Legs};
+use super::feet::Feet;
+use super::field::opponent_goal;
+use super::position_error::position_error;
+use crate::actors::levels::Behavior;
+use crate::actors::motion::{DynamicKick, StaticKick};
+use crate::actors::paths::identification::{BehaviorId, MotionId, ScenarioId};
+use crate::actors::paths::status::{Detail, Report, Status};
+use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
+use crate::clock::Timestamp;
+use crate::hw::body::{Side, WalkRequest};
+use crate::world::BodyPosition;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Phase {
+    Positioning,
+    Stopping,
+    Kicking,
+}
+
+/// The foot choice with hysteresis: `current` is kept unless the ball lies more than `margin`
+/// beyond the centre line between the feet on the other foot's side.
+pub fn choose_foot(current: Option<Side>, ball_y: f64, centre_y: f64, margin: f64) -> Side {
+    match current {
+        None if ball_y >= centre_y => Side::Left,
+        None => Side::Right,
+        Some(Side::Left) if ball_y < centre_y - margin => Side::Right,
+        Some(Side::Right) if ball_y > centre_y + margin => Side::Left,
+        Some(side) => side,
+    }
+}
+
+pub struct Kick {
+    phase: Phase,
+    foot: Option<Side>,
+    filter: PositionFilter,
+    feet: Feet,
+    confirmed: u32,
+    started_at: Timestamp,
+    legs: Legs,
+}
+
+impl Kick {
+    pub fn new() -> Self {
+        Kick {
+            phase: Phase::Positioning,
+            foot: None,
+            filter: PositionFilter::default(),
+            feet: Feet::default(),
+            confirmed: 0,
+            started_at: Timestamp::ZERO,
+            legs: Legs::Unknown,
+        }
+    }
+
+    /// The foot chosen so far (None before the first ball sighting).
+    pub fn foot(&self) -> Option<Side> {
+        self.foot
+    }
+
+    fn kick_motion_id(&self, side: Side, dynamic: bool) -> MotionId {
+        if dynamic {
+            MotionId::DynamicKick(side)
+        } else {
+            MotionId::PlayStatic(StaticKick::motion(side))
+        }
+    }
+
+    fn position(&mut self, ctx: &Ctx<Behavior>) -> Progress {
+        let params = &ctx.params().behavior;
+        let k = &params.kick;
+        let now = ctx.now();
+        let old_weight = ctx.params().position_filter_old_weight;
+        let (measured, goal, feet) = {
+            let world = ctx.world();
+            if !seen_within(&world, now, params.ball.lost_s) {
+                return Progress::Done(Report::with(Status::Failure, Detail::BallLost));
+            }
+            let feet = self.feet.update(&world, now, k.feet_fallback_s, k);
+            (world.percepts.ball.map(|b| b.body), opponent_goal(&world), feet)
+        };
+        let Some(measured) = measured else {
+            // A dropped frame: hold still until the ball is seen again.
+            self.legs.walk(ctx, WalkRequest { inertia: k.walk.inertia, ..WalkRequest::default() });
+            return Progress::Running;
+        };
+        let ball = self.filter.update(measured, old_weight);
+        if ball.distance() > k.ball_too_far {
+            return Progress::Done(Report::with(Status::Failure, Detail::BallTooFar));
+        }
+        let (left, right) = feet;
+        // Locked while confirming: no switching once the position was found kickable.
+        if self.confirmed == 0 {
+            self.foot = Some(choose_foot(self.foot, ball.y, (left.y + right.y) / 2.0, k.switch_margin));
+        }
+        let side = self.foot.unwrap_or(Side::Left);
+        let foot = if side == Side::Left { left } else { right };
+        let target = BodyPosition::new(foot.x + k.ball_ahead_of_foot, foot.y);
+        let overtime = (now.since(self.started_at).as_secs_f64() - k.relax_after_s).max(0.0);
+        let relax = 1.0 + k.relax_per_s * overtime;
+        let error = position_error(ball, target);
+        let kickable = error.forward.abs() <= k.tolerance_x * relax && error.sideways.abs() <= k.tolerance_y * relax;
+        if kickable {
+            self.confirmed += 1;
+            if self.confirmed >= k.confirmations {
+                return self.kick(ctx, side);
+            }
+            // Stop in the right place at once.
+            self.legs.walk(ctx, WalkRequest { inertia: k.walk.inertia, ..WalkRequest::default() });
+            return Progress::Running;
+        }
+        self.confirmed = 0;
+        let goal_angle = goal.map_or(0.0, |g| g.angle());
+        let r = request(&k.walk, error.forward, error.sideways, goal_angle, &[], &params.motor_schema);
+        self.legs.walk(ctx, r);
+        Progress::Running
+    }
+
+    fn kick(&mut self, ctx: &Ctx<Behavior>, side: Side) -> Progress {
+        if ctx.params().behavior.kick.use_dynamic_kick {
+            self.phase = Phase::Kicking;
+            self.legs.play(ctx, Box::new(DynamicKick::new(side)));
+        } else {
+            self.phase = Phase::Stopping;
+            self.legs.stand(ctx);
+        }
+        Progress::Running
+    }
+}
+
+impl Default for Kick {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Scenario<Behavior> for Kick {
+    fn id(&self) -> BehaviorId {
+        BehaviorId::Kick
+    }
+
+    fn react(&mut self, trigger: Trigger, ctx: &mut Ctx<Behavior>) -> Progress {
+        if fallen(&trigger) {
+            return Progress::Done(Report::new(Status::Fallen));
+        }
+        let dynamic = ctx.params().behavior.kick.use_dynamic_kick;
+        match (self.phase, trigger) {
+            (_, Trigger::Started) => {
+                self.started_at = ctx.now();
+                self.position(ctx)
+            }
+            (Phase::Positioning, Trigger::Percepts) => self.position(ctx),
+            (Phase::Stopping, _) => match motion_status(&trigger) {
+                Some((ScenarioId::Motion(MotionId::Stand), report)) if report.status.is_terminal() => {
+                    let side = self.foot.unwrap_or(Side::Left);
+                    self.phase = Phase::Kicking;
+                    self.legs.play(ctx, Box::new(StaticKick::new(side)));
+                    Progress::Running
+                }
+                _ => Progress::Running,
+            },
+            (Phase::Kicking, _) => {
+                let side = self.foot.unwrap_or(Side::Left);
+                match motion_status(&trigger) {
+                    Some((ScenarioId::Motion(id), report)) if id == self.kick_motion_id(side, dynamic) => {
+                        match report.status {
+                            Status::Success => Progress::Done(Report::with(Status::Success, Detail::Kicked)),
+                            Status::Active => Progress::Running,
+                            other => Progress::Done(Report::new(other)),
+                        }
+                    }
+                    _ => Progress::Running,
+                }
+            }
+            _ => Progress::Running,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_ball_wobbling_on_the_centre_line_keeps_the_foot() {
+        let mut foot = None;
+        let mut chosen = Vec::new();
+        for i in 0..40 {
+            let wobble = if i % 2 == 0 { 0.01 } else { -0.01 };
+            foot = Some(choose_foot(foot, wobble, 0.0, 0.04));
+            chosen.push(foot);
+        }
+        assert!(chosen.iter().all(|f| *f == Some(Side::Left)));
+        // A ball clearly on the other side does switch.
+        assert_eq!(choose_foot(Some(Side::Left), -0.06, 0.0, 0.04), Side::Right);
+    }
+}

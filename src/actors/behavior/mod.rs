@@ -1,0 +1,46 @@
+//! The Behavior-level scenarios (R-BEH-*). Each runs until its task is done and ends with
+//! Success, Failure or Fallen; each forwards Fallen from the motion level, handles ball lost
+//! and game-state changes, and can be interrupted at any time (R-ARCH-9). They react to camera
+//! frames (Trigger::Percepts), the motion level's statuses and the teammates' ids — no fast
+//! polling.
+//!
+//! Shared parts: [`ball`] (R-BEH-11), [`position_error`] (getPositionError), [`motor_schema`]
+//! (R-BEH-10), [`head_control`] (centerBall, eq. 4.1), [`drive`] (walk requests, legs),
+//! [`feet`], [`field`], [`params`].
+
+pub mod approach_ball;
+pub mod ball;
+pub mod chase_ball;
+pub mod defend_goal;
+pub mod dribble;
+pub mod drive;
+pub mod feet;
+pub mod field;
+pub mod find_ball;
+pub mod go_to_position;
+pub mod head_control;
+pub mod hold_spot;
+pub mod kick;
+pub mod motor_schema;
+pub mod params;
+pub mod position_error;
+pub mod search_ball;
+pub mod stand;
+pub mod stand_up;
+pub mod support_front;
+pub mod support_side;
+
+pub use approach_ball::ApproachBall;
+pub use chase_ball::ChaseBall;
+pub use defend_goal::DefendGoal;
+pub use dribble::Dribble;
+pub use find_ball::FindBall;
+pub use go_to_position::GoToPosition;
+pub use hold_spot::HoldSpot;
+pub use kick::Kick;
+pub use params::BehaviorParams;
+pub use search_ball::SearchBall;
+pub use stand::Stand;
+pub use stand_up::StandUp;
+pub use support_front::SupportFront;
+pub use support_side::SupportSide;

@@ -1,0 +1,127 @@
+//! StandUp (R-BEH-3, seed §4.1.3, fig. 4.6): the robot lies in an unknown pose. Move to the
+//! idle position; test the arms with the shoulders at minimal stiffness; play the stand-up
+//! motion that matches the pose (a wrong one endangers the head and camera); check the feet;
+//! repeat until standing. It ends ONLY with Success: the software cannot abort it, and a fall
+//! reported by the motion level just restarts it.
+//!
+//! | step | motion result | next step |
+//! |---|---|---|
+//! | start | not fallen and both feet loaded | Done(Success) |
+//! | start | otherwise | idle position |
+//! | idle position | ended (any status) | arm test |
+//! | arm test | both arms reached (Success, TargetReached) | stand up from supine (back or side) |
+//! | arm test | both arms blocked (Success, ObstacleAhead) | stand up from prone |
+//! | arm test | one arm only / no result / fell | arm test again |
+//! | stand up | feet report standing (Success) | Done(Success) |
+//! | stand up | not standing (Failure, Fallen) | idle position again |
+
+use super::drive::motion_status;
+use crate::actors::levels::{Behavior, Motion};
+use crate::actors::motion::{ArmTest, GetUp, PlayStatic};
+use crate::actors::paths::identification::{BehaviorId, MotionId, ScenarioId};
+use crate::actors::paths::status::{Detail, Report, Status};
+use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
+use crate::hw::body::StaticMotion;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Step {
+    Idle,
+    ArmTest,
+    GetUp(StaticMotion),
+}
+
+impl Step {
+    fn motion_id(self) -> MotionId {
+        match self {
+            Step::Idle => MotionId::PlayStatic(StaticMotion::Idle),
+            Step::ArmTest => MotionId::PlayStatic(StaticMotion::RaiseArms),
+            Step::GetUp(motion) => MotionId::PlayStatic(motion),
+        }
+    }
+
+    fn scenario(self) -> Box<dyn Scenario<Motion>> {
+        match self {
+            Step::Idle => Box::new(PlayStatic::new(StaticMotion::Idle)),
+            Step::ArmTest => Box::new(ArmTest::new()),
+            Step::GetUp(motion) => Box::new(GetUp::new(motion)),
+        }
+    }
+
+    /// The decision table above.
+    fn next(self, report: Report) -> Option<Step> {
+        match (self, report.status, report.detail) {
+            (Step::Idle, _, _) => Some(Step::ArmTest),
+            (Step::ArmTest, Status::Success, Detail::TargetReached) => Some(Step::GetUp(StaticMotion::StandUpFromSupine)),
+            (Step::ArmTest, Status::Success, Detail::ObstacleAhead) => Some(Step::GetUp(StaticMotion::StandUpFromProne)),
+            (Step::ArmTest, _, _) => Some(Step::ArmTest),
+            (Step::GetUp(_), Status::Success, _) => None,
+            (Step::GetUp(_), _, _) => Some(Step::Idle),
+        }
+    }
+}
+
+pub struct StandUp {
+    step: Step,
+    /// Stand-up motions played so far (for the log and the role's judgement, R-EXT-2).
+    attempts: u32,
+}
+
+impl StandUp {
+    pub fn new() -> Self {
+        StandUp { step: Step::Idle, attempts: 0 }
+    }
+
+    pub fn attempts(&self) -> u32 {
+        self.attempts
+    }
+
+    fn enter(&mut self, step: Step, ctx: &Ctx<Behavior>) {
+        if matches!(step, Step::GetUp(_)) {
+            self.attempts += 1;
+        }
+        self.step = step;
+        ctx.motion().switch(step.scenario());
+    }
+
+    fn standing(ctx: &Ctx<Behavior>) -> bool {
+        let threshold = ctx.params().behavior.stand_up.standing_pressure_n;
+        let sensors = ctx.world().sensors;
+        !sensors.fallen && sensors.foot_pressure.iter().all(|&p| p >= threshold) && threshold > 0.0
+    }
+}
+
+impl Default for StandUp {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Scenario<Behavior> for StandUp {
+    fn id(&self) -> BehaviorId {
+        BehaviorId::StandUp
+    }
+
+    fn react(&mut self, trigger: Trigger, ctx: &mut Ctx<Behavior>) -> Progress {
+        match trigger {
+            Trigger::Started => {
+                if Self::standing(ctx) {
+                    return Progress::Done(Report::new(Status::Success));
+                }
+                self.enter(Step::Idle, ctx);
+                Progress::Running
+            }
+            _ => match motion_status(&trigger) {
+                Some((ScenarioId::Motion(id), report)) if id == self.step.motion_id() && report.status.is_terminal() => {
+                    match self.step.next(report) {
+                        Some(step) => {
+                            self.enter(step, ctx);
+                            Progress::Running
+                        }
+                        None => Progress::Done(Report::new(Status::Success)),
+                    }
+                }
+                _ => Progress::Running,
+            },
+        }
+    }
+}

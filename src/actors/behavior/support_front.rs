@@ -1,0 +1,154 @@
+//! SupportFront (R-BEH-8, seed §4.3.1, fig. 4.17/4.19): the supporter stands in front of the
+//! striker on the ball–goal line, facing the own goal, and walks backwards towards the
+//! opponent goal while the striker dribbles — the ball is shielded between the two robots.
+//! When a teammate's Kick id appears on the (virtual) id path, a shot is coming: it steps off
+//! the shot line at once and stays off until `clear_hold_s` after the Kick id is gone.
+//!
+//! | situation (in this order) | reaction |
+//! |---|---|
+//! | Fallen from the motion level | Done(Fallen) |
+//! | no ball (own or shared) for `ball.lost_s` | Done(Failure, BallLost) |
+//! | a live teammate shows Kick | clearing: target `clear_offset` off the line, on the side it is already on |
+//! | clearing, `clear_hold_s` since the Kick id went | back to shielding |
+//! | the game does not allow walking | stand |
+//! | within `stop_tolerance` (hysteresis to `restart_tolerance`) | stand |
+//! | otherwise | walk to the target facing the own goal (backwards as the ball advances) |
+
+use nalgebra::Vector2;
+
+use super::ball::ball;
+use super::drive::{fallen, request, Hold, Legs};
+use super::field::{own_goal, opponent_goal};
+use super::head_control::{center_ball, look_at};
+use crate::actors::levels::Behavior;
+use crate::actors::paths::identification::BehaviorId;
+use crate::actors::paths::status::{Detail, Report, Status};
+use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
+use crate::clock::Timestamp;
+use crate::world::geometry::normalize_angle;
+use crate::world::{BodyPosition, WorldModel};
+
+/// A live teammate is kicking (the striker's Kick id, R-ARCH-8).
+pub fn teammate_kicking(world: &WorldModel) -> bool {
+    world.alive_teammates().any(|mate| mate.ids.behavior == Some(BehaviorId::Kick))
+}
+
+/// The supporter's target in the body frame: `front` beyond the ball on the ball–goal line
+/// (`to_goal`: unit vector ball → opponent goal), shifted `clear` to the side the robot is on.
+pub fn front_target(ball: BodyPosition, to_goal: Vector2<f64>, front: f64, clear: f64) -> BodyPosition {
+    let normal = Vector2::new(-to_goal.y, to_goal.x);
+    // The robot (the body origin) relative to the ball, projected on the normal.
+    let side = if normal.dot(&(-ball.vector())) >= 0.0 { 1.0 } else { -1.0 };
+    BodyPosition::from_vector(ball.vector() + to_goal * front + normal * clear * side)
+}
+
+pub struct SupportFront {
+    clearing_until: Option<Timestamp>,
+    last_ball_at: Timestamp,
+    hold: Hold,
+    legs: Legs,
+}
+
+impl SupportFront {
+    pub fn new() -> Self {
+        SupportFront { clearing_until: None, last_ball_at: Timestamp::ZERO, hold: Hold::default(), legs: Legs::Unknown }
+    }
+
+    /// Whether it is off the shot line for the striker's kick.
+    pub fn clearing(&self, now: Timestamp) -> bool {
+        self.clearing_until.is_some_and(|until| now < until)
+    }
+
+    fn frame(&mut self, ctx: &Ctx<Behavior>) -> Progress {
+        let params = &ctx.params().behavior;
+        let p = &params.support_front;
+        let now = ctx.now();
+        let world = ctx.world();
+        if teammate_kicking(&world) {
+            self.clearing_until = Some(now.plus(std::time::Duration::from_secs_f64(p.clear_hold_s)));
+        }
+        let Some(belief) = ball(&world, now, &params.ball) else {
+            drop(world);
+            if now.since(self.last_ball_at).as_secs_f64() > params.ball.lost_s {
+                return Progress::Done(Report::with(Status::Failure, Detail::BallLost));
+            }
+            self.legs.stand(ctx);
+            return Progress::Running;
+        };
+        self.last_ball_at = now;
+        let b = belief.body;
+        // Ball → opponent goal: from the opponent goal, else away from the own goal (2008).
+        let to_goal = match (opponent_goal(&world), own_goal(&world)) {
+            (Some(goal), _) => goal.vector() - b.vector(),
+            (None, Some(own)) => b.vector() - own.vector(),
+            (None, None) => Vector2::new(1.0, 0.0),
+        };
+        let to_goal = if to_goal.norm() > 1e-6 { to_goal / to_goal.norm() } else { Vector2::new(1.0, 0.0) };
+        let clear = if self.clearing(now) { p.clear_offset } else { 0.0 };
+        let target = front_target(b, to_goal, p.front_distance, clear);
+        // Facing the own goal: the direction −to_goal.
+        let heading_error = normalize_angle((-to_goal.y).atan2(-to_goal.x));
+        let sensors = world.sensors;
+        let may_walk = world.game.may_walk();
+        drop(world);
+        let lens = params.camera.lens(ctx.me().generation);
+        let (pan, tilt) = match belief.image {
+            Some(image) => center_ball(sensors.head_pan, sensors.head_tilt, image, lens, &params.head),
+            None => look_at(b, sensors.head_pan, sensors.head_tilt, &params.head),
+        };
+        ctx.motion().head(pan, tilt);
+        if !may_walk {
+            self.legs.stand(ctx);
+            return Progress::Running;
+        }
+        let tolerance = params.go_to_position.heading_tolerance;
+        if self.hold.update(target.distance(), heading_error, p.stop_tolerance, p.restart_tolerance, tolerance) {
+            self.legs.stand(ctx);
+        } else {
+            let r = request(&p.walk, target.x, target.y, heading_error, &[], &params.motor_schema);
+            self.legs.walk(ctx, r);
+        }
+        Progress::Running
+    }
+}
+
+impl Default for SupportFront {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Scenario<Behavior> for SupportFront {
+    fn id(&self) -> BehaviorId {
+        BehaviorId::SupportFront
+    }
+
+    fn react(&mut self, trigger: Trigger, ctx: &mut Ctx<Behavior>) -> Progress {
+        if fallen(&trigger) {
+            return Progress::Done(Report::new(Status::Fallen));
+        }
+        match trigger {
+            Trigger::Started => {
+                self.last_ball_at = ctx.now();
+                self.frame(ctx)
+            }
+            Trigger::Percepts | Trigger::Teammates | Trigger::Game => self.frame(ctx),
+            _ => Progress::Running,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_target_is_on_the_line_and_clearing_moves_it_off_on_the_robots_side() {
+        // Ball 1 m ahead, goal straight on: the robot itself is on the line (side +1 by tie).
+        let on = front_target(BodyPosition::new(1.0, 0.0), Vector2::new(1.0, 0.0), 0.45, 0.0);
+        assert!((on.x - 1.45).abs() < 1e-12 && on.y.abs() < 1e-12);
+        // A robot right of the ball–goal line clears to the right.
+        let off = front_target(BodyPosition::new(1.0, 0.3), Vector2::new(1.0, 0.0), 0.45, 0.7);
+        assert!(off.y < 0.3 - 0.69);
+    }
+}

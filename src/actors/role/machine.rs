@@ -1,0 +1,217 @@
+//! The engine every role runs on: a state machine over behaviors, driven by behavior status
+//! (seed §3.2.3, R-ROLE-*).
+//!
+//! A role is a [`RoleTable`] — pure decision functions from (behavior that ended, its status,
+//! the situation) to the next behavior — run by a [`RoleMachine`], which does what all roles
+//! share:
+//!
+//! | trigger | what the machine does |
+//! |---|---|
+//! | Started | StandUp if the robot is down or already standing up (a role switch never interrupts StandUp, R-STR-4), else the table's first behavior |
+//! | Fall event (R-EXT-3) | StandUp at once, unless it already runs |
+//! | a behavior of the current plan ended Fallen | StandUp |
+//! | StandUp ended | the table's first behavior again (StandUp only ends with Success) |
+//! | a behavior of the current plan ended otherwise | the table's next behavior |
+//! | a status of a behavior it already switched away from | ignored |
+//! | game state changed | the table may re-plan (never while standing up) |
+//! | behaviors ending again and again with no time passing | loop guard: Stand until the next tick, then start over (R-ARCH-9) |
+//!
+//! A role never ends by itself: it repeats until the strategy switches it (seed §4.1).
+
+use std::time::Duration;
+
+use super::params::RoleParams;
+use super::plan::{BehaviorPlan, Library};
+use crate::actors::levels::Role;
+use crate::actors::paths::identification::{BehaviorId, Level, RoleId, ScenarioId};
+use crate::actors::paths::status::{Report, Status};
+use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
+use crate::clock::Timestamp;
+use crate::config::RobotIdentity;
+use crate::world::{FieldPosition, GameState, Pose, WorldModel};
+
+/// What a role's decisions may look at: a snapshot of the world model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Situation {
+    pub me: RobotIdentity,
+    pub game: GameState,
+    pub own_pose: Option<Pose>,
+    /// Distance to the opponent goal: from the own pose, else from a sighting of that goal.
+    pub goal_distance_m: Option<f64>,
+    /// The best known ball position in the field frame: the own sighting, else the freshest
+    /// one a teammate shares.
+    pub ball: Option<FieldPosition>,
+}
+
+impl Situation {
+    pub fn read(world: &WorldModel, params: &RoleParams) -> Situation {
+        let own_pose = world.own_pose();
+        let sighted_goal = world
+            .percepts
+            .goals
+            .iter()
+            .find(|goal| goal.colour == world.game.opponent_goal)
+            .map(|goal| goal.sighting.body.distance());
+        let goal_distance_m = own_pose.map(|pose| pose.position.distance(params.opponent_goal())).or(sighted_goal);
+        let shared_ball = world
+            .alive_teammates()
+            .filter_map(|mate| mate.ball.map(|ball| (mate.ball_age_ms, mate.robot, ball)))
+            .min_by_key(|(age, robot, _)| (*age, std::cmp::Reverse(*robot)))
+            .map(|(_, _, ball)| ball);
+        Situation {
+            me: world.me,
+            game: world.game,
+            own_pose,
+            goal_distance_m,
+            ball: world.own_ball.field.or(shared_ball),
+        }
+    }
+}
+
+/// A role's decision table.
+pub trait RoleTable: Send + 'static {
+    fn id(&self) -> RoleId;
+    /// Where the cycle starts, and starts again after StandUp.
+    fn first(&mut self, situation: &Situation, params: &RoleParams) -> BehaviorPlan;
+    /// The behavior after `ended` finished with `report` (never Fallen: the machine handles it).
+    fn next(&mut self, ended: BehaviorPlan, report: Report, situation: &Situation, params: &RoleParams) -> BehaviorPlan;
+    /// The game state changed while `current` runs: a new behavior, or None to carry on.
+    fn game_changed(&mut self, _current: BehaviorPlan, _situation: &Situation, _params: &RoleParams) -> Option<BehaviorPlan> {
+        None
+    }
+}
+
+/// Runs a [`RoleTable`] as a Role-level scenario.
+pub struct RoleMachine<T: RoleTable> {
+    table: T,
+    library: Library,
+    current: Option<BehaviorPlan>,
+    /// Loop guard: when the last behavior ended, and how many ended at that same instant.
+    last_end: Option<Timestamp>,
+    ends_at_last_instant: u32,
+    paused: bool,
+    tick: Duration,
+}
+
+impl<T: RoleTable> RoleMachine<T> {
+    pub fn new(table: T, library: Library) -> Self {
+        RoleMachine {
+            table,
+            library,
+            current: None,
+            last_end: None,
+            ends_at_last_instant: 0,
+            paused: false,
+            tick: Duration::from_secs(1),
+        }
+    }
+
+    /// The behavior the role currently runs.
+    pub fn current(&self) -> Option<BehaviorPlan> {
+        self.current
+    }
+
+    fn switch(&mut self, plan: BehaviorPlan, ctx: &mut Ctx<Role>) {
+        self.current = Some(plan);
+        ctx.behavior().switch(self.library.build(plan));
+    }
+
+    fn standing_up(&self) -> bool {
+        self.current == Some(BehaviorPlan::StandUp)
+    }
+
+    fn situation(ctx: &Ctx<Role>) -> Situation {
+        Situation::read(&ctx.world(), &ctx.params().role)
+    }
+
+    fn start_over(&mut self, ctx: &mut Ctx<Role>) {
+        let down = ctx.ids().behavior == Some(BehaviorId::StandUp) || ctx.world().sensors.fallen;
+        let plan = if down {
+            BehaviorPlan::StandUp
+        } else {
+            self.table.first(&Self::situation(ctx), &ctx.params().role)
+        };
+        self.switch(plan, ctx);
+    }
+
+    fn ended(&mut self, ended: BehaviorPlan, report: Report, ctx: &mut Ctx<Role>) {
+        let now = ctx.now();
+        if self.last_end == Some(now) {
+            self.ends_at_last_instant += 1;
+        } else {
+            self.last_end = Some(now);
+            self.ends_at_last_instant = 1;
+        }
+        let params = &ctx.params().role;
+        let next = match (report.status, ended) {
+            (Status::Fallen, _) => BehaviorPlan::StandUp,
+            (Status::Success, BehaviorPlan::StandUp) => self.table.first(&Self::situation(ctx), params),
+            // StandUp ends only with Success (R-BEH-3); anything else: try again.
+            (_, BehaviorPlan::StandUp) => BehaviorPlan::StandUp,
+            _ => self.table.next(ended, report, &Self::situation(ctx), params),
+        };
+        if next != BehaviorPlan::StandUp && self.ends_at_last_instant >= params.loop_guard_ends {
+            self.paused = true;
+            self.switch(BehaviorPlan::Stand, ctx);
+            return;
+        }
+        self.switch(next, ctx);
+    }
+}
+
+impl<T: RoleTable> Scenario<Role> for RoleMachine<T> {
+    fn id(&self) -> RoleId {
+        self.table.id()
+    }
+
+    fn tick_period(&self) -> Option<Duration> {
+        Some(self.tick)
+    }
+
+    fn react(&mut self, trigger: Trigger, ctx: &mut Ctx<Role>) -> Progress {
+        match trigger {
+            Trigger::Started => {
+                self.tick = Duration::from_secs_f64(ctx.params().role.tick_s);
+                self.start_over(ctx);
+            }
+            Trigger::Fall(_) => {
+                self.paused = false;
+                if !self.standing_up() {
+                    self.switch(BehaviorPlan::StandUp, ctx);
+                }
+            }
+            Trigger::Below(update) => {
+                let (Level::Behavior, ScenarioId::Behavior(id)) = (update.from, update.id) else {
+                    return Progress::Running;
+                };
+                let Some(current) = self.current.filter(|plan| plan.shows(id)) else {
+                    return Progress::Running; // a behavior already switched away from
+                };
+                match update.report.status {
+                    Status::Active => {}
+                    Status::Fallen => {
+                        self.paused = false;
+                        self.ended(current, update.report, ctx);
+                    }
+                    _ if self.paused => {}
+                    _ => self.ended(current, update.report, ctx),
+                }
+            }
+            Trigger::Game => {
+                if let (Some(current), false, false) = (self.current, self.standing_up(), self.paused) {
+                    let plan = self.table.game_changed(current, &Self::situation(ctx), &ctx.params().role);
+                    if let Some(plan) = plan.filter(|plan| *plan != current) {
+                        self.switch(plan, ctx);
+                    }
+                }
+            }
+            Trigger::Tick if self.paused => {
+                self.paused = false;
+                self.ends_at_last_instant = 0;
+                self.start_over(ctx);
+            }
+            _ => {}
+        }
+        Progress::Running
+    }
+}

@@ -1,0 +1,44 @@
+//! The Strategy level's scenarios (R-STR-*, seed §3.2.4, §4.4): they assign roles.
+//!
+//! * [`team_view`]: the team as one robot sees it; whoHasBehavior / whoHasRole (R-STR-2);
+//! * [`game_gate`]: what the game state allows (Inactive, KickOffPosition, play);
+//! * [`rules`]: the rule pieces and the memory the trees share;
+//! * [`striker_two_wings`] (R-STR-6), [`striker_wing_supporter`] (R-STR-7): the decision trees;
+//! * [`naive`], [`static_defence`]: the baselines (no roles exchange, no teammates);
+//! * [`team_strategy`]: the scenario that runs a tree, with the goalkeeper subtree (R-STR-8).
+//!
+//! Switching strategy is one call (R-STR-1): `operator.switch_strategy(strategy_for(..))`.
+
+pub mod game_gate;
+pub mod naive;
+pub mod params;
+pub mod rules;
+pub mod static_defence;
+pub mod striker_two_wings;
+pub mod striker_wing_supporter;
+pub mod team_strategy;
+pub mod team_view;
+
+pub use params::StrategyParams;
+pub use team_strategy::{TeamStrategy, Tree};
+pub use team_view::{Player, TeamView};
+
+use crate::actors::levels::Strategy;
+use crate::actors::role::Library;
+use crate::actors::scenario::Scenario;
+use crate::config::StrategyChoice;
+
+/// The decision tree of a configured strategy choice.
+pub fn tree_of(choice: StrategyChoice) -> Tree {
+    match choice {
+        StrategyChoice::StrikerTwoWings => Tree::StrikerTwoWings,
+        StrategyChoice::StrikerWingSupporter => Tree::StrikerWingSupporter,
+        StrategyChoice::Naive => Tree::Naive,
+        StrategyChoice::Static => Tree::Static,
+    }
+}
+
+/// The strategy for `choice` whose roles build their behaviors with `library`.
+pub fn strategy_with(choice: StrategyChoice, goalkeeper_subtree: bool, library: Library) -> Box<dyn Scenario<Strategy>> {
+    Box::new(TeamStrategy::new(tree_of(choice), goalkeeper_subtree, library))
+}

@@ -1,0 +1,47 @@
+//! `[planning.strategy]`: the named parameters of the Strategy-level scenarios (R-STR-*).
+//! Each is documented in `configs/defaults/planning.toml`.
+
+use serde::{Deserialize, Serialize};
+
+use crate::config::Validation;
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StrategyParams {
+    /// R-STR-6/7: when no field player has shown a near-ball behavior id for this long (ball
+    /// far from the striker, striker unable to continue), the others become strikers and race
+    /// to the ball again, seconds.
+    pub race_timeout_s: f64,
+    /// Hysteresis (R-ARCH-9): a robot keeps a role at least this long before it gives it up
+    /// for a lesser one (striker → wing, wing ↔ supporter). Taking over as striker when no
+    /// able striker is left (R-STR-3) is never delayed, seconds.
+    pub min_role_hold_s: f64,
+}
+
+impl StrategyParams {
+    pub fn validate(&self, v: &mut Validation) {
+        v.range("strategy.race_timeout_s", self.race_timeout_s, 1.0, 120.0);
+        v.range("strategy.min_role_hold_s", self.min_role_hold_s, 0.0, 60.0);
+    }
+
+    /// The values of `configs/defaults/planning.toml`, for when that file cannot be read
+    /// (a test keeps the two equal).
+    pub fn fallback() -> Self {
+        StrategyParams { race_timeout_s: 12.0, min_role_hold_s: 4.0 }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_fallback_is_the_defaults_file_and_valid() {
+        let layers = crate::config::default_layers().expect("defaults parse");
+        let planning: crate::actors::params::PlanningParams = layers.section("planning").expect("planning parses");
+        assert_eq!(planning.strategy, StrategyParams::fallback());
+        let mut v = Validation::default();
+        planning.strategy.validate(&mut v);
+        assert!(v.into_problems().is_empty());
+    }
+}

@@ -1,0 +1,110 @@
+//! The rule pieces both role-exchange strategies share, and each robot's strategy memory.
+//!
+//! Every rule reads only the [`TeamView`] — behavior and role ids, fallen flags — and robot
+//! numbers, so every robot that sees the same team state takes the same decision without
+//! extra messages (distributed mode, seed §4.4).
+
+use std::time::Duration;
+
+use super::params::StrategyParams;
+use super::team_view::{Player, TeamView};
+use crate::actors::paths::identification::{BehaviorId, RoleId};
+use crate::clock::Timestamp;
+
+/// What one robot's strategy remembers between evaluations.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Memory {
+    /// When this robot got its current role.
+    pub role_since: Timestamp,
+    /// When a field player last showed a near-ball id (or play started).
+    pub last_near_ball: Timestamp,
+    /// This robot comes back into a game in progress (after a penalty, or its strategy was
+    /// started during play) rather than starting with everybody at the kick-off.
+    pub returning: bool,
+}
+
+impl Memory {
+    /// The current role has been held for the minimum hold time (hysteresis).
+    pub fn held(&self, now: Timestamp, params: &StrategyParams) -> bool {
+        now.since(self.role_since) >= Duration::from_secs_f64(params.min_role_hold_s)
+    }
+
+    /// Nobody has been near the ball for the race timeout (counted from this robot's own last
+    /// role change too, so a robot that just became wing does not race at once).
+    pub fn race_due(&self, now: Timestamp, params: &StrategyParams) -> bool {
+        let since = self.last_near_ball.max(self.role_since);
+        now.since(since) >= Duration::from_secs_f64(params.race_timeout_s)
+    }
+}
+
+/// The role this robot runs now (none yet counts as Inactive).
+pub fn current_role(view: &TeamView) -> RoleId {
+    view.own().role.unwrap_or(RoleId::Inactive)
+}
+
+fn able_field(p: &Player) -> bool {
+    p.field_player() && !p.is_down()
+}
+
+/// Another able field player is a striker at the ball ahead of this robot: this robot is
+/// not near the ball, or both are and the other has the higher robot number (R-STR-6/7).
+pub fn beaten_at_ball(view: &TeamView) -> bool {
+    let me = view.own();
+    view.others()
+        .filter(|p| able_field(p) && p.has_role(RoleId::Striker) && p.near_ball())
+        .any(|p| !me.near_ball() || p.robot > me.robot)
+}
+
+/// Some other field player can carry the attack: a striker that is not down (R-STR-3).
+pub fn able_striker_among_others(view: &TeamView) -> bool {
+    view.others().any(|p| able_field(p) && p.has_role(RoleId::Striker))
+}
+
+/// Another field player holds `role` (down or not: a fallen player keeps its role, R-STR-4).
+pub fn held_by_other(view: &TeamView, role: RoleId) -> bool {
+    view.others().any(|p| p.field_player() && p.has_role(role))
+}
+
+/// How far a striker has got on its way to the ball, from its behavior id ("order of
+/// arrival", R-STR-7): at the ball, going to it, looking for it, anything else.
+pub fn progress_to_ball(behavior: Option<BehaviorId>) -> u8 {
+    match behavior {
+        Some(id) if id.is_near_ball() => 3,
+        Some(BehaviorId::GoToBall) => 2,
+        Some(BehaviorId::FindBall | BehaviorId::SearchBall) => 1,
+        _ => 0,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn player(robot: u8, role: RoleId, behavior: BehaviorId) -> Player {
+        Player { robot, role: Some(role), behavior: Some(behavior), fallen: false }
+    }
+
+    #[test]
+    fn beaten_by_a_striker_at_the_ball_ties_to_the_higher_number() {
+        let near = |robot| player(robot, RoleId::Striker, BehaviorId::GoBehindBall);
+        let going = |robot| player(robot, RoleId::Striker, BehaviorId::GoToBall);
+        assert!(beaten_at_ball(&TeamView::new(going(3), [near(1)])));
+        assert!(!beaten_at_ball(&TeamView::new(near(3), [near(1)])));
+        assert!(beaten_at_ball(&TeamView::new(near(1), [near(3)])));
+        // A wing at the ball, or a fallen striker, beats nobody.
+        assert!(!beaten_at_ball(&TeamView::new(going(1), [player(2, RoleId::Wing, BehaviorId::Kick)])));
+        let fallen = Player { fallen: true, ..near(2) };
+        assert!(!beaten_at_ball(&TeamView::new(going(1), [fallen])));
+    }
+
+    #[test]
+    fn timers() {
+        let params = StrategyParams { race_timeout_s: 10.0, min_role_hold_s: 4.0 };
+        let at = |s: u64| Timestamp::from_millis(s * 1000);
+        let memory = Memory { role_since: at(5), last_near_ball: at(2), returning: false };
+        assert!(!memory.held(at(8), &params));
+        assert!(memory.held(at(9), &params));
+        assert!(!memory.race_due(at(14), &params));
+        assert!(memory.race_due(at(15), &params));
+    }
+}

@@ -1,0 +1,238 @@
+//! Striker + two wings (R-STR-6, seed §4.4.1, fig. 4.20): everybody starts as striker; the
+//! first at the ball keeps Striker, the others become wings, left and right; if nobody shows a
+//! near-ball id for `race_timeout_s` the wings become strikers and race again; a robot
+//! returning to play joins as a wing — SupportSide's id negotiation gives it the free side.
+
+use super::params::StrategyParams;
+use super::rules::{able_striker_among_others, beaten_at_ball, current_role, Memory};
+use super::team_view::TeamView;
+use crate::actors::paths::identification::RoleId;
+use crate::clock::Timestamp;
+
+/// This robot's role in PLAYING, as an ordered override chain (first match wins).
+pub fn decide(view: &TeamView, memory: &Memory, now: Timestamp, params: &StrategyParams) -> RoleId {
+    let me = view.own();
+    let current = current_role(view);
+    // 1. R-STR-4: no new role while down or standing up (the 2009 deadlock).
+    if me.is_down() {
+        return current;
+    }
+    match current {
+        // 2. The striker gives way to a striker at the ball before it (ties: higher number),
+        //    once it has held the role for the minimum hold time.
+        RoleId::Striker if beaten_at_ball(view) && memory.held(now, params) => RoleId::Wing,
+        RoleId::Striker => RoleId::Striker,
+        // 3. A wing takes over at once when no able striker is left (R-STR-3: replaced within
+        //    the next packet), or races again when nobody has been near the ball for long.
+        RoleId::Wing if !able_striker_among_others(view) || memory.race_due(now, params) => RoleId::Striker,
+        RoleId::Wing => RoleId::Wing,
+        // 4. Coming into play: at the kick-off everybody is a striker; a robot returning to
+        //    a game that has a striker joins as a wing.
+        _ if memory.returning && able_striker_among_others(view) => RoleId::Wing,
+        _ => RoleId::Striker,
+    }
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+    use crate::actors::paths::identification::BehaviorId;
+    use crate::actors::strategy::team_view::Player;
+    use proptest::prelude::*;
+
+    const PARAMS: StrategyParams = StrategyParams { race_timeout_s: 10.0, min_role_hold_s: 4.0 };
+
+    fn at(seconds: u64) -> Timestamp {
+        Timestamp::from_millis(seconds * 1000)
+    }
+
+    fn player(robot: u8, role: RoleId, behavior: BehaviorId) -> Player {
+        Player { robot, role: Some(role), behavior: Some(behavior), fallen: false }
+    }
+
+    /// Settled memory: role held long, someone near the ball just now.
+    fn settled() -> Memory {
+        Memory { role_since: at(0), last_near_ball: at(100), returning: false }
+    }
+
+    #[test]
+    fn all_start_as_strikers_the_first_at_the_ball_keeps_it_ties_to_the_higher_number() {
+        let kick_off = |robot| player(robot, RoleId::KickOffPosition, BehaviorId::Stand);
+        let view = TeamView::new(kick_off(1), [kick_off(2), kick_off(3)]);
+        assert_eq!(decide(&view, &Memory::default(), at(0), &PARAMS), RoleId::Striker);
+        let striker = |robot, behavior| player(robot, RoleId::Striker, behavior);
+        let views = [
+            TeamView::new(striker(1, BehaviorId::GoToBall), [striker(2, BehaviorId::GoBehindBall), striker(3, BehaviorId::GoToBall)]),
+            TeamView::new(striker(2, BehaviorId::GoBehindBall), [striker(1, BehaviorId::GoToBall), striker(3, BehaviorId::GoToBall)]),
+            TeamView::new(striker(3, BehaviorId::GoToBall), [striker(1, BehaviorId::GoToBall), striker(2, BehaviorId::GoBehindBall)]),
+        ];
+        let roles: Vec<RoleId> = views.iter().map(|v| decide(v, &settled(), at(100), &PARAMS)).collect();
+        assert_eq!(roles, vec![RoleId::Wing, RoleId::Striker, RoleId::Wing]);
+        // Two at the ball at once: the higher number keeps Striker.
+        let tie = TeamView::new(striker(2, BehaviorId::GoBehindBall), [striker(3, BehaviorId::Kick)]);
+        assert_eq!(decide(&tie, &settled(), at(100), &PARAMS), RoleId::Wing);
+        let tie = TeamView::new(striker(3, BehaviorId::Kick), [striker(2, BehaviorId::GoBehindBall)]);
+        assert_eq!(decide(&tie, &settled(), at(100), &PARAMS), RoleId::Striker);
+    }
+
+    #[test]
+    fn the_minimum_hold_time_delays_giving_way() {
+        let view = TeamView::new(
+            player(1, RoleId::Striker, BehaviorId::GoToBall),
+            [player(2, RoleId::Striker, BehaviorId::Kick)],
+        );
+        let fresh = Memory { role_since: at(10), last_near_ball: at(12), returning: false };
+        assert_eq!(decide(&view, &fresh, at(12), &PARAMS), RoleId::Striker);
+        assert_eq!(decide(&view, &fresh, at(14), &PARAMS), RoleId::Wing);
+    }
+
+    #[test]
+    fn nobody_near_the_ball_for_the_race_timeout_makes_the_wings_race_again() {
+        let view = TeamView::new(
+            player(1, RoleId::Wing, BehaviorId::SupportLeft),
+            [player(2, RoleId::Striker, BehaviorId::GoToBall), player(3, RoleId::Wing, BehaviorId::SupportRight)],
+        );
+        let memory = Memory { role_since: at(0), last_near_ball: at(20), returning: false };
+        assert_eq!(decide(&view, &memory, at(29), &PARAMS), RoleId::Wing);
+        assert_eq!(decide(&view, &memory, at(30), &PARAMS), RoleId::Striker);
+    }
+
+    #[test]
+    fn a_fallen_striker_is_replaced_at_once_and_keeps_its_own_role() {
+        let fallen_striker = Player { fallen: true, ..player(2, RoleId::Striker, BehaviorId::Kick) };
+        let wing = player(1, RoleId::Wing, BehaviorId::SupportLeft);
+        let fresh = Memory { role_since: at(99), last_near_ball: at(99), returning: false };
+        assert_eq!(decide(&TeamView::new(wing, [fallen_striker]), &fresh, at(100), &PARAMS), RoleId::Striker);
+        // The striker itself, standing up, keeps Striker whatever the others do (R-STR-4).
+        let getting_up = player(2, RoleId::Striker, BehaviorId::StandUp);
+        let striker_at_ball = player(3, RoleId::Striker, BehaviorId::Kick);
+        assert_eq!(decide(&TeamView::new(getting_up, [striker_at_ball]), &settled(), at(100), &PARAMS), RoleId::Striker);
+    }
+
+    #[test]
+    fn a_returning_robot_joins_as_wing() {
+        let back = player(3, RoleId::Inactive, BehaviorId::Stand);
+        let others = [player(1, RoleId::Striker, BehaviorId::Dribble), player(2, RoleId::Wing, BehaviorId::SupportLeft)];
+        let returning = Memory { returning: true, ..settled() };
+        assert_eq!(decide(&TeamView::new(back, others), &returning, at(100), &PARAMS), RoleId::Wing);
+        // With no able striker around it is the striker.
+        let others = [Player { fallen: true, ..others[0] }, others[1]];
+        assert_eq!(decide(&TeamView::new(back, others), &returning, at(100), &PARAMS), RoleId::Striker);
+    }
+
+    #[test]
+    fn flickering_near_ball_ids_do_not_make_roles_oscillate() {
+        // Robot 2 is striker; its ApproachBall drops between "go behind ball" and "go to ball"
+        // every 0.5 s (R-BEH-4). Wing 1 decides every 0.5 s for two minutes: no switch.
+        let mut role = RoleId::Wing;
+        let mut memory = Memory { role_since: at(0), last_near_ball: at(0), returning: false };
+        let mut switches = 0;
+        for step in 0..240u64 {
+            let now = Timestamp::from_millis(step * 500);
+            let behavior = if step % 2 == 0 { BehaviorId::GoBehindBall } else { BehaviorId::GoToBall };
+            let view = TeamView::new(
+                player(1, role, BehaviorId::SupportLeft),
+                [player(2, RoleId::Striker, behavior), player(3, RoleId::Wing, BehaviorId::SupportRight)],
+            );
+            if view.anyone_near_ball() {
+                memory.last_near_ball = now;
+            }
+            let next = decide(&view, &memory, now, &PARAMS);
+            if next != role {
+                switches += 1;
+                role = next;
+                memory.role_since = now;
+            }
+        }
+        assert_eq!(switches, 0);
+    }
+
+    fn arbitrary_player(robot: u8) -> impl Strategy<Value = Player> {
+        let roles = prop::sample::select(vec![
+            Some(RoleId::Striker),
+            Some(RoleId::Wing),
+            Some(RoleId::Inactive),
+            Some(RoleId::KickOffPosition),
+            Some(RoleId::Supporter),
+            None,
+        ]);
+        let behaviors = prop::sample::select(vec![
+            Some(BehaviorId::FindBall),
+            Some(BehaviorId::SearchBall),
+            Some(BehaviorId::GoToBall),
+            Some(BehaviorId::GoBehindBall),
+            Some(BehaviorId::Dribble),
+            Some(BehaviorId::Kick),
+            Some(BehaviorId::StandUp),
+            Some(BehaviorId::SupportLr),
+            Some(BehaviorId::SupportLeft),
+            Some(BehaviorId::Stand),
+            None,
+        ]);
+        (roles, behaviors, any::<bool>()).prop_map(move |(role, behavior, fallen)| Player { robot, role, behavior, fallen })
+    }
+
+    pub(crate) fn arbitrary_team() -> impl Strategy<Value = Vec<Player>> {
+        (1usize..=4).prop_flat_map(|n| (1..=n as u8).map(arbitrary_player).collect::<Vec<_>>())
+    }
+
+    fn arbitrary_memory() -> impl Strategy<Value = Memory> {
+        (0u64..30, 0u64..30, any::<bool>()).prop_map(|(since, near, returning)| Memory {
+            role_since: at(since),
+            last_near_ball: at(near),
+            returning,
+        })
+    }
+
+    /// Every robot decides from the same team state (its own memory each).
+    fn decisions(team: &[Player], memories: &[Memory], now: Timestamp) -> Vec<(Player, RoleId)> {
+        team.iter()
+            .zip(memories.iter().cycle())
+            .map(|(me, memory)| (*me, decide(&TeamView::new(*me, team.iter().copied()), memory, now, &PARAMS)))
+            .collect()
+    }
+
+    proptest! {
+        #[test]
+        fn for_any_team_state_some_able_robot_is_striker(
+            team in arbitrary_team(), memories in prop::collection::vec(arbitrary_memory(), 1..5), now in 0u64..40
+        ) {
+            let decided = decisions(&team, &memories, at(now));
+            if team.iter().any(|p| !p.is_down()) {
+                prop_assert!(decided.iter().any(|(p, role)| !p.is_down() && *role == RoleId::Striker), "{decided:?}");
+            }
+        }
+
+        #[test]
+        fn a_fallen_robots_role_is_unchanged(
+            team in arbitrary_team(), memories in prop::collection::vec(arbitrary_memory(), 1..5), now in 0u64..40
+        ) {
+            for (player, role) in decisions(&team, &memories, at(now)) {
+                if player.is_down() {
+                    prop_assert_eq!(role, player.role.unwrap_or(RoleId::Inactive));
+                }
+            }
+        }
+
+        #[test]
+        fn with_someone_at_the_ball_exactly_one_striker_remains(
+            team in arbitrary_team(), near in 0usize..4
+        ) {
+            // All able, strikers or wings, one striker showing a near-ball id; settled timers.
+            let mut team: Vec<Player> = team.into_iter().map(|p| Player {
+                fallen: false,
+                role: Some(if p.role == Some(RoleId::Wing) { RoleId::Wing } else { RoleId::Striker }),
+                behavior: if p.behavior.is_some_and(BehaviorId::is_near_ball) || p.behavior == Some(BehaviorId::StandUp) {
+                    Some(BehaviorId::GoToBall)
+                } else { p.behavior },
+                ..p
+            }).collect();
+            let index = near % team.len();
+            team[index].role = Some(RoleId::Striker);
+            team[index].behavior = Some(BehaviorId::Dribble);
+            let decided = decisions(&team, &[settled()], at(100));
+            let strikers: Vec<u8> = decided.iter().filter(|(_, r)| *r == RoleId::Striker).map(|(p, _)| p.robot).collect();
+            prop_assert_eq!(strikers, vec![team[index].robot]);
+        }
+    }
+}

@@ -1,0 +1,166 @@
+//! The strategy scenario: the decision trees of this directory run on the Strategy level.
+//!
+//! Distributed mode (seed §4.4): each robot's strategy decides its OWN role from its own ids
+//! and its teammates' ids and flags in the world model. The decision trees are pure functions
+//! with deterministic tie rules, so robots that see the same team state agree without extra
+//! messages.
+//!
+//! The decision, as an ordered override chain:
+//!
+//! | # | condition | role |
+//! |---|---|---|
+//! | 1 | the robot is down or standing up and already has a role (R-STR-4) | unchanged |
+//! | 2 | goalkeeper subtree on and this robot is marked `goal_keeper` (R-STR-8) | Goalkeeper, all game |
+//! | 3 | the game state fixes the role ([`Gate`]) | Inactive / KickOffPosition |
+//! | 4 | PLAYING | the strategy's tree: R-STR-6, R-STR-7, or a baseline |
+//!
+//! It re-evaluates on every teammate update, every id change of its own robot, every game
+//! state change and every `strategy_period_s` (R-STR-1). A decision equal to the running role
+//! sends nothing, so the role keeps running (R-STR-1).
+
+use std::time::Duration;
+
+use super::game_gate::Gate;
+use super::rules::Memory;
+use super::team_view::TeamView;
+use super::{naive, static_defence, striker_two_wings, striker_wing_supporter};
+use crate::actors::levels::Strategy;
+use crate::actors::paths::identification::{RoleId, StrategyId};
+use crate::actors::role::{role_for, Library};
+use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
+use crate::world::{GamePhase, GameState};
+
+/// Which decision tree plays in PLAYING.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Tree {
+    StrikerTwoWings,
+    StrikerWingSupporter,
+    Naive,
+    Static,
+}
+
+/// A strategy: a decision tree, optionally with the goalkeeper subtree (R-STR-8).
+pub struct TeamStrategy {
+    tree: Tree,
+    goalkeeper_subtree: bool,
+    library: Library,
+    memory: Memory,
+    /// The role this strategy last assigned (or found running when it started).
+    assigned: Option<RoleId>,
+    /// The game state at the previous evaluation (phase, penalised).
+    last_game: Option<(GamePhase, bool)>,
+    period: Duration,
+}
+
+impl TeamStrategy {
+    /// `goalkeeper_subtree` applies to the two role-exchange trees; the baselines have no keeper.
+    pub fn new(tree: Tree, goalkeeper_subtree: bool, library: Library) -> Self {
+        let goalkeeper_subtree = goalkeeper_subtree && matches!(tree, Tree::StrikerTwoWings | Tree::StrikerWingSupporter);
+        TeamStrategy {
+            tree,
+            goalkeeper_subtree,
+            library,
+            memory: Memory::default(),
+            assigned: None,
+            last_game: None,
+            period: Duration::from_millis(500),
+        }
+    }
+
+    /// What this strategy remembers (for viewers and tests).
+    pub fn memory(&self) -> Memory {
+        self.memory
+    }
+
+    fn evaluate(&mut self, ctx: &mut Ctx<Strategy>) {
+        let now = ctx.now();
+        let me = ctx.me();
+        let (mut view, game) = {
+            let world = ctx.world();
+            (TeamView::read(&world, ctx.ids()), world.game)
+        };
+        // The role it assigned is running even before its id comes back up the id path.
+        if let (Some(role), Some(own)) = (self.assigned, view.players.iter_mut().find(|p| p.robot == me.number)) {
+            own.role = Some(role);
+        }
+        let gate = Gate::of(&game);
+        self.track_play(gate, &game, now);
+        if view.anyone_near_ball() {
+            self.memory.last_near_ball = now;
+        }
+        let wanted = match self.assigned {
+            // 1. R-STR-4.
+            Some(role) if view.own().is_down() => role,
+            // 2. R-STR-8.
+            _ if self.goalkeeper_subtree && me.goal_keeper => RoleId::Goalkeeper,
+            // 3, 4.
+            _ => match gate.fixed_role() {
+                Some(role) => role,
+                None => self.play(&view, now, ctx),
+            },
+        };
+        if self.assigned != Some(wanted) {
+            ctx.roles().switch(role_for(wanted, &self.library));
+            self.assigned = Some(wanted);
+            self.memory.role_since = now;
+        }
+        if gate == Gate::Play && matches!(wanted, RoleId::Striker | RoleId::Wing | RoleId::Supporter) {
+            self.memory.returning = false;
+        }
+        self.last_game = Some((game.phase, game.penalised));
+    }
+
+    fn play(&self, view: &TeamView, now: crate::clock::Timestamp, ctx: &Ctx<Strategy>) -> RoleId {
+        let params = &ctx.params().strategy;
+        match self.tree {
+            Tree::StrikerTwoWings => striker_two_wings::decide(view, &self.memory, now, params),
+            Tree::StrikerWingSupporter => striker_wing_supporter::decide(view, &self.memory, now, params),
+            Tree::Naive => naive::decide(view),
+            Tree::Static => static_defence::decide(view),
+        }
+    }
+
+    /// Entering play from SET (or READY, INITIAL) is the kick-off: everybody starts afresh.
+    /// Entering it any other way — the penalty is over, or the strategy started during play —
+    /// the robot returns to a game in progress.
+    fn track_play(&mut self, gate: Gate, game: &GameState, now: crate::clock::Timestamp) {
+        let was_playing = self.last_game.is_some_and(|(phase, penalised)| Gate::of(&GameState {
+            phase,
+            penalised,
+            ..*game
+        }) == Gate::Play);
+        if gate == Gate::Play && !was_playing {
+            self.memory.returning = match self.last_game {
+                Some((_, true)) | None => true,
+                Some((_, false)) => false,
+            };
+            self.memory.last_near_ball = now;
+        }
+    }
+}
+
+impl Scenario<Strategy> for TeamStrategy {
+    fn id(&self) -> StrategyId {
+        let goalkeeper = self.goalkeeper_subtree;
+        match self.tree {
+            Tree::StrikerTwoWings => StrategyId::StrikerTwoWings { goalkeeper },
+            Tree::StrikerWingSupporter => StrategyId::StrikerWingSupporter { goalkeeper },
+            Tree::Naive => StrategyId::Naive,
+            Tree::Static => StrategyId::Static,
+        }
+    }
+
+    fn tick_period(&self) -> Option<Duration> {
+        Some(self.period)
+    }
+
+    fn react(&mut self, trigger: Trigger, ctx: &mut Ctx<Strategy>) -> Progress {
+        if trigger == Trigger::Started {
+            self.period = Duration::from_secs_f64(ctx.params().strategy_period_s);
+            self.assigned = ctx.ids().role;
+            self.memory = Memory { role_since: ctx.now(), last_near_ball: ctx.now(), returning: false };
+        }
+        self.evaluate(ctx);
+        Progress::Running
+    }
+}

@@ -1,0 +1,135 @@
+//! `csbp servo-emulator`: serves an emulated servo chain of a body profile on a serial line —
+//! a pseudo-terminal it creates (its path printed on stdout, one line) or a given device —
+//! until SIGINT / SIGTERM. The chain advances by wall-clock time (a tool, not a simulation).
+
+use std::io::Write;
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+use anyhow::Context;
+
+use crate::config::Generation;
+use crate::hw::bus::emulated::EmulatedChain;
+use crate::hw::bus::pty::Pty;
+use crate::hw::config::HardwareConfig;
+use crate::hw::servo::BodyProfile;
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Body profile: 2009 (21 servos) or 2008 (18 servos).
+    #[arg(long, default_value_t = 2009, value_parser = parse_generation_year)]
+    pub profile: u16,
+    /// A body profile file instead of the shipped one.
+    #[arg(long)]
+    pub body: Option<PathBuf>,
+    /// Serve on this serial device instead of a new pseudo-terminal.
+    #[arg(long)]
+    pub device: Option<String>,
+    /// Baud rate on a device (default: `hardware.baud_rate`).
+    #[arg(long)]
+    pub baud: Option<u32>,
+}
+
+fn parse_generation_year(text: &str) -> Result<u16, String> {
+    let year: u16 = text.parse().map_err(|_| format!("{text:?} is not a year (2008 or 2009)"))?;
+    Generation::try_from(year)?;
+    Ok(year)
+}
+
+static STOP: AtomicBool = AtomicBool::new(false);
+
+extern "C" fn on_signal(_signal: libc::c_int) {
+    STOP.store(true, Ordering::SeqCst);
+}
+
+fn install_signal_handlers() {
+    let handler = on_signal as extern "C" fn(libc::c_int) as libc::sighandler_t;
+    // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
+    unsafe {
+        libc::signal(libc::SIGINT, handler);
+        libc::signal(libc::SIGTERM, handler);
+    }
+}
+
+/// A line the emulator serves on.
+enum Line {
+    Pty(Pty),
+    Device(Box<dyn serialport::SerialPort>),
+}
+
+impl Line {
+    fn read_timeout(&mut self, buffer: &mut [u8], timeout: Duration) -> std::io::Result<usize> {
+        match self {
+            Line::Pty(pty) => pty.read_timeout(buffer, timeout),
+            Line::Device(port) => {
+                port.set_timeout(timeout).map_err(std::io::Error::from)?;
+                match port.read(buffer) {
+                    Err(e) if matches!(e.kind(), std::io::ErrorKind::TimedOut | std::io::ErrorKind::Interrupted) => Ok(0),
+                    other => other,
+                }
+            }
+        }
+    }
+
+    fn write_all(&mut self, bytes: &[u8]) -> std::io::Result<()> {
+        match self {
+            Line::Pty(pty) => pty.write_all(bytes),
+            Line::Device(port) => {
+                port.write_all(bytes)?;
+                port.flush()
+            }
+        }
+    }
+}
+
+pub fn run(args: Args) -> anyhow::Result<()> {
+    let generation = Generation::try_from(args.profile).map_err(anyhow::Error::msg)?;
+    let profile = match &args.body {
+        Some(path) => BodyProfile::load(path)?,
+        None => BodyProfile::shipped(generation)?,
+    };
+    let mut chain = EmulatedChain::from_profile(&profile);
+    let hardware: HardwareConfig = crate::config::default_layers()?.section("hardware")?;
+    let baud = args.baud.unwrap_or(hardware.baud_rate);
+    let mut line = match &args.device {
+        Some(path) => {
+            let port = serialport::new(path, baud)
+                .timeout(Duration::from_millis(10))
+                .open()
+                .with_context(|| format!("cannot open serial device {path} at {baud} bps"))?;
+            println!("{path}");
+            Line::Device(port)
+        }
+        None => {
+            let pty = Pty::open().context("cannot create a pseudo-terminal")?;
+            println!("{}", pty.path());
+            Line::Pty(pty)
+        }
+    };
+    std::io::stdout().flush()?;
+    install_signal_handlers();
+    tracing::info!(servos = profile.servo.len(), generation = args.profile, "servo emulator serving");
+    serve(&mut chain, &mut line)
+}
+
+fn serve(chain: &mut EmulatedChain, line: &mut Line) -> anyhow::Result<()> {
+    let mut buffer = [0u8; 512];
+    let mut replies = Vec::with_capacity(4096);
+    let mut last = Instant::now();
+    while !STOP.load(Ordering::SeqCst) {
+        let count = line.read_timeout(&mut buffer, Duration::from_millis(5)).context("reading the serial line")?;
+        let now = Instant::now();
+        chain.step(now - last);
+        last = now;
+        if count > 0 {
+            replies.clear();
+            chain.handle(buffer.get(..count).unwrap_or(&[]), &mut replies);
+            if !replies.is_empty() {
+                line.write_all(&replies).context("writing the serial line")?;
+            }
+        }
+    }
+    tracing::info!("servo emulator stopped");
+    Ok(())
+}

@@ -1,0 +1,109 @@
+//! How a robot's planning stack is attached to its simulated body: the world calls one
+//! [`RobotAttachment`] per robot with everything a real robot would receive — body events,
+//! camera frames, body sensors, GameController packets, team packets. Robots see nothing else
+//! of the world (ground truth stays in the simulator).
+
+use actix::Recipient;
+
+use crate::actors::robot::{Robot, WorldChange};
+use crate::hw::body::BodyEvent;
+use crate::net::transport::IncomingPacket;
+use crate::world::{BodySensors, Percepts, PerceptionWriter};
+
+/// What the world delivers to one robot.
+pub trait RobotAttachment {
+    /// An event of the robot's body (hardware layer → Motion level).
+    fn body_event(&mut self, event: BodyEvent);
+    /// A new camera frame.
+    fn camera_frame(&mut self, percepts: Percepts);
+    /// The body sensors, every body cycle.
+    fn body_sensors(&mut self, sensors: BodySensors);
+    /// A GameController data packet (the bytes a real field would broadcast on port 3838).
+    fn game_controller(&mut self, bytes: &[u8]);
+    /// A team packet from a teammate, through the simulated network.
+    fn team_packet(&mut self, packet: IncomingPacket);
+}
+
+/// The attachment of a full planning stack: the [`Robot`], its perception writer, the
+/// recipient of its team-communication actor and a GameController receiver (the network
+/// side's packet parser that writes the game state and tells the robot).
+pub struct StackAttachment {
+    pub robot: Robot,
+    pub perception: PerceptionWriter,
+    /// `planning.position_filter_old_weight` (R-BEH-11).
+    pub old_weight: f64,
+    pub team_inbox: Option<Recipient<IncomingPacket>>,
+    pub game_controller: Box<dyn FnMut(&[u8])>,
+}
+
+impl RobotAttachment for StackAttachment {
+    fn body_event(&mut self, event: BodyEvent) {
+        self.robot.body_event(event);
+    }
+
+    fn camera_frame(&mut self, percepts: Percepts) {
+        self.perception.frame(percepts, self.old_weight);
+        self.robot.world_changed(WorldChange::Percepts);
+    }
+
+    fn body_sensors(&mut self, sensors: BodySensors) {
+        self.perception.sensors(sensors);
+    }
+
+    fn game_controller(&mut self, bytes: &[u8]) {
+        (self.game_controller)(bytes);
+    }
+
+    fn team_packet(&mut self, packet: IncomingPacket) {
+        if let Some(inbox) = &self.team_inbox {
+            inbox.do_send(packet);
+        }
+    }
+}
+
+/// Records what a robot received (tests and the headless benchmark: bodies without planning).
+#[derive(Debug, Default, Clone)]
+pub struct Recorder {
+    pub body_events: Vec<BodyEvent>,
+    pub frames: Vec<Percepts>,
+    pub last_sensors: Option<BodySensors>,
+    pub game_controller_packets: Vec<Vec<u8>>,
+    pub team_packets: Vec<IncomingPacket>,
+    /// Keep only counts for frames and packets (long runs).
+    pub counts_only: bool,
+    pub frame_count: u64,
+    pub team_packet_count: u64,
+}
+
+/// A [`Recorder`] shared with the test that reads it.
+#[derive(Clone, Default)]
+pub struct SharedRecorder(pub std::rc::Rc<std::cell::RefCell<Recorder>>);
+
+impl RobotAttachment for SharedRecorder {
+    fn body_event(&mut self, event: BodyEvent) {
+        self.0.borrow_mut().body_events.push(event);
+    }
+    fn camera_frame(&mut self, percepts: Percepts) {
+        let mut r = self.0.borrow_mut();
+        r.frame_count += 1;
+        if !r.counts_only {
+            r.frames.push(percepts);
+        }
+    }
+    fn body_sensors(&mut self, sensors: BodySensors) {
+        self.0.borrow_mut().last_sensors = Some(sensors);
+    }
+    fn game_controller(&mut self, bytes: &[u8]) {
+        let mut r = self.0.borrow_mut();
+        if !r.counts_only {
+            r.game_controller_packets.push(bytes.to_vec());
+        }
+    }
+    fn team_packet(&mut self, packet: IncomingPacket) {
+        let mut r = self.0.borrow_mut();
+        r.team_packet_count += 1;
+        if !r.counts_only {
+            r.team_packets.push(packet);
+        }
+    }
+}

@@ -1,0 +1,442 @@
+//! The wire format of frames: compact little-endian binary, about 25 bytes per robot, instead
+//! of the whole world as JSON every tick. Scenario names are interned: a frame carries a name's
+//! text only the first time it appears, later frames its 16-bit index; a page that connects
+//! late first gets the whole name table. The page's decoder (`static/viewer.js`) mirrors
+//! [`FrameDecoder`].
+//!
+//! Frame message (kind 1): kind u8, version u8, time_ms u32, phase u8, flags u8 (1 first half,
+//! 2 ball on field), speed u8 (0 paused, 1 real time, 2 faster) + factor u16,
+//! seconds_remaining i16, ball x/y i16 mm; new names: count u8, each index u16, length u8,
+//! UTF-8; teams: count u8, each team u8, attacks u8 (0 yellow, 1 blue), score u8,
+//! strategy name u16, captain robot u8 (0 none), term u16; robots: count u8, each team u8,
+//! id u8, x/y i16 mm, heading i16 (1e-4 rad), flags u8 (1 fallen, 2 benched, 4 penalised,
+//! 8 stopped, 16 dead, 32 has ball belief), role/behavior/motion/strategy names u16, pan i16
+//! (1e-4 rad), fov u16 (1e-4 rad), range u16 mm, [belief x/y i16 mm]; packets: count u8, each
+//! team, from, to (0 = all) u8; alarms: count u8, each team u8, robot u8, text name u16.
+//! Name index 0 means "none". Name table message (kind 2): kind u8, count u16, then each name
+//! as index u16, length u8, UTF-8.
+
+use std::collections::BTreeMap;
+
+use super::command::SimSpeed;
+use super::frame::{Alarm, CameraView, Captain, Frame, PacketLine, RobotState};
+use super::labels;
+use crate::world::percepts::GoalColour;
+use crate::world::GamePhase;
+
+pub const KIND_FRAME: u8 = 1;
+pub const KIND_NAMES: u8 = 2;
+pub const VERSION: u8 = 1;
+
+/// Encodes frames, remembering which names the pages already know.
+#[derive(Debug, Default)]
+pub struct FrameEncoder {
+    index: BTreeMap<String, u16>,
+    names: Vec<String>,
+}
+
+impl FrameEncoder {
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// The whole name table (for a page that connects now).
+    pub fn name_table(&self) -> Vec<u8> {
+        let mut out = vec![KIND_NAMES];
+        put_u16(&mut out, self.names.len() as u16);
+        for (i, name) in self.names.iter().enumerate() {
+            put_name(&mut out, i as u16 + 1, name);
+        }
+        out
+    }
+
+    fn intern(&mut self, name: Option<String>, fresh: &mut Vec<(u16, String)>) -> u16 {
+        let Some(name) = name else { return 0 };
+        if let Some(&i) = self.index.get(&name) {
+            return i;
+        }
+        if self.names.len() >= usize::from(u16::MAX - 1) {
+            return 0;
+        }
+        self.names.push(name.clone());
+        let i = self.names.len() as u16;
+        self.index.insert(name.clone(), i);
+        fresh.push((i, name));
+        i
+    }
+
+    /// Encodes one frame.
+    pub fn encode(&mut self, frame: &Frame) -> Vec<u8> {
+        let mut fresh = Vec::new();
+        let mut body = Vec::with_capacity(32 + 26 * frame.robots.len());
+        let teams: Vec<&_> = frame.teams.iter().take(255).collect();
+        body.push(teams.len() as u8);
+        for team in teams {
+            body.extend([team.team, colour_code(team.attacks), team.score]);
+            let strategy = self.intern(team.strategy.map(labels::strategy), &mut fresh);
+            put_u16(&mut body, strategy);
+            let (robot, term) = team.captain.map_or((0, 0), |c| (c.robot, c.term.min(u32::from(u16::MAX)) as u16));
+            body.push(robot);
+            put_u16(&mut body, term);
+        }
+        let robots: Vec<&_> = frame.robots.iter().take(255).collect();
+        body.push(robots.len() as u8);
+        for robot in robots {
+            body.extend([robot.team, robot.id]);
+            put_i16(&mut body, millimetres(robot.pose.position.x));
+            put_i16(&mut body, millimetres(robot.pose.position.y));
+            put_i16(&mut body, angle_code(crate::world::geometry::normalize_angle(robot.pose.heading)));
+            let s = robot.state;
+            let flags = u8::from(s.fallen)
+                | u8::from(s.benched) << 1
+                | u8::from(s.penalised) << 2
+                | u8::from(s.stopped) << 3
+                | u8::from(s.dead) << 4
+                | u8::from(robot.ball_belief.is_some()) << 5;
+            body.push(flags);
+            let ids = robot.ids;
+            for name in [
+                ids.role.map(labels::role),
+                ids.behavior.map(labels::behavior),
+                ids.motion.map(labels::motion),
+                ids.strategy.map(labels::strategy),
+            ] {
+                let i = self.intern(name, &mut fresh);
+                put_u16(&mut body, i);
+            }
+            put_i16(&mut body, angle_code(crate::world::geometry::normalize_angle(robot.camera.pan)));
+            put_u16(&mut body, (robot.camera.fov.clamp(0.0, 6.5) * 1e4).round() as u16);
+            put_u16(&mut body, (robot.camera.range.clamp(0.0, 65.0) * 1e3).round() as u16);
+            if let Some(belief) = robot.ball_belief {
+                put_i16(&mut body, millimetres(belief.x));
+                put_i16(&mut body, millimetres(belief.y));
+            }
+        }
+        let packets: Vec<&_> = frame.packets.iter().take(255).collect();
+        body.push(packets.len() as u8);
+        for p in packets {
+            body.extend([p.team, p.from, p.to.unwrap_or(0)]);
+        }
+        let alarms: Vec<&_> = frame.alarms.iter().take(255).collect();
+        body.push(alarms.len() as u8);
+        for alarm in alarms {
+            body.extend([alarm.team, alarm.robot]);
+            let i = self.intern(Some(alarm.text.clone()), &mut fresh);
+            put_u16(&mut body, i);
+        }
+
+        let mut out = Vec::with_capacity(24 + body.len());
+        out.extend([KIND_FRAME, VERSION]);
+        put_u32(&mut out, frame.time_ms.min(u64::from(u32::MAX)) as u32);
+        out.push(phase_code(frame.phase));
+        out.push(u8::from(frame.first_half) | u8::from(frame.ball.is_some()) << 1);
+        let (speed, factor) = match frame.speed {
+            SimSpeed::Paused => (0, 0),
+            SimSpeed::RealTime => (1, 1),
+            SimSpeed::Faster(n) => (2, n),
+        };
+        out.push(speed);
+        put_u16(&mut out, factor);
+        put_i16(&mut out, frame.seconds_remaining.clamp(i32::from(i16::MIN), i32::from(i16::MAX)) as i16);
+        let ball = frame.ball.unwrap_or_default();
+        put_i16(&mut out, millimetres(ball.x));
+        put_i16(&mut out, millimetres(ball.y));
+        let fresh: Vec<_> = fresh.into_iter().take(255).collect();
+        out.push(fresh.len() as u8);
+        for (i, name) in &fresh {
+            put_name(&mut out, *i, name);
+        }
+        out.extend(body);
+        out
+    }
+}
+
+/// A frame as the page sees it: names instead of typed ids, positions in millimetre steps.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WireFrame {
+    pub time_ms: u64,
+    pub phase: GamePhase,
+    pub first_half: bool,
+    pub seconds_remaining: i32,
+    pub speed: SimSpeed,
+    pub ball: Option<(f64, f64)>,
+    pub teams: Vec<WireTeam>,
+    pub robots: Vec<WireRobot>,
+    pub packets: Vec<PacketLine>,
+    pub alarms: Vec<Alarm>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct WireTeam {
+    pub team: u8,
+    pub attacks: GoalColour,
+    pub score: u8,
+    pub strategy: Option<String>,
+    pub captain: Option<Captain>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct WireRobot {
+    pub team: u8,
+    pub id: u8,
+    pub x: f64,
+    pub y: f64,
+    pub heading: f64,
+    pub state: RobotState,
+    pub role: Option<String>,
+    pub behavior: Option<String>,
+    pub motion: Option<String>,
+    pub strategy: Option<String>,
+    pub camera: CameraView,
+    pub ball_belief: Option<(f64, f64)>,
+}
+
+/// What was wrong with a message: what was being read and at which byte.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("viewer frame: {what} at byte {at}")]
+pub struct FrameError {
+    pub what: String,
+    pub at: usize,
+}
+
+/// Decodes messages (the Rust twin of the page's decoder; used by tests and tools).
+#[derive(Debug, Default)]
+pub struct FrameDecoder {
+    names: BTreeMap<u16, String>,
+}
+
+impl FrameDecoder {
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Decodes one message: `Some(frame)` for a frame, `None` for a name table.
+    pub fn decode(&mut self, bytes: &[u8]) -> Result<Option<WireFrame>, FrameError> {
+        let mut r = Reader { bytes, at: 0 };
+        match r.u8("message kind")? {
+            KIND_NAMES => {
+                let count = r.u16("name count")?;
+                for _ in 0..count {
+                    self.read_name(&mut r)?;
+                }
+                r.end()?;
+                Ok(None)
+            }
+            KIND_FRAME => self.frame(&mut r).map(Some),
+            other => Err(FrameError { what: format!("unknown message kind {other}"), at: 0 }),
+        }
+    }
+
+    fn read_name(&mut self, r: &mut Reader) -> Result<(), FrameError> {
+        let index = r.u16("name index")?;
+        let len = r.u8("name length")?;
+        let at = r.at;
+        let text = std::str::from_utf8(r.take(usize::from(len), "name text")?)
+            .map_err(|_| FrameError { what: "name is not UTF-8".into(), at })?;
+        self.names.insert(index, text.to_string());
+        Ok(())
+    }
+
+    fn name(&self, r: &mut Reader, what: &str) -> Result<Option<String>, FrameError> {
+        let at = r.at;
+        match r.u16(what)? {
+            0 => Ok(None),
+            i => self
+                .names
+                .get(&i)
+                .cloned()
+                .map(Some)
+                .ok_or_else(|| FrameError { what: format!("{what}: unknown name index {i}"), at }),
+        }
+    }
+
+    fn frame(&mut self, r: &mut Reader) -> Result<WireFrame, FrameError> {
+        let version = r.u8("version")?;
+        if version != VERSION {
+            return Err(FrameError { what: format!("version {version}, expected {VERSION}"), at: 1 });
+        }
+        let time_ms = u64::from(r.u32("time")?);
+        let at = r.at;
+        let phase = phase_from(r.u8("phase")?).ok_or_else(|| FrameError { what: "bad phase".into(), at })?;
+        let flags = r.u8("flags")?;
+        let at = r.at;
+        let speed = match (r.u8("speed")?, r.u16("speed factor")?) {
+            (0, _) => SimSpeed::Paused,
+            (1, _) => SimSpeed::RealTime,
+            (2, n) => SimSpeed::Faster(n),
+            (other, _) => return Err(FrameError { what: format!("bad speed kind {other}"), at }),
+        };
+        let seconds_remaining = i32::from(r.i16("game clock")?);
+        let ball = (metres(r.i16("ball x")?), metres(r.i16("ball y")?));
+        for _ in 0..r.u8("new name count")? {
+            self.read_name(r)?;
+        }
+        let mut teams = Vec::new();
+        for _ in 0..r.u8("team count")? {
+            let (team, attacks, score) = (r.u8("team")?, r.u8("attacks")?, r.u8("score")?);
+            let strategy = self.name(r, "team strategy")?;
+            let (robot, term) = (r.u8("captain")?, r.u16("term")?);
+            let attacks = if attacks == 0 { GoalColour::Yellow } else { GoalColour::Blue };
+            let captain = (robot != 0).then_some(Captain { robot, term: u32::from(term) });
+            teams.push(WireTeam { team, attacks, score, strategy, captain });
+        }
+        let mut robots = Vec::new();
+        for _ in 0..r.u8("robot count")? {
+            let (team, id) = (r.u8("robot team")?, r.u8("robot id")?);
+            let (x, y) = (metres(r.i16("robot x")?), metres(r.i16("robot y")?));
+            let heading = f64::from(r.i16("heading")?) * 1e-4;
+            let f = r.u8("robot flags")?;
+            let state = RobotState {
+                fallen: f & 1 != 0,
+                benched: f & 2 != 0,
+                penalised: f & 4 != 0,
+                stopped: f & 8 != 0,
+                dead: f & 16 != 0,
+            };
+            let role = self.name(r, "role")?;
+            let behavior = self.name(r, "behavior")?;
+            let motion = self.name(r, "motion")?;
+            let strategy = self.name(r, "strategy")?;
+            let camera = CameraView {
+                pan: f64::from(r.i16("pan")?) * 1e-4,
+                fov: f64::from(r.u16("fov")?) * 1e-4,
+                range: f64::from(r.u16("range")?) * 1e-3,
+            };
+            let ball_belief =
+                if f & 32 != 0 { Some((metres(r.i16("belief x")?), metres(r.i16("belief y")?))) } else { None };
+            robots.push(WireRobot {
+                team,
+                id,
+                x,
+                y,
+                heading,
+                state,
+                role,
+                behavior,
+                motion,
+                strategy,
+                camera,
+                ball_belief,
+            });
+        }
+        let mut packets = Vec::new();
+        for _ in 0..r.u8("packet count")? {
+            let (team, from, to) = (r.u8("packet team")?, r.u8("packet from")?, r.u8("packet to")?);
+            packets.push(PacketLine { team, from, to: (to != 0).then_some(to) });
+        }
+        let mut alarms = Vec::new();
+        for _ in 0..r.u8("alarm count")? {
+            let (team, robot) = (r.u8("alarm team")?, r.u8("alarm robot")?);
+            let text = self.name(r, "alarm text")?.unwrap_or_default();
+            alarms.push(Alarm { team, robot, text });
+        }
+        r.end()?;
+        Ok(WireFrame {
+            time_ms,
+            phase,
+            first_half: flags & 1 != 0,
+            seconds_remaining,
+            speed,
+            ball: (flags & 2 != 0).then_some(ball),
+            teams,
+            robots,
+            packets,
+            alarms,
+        })
+    }
+}
+
+struct Reader<'a> {
+    bytes: &'a [u8],
+    at: usize,
+}
+
+impl Reader<'_> {
+    fn take(&mut self, n: usize, what: &str) -> Result<&[u8], FrameError> {
+        let slice = self
+            .bytes
+            .get(self.at..self.at + n)
+            .ok_or_else(|| FrameError { what: format!("truncated {what}"), at: self.at })?;
+        self.at += n;
+        Ok(slice)
+    }
+    fn u8(&mut self, what: &str) -> Result<u8, FrameError> {
+        Ok(self.take(1, what)?[0])
+    }
+    fn u16(&mut self, what: &str) -> Result<u16, FrameError> {
+        let b = self.take(2, what)?;
+        Ok(u16::from_le_bytes([b[0], b[1]]))
+    }
+    fn i16(&mut self, what: &str) -> Result<i16, FrameError> {
+        let b = self.take(2, what)?;
+        Ok(i16::from_le_bytes([b[0], b[1]]))
+    }
+    fn u32(&mut self, what: &str) -> Result<u32, FrameError> {
+        let b = self.take(4, what)?;
+        Ok(u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+    }
+    fn end(&self) -> Result<(), FrameError> {
+        if self.at == self.bytes.len() {
+            Ok(())
+        } else {
+            Err(FrameError { what: format!("{} bytes left over", self.bytes.len() - self.at), at: self.at })
+        }
+    }
+}
+
+fn put_u16(out: &mut Vec<u8>, v: u16) {
+    out.extend(v.to_le_bytes());
+}
+fn put_i16(out: &mut Vec<u8>, v: i16) {
+    out.extend(v.to_le_bytes());
+}
+fn put_u32(out: &mut Vec<u8>, v: u32) {
+    out.extend(v.to_le_bytes());
+}
+fn put_name(out: &mut Vec<u8>, index: u16, name: &str) {
+    // At most 255 bytes, cut at a character boundary.
+    let mut end = name.len().min(255);
+    while !name.is_char_boundary(end) {
+        end -= 1;
+    }
+    put_u16(out, index);
+    out.push(end as u8);
+    out.extend(&name.as_bytes()[..end]);
+}
+fn millimetres(metres: f64) -> i16 {
+    if metres.is_finite() {
+        (metres * 1e3).round().clamp(f64::from(i16::MIN), f64::from(i16::MAX)) as i16
+    } else {
+        0
+    }
+}
+fn metres(millimetres: i16) -> f64 {
+    f64::from(millimetres) * 1e-3
+}
+fn angle_code(radians: f64) -> i16 {
+    if radians.is_finite() {
+        (radians * 1e4).round().clamp(-31416.0, 31416.0) as i16
+    } else {
+        0
+    }
+}
+fn colour_code(colour: GoalColour) -> u8 {
+    match colour {
+        GoalColour::Yellow => 0,
+        GoalColour::Blue => 1,
+    }
+}
+fn phase_code(phase: GamePhase) -> u8 {
+    match phase {
+        GamePhase::Initial => 0,
+        GamePhase::Ready => 1,
+        GamePhase::Set => 2,
+        GamePhase::Playing => 3,
+        GamePhase::Finished => 4,
+    }
+}
+fn phase_from(code: u8) -> Option<GamePhase> {
+    [GamePhase::Initial, GamePhase::Ready, GamePhase::Set, GamePhase::Playing, GamePhase::Finished]
+        .get(usize::from(code))
+        .copied()
+}

@@ -1,0 +1,48 @@
+//! Short names of scenario ids, as the page, the replay and the report show them.
+
+use crate::actors::paths::identification::{BehaviorId, MotionId, RoleId, StrategyId};
+
+pub fn role(id: RoleId) -> String {
+    format!("{id:?}")
+}
+
+pub fn behavior(id: BehaviorId) -> String {
+    format!("{id:?}")
+}
+
+pub fn motion(id: MotionId) -> String {
+    match id {
+        MotionId::PlayStatic(m) => format!("Play({m:?})"),
+        MotionId::DynamicKick(side) => format!("DynamicKick{side:?}"),
+        MotionId::OrthoDribble(side) => format!("OrthoDribble{side:?}"),
+        other => format!("{other:?}"),
+    }
+}
+
+pub fn strategy(id: StrategyId) -> String {
+    match id {
+        StrategyId::Stopped => "Stopped".into(),
+        StrategyId::StrikerTwoWings { goalkeeper } => format!("StrikerTwoWings{}", keeper(goalkeeper)),
+        StrategyId::StrikerWingSupporter { goalkeeper } => format!("StrikerWingSupporter{}", keeper(goalkeeper)),
+        StrategyId::Naive => "Naive".into(),
+        StrategyId::Static => "Static".into(),
+    }
+}
+
+fn keeper(goalkeeper: bool) -> &'static str {
+    if goalkeeper {
+        "+Keeper"
+    } else {
+        ""
+    }
+}
+
+/// The strategies the operator can switch a team to, in the order the page lists them.
+pub const STRATEGY_CHOICES: [StrategyId; 6] = [
+    StrategyId::StrikerTwoWings { goalkeeper: false },
+    StrategyId::StrikerTwoWings { goalkeeper: true },
+    StrategyId::StrikerWingSupporter { goalkeeper: false },
+    StrategyId::StrikerWingSupporter { goalkeeper: true },
+    StrategyId::Naive,
+    StrategyId::Static,
+];

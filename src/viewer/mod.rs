@@ -1,0 +1,23 @@
+//! The live viewer: a web page (served by the binary, no build step, no CDN) that draws the
+//! match from compact binary frames over a WebSocket and sends operator commands back.
+//!
+//! * [`frame`]: what the simulation hands the viewer ([`Frame`]);
+//! * [`encoding`]: the binary wire format of frames;
+//! * [`command`]: what the page sends back ([`ViewerCommand`], [`SimSpeed`]);
+//! * [`server`]: [`serve`] → [`ViewerHandle`] (actix-web on its own thread, real time);
+//! * [`pace`]: virtual time to run per real time under the speed control;
+//! * [`demo`]: a small kinematic match that feeds the viewer without the simulator.
+pub mod command;
+pub mod demo;
+pub mod encoding;
+pub mod frame;
+pub mod hello;
+pub mod labels;
+pub mod pace;
+pub mod server;
+
+pub use command::{SimSpeed, ViewerCommand};
+pub use frame::Frame;
+pub use hello::Hello;
+pub use pace::Pacer;
+pub use server::{serve, ViewerHandle};

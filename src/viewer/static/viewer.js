@@ -1,0 +1,392 @@
+// csbp viewer page: decodes the binary frames of src/viewer/encoding.rs, draws the field,
+// sends operator commands (src/viewer/command.rs) as JSON text. No build step, no libraries.
+"use strict";
+
+const viewer = {
+  hello: null,
+  names: new Map(),
+  frame: null,
+  framesReceived: 0,
+  bytesReceived: 0,
+  packets: [],      // {team, from, to, until}
+  alarms: [],       // {team, robot, text, time_ms}
+  errors: [],
+  socket: null,
+  draggingTimeline: false,
+};
+window.csbpViewer = viewer;
+
+const PHASES = ["INITIAL", "READY", "SET", "PLAYING", "FINISHED"];
+const PACKET_LINE_MS = 350;
+
+// ---- decoding ------------------------------------------------------------------------------
+function Reader(buffer) {
+  this.view = new DataView(buffer);
+  this.at = 0;
+}
+Reader.prototype.u8 = function () { const v = this.view.getUint8(this.at); this.at += 1; return v; };
+Reader.prototype.u16 = function () { const v = this.view.getUint16(this.at, true); this.at += 2; return v; };
+Reader.prototype.i16 = function () { const v = this.view.getInt16(this.at, true); this.at += 2; return v; };
+Reader.prototype.u32 = function () { const v = this.view.getUint32(this.at, true); this.at += 4; return v; };
+Reader.prototype.text = function (n) {
+  const bytes = new Uint8Array(this.view.buffer, this.at, n);
+  this.at += n;
+  return new TextDecoder().decode(bytes);
+};
+
+function readName(r) {
+  const index = r.u16();
+  const len = r.u8();
+  viewer.names.set(index, r.text(len));
+}
+function name(r) {
+  const i = r.u16();
+  return i === 0 ? null : (viewer.names.get(i) || "?" + i);
+}
+
+function decode(buffer) {
+  const r = new Reader(buffer);
+  const kind = r.u8();
+  if (kind === 2) {
+    const count = r.u16();
+    for (let i = 0; i < count; i++) readName(r);
+    return null;
+  }
+  if (kind !== 1) throw new Error("unknown message kind " + kind);
+  const version = r.u8();
+  if (version !== 1) throw new Error("frame version " + version);
+  const f = { time_ms: r.u32(), phase: PHASES[r.u8()] || "?" };
+  const flags = r.u8();
+  f.first_half = (flags & 1) !== 0;
+  const speedKind = r.u8(), factor = r.u16();
+  f.speed = speedKind === 0 ? "paused" : speedKind === 1 ? "real time" : "×" + factor;
+  f.seconds_remaining = r.i16();
+  const bx = r.i16() / 1000, by = r.i16() / 1000;
+  f.ball = (flags & 2) ? { x: bx, y: by } : null;
+  const fresh = r.u8();
+  for (let i = 0; i < fresh; i++) readName(r);
+  f.teams = [];
+  for (let n = r.u8(), i = 0; i < n; i++) {
+    const t = { team: r.u8(), attacks: r.u8() === 0 ? "yellow" : "blue", score: r.u8(), strategy: name(r) };
+    const captain = r.u8(), term = r.u16();
+    t.captain = captain ? { robot: captain, term: term } : null;
+    f.teams.push(t);
+  }
+  f.robots = [];
+  for (let n = r.u8(), i = 0; i < n; i++) {
+    const o = { team: r.u8(), id: r.u8(), x: r.i16() / 1000, y: r.i16() / 1000, heading: r.i16() / 1e4 };
+    const s = r.u8();
+    o.fallen = !!(s & 1); o.benched = !!(s & 2); o.penalised = !!(s & 4); o.stopped = !!(s & 8); o.dead = !!(s & 16);
+    o.role = name(r); o.behavior = name(r); o.motion = name(r); o.strategy = name(r);
+    o.pan = r.i16() / 1e4; o.fov = r.u16() / 1e4; o.range = r.u16() / 1000;
+    o.belief = (s & 32) ? { x: r.i16() / 1000, y: r.i16() / 1000 } : null;
+    f.robots.push(o);
+  }
+  f.packets = [];
+  for (let n = r.u8(), i = 0; i < n; i++) {
+    const p = { team: r.u8(), from: r.u8(), to: r.u8() };
+    f.packets.push(p);
+  }
+  f.alarms = [];
+  for (let n = r.u8(), i = 0; i < n; i++) {
+    f.alarms.push({ team: r.u8(), robot: r.u8(), text: name(r) || "" });
+  }
+  if (r.at !== buffer.byteLength) throw new Error((buffer.byteLength - r.at) + " bytes left over");
+  return f;
+}
+
+// ---- connection ----------------------------------------------------------------------------
+function send(command) {
+  if (viewer.socket && viewer.socket.readyState === WebSocket.OPEN) {
+    viewer.socket.send(JSON.stringify(command));
+  }
+}
+
+function connect() {
+  const socket = new WebSocket((location.protocol === "https:" ? "wss://" : "ws://") + location.host + "/ws");
+  socket.binaryType = "arraybuffer";
+  viewer.socket = socket;
+  socket.onopen = () => setConnection("live", true);
+  socket.onclose = () => { setConnection("disconnected — retrying", false); setTimeout(connect, 1000); };
+  socket.onmessage = (event) => {
+    if (typeof event.data === "string") return onText(event.data);
+    try {
+      const f = decode(event.data);
+      if (f) onFrame(f, event.data.byteLength);
+    } catch (e) {
+      viewer.errors.push(String(e));
+      status("bad frame: " + e);
+    }
+  };
+}
+
+function setConnection(text, good) {
+  const el = document.getElementById("connection");
+  el.textContent = text;
+  el.className = good ? "good" : "bad";
+}
+
+function status(text) {
+  document.getElementById("status").textContent = text;
+}
+
+function onText(text) {
+  let message;
+  try { message = JSON.parse(text); } catch (e) { return status("bad message: " + text); }
+  if (message.type === "hello") {
+    viewer.hello = message;
+    buildTeams();
+    buildTimeline();
+  } else if (message.type === "error") {
+    viewer.errors.push(message.message);
+    status("server: " + message.message);
+  }
+}
+
+function onFrame(f, size) {
+  viewer.framesReceived += 1;
+  viewer.bytesReceived += size;
+  if (viewer.frame && f.time_ms < viewer.frame.time_ms) {
+    // A jump back (replay seek): forget what belonged to the later time.
+    viewer.packets = [];
+    viewer.alarms = viewer.alarms.filter((a) => a.time_ms <= f.time_ms);
+  }
+  viewer.frame = f;
+  for (const p of f.packets) viewer.packets.push({ team: p.team, from: p.from, to: p.to, until: f.time_ms + PACKET_LINE_MS });
+  viewer.packets = viewer.packets.filter((p) => p.until >= f.time_ms && p.until - PACKET_LINE_MS <= f.time_ms);
+  for (const a of f.alarms) viewer.alarms.push({ team: a.team, robot: a.robot, text: a.text, time_ms: f.time_ms });
+  if (viewer.alarms.length > 20) viewer.alarms.splice(0, viewer.alarms.length - 20);
+  updatePanels(f);
+}
+
+// ---- panels --------------------------------------------------------------------------------
+function teamInfo(team) {
+  const list = (viewer.hello && viewer.hello.teams) || [];
+  return list.find((t) => t.team === team) || { team: team, name: "team " + team, colour: "#9e9e9e" };
+}
+
+function buildTeams() {
+  const box = document.getElementById("teams");
+  box.innerHTML = "";
+  for (const t of viewer.hello.teams) {
+    const div = document.createElement("div");
+    div.className = "team";
+    div.id = "team-" + t.team;
+    div.style.borderColor = t.colour;
+    const options = viewer.hello.strategies
+      .map((s, i) => `<option value="${i}">${s.label}</option>`).join("");
+    div.innerHTML =
+      `<h2 style="color:${t.colour}">${t.name} <span class="strategy" id="strategy-${t.team}"></span>` +
+      ` <span class="captain" id="captain-${t.team}"></span></h2>` +
+      `<div class="controls" ${viewer.hello.mode === "replay" ? "hidden" : ""}>` +
+      `<select id="strategy-select-${t.team}">${options}</select> ` +
+      `<button id="switch-${t.team}">switch strategy</button></div>` +
+      `<table id="robots-${t.team}"></table>`;
+    box.appendChild(div);
+    document.getElementById("switch-" + t.team).onclick = () => {
+      const select = document.getElementById("strategy-select-" + t.team);
+      const choice = viewer.hello.strategies[Number(select.value)];
+      if (choice) send({ SwitchStrategy: { team: t.team, strategy: choice.value } });
+    };
+  }
+  for (const button of document.querySelectorAll("#speedbar button[data-speed]")) {
+    button.onclick = () => send({ SetSpeed: JSON.parse(button.dataset.speed) });
+  }
+  document.getElementById("speed-step").onclick = () => send("Step");
+}
+
+function robotButtons(r) {
+  if (viewer.hello && viewer.hello.mode === "replay") return "";
+  const b = (label, command) =>
+    `<button data-command='${JSON.stringify(command)}' id="${label}-${r.team}-${r.id}">${label}</button>`;
+  const who = { team: r.team, robot: r.id };
+  return (r.stopped ? b("start", { StartRobot: who }) : b("stop", { StopRobot: who })) +
+    (r.dead ? b("revive", { ReviveRobot: who }) : b("kill", { KillRobot: who })) +
+    b("push", { PushRobot: { team: r.team, robot: r.id, direction: r.heading + Math.PI, speed: 1.2 } });
+}
+
+function updatePanels(f) {
+  const [a, b] = f.teams;
+  document.getElementById("score").textContent =
+    a && b ? `${teamInfo(a.team).name} ${a.score} : ${b.score} ${teamInfo(b.team).name}` : "–";
+  const s = Math.max(0, f.seconds_remaining);
+  document.getElementById("clock").textContent =
+    `${f.first_half ? "1st" : "2nd"} half ${Math.floor(s / 60)}:${String(s % 60).padStart(2, "0")}` +
+    ` · t=${(f.time_ms / 1000).toFixed(1)} s`;
+  document.getElementById("phase").textContent = f.phase;
+  document.getElementById("speed").textContent = f.speed;
+  document.getElementById("framecount").textContent = `${viewer.framesReceived} frames`;
+  for (const t of f.teams) {
+    const strategy = document.getElementById("strategy-" + t.team);
+    if (!strategy) continue;
+    strategy.textContent = "· " + (t.strategy || "no strategy");
+    document.getElementById("captain-" + t.team).textContent =
+      t.captain ? `· captain ${t.captain.robot} (term ${t.captain.term})` : "";
+    const rows = f.robots.filter((r) => r.team === t.team).map((r) => {
+      const state = [r.dead ? "DEAD" : "", r.benched ? "BENCHED" : "", r.fallen ? "fallen" : "",
+        r.penalised ? "penalised" : "", r.stopped ? "stopped" : ""].filter((x) => x).join(" ") || "ok";
+      const cls = (r.benched ? "robot-benched " : "") + (r.fallen ? "robot-fallen" : "");
+      return `<tr class="${cls}" id="robot-${r.team}-${r.id}"><td>#${r.id}</td>` +
+        `<td class="ids">${r.role || "–"} / ${r.behavior || "–"} / ${r.motion || "–"}</td>` +
+        `<td class="state">${state}</td><td>${robotButtons(r)}</td></tr>`;
+    });
+    const table = document.getElementById("robots-" + t.team);
+    const html = rows.join("");
+    if (table.dataset.html !== html) {
+      table.innerHTML = html;
+      table.dataset.html = html;
+      for (const button of table.querySelectorAll("button[data-command]")) {
+        button.onclick = () => send(JSON.parse(button.dataset.command));
+      }
+    }
+  }
+  updateAlarms(f);
+  if (viewer.hello && viewer.hello.mode === "replay" && !viewer.draggingTimeline) {
+    document.getElementById("timeline").value = f.time_ms;
+    document.getElementById("timelabel").textContent = (f.time_ms / 1000).toFixed(1) + " s";
+  }
+}
+
+function updateAlarms(f) {
+  const lines = [];
+  for (const r of f.robots) {
+    if (r.benched) lines.push(`BENCHED: ${teamInfo(r.team).name} robot ${r.id}`);
+  }
+  for (const a of viewer.alarms.slice(-5)) {
+    lines.push(`ALARM ${(a.time_ms / 1000).toFixed(1)} s — ${teamInfo(a.team).name} robot ${a.robot}: ${a.text}`);
+  }
+  const box = document.getElementById("alarms");
+  const html = lines.map((l) => `<div>${l.replace(/</g, "&lt;")}</div>`).join("");
+  if (box.dataset.html !== html) {
+    box.innerHTML = html;
+    box.dataset.html = html;
+  }
+  box.hidden = lines.length === 0;
+}
+
+function buildTimeline() {
+  const t = viewer.hello.timeline;
+  const box = document.getElementById("timelinebox");
+  box.hidden = !t;
+  if (!t) return;
+  const input = document.getElementById("timeline");
+  input.min = t.start_ms;
+  input.max = t.end_ms;
+  input.oninput = () => { viewer.draggingTimeline = true; send({ Seek: { time_ms: Number(input.value) } }); };
+  input.onchange = () => { viewer.draggingTimeline = false; send({ Seek: { time_ms: Number(input.value) } }); };
+  const marks = document.getElementById("marks");
+  marks.innerHTML = "";
+  const span = Math.max(1, t.end_ms - t.start_ms);
+  for (const m of t.marks) {
+    const tick = document.createElement("span");
+    tick.style.left = (100 * (m.time_ms - t.start_ms) / span) + "%";
+    tick.title = `${(m.time_ms / 1000).toFixed(1)} s ${m.label}`;
+    if (m.label.startsWith("goal")) tick.className = "goal";
+    tick.onclick = () => send({ Seek: { time_ms: m.time_ms } });
+    marks.appendChild(tick);
+  }
+}
+
+// ---- drawing -------------------------------------------------------------------------------
+function draw() {
+  requestAnimationFrame(draw);
+  const canvas = document.getElementById("field");
+  const g = canvas.getContext("2d");
+  const hello = viewer.hello;
+  if (!hello) return;
+  const fd = hello.field;
+  const margin = fd.border + fd.goal_depth * 0.5;
+  const scale = Math.min(canvas.width / (fd.length + 2 * margin), canvas.height / (fd.width + 2 * margin));
+  const X = (x) => canvas.width / 2 + x * scale;
+  const Y = (y) => canvas.height / 2 - y * scale;
+  g.fillStyle = "#2e7d32";
+  g.fillRect(0, 0, canvas.width, canvas.height);
+  drawField(g, fd, X, Y, scale);
+  const f = viewer.frame;
+  if (!f) return;
+  const byKey = new Map(f.robots.map((r) => [r.team + "/" + r.id, r]));
+  // Team packets: short-lived lines from sender to receiver(s).
+  g.lineWidth = 1.5;
+  for (const p of viewer.packets) {
+    const from = byKey.get(p.team + "/" + p.from);
+    if (!from) continue;
+    const targets = p.to ? [byKey.get(p.team + "/" + p.to)] : f.robots.filter((r) => r.team === p.team && r.id !== p.from);
+    g.strokeStyle = teamInfo(p.team).colour + "99";
+    for (const to of targets) {
+      if (!to) continue;
+      g.beginPath(); g.moveTo(X(from.x), Y(from.y)); g.lineTo(X(to.x), Y(to.y)); g.stroke();
+    }
+  }
+  const showFov = document.getElementById("show-fov").checked;
+  const showBeliefs = document.getElementById("show-beliefs").checked;
+  for (const r of f.robots) {
+    const colour = teamInfo(r.team).colour;
+    if (showFov && !r.dead && r.fov > 0) {
+      const dir = r.heading + r.pan;
+      g.fillStyle = "rgba(255,255,255,0.10)";
+      g.beginPath();
+      g.moveTo(X(r.x), Y(r.y));
+      g.arc(X(r.x), Y(r.y), r.range * scale, -(dir + r.fov / 2), -(dir - r.fov / 2));
+      g.closePath();
+      g.fill();
+    }
+    if (showBeliefs && r.belief) {
+      g.strokeStyle = colour; g.lineWidth = 1; g.setLineDash([3, 3]);
+      g.beginPath(); g.moveTo(X(r.x), Y(r.y)); g.lineTo(X(r.belief.x), Y(r.belief.y)); g.stroke();
+      g.setLineDash([]);
+      g.beginPath(); g.arc(X(r.belief.x), Y(r.belief.y), fd.ball_radius * scale, 0, 2 * Math.PI); g.stroke();
+    }
+    const radius = fd.robot_radius * scale;
+    g.fillStyle = r.dead ? "#212121" : r.fallen ? "#757575" : colour;
+    g.beginPath(); g.arc(X(r.x), Y(r.y), radius, 0, 2 * Math.PI); g.fill();
+    g.lineWidth = 2; g.strokeStyle = r.benched ? "#ff1744" : "#000";
+    if (r.benched) g.setLineDash([4, 3]);
+    g.stroke(); g.setLineDash([]);
+    g.strokeStyle = "#fff"; g.lineWidth = 2;
+    g.beginPath(); g.moveTo(X(r.x), Y(r.y));
+    g.lineTo(X(r.x + Math.cos(r.heading) * fd.robot_radius * 1.6), Y(r.y + Math.sin(r.heading) * fd.robot_radius * 1.6));
+    g.stroke();
+    if (r.fallen) {
+      g.strokeStyle = "#ffb74d"; g.lineWidth = 3;
+      g.beginPath();
+      g.moveTo(X(r.x) - radius, Y(r.y) - radius); g.lineTo(X(r.x) + radius, Y(r.y) + radius);
+      g.moveTo(X(r.x) + radius, Y(r.y) - radius); g.lineTo(X(r.x) - radius, Y(r.y) + radius);
+      g.stroke();
+    }
+    const team = f.teams.find((t) => t.team === r.team);
+    const captain = team && team.captain && team.captain.robot === r.id;
+    g.fillStyle = "#fff"; g.font = "bold 12px sans-serif"; g.textAlign = "center";
+    g.fillText((captain ? "C" : "") + r.id, X(r.x), Y(r.y) + 4);
+    g.font = "10px sans-serif";
+    g.fillText(r.role || "", X(r.x), Y(r.y) + radius + 11);
+    g.fillStyle = "#e0e0e0";
+    g.fillText((r.behavior || "") + " · " + (r.motion || ""), X(r.x), Y(r.y) + radius + 22);
+  }
+  if (f.ball) {
+    g.fillStyle = "#ff9800"; g.strokeStyle = "#000"; g.lineWidth = 1;
+    g.beginPath(); g.arc(X(f.ball.x), Y(f.ball.y), Math.max(3, fd.ball_radius * scale), 0, 2 * Math.PI);
+    g.fill(); g.stroke();
+  }
+}
+
+function drawField(g, fd, X, Y, scale) {
+  const hl = fd.length / 2, hw = fd.width / 2;
+  g.strokeStyle = "#fff"; g.lineWidth = 2;
+  g.strokeRect(X(-hl), Y(hw), fd.length * scale, fd.width * scale);
+  g.beginPath(); g.moveTo(X(0), Y(hw)); g.lineTo(X(0), Y(-hw)); g.stroke();
+  g.beginPath(); g.arc(X(0), Y(0), fd.centre_circle_diameter / 2 * scale, 0, 2 * Math.PI); g.stroke();
+  for (const sign of [1, -1]) {
+    const inner = sign * (hl - fd.penalty_area_depth), w = fd.penalty_area_width / 2;
+    g.beginPath();
+    g.moveTo(X(sign * hl), Y(w)); g.lineTo(X(inner), Y(w)); g.lineTo(X(inner), Y(-w)); g.lineTo(X(sign * hl), Y(-w));
+    g.stroke();
+    const mark = sign * (hl - fd.penalty_mark_distance);
+    g.fillStyle = "#fff"; g.fillRect(X(mark) - 2, Y(0) - 2, 4, 4);
+    g.fillStyle = sign > 0 ? "#fdd835" : "#1e88e5";
+    const gx = sign > 0 ? X(hl) : X(-hl - fd.goal_depth);
+    g.fillRect(gx, Y(fd.goal_width / 2), fd.goal_depth * scale, fd.goal_width * scale);
+  }
+}
+
+connect();
+requestAnimationFrame(draw);

@@ -1,0 +1,147 @@
+//! End to end in a real browser: headless Debian Chromium (through chromedriver) against the
+//! live viewer on localhost. Installs chromium and chromium-driver when missing
+//! (scripts/install-browser.sh). Screenshots are kept under target/artifacts/.
+
+mod browser;
+
+use std::io::{BufRead, BufReader};
+use std::path::PathBuf;
+use std::process::{Child, Command, Stdio};
+use std::time::Duration;
+
+use anyhow::{anyhow, Context};
+use browser::http::request;
+use browser::png::png_size;
+use browser::webdriver::{wait_until, Browser};
+use serde_json::Value;
+
+/// The program serving the viewer, and its arguments. When `csbp sim --viewer` exists this
+/// becomes `["sim", "--viewer", "--port", "0"]`; it must print `viewer: <url>` on stdout.
+const VIEWER_COMMAND: [&str; 3] = ["viewer-demo", "--port", "0"];
+
+struct Served {
+    child: Child,
+    port: u16,
+}
+
+impl Drop for Served {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+fn start_viewer() -> anyhow::Result<Served> {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_csbp"))
+        .args(VIEWER_COMMAND)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .context("start csbp")?;
+    let stdout = child.stdout.take().ok_or_else(|| anyhow!("no stdout"))?;
+    let mut served = Served { child, port: 0 };
+    for line in BufReader::new(stdout).lines() {
+        let line = line?;
+        if let Some(url) = line.strip_prefix("viewer: ") {
+            let port = url.trim_end_matches('/').rsplit(':').next().and_then(|p| p.parse().ok());
+            served.port = port.ok_or_else(|| anyhow!("bad viewer url {url}"))?;
+            return Ok(served);
+        }
+    }
+    Err(anyhow!("csbp ended without printing the viewer url"))
+}
+
+fn install_browser() -> anyhow::Result<()> {
+    let script = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("scripts/install-browser.sh");
+    let status = Command::new("bash").arg(script).status().context("run scripts/install-browser.sh")?;
+    anyhow::ensure!(status.success(), "scripts/install-browser.sh failed: {status}");
+    Ok(())
+}
+
+/// The frame the simulation last reported, from the viewer's JSON endpoint.
+fn reported_frame(port: u16) -> anyhow::Result<Value> {
+    let (status, body) = request("GET", port, "/api/frame", None)?;
+    anyhow::ensure!(status == 200, "/api/frame: HTTP {status}: {body}");
+    Ok(serde_json::from_str(&body)?)
+}
+
+fn team_strategy(frame: &Value, team: u64) -> Value {
+    frame["teams"]
+        .as_array()
+        .and_then(|t| t.iter().find(|t| t["team"] == team))
+        .map_or(Value::Null, |t| t["strategy"].clone())
+}
+
+fn positions(browser: &Browser) -> anyhow::Result<Vec<(f64, f64)>> {
+    let value = browser.eval("return window.csbpViewer.frame.robots.map(r => [r.x, r.y]);")?;
+    let list = value.as_array().ok_or_else(|| anyhow!("robots: {value}"))?;
+    Ok(list.iter().map(|p| (p[0].as_f64().unwrap_or(f64::NAN), p[1].as_f64().unwrap_or(f64::NAN))).collect())
+}
+
+#[test]
+fn the_page_streams_frames_and_switches_strategy() -> anyhow::Result<()> {
+    install_browser()?;
+    let artifacts = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/artifacts");
+    std::fs::create_dir_all(&artifacts)?;
+    let profile = std::env::temp_dir().join(format!("csbp-viewer-profile-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&profile);
+    std::fs::create_dir_all(&profile)?;
+
+    let served = start_viewer()?;
+    let browser = Browser::start(&profile, 1400, 900)?;
+    browser.goto(&format!("http://127.0.0.1:{}/", served.port))?;
+
+    // The page loads and the WebSocket streams frames.
+    assert_eq!(browser.eval("return document.title;")?, "csbp viewer");
+    wait_until(Duration::from_secs(10), || {
+        Ok(browser.eval("return window.csbpViewer.framesReceived;")?.as_u64().unwrap_or(0) >= 15)
+    })
+    .context("the page received no frames")?;
+    let errors = browser.eval("return window.csbpViewer.errors;")?;
+    assert_eq!(errors, Value::Array(vec![]), "decoding errors on the page");
+    assert_eq!(browser.eval("return window.csbpViewer.frame.robots.length;")?, 6);
+
+    // Robot positions change between two screenshots.
+    let first = browser.screenshot()?;
+    let before = positions(&browser)?;
+    std::thread::sleep(Duration::from_millis(1200));
+    let second = browser.screenshot()?;
+    let after = positions(&browser)?;
+    std::fs::write(artifacts.join("viewer_browser_1.png"), &first)?;
+    std::fs::write(artifacts.join("viewer_browser_2.png"), &second)?;
+    assert_eq!(png_size(&first), Some((1400, 900)), "screenshot is a PNG of the window");
+    assert_ne!(first, second, "the two screenshots are the same picture");
+    let moved = before.iter().zip(&after).map(|(a, b)| (a.0 - b.0).hypot(a.1 - b.1)).fold(0.0, f64::max);
+    assert!(moved > 0.05, "no robot moved more than 5 cm between the screenshots ({moved} m)");
+
+    // Pressing the strategy-switch control changes the strategy the simulation reports.
+    let was = team_strategy(&reported_frame(served.port)?, 1);
+    assert_eq!(was, serde_json::json!({"StrikerTwoWings": {"goalkeeper": false}}));
+    let naive = browser.eval("return window.csbpViewer.hello.strategies.findIndex(s => s.value === 'Naive');")?;
+    browser.click(&format!("#strategy-select-1 option[value=\"{}\"]", naive.as_i64().unwrap_or(-1)))?;
+    browser.click("#switch-1")?;
+    wait_until(Duration::from_secs(5), || Ok(team_strategy(&reported_frame(served.port)?, 1) == "Naive"))
+        .context("the simulation never reported the new strategy")?;
+    let frame = reported_frame(served.port)?;
+    let roles: Vec<&Value> = frame["robots"]
+        .as_array()
+        .map_or(vec![], |r| r.iter().filter(|r| r["team"] == 1).map(|r| &r["ids"]["role"]).collect());
+    assert!(roles.iter().all(|r| *r == "Chaser"), "team 1 roles after the switch: {roles:?}");
+    assert_eq!(
+        team_strategy(&frame, 2),
+        serde_json::json!({"StrikerWingSupporter": {"goalkeeper": true}}),
+        "team 2 untouched"
+    );
+    wait_until(Duration::from_secs(5), || {
+        Ok(browser
+            .eval("return document.getElementById('strategy-1').textContent;")?
+            .as_str()
+            .unwrap_or("")
+            .contains("Naive"))
+    })
+    .context("the page does not show the new strategy")?;
+    std::fs::write(artifacts.join("viewer_browser_switched.png"), browser.screenshot()?)?;
+    drop(browser);
+    let _ = std::fs::remove_dir_all(&profile);
+    Ok(())
+}
