@@ -101,7 +101,12 @@ fn find_ball_centres_a_ball_that_appears_during_the_scan_and_succeeds() {
 
 /// A scripted body for StandUp: answers the idle motion, the arm test (with the given results
 /// one after another) and the stand-up motions (standing only after the right one).
-async fn stand_up_with(robot: &TestRobot, arm_results: &[ArmTest], right_motion: StaticMotion, fail_first_stand_up: bool) {
+async fn stand_up_with(
+    robot: &TestRobot,
+    arm_results: &[ArmTest],
+    right_motion: StaticMotion,
+    fail_first_stand_up: bool,
+) {
     let mut seen = 0;
     let mut tests = 0;
     let mut stand_ups = 0;
@@ -178,7 +183,8 @@ fn stand_up_repeats_an_inconclusive_arm_test_then_plays_the_supine_motion() {
         let one = ArmTest { left_reached: true, right_reached: false };
         let both = ArmTest { left_reached: true, right_reached: true };
         stand_up_with(&robot, &[one, one, both], StaticMotion::StandUpFromSupine, false).await;
-        let raises = robot.body_commands().iter().filter(|c| **c == BodyCommand::PlayStatic(StaticMotion::RaiseArms)).count();
+        let raises =
+            robot.body_commands().iter().filter(|c| **c == BodyCommand::PlayStatic(StaticMotion::RaiseArms)).count();
         assert_eq!(raises, 3, "the test repeats until both arms agree");
         assert_eq!(stand_up_motions(&robot), vec![StaticMotion::StandUpFromSupine]);
         assert_eq!(behavior_reports(&robot), vec![Report::new(Status::Success)]);

@@ -131,3 +131,18 @@ fn a_rule_between_keys_is_checked() {
     assert!(matches!(error, ConfigError::Invalid { .. }), "{text}");
     assert_names(&text, &dir.join("team.toml"), "team.robots");
 }
+
+#[test]
+fn every_shipped_team_configuration_loads() {
+    let configs = Path::new(env!("CARGO_MANIFEST_DIR")).join("configs");
+    let mut loaded = 0;
+    for entry in std::fs::read_dir(&configs).expect("configs/ exists") {
+        let team_file = entry.expect("dir entry").path().join("team.toml");
+        if team_file.exists() {
+            let team = load_team(&team_file).unwrap_or_else(|e| panic!("{e}"));
+            assert_eq!(team.robots.len(), team.team().robots.len());
+            loaded += 1;
+        }
+    }
+    assert!(loaded >= 6, "the shipped teams: {loaded}");
+}

@@ -129,7 +129,12 @@ fn protocol_notes_examples_decode_byte_exact() {
 
 #[test]
 fn the_emulator_answers_the_protocol_examples_byte_exact() {
-    let mut chain = EmulatedChain::new(&[(0, ServoModel::Rx28), (1, ServoModel::Rx28), (2, ServoModel::Rx64), (3, ServoModel::Rx64)]);
+    let mut chain = EmulatedChain::new(&[
+        (0, ServoModel::Rx28),
+        (1, ServoModel::Rx28),
+        (2, ServoModel::Rx64),
+        (3, ServoModel::Rx64),
+    ]);
     let mut replies = Vec::new();
     chain.handle(&PING, &mut replies);
     assert_eq!(replies, PING_REPLY);
@@ -209,7 +214,8 @@ fn servos_move_to_the_goal_at_the_commanded_speed() {
 #[test]
 fn the_moving_speed_is_capped_by_the_model() {
     let mut chain = EmulatedChain::new(&[(1, ServoModel::Ax12), (2, ServoModel::Rx28)]);
-    let goals = [GoalCommand { id: 1, position: 1000, speed: 1023 }, GoalCommand { id: 2, position: 1000, speed: 1023 }];
+    let goals =
+        [GoalCommand { id: 1, position: 1000, speed: 1023 }, GoalCommand { id: 2, position: 1000, speed: 1023 }];
     assert_eq!(chain.sync_write_goals(&goals), Ok(()));
     step_for(&mut chain, 0.1);
     let ax = chain.read_state(1).map(|s| s.position).unwrap_or(0);
@@ -259,7 +265,10 @@ fn a_blocked_joint_stops_at_the_block_and_pushes_at_its_torque_limit() {
     assert_eq!(chain.set_blocked(5, None), Ok(()));
     step_for(&mut chain, 1.0);
     assert_eq!(chain.read_state(5).map(|s| s.position), Ok(800));
-    assert_eq!(chain.set_blocked(77, Some(1)).map_err(|e| e.to_string()), Err("no emulated servo with id 77 on the chain".into()));
+    assert_eq!(
+        chain.set_blocked(77, Some(1)).map_err(|e| e.to_string()),
+        Err("no emulated servo with id 77 on the chain".into())
+    );
 }
 
 #[test]
@@ -299,7 +308,10 @@ fn injected_faults_become_typed_errors() {
     let mut chain = chain_2009();
     assert_eq!(chain.set_failed(3, Some(FaultMode::NoAnswer)), Ok(()));
     assert_eq!(chain.ping(3), Err(BusError::NoAnswer { id: 3 }));
-    assert_eq!(chain.read_state(3).err().and_then(|e| e.fault_report()).map(|r| r.kind), Some(ServoFaultKind::NoAnswer));
+    assert_eq!(
+        chain.read_state(3).err().and_then(|e| e.fault_report()).map(|r| r.kind),
+        Some(ServoFaultKind::NoAnswer)
+    );
     assert_eq!(chain.set_failed(4, Some(FaultMode::CorruptChecksum)), Ok(()));
     assert_eq!(chain.ping(4), Err(BusError::Checksum { id: 4 }));
     assert_eq!(chain.set_failed(5, Some(FaultMode::Overheating)), Ok(()));

@@ -2,7 +2,12 @@
 //! step and servo, the player's speeds end each step on time, a static motion cannot be
 //! interrupted, and the raise-arms test tells free arms from blocked ones.
 
+#[path = "interop/emulator_process.rs"]
+mod emulator_process;
+
+use std::io::Write as _;
 use std::path::Path;
+use std::process::{Command, Stdio};
 use std::time::Duration;
 
 use csbp::config::{default_layers, Generation};
@@ -11,7 +16,9 @@ use csbp::hw::bus::emulated::EmulatedChain;
 use csbp::hw::bus::ServoBus;
 use csbp::hw::config::HardwareConfig;
 use csbp::hw::engine::{EngineMode, MotionEngine};
-use csbp::hw::motion::{edit, BodyLayout, Motion, MotionError, MotionFile, MotionLibrary, MotionPlayer, Offsets, PlayerProgress};
+use csbp::hw::motion::{
+    edit, BodyLayout, Motion, MotionError, MotionFile, MotionLibrary, MotionPlayer, Offsets, PlayerProgress,
+};
 use csbp::hw::servo::profile::BodyProfile;
 use csbp::hw::walk::BodyInputs;
 
@@ -74,7 +81,10 @@ fn bad_motion_files_give_errors_naming_file_step_and_servo() {
     let (_, layout) = body(Generation::Gen2009);
     assert_eq!(error_of(GOOD, &layout), "");
     let unknown = error_of(&GOOD.replacen("right_shoulder_pitch = 20.0", "right_wing = 20.0", 1), &layout);
-    assert!(unknown.contains("test.toml") && unknown.contains("step 2") && unknown.contains("unknown servo `right_wing`"), "{unknown}");
+    assert!(
+        unknown.contains("test.toml") && unknown.contains("step 2") && unknown.contains("unknown servo `right_wing`"),
+        "{unknown}"
+    );
     let missing = error_of(&GOOD.replacen("right_shoulder_pitch = 20.0\n", "", 1), &layout);
     assert!(missing.contains("step 2") && missing.contains("`right_shoulder_pitch` is missing"), "{missing}");
     let no_duration = error_of(&GOOD.replacen("duration_s = 0.5\n", "", 1), &layout);
@@ -269,4 +279,66 @@ fn the_2008_body_plays_its_motions_too() {
     for servo in report.servos() {
         assert!(servo.present.position.abs_diff(servo.goal) <= 3, "{servo:?}");
     }
+}
+
+/// The motion program over a real serial line: `csbp motion record` reads the servos of
+/// `csbp servo-emulator` through its pty step by step, the file it writes shows, edits and plays.
+#[test]
+fn record_show_edit_and_play_over_the_servo_emulator() {
+    let emulator = emulator_process::EmulatorProcess::start("2008");
+    let out = std::env::temp_dir().join(format!("csbp-recorded-{}.toml", std::process::id()));
+    let csbp = env!("CARGO_BIN_EXE_csbp");
+    let mut record = Command::new(csbp)
+        .args(["motion", "record"])
+        .arg(&out)
+        .args(["--device", &emulator.path, "--profile", "2008"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap_or_else(|e| panic!("{e}"));
+    if let Some(stdin) = record.stdin.as_mut() {
+        let _ = stdin.write_all(b"\n0.5\nabc\nq\n");
+    }
+    let output = record.wait_with_output().unwrap_or_else(|e| panic!("{e}"));
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(output.status.success(), "record: {stderr}");
+    assert!(stderr.contains("`abc`: expected a duration"), "{stderr}");
+    let (_, layout) = body(Generation::Gen2008);
+    let motion = Motion::load(&out, &layout).unwrap_or_else(|e| panic!("{e}"));
+    // Two steps, every servo, the emulated servos in the middle of their range (within one
+    // position step of 0°), durations as typed.
+    assert_eq!(motion.steps.len(), 2);
+    assert_eq!(motion.servos.len(), 18);
+    assert_eq!(motion.steps.iter().map(|s| s.duration_s).collect::<Vec<_>>(), vec![1.0, 0.5]);
+    let text = std::fs::read_to_string(&out).unwrap_or_default();
+    assert!(motion.steps.iter().all(|s| s.positions.iter().all(|p| p.to_degrees().abs() < 0.3)), "{text}");
+    let edit = Command::new(csbp)
+        .args(["motion", "edit"])
+        .arg(&out)
+        .args(["--step", "2", "--servo", "left_shoulder_pitch", "--position", "-30"])
+        .output()
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert!(edit.status.success(), "{}", String::from_utf8_lossy(&edit.stderr));
+    let play = Command::new(csbp)
+        .args(["motion", "play"])
+        .arg(&out)
+        .args(["--device", &emulator.path])
+        .output()
+        .unwrap_or_else(|e| panic!("{e}"));
+    let played = String::from_utf8_lossy(&play.stdout);
+    assert!(play.status.success(), "{}", String::from_utf8_lossy(&play.stderr));
+    // The edited step was played to its target on the emulated servo.
+    let last = played.lines().find(|l| l.starts_with("step  2")).unwrap_or_default().to_string();
+    let miss: f64 = last
+        .split("largest miss ")
+        .nth(1)
+        .and_then(|r| r.split('°').next())
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(f64::NAN);
+    assert!(miss < 1.0, "{played}");
+    let show = Command::new(csbp).args(["motion", "show"]).arg(&out).output().unwrap_or_else(|e| panic!("{e}"));
+    assert!(String::from_utf8_lossy(&show.stdout).contains("-30.0"));
+    let _ = std::fs::remove_file(&out);
+    let _status = emulator.stop();
 }

@@ -80,7 +80,10 @@ fn inverse_then_forward_kinematics_round_trip_for_both_legs() {
                         };
                         let Ok(angles) = inverse(&leg, &target) else { continue };
                         let pose = forward(&leg, &angles);
-                        assert!((pose.position - target.position).norm() < 1e-9, "{generation:?} {target:?} → {pose:?}");
+                        assert!(
+                            (pose.position - target.position).norm() < 1e-9,
+                            "{generation:?} {target:?} → {pose:?}"
+                        );
                         assert!((pose.yaw() - yaw).abs() < 1e-9);
                         assert!(pose.tilt() < 1e-6, "the sole stays flat");
                         checked += 1;
@@ -178,6 +181,9 @@ fn stop_settles_to_a_stable_stand() {
         assert_eq!(goals, later, "{generation:?}: the stand holds still");
         let odometry = engine.cycle(DT, &mut chain, &standing()).odometry;
         assert_eq!((odometry.forward, odometry.left, odometry.turn), (0.0, 0.0, 0.0));
+        // A stop while standing is answered at once (a behavior waiting for it never hangs).
+        engine.command(BodyCommand::StopWalk);
+        assert_eq!(run(&mut engine, &mut chain, 1, &standing()), vec![BodyEvent::WalkStopped]);
         assert!(layout.len() >= 18);
     }
 }
@@ -192,7 +198,9 @@ fn a_failed_arm_servo_is_reported_and_the_walk_goes_on() {
     let events = run(&mut engine, &mut chain, 100, &standing());
     let faults: Vec<_> = events.iter().filter(|e| matches!(e, BodyEvent::ServoFault(_))).collect();
     assert_eq!(faults.len(), 1, "reported once: {events:?}");
-    assert!(matches!(faults.first(), Some(BodyEvent::ServoFault(f)) if f.servo_id == id && f.kind == ServoFaultKind::NoAnswer));
+    assert!(
+        matches!(faults.first(), Some(BodyEvent::ServoFault(f)) if f.servo_id == id && f.kind == ServoFaultKind::NoAnswer)
+    );
     assert_eq!(engine.mode(), EngineMode::Walking);
     assert!(engine.phase().map(|p| p.step).unwrap_or(0) >= phase + 3, "the gait steps on");
     let report = engine.last_report();

@@ -184,9 +184,12 @@ fn a_message_budget_slows_and_then_stops_sending() {
     paused_system().block_on(async {
         let f = team_comm(SendPacer::new(5.0, Some(6), 3));
         let start = tokio::time::Instant::now();
-        // Intervals: 0.2 0.2 0.2 0.2 (3 left: 0.2) then 0.3 (2 left) and 0.6 (1 left), then none.
-        tokio::time::sleep_until(start + Duration::from_millis(1050)).await;
-        assert_eq!(f.sent.borrow().len(), 5);
+        // 6, 5, 4, 3 left: every 0.2 s (sent at 0.2 .. 0.8 s); 2 left: 0.3 s (1.1 s);
+        // 1 left: 0.6 s (1.7 s); then none.
+        for (ms, count) in [(1050, 4), (1150, 5), (1650, 5), (1750, 6)] {
+            tokio::time::sleep_until(start + Duration::from_millis(ms)).await;
+            assert_eq!(f.sent.borrow().len(), count, "at {ms} ms");
+        }
         tokio::time::sleep_until(start + Duration::from_secs(60)).await;
         assert_eq!(f.sent.borrow().len(), 6, "budget spent: nothing more is sent");
         assert_eq!(f.comm.send(GetCounters).await.expect("counters").sent, 6);

@@ -17,8 +17,10 @@ use csbp::world::GamePhase;
 const US: u8 = 5;
 const THEM: u8 = 9;
 
-const DATA_HEADER_VECTOR: [u8; 24] =
-    [0x52, 0x47, 0x6d, 0x65, 0x0c, 0x00, 0x2a, 0x03, 0x00, 0x03, 0x01, 0x05, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0xff, 0xff, 0x58, 0x02, 0x00, 0x00];
+const DATA_HEADER_VECTOR: [u8; 24] = [
+    0x52, 0x47, 0x6d, 0x65, 0x0c, 0x00, 0x2a, 0x03, 0x00, 0x03, 0x01, 0x05, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0xff,
+    0xff, 0x58, 0x02, 0x00, 0x00,
+];
 
 fn playing(packet_number: u8) -> GameControlData {
     let mut data = GameControlData::new_game(US, THEM, 3);
@@ -131,7 +133,10 @@ fn an_spl_version_18_packet_round_trips_and_gives_the_same_view() {
     assert_eq!(data.teams[0].message_budget, 1200);
     let view = parse_any(&bytes).expect("view");
     let state = view.game_state(US, 2, TeamColour::Blue, GoalColour::Yellow, Timestamp::ZERO).expect("our game");
-    assert_eq!((state.phase, state.our_kick_off, state.penalised, state.our_score), (GamePhase::Playing, Some(false), true, 2));
+    assert_eq!(
+        (state.phase, state.our_kick_off, state.penalised, state.our_score),
+        (GamePhase::Playing, Some(false), true, 2)
+    );
     assert_eq!(state.seconds_remaining, 300);
 }
 

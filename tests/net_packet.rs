@@ -40,8 +40,23 @@ fn all_motions() -> Vec<MotionId> {
 fn all_behaviors() -> Vec<BehaviorId> {
     use BehaviorId::*;
     vec![
-        Stand, FindBall, SearchBall, StandUp, GoToBall, GoBehindBall, Dribble, OrthoDribble, Kick, SupportLr,
-        SupportLeft, SupportRight, SupportFront, GoToPosition, DefendGoal, ChaseBall, HoldSpot,
+        Stand,
+        FindBall,
+        SearchBall,
+        StandUp,
+        GoToBall,
+        GoBehindBall,
+        Dribble,
+        OrthoDribble,
+        Kick,
+        SupportLr,
+        SupportLeft,
+        SupportRight,
+        SupportFront,
+        GoToPosition,
+        DefendGoal,
+        ChaseBall,
+        HoldSpot,
     ]
 }
 

@@ -25,7 +25,13 @@ fn finds_searches_approaches_kicks_and_starts_over() {
         assert_eq!(team.libraries[0].built_kinds(), ["FindBall", "SearchBall", "ApproachBall", "Kick", "FindBall"]);
         assert_eq!(
             team.behavior_starts(1),
-            [BehaviorId::FindBall, BehaviorId::SearchBall, BehaviorId::GoToBall, BehaviorId::Kick, BehaviorId::FindBall]
+            [
+                BehaviorId::FindBall,
+                BehaviorId::SearchBall,
+                BehaviorId::GoToBall,
+                BehaviorId::Kick,
+                BehaviorId::FindBall
+            ]
         );
         assert_eq!(team.role_starts(1), [RoleId::Striker]);
     });
@@ -62,7 +68,7 @@ fn fallen_from_any_behavior_stands_up_then_finds_the_ball() {
 }
 
 #[test]
-fn the_fall_event_stops_the_kick_at_once_and_the_late_fallen_status_is_ignored() {
+fn the_fall_event_stops_the_kick_at_once() {
     run_paused(|| async {
         let team = Team::of(1);
         team.libraries[0]
@@ -78,8 +84,7 @@ fn the_fall_event_stops_the_kick_at_once_and_the_late_fallen_status_is_ignored()
         advance(0.1).await;
         assert_eq!(team.behavior(0), Some(BehaviorId::StandUp));
         advance(3.0).await;
-        // One StandUp, then the cycle starts over: the Fallen the stopped Kick might still
-        // report does not start a second StandUp.
+        // One StandUp, then the cycle starts over.
         assert_eq!(team.libraries[0].built_kinds(), ["FindBall", "ApproachBall", "Kick", "StandUp", "FindBall"]);
     });
 }

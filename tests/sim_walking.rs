@@ -19,8 +19,17 @@ fn six_bodies_walk_by_their_servos_for_sixty_seconds() {
     let result = h.world.result();
     for (robot, from) in h.world.robots.iter().zip(&start) {
         let moved = robot.body.pose.position.distance(*from);
-        assert!(robot.body.distance_walked > 1.0, "robot {} walked only {} m", robot.identity.number, robot.body.distance_walked);
-        assert!(moved > 0.05 || robot.body.distance_walked > 2.0, "robot {} did not get anywhere", robot.identity.number);
+        assert!(
+            robot.body.distance_walked > 1.0,
+            "robot {} walked only {} m",
+            robot.identity.number,
+            robot.body.distance_walked
+        );
+        assert!(
+            moved > 0.05 || robot.body.distance_walked > 2.0,
+            "robot {} did not get anywhere",
+            robot.identity.number
+        );
     }
     assert!(result.network.delivered > 1000, "packets delivered: {:?}", result.network);
     assert!(h.recorders.iter().all(|r| r.0.borrow().frame_count >= 700), "12 fps for 60 s");

@@ -32,8 +32,13 @@ impl Drop for Served {
 }
 
 fn start_viewer() -> anyhow::Result<Served> {
+    start_csbp(&VIEWER_COMMAND)
+}
+
+/// Runs csbp with `args` and waits for its `viewer: <url>` line.
+fn start_csbp<S: AsRef<std::ffi::OsStr>>(args: &[S]) -> anyhow::Result<Served> {
     let mut child = Command::new(env!("CARGO_BIN_EXE_csbp"))
-        .args(VIEWER_COMMAND)
+        .args(args)
         .stdout(Stdio::piped())
         .stderr(Stdio::null())
         .spawn()
@@ -42,7 +47,8 @@ fn start_viewer() -> anyhow::Result<Served> {
     let mut served = Served { child, port: 0 };
     for line in BufReader::new(stdout).lines() {
         let line = line?;
-        if let Some(url) = line.strip_prefix("viewer: ") {
+        if let Some(rest) = line.strip_prefix("viewer: ") {
+            let url = rest.split_whitespace().next().unwrap_or("");
             let port = url.trim_end_matches('/').rsplit(':').next().and_then(|p| p.parse().ok());
             served.port = port.ok_or_else(|| anyhow!("bad viewer url {url}"))?;
             return Ok(served);
@@ -109,7 +115,10 @@ fn the_page_streams_frames_and_switches_strategy() -> anyhow::Result<()> {
     let after = positions(&browser)?;
     std::fs::write(artifacts.join("viewer_browser_1.png"), &first)?;
     std::fs::write(artifacts.join("viewer_browser_2.png"), &second)?;
-    assert_eq!(png_size(&first), Some((1400, 900)), "screenshot is a PNG of the window");
+    let viewport = browser.eval("return [window.innerWidth, window.innerHeight];")?;
+    let viewport = (viewport[0].as_u64().unwrap_or(0) as u32, viewport[1].as_u64().unwrap_or(0) as u32);
+    assert_eq!(png_size(&first), Some(viewport), "the screenshot is a PNG of the viewport");
+    assert!(viewport.0 >= 1000 && viewport.1 >= 600, "viewport {viewport:?}");
     assert_ne!(first, second, "the two screenshots are the same picture");
     let moved = before.iter().zip(&after).map(|(a, b)| (a.0 - b.0).hypot(a.1 - b.1)).fold(0.0, f64::max);
     assert!(moved > 0.05, "no robot moved more than 5 cm between the screenshots ({moved} m)");
@@ -143,5 +152,59 @@ fn the_page_streams_frames_and_switches_strategy() -> anyhow::Result<()> {
     std::fs::write(artifacts.join("viewer_browser_switched.png"), browser.screenshot()?)?;
     drop(browser);
     let _ = std::fs::remove_dir_all(&profile);
+    Ok(())
+}
+
+#[test]
+fn a_saved_log_replays_in_the_page_with_a_working_timeline() -> anyhow::Result<()> {
+    install_browser()?;
+    let dir = std::env::temp_dir().join(format!("csbp-replay-browser-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("profile"))?;
+    let log = dir.join("match.log");
+    browser::synthetic::synthetic_match(Some(&log));
+    let served = start_csbp(&[
+        std::ffi::OsStr::new("replay"),
+        log.as_os_str(),
+        std::ffi::OsStr::new("--viewer"),
+        std::ffi::OsStr::new("--port"),
+        std::ffi::OsStr::new("0"),
+    ])?;
+    let browser = Browser::start(&dir.join("profile"), 1400, 900)?;
+    browser.goto(&format!("http://127.0.0.1:{}/", served.port))?;
+    wait_until(Duration::from_secs(10), || {
+        Ok(browser.eval("return window.csbpViewer.framesReceived;")?.as_u64().unwrap_or(0) >= 5)
+    })
+    .context("the replay page received no frames")?;
+    assert_eq!(browser.eval("return window.csbpViewer.hello.mode;")?, "replay");
+    assert_eq!(browser.eval("return document.getElementById('timelinebox').hidden;")?, false);
+    let marks = browser.eval("return document.querySelectorAll('#marks span.goal').length;")?;
+    assert_eq!(marks, 1, "the goal is marked on the timeline");
+    assert_eq!(browser.eval("return document.querySelectorAll('#robots-3 button').length;")?, 0, "no live controls");
+
+    // Pause, then drag the scrubber to 30 s: the page shows the second half, 1:0.
+    browser.click("#speed-pause")?;
+    browser.eval(
+        "const t = document.getElementById('timeline'); t.value = 30000; t.dispatchEvent(new Event('change')); return 0;",
+    )?;
+    wait_until(Duration::from_secs(5), || Ok(browser.eval("return window.csbpViewer.frame.time_ms;")? == 30_000))
+        .context("the seek did not reach the page")?;
+    let state = browser.eval(
+        "const f = window.csbpViewer.frame; return [f.first_half, f.teams[0].score, f.speed, f.robots[2].role];",
+    )?;
+    assert_eq!(state, serde_json::json!([false, 1, "paused", "Supporter"]));
+    std::fs::write(
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/artifacts/viewer_replay.png"),
+        browser.screenshot()?,
+    )?;
+    // Back to before the goal.
+    browser.eval("const t = document.getElementById('timeline'); t.value = 9000; t.dispatchEvent(new Event('change')); return 0;")?;
+    wait_until(Duration::from_secs(5), || Ok(browser.eval("return window.csbpViewer.frame.time_ms;")? == 9_000))?;
+    let state = browser
+        .eval("const f = window.csbpViewer.frame; return [f.first_half, f.teams[0].score, f.robots[1].fallen];")?;
+    assert_eq!(state, serde_json::json!([true, 0, true]));
+    drop(browser);
+    drop(served);
+    let _ = std::fs::remove_dir_all(&dir);
     Ok(())
 }

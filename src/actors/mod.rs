@@ -9,11 +9,13 @@
 //! * [`robot`]: one robot's four levels wired together.
 
 pub mod behavior;
+pub mod captain;
 pub mod level;
 pub mod levels;
 pub mod motion;
 pub mod params;
 pub mod paths;
+pub mod playability;
 pub mod robot;
 pub mod role;
 pub mod scenario;

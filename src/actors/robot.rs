@@ -44,7 +44,8 @@ pub enum WorldChange {
     Game,
 }
 
-/// A running robot stack.
+/// A running robot stack (cheap to clone: the handles of its four levels).
+#[derive(Clone)]
 pub struct Robot {
     identity: RobotIdentity,
     motion: Addr<LevelActor<Motion>>,

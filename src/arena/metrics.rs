@@ -79,7 +79,7 @@ pub fn compute(events: &[Event], teams: &[u8], robots: &[(u8, u8)], end_ms: u64)
     let mut last_ms = 0u64;
     let mut invariant_violations = 0u32;
 
-    let mut advance = |to_ms: u64,
+    let advance = |to_ms: u64,
                        playing: bool,
                        tracks: &BTreeMap<(u8, u8), RobotTrack>,
                        one: &mut BTreeMap<u8, u64>,

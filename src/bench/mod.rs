@@ -2,3 +2,9 @@
 
 pub mod core;
 pub mod hierarchy;
+pub mod match_speed;
+pub mod net;
+pub mod reaction;
+pub mod sim_world;
+pub mod rt;
+pub mod servo;

@@ -12,12 +12,30 @@ pub struct Args {
 
 #[derive(Debug, Subcommand)]
 pub enum Which {
+    /// Real-time loop lateness (pinned SCHED_FIFO thread vs a tokio interval), 100/200 Hz, idle/load.
+    Rt(bench::rt::Args),
+    /// Servo bus: encode/decode µs of a 21-servo cycle, wire time at 1 Mbps, highest loop rate.
+    Servo(bench::servo::Args),
     /// Switch, status and id hops of the actor runtime, and the idle 6-robot hierarchy speed.
     Core(bench::core::Args),
+    /// A full 20-minute 3v3 match on the full stack: virtual seconds per wall second, peak memory.
+    Match(bench::match_speed::Args),
+    /// Six walking bodies with perception and network, no planning: virtual s per wall s.
+    SimWorld(bench::sim_world::Args),
+    /// Team packet: encode/authenticate/verify/decode µs, size, loopback multicast latency between two processes.
+    Net(bench::net::Args),
+    /// Fall → first stand-up servo command, real time: event path vs polling chain, p50/p99/max.
+    Reaction(bench::reaction::Args),
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
     match args.which {
+        Which::Rt(a) => bench::rt::run(a),
+        Which::Servo(a) => bench::servo::run(a),
         Which::Core(a) => bench::core::run(a),
+        Which::Match(a) => bench::match_speed::run(a),
+        Which::SimWorld(a) => bench::sim_world::run(a),
+        Which::Net(a) => bench::net::run(a),
+        Which::Reaction(a) => bench::reaction::run(a),
     }
 }

@@ -4,8 +4,15 @@
 use clap::{Parser, Subcommand};
 
 pub mod bench;
+pub mod sim;
+pub mod tournament;
+pub mod motion;
 pub mod servo_emulator;
+pub mod replay;
+pub mod report;
 pub mod viewer_demo;
+pub mod robot;
+pub mod world;
 
 /// csbp — Concurrent Scenario-Based Planning for humanoid soccer robots.
 #[derive(Debug, Parser)]
@@ -17,27 +24,47 @@ pub struct Cli {
 
 #[derive(Debug, Subcommand)]
 pub enum Command {
+    /// Static motion files: show, play, record, edit (the thesis' motion program).
+    Motion(motion::Args),
     /// Benchmarks, printed as numbers with their baselines.
     Bench(bench::Args),
+    /// Play one simulated match in virtual time (both teams in this process).
+    Sim(sim::Args),
+    /// Play N seeded matches in parallel and compare the teams (goal difference, coordination).
+    Tournament(tournament::Args),
     /// Serve an emulated Dynamixel servo chain on a pseudo-terminal or a serial device.
     ServoEmulator(servo_emulator::Args),
     /// The live viewer fed by a small demo match (for trying the page and the browser test).
     #[command(hide = true)]
     ViewerDemo(viewer_demo::Args),
+    /// Play a saved event log, as text or in the viewer page with a timeline (--viewer).
+    Replay(replay::Args),
+    /// Match report of a saved event log: trajectories, role timeline, heat map, summary (PNG + SVG).
+    Report(report::Args),
+    /// One robot's whole stack in this process (body simulated by `csbp world`, or a serial bus).
+    Robot(robot::Args),
+    /// The simulator in real time as a server for `csbp robot` processes.
+    World(world::Args),
 }
 
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
+        Some(Command::Motion(args)) => motion::run(args),
         Some(Command::Bench(args)) => bench::run(args),
+        Some(Command::Sim(args)) => sim::run(args),
+        Some(Command::Tournament(args)) => tournament::run(args),
         Some(Command::ServoEmulator(args)) => servo_emulator::run(args),
         Some(Command::ViewerDemo(args)) => viewer_demo::run(args),
+        Some(Command::Replay(args)) => replay::run(args),
+        Some(Command::Report(args)) => report::run(args),
+        Some(Command::Robot(args)) => robot::run(args),
+        Some(Command::World(args)) => world::run(args),
         None => default_job(),
     }
 }
 
-/// `csbp` with no subcommand.
+/// `csbp` with no subcommand: a full simulated match, StrikerTwoWings against
+/// StrikerWingSupporter with the default configurations.
 fn default_job() -> anyhow::Result<()> {
-    use clap::CommandFactory;
-    Cli::command().print_help()?;
-    Ok(())
+    sim::run(sim::Args::default())
 }

@@ -65,7 +65,9 @@ impl Line {
             Line::Device(port) => {
                 port.set_timeout(timeout).map_err(std::io::Error::from)?;
                 match port.read(buffer) {
-                    Err(e) if matches!(e.kind(), std::io::ErrorKind::TimedOut | std::io::ErrorKind::Interrupted) => Ok(0),
+                    Err(e) if matches!(e.kind(), std::io::ErrorKind::TimedOut | std::io::ErrorKind::Interrupted) => {
+                        Ok(0)
+                    }
                     other => other,
                 }
             }

@@ -51,7 +51,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let mut pacer = Pacer::new(SimSpeed::RealTime, period.as_millis().max(1) as u64);
     let start = Instant::now();
     let mut last = start;
-    while args.seconds.is_none_or(|s| start.elapsed().as_secs_f64() < s) {
+    while args.seconds.map_or(true, |s| start.elapsed().as_secs_f64() < s) {
         while let Ok(command) = viewer.commands.try_recv() {
             tracing::info!("viewer command: {command:?}");
             if !pacer.apply(&command) {

@@ -187,13 +187,14 @@ pub fn from_layers(layers: &Layers) -> Result<RobotConfig, ConfigError> {
 #[derive(Debug, Clone)]
 pub struct TeamConfig {
     pub team_file: PathBuf,
+    /// The `[team]` section as the team file (over the defaults) gives it.
+    pub section: TeamSection,
     pub robots: Vec<RobotConfig>,
 }
 
 impl TeamConfig {
     pub fn team(&self) -> &TeamSection {
-        // A team always has at least one robot (validated on load).
-        &self.robots[0].team
+        &self.section
     }
 }
 
@@ -204,7 +205,7 @@ pub fn load_team(team_file: &Path) -> Result<TeamConfig, ConfigError> {
     let team: TeamSection = base.section("team")?;
     let dir = team_file.parent().unwrap_or(Path::new("."));
     let mut robots = Vec::new();
-    for number in &team.robots {
+    for number in team.robots.iter() {
         let mut layers = base.clone();
         layers.add_file(&dir.join(format!("robot{number}.toml")))?;
         robots.push(from_layers(&layers)?);
@@ -216,5 +217,5 @@ pub fn load_team(team_file: &Path) -> Result<TeamConfig, ConfigError> {
             message: "at least one robot number".into(),
         });
     }
-    Ok(TeamConfig { team_file: team_file.to_path_buf(), robots })
+    Ok(TeamConfig { team_file: team_file.to_path_buf(), section: team, robots })
 }

@@ -35,9 +35,12 @@ use crate::hw::servo::model::{steps_per_second_to_speed_units, POSITION_RANGE_DE
 use crate::hw::servo::profile::BodyProfile;
 use crate::hw::walk::fall::pose_of_tilt;
 use crate::hw::walk::{
-    forward, inverse, BodyInputs, FallDetector, FootPose, FootTarget, Gait, GaitParameters, GaitPhase, Head, LegAngles,
-    Odometry, WalkFilter, WalkSpeed,
+    forward, inverse, FallDetector, FootPose, FootTarget, Gait, GaitParameters, GaitPhase, Head, LegAngles, Odometry,
+    WalkFilter, WalkSpeed,
 };
+
+/// The sensor inputs of a cycle, re-exported where the engine's callers look for them.
+pub use crate::hw::walk::{BodyInputs, FeetPressure, FootPressure, Tilt};
 
 /// Most servos a body may have (the SYNC_WRITE and the report are sized by it).
 pub const MAX_SERVOS: usize = 32;
@@ -181,7 +184,10 @@ struct LegServos {
 enum Check {
     None,
     /// After a stand-up motion: both feet must carry weight within the configured time.
-    Standing { elapsed: f64, pose: LyingPose },
+    Standing {
+        elapsed: f64,
+        pose: LyingPose,
+    },
 }
 
 /// One robot's motion engine.
@@ -221,6 +227,8 @@ pub struct MotionEngine {
     last_angles: [LegAngles; 2],
     initialised: bool,
     cycles: u64,
+    /// Events a command caused, reported with the next cycle.
+    queued: EventList,
     report: CycleReport,
 }
 
@@ -245,7 +253,11 @@ impl MotionEngine {
             return Err(EngineError::WrongOffsets { expected: layout.len(), found: offsets.radians.len() });
         }
         let find = |name: &str, role: &'static str| {
-            layout.index_of(name).ok_or_else(|| EngineError::MissingServo { profile: year, servo: name.to_string(), role })
+            layout.index_of(name).ok_or_else(|| EngineError::MissingServo {
+                profile: year,
+                servo: name.to_string(),
+                role,
+            })
         };
         let double_knee = layout.index_of("left_upper_knee").is_some();
         let mut legs = [LegServos::default(); 2];
@@ -306,6 +318,7 @@ impl MotionEngine {
             last_angles: [LegAngles::default(); 2],
             initialised: false,
             cycles: 0,
+            queued: EventList::default(),
             report,
         })
     }
@@ -378,7 +391,8 @@ impl MotionEngine {
     /// One cycle of `dt` seconds with ONE bus transaction; `inputs` are the body's sensors.
     pub fn cycle(&mut self, dt: f64, bus: &mut dyn ServoBus, inputs: &BodyInputs) -> &CycleReport {
         self.cycles += 1;
-        self.report.events.clear();
+        self.report.events = self.queued;
+        self.queued.clear();
         self.report.odometry = Odometry::default();
         self.report.write_error = None;
         let dt = if dt.is_finite() { dt.max(0.0) } else { 0.0 };
@@ -490,11 +504,14 @@ impl MotionEngine {
                 self.mode = EngineMode::Stopping;
             }
             EngineMode::EnteringStance => {
-                // Not a step taken yet: the stance is a stable stand.
+                // Not a step taken yet: the robot stands where the transition got it.
                 self.mode = EngineMode::Ready;
                 self.legs_in_stance = false;
-                self.report.events.push(BodyEvent::WalkStopped);
+                self.pending_kick = None;
+                self.queued.push(BodyEvent::WalkStopped);
             }
+            // Already standing: the stand is there at once.
+            EngineMode::Ready => self.queued.push(BodyEvent::WalkStopped),
             _ => {}
         }
     }
@@ -609,7 +626,11 @@ impl MotionEngine {
             let Some(motion) = self.motions.get(StaticMotion::RaiseArms) else { return false };
             let (Some(column), Some(last)) = (motion.column_of(servo), motion.steps.last()) else { return false };
             let Some(&target) = last.positions.get(column) else { return false };
-            let present = self.layout.angle_of(servo, self.present_positions.get(servo).copied().unwrap_or(512), self.offsets.of(servo));
+            let present = self.layout.angle_of(
+                servo,
+                self.present_positions.get(servo).copied().unwrap_or(512),
+                self.offsets.of(servo),
+            );
             self.faults.get(servo).copied().flatten().is_none() && (present - target).abs() <= tolerance
         };
         ArmTest { left_reached: reached(self.arm_test_servos.0), right_reached: reached(self.arm_test_servos.1) }
@@ -642,7 +663,10 @@ impl MotionEngine {
     fn ankles_loaded(&self) -> bool {
         let threshold = self.config.fall.ankle_load_standing * f64::from(TORQUE_MAX);
         self.legs.iter().all(|leg| {
-            self.present.get(leg.ankle_pitch).map(|s| f64::from(s.load.unsigned_abs() as u16) >= threshold).unwrap_or(false)
+            self.present
+                .get(leg.ankle_pitch)
+                .map(|s| f64::from(s.load.unsigned_abs() as u16) >= threshold)
+                .unwrap_or(false)
         })
     }
 
@@ -739,10 +763,7 @@ impl MotionEngine {
     fn crouch_angles(&self) -> LegAngles {
         let leg = &self.gait_parameters.leg;
         let reach = leg.min_reach() + 0.6 * (leg.max_reach() - leg.min_reach());
-        let target = FootTarget {
-            position: nalgebra::Vector3::new(0.0, 0.0, -(reach + leg.foot_height)),
-            yaw: 0.0,
-        };
+        let target = FootTarget { position: nalgebra::Vector3::new(0.0, 0.0, -(reach + leg.foot_height)), yaw: 0.0 };
         inverse(leg, &target).unwrap_or_default()
     }
 
@@ -905,7 +926,7 @@ fn fault_kind(error: &BusError) -> Option<ServoFaultKind> {
 
 /// The moving speed that covers `from → to` within `dt` (never 0, which means "maximum").
 fn speed_for(from: u16, to: u16, dt: f64) -> u16 {
-    if !(dt > 0.0) {
+    if dt.is_nan() || dt <= 0.0 {
         return SPEED_MAX;
     }
     let steps_per_second = f64::from(from.abs_diff(to)) / dt;

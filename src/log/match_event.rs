@@ -37,4 +37,7 @@ pub enum MatchEvent {
     /// A periodic sample of the simulator's ground truth (absolute frame): the ball (cm) and
     /// every robot (x cm, y cm, heading in milliradians), in world order.
     GroundTruth { ball: (i32, i32), robots: Vec<(i32, i32, i32)> },
+    /// A replay keyframe: the viewer's whole frame (`crate::replay::snapshot`: version byte +
+    /// bincode of `viewer::Frame`, robots in world order), written every few seconds.
+    Snapshot(Vec<u8>),
 }

@@ -1,7 +1,7 @@
 //! Network: team packets, transport, teammate proxies, GameController.
-pub mod config;
 pub mod auth;
-pub mod packet;
-pub mod transport;
-pub mod team;
+pub mod config;
 pub mod gamecontroller;
+pub mod packet;
+pub mod team;
+pub mod transport;

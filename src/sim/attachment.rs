@@ -8,7 +8,7 @@ use actix::Recipient;
 use crate::actors::robot::{Robot, WorldChange};
 use crate::hw::body::BodyEvent;
 use crate::net::transport::IncomingPacket;
-use crate::world::{BodySensors, Percepts, PerceptionWriter};
+use crate::world::{BodySensors, PerceptionWriter, Percepts};
 
 /// What the world delivers to one robot.
 pub trait RobotAttachment {
@@ -24,6 +24,10 @@ pub trait RobotAttachment {
     fn team_packet(&mut self, packet: IncomingPacket);
 }
 
+/// The network side's GameController receiver: parses the packet bytes, writes the game state
+/// and tells the robot.
+pub type GameControllerReceiver = Box<dyn FnMut(&[u8])>;
+
 /// The attachment of a full planning stack: the [`Robot`], its perception writer, the
 /// recipient of its team-communication actor and a GameController receiver (the network
 /// side's packet parser that writes the game state and tells the robot).
@@ -33,7 +37,7 @@ pub struct StackAttachment {
     /// `planning.position_filter_old_weight` (R-BEH-11).
     pub old_weight: f64,
     pub team_inbox: Option<Recipient<IncomingPacket>>,
-    pub game_controller: Box<dyn FnMut(&[u8])>,
+    pub game_controller: GameControllerReceiver,
 }
 
 impl RobotAttachment for StackAttachment {

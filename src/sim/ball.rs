@@ -68,8 +68,13 @@ impl Ball {
             }
         }
         for robot in robots {
-            if bounce_off_circle(self, robot.centre, robot.radius + config.radius, robot.velocity, config.robot_restitution)
-            {
+            if bounce_off_circle(
+                self,
+                robot.centre,
+                robot.radius + config.radius,
+                robot.velocity,
+                config.robot_restitution,
+            ) {
                 self.last_touch = Some(robot.robot);
                 result.touched_by = Some(robot.robot);
             }
@@ -81,13 +86,15 @@ impl Ball {
     /// after v²/(2a).
     fn roll(&mut self, dt: f64, config: &BallConfig) {
         let speed = self.speed();
-        if speed <= config.rest_speed.max(1e-12) {
+        if speed <= 1e-12 {
             self.velocity = (0.0, 0.0);
             return;
         }
         let (ux, uy) = (self.velocity.0 / speed, self.velocity.1 / speed);
         let dv = config.deceleration * dt;
-        if speed <= dv {
+        // Slower than one step of friction takes, or than the rest speed: it rolls out the
+        // rest of its stopping distance and lies still.
+        if speed <= dv.max(config.rest_speed) {
             let d = speed * speed / (2.0 * config.deceleration);
             self.position = AbsolutePosition::new(self.position.x + ux * d, self.position.y + uy * d);
             self.velocity = (0.0, 0.0);

@@ -28,10 +28,17 @@ use crate::hw::walk::fall::{BodyInputs, FeetPressure, FootPressure, Tilt};
 pub enum Posture {
     Standing,
     /// Falling over towards `pose`; lands after `remaining` seconds.
-    Falling { pose: LyingPose, remaining: f64 },
+    Falling {
+        pose: LyingPose,
+        remaining: f64,
+    },
     /// Lying; `since` seconds so far; `stand_up` is the outcome drawn when a stand-up motion
     /// started (Some(true): it will bring the robot up when it ends).
-    Lying { pose: LyingPose, since: f64, stand_up: Option<bool> },
+    Lying {
+        pose: LyingPose,
+        since: f64,
+        stand_up: Option<bool>,
+    },
     /// Powered off (killed): lies limp.
     Off,
 }
@@ -51,7 +58,10 @@ pub enum Physical {
     Landed(LyingPose),
     StoodUp,
     /// A stand-up motion not matching the pose was played (hardware hazard).
-    WrongStandUp { pose: LyingPose, motion: StaticMotion },
+    WrongStandUp {
+        pose: LyingPose,
+        motion: StaticMotion,
+    },
     StandUpFailed,
     RolledOver(LyingPose),
 }
@@ -84,15 +94,20 @@ pub struct SimBody {
     pub commands: CommandQueue,
     pub pose: AbsolutePose,
     pub posture: Posture,
-    /// Velocity over the last cycle (m/s, absolute).
+    /// Velocity (m/s, absolute), smoothed over about a step (the sway within a step averaged out).
     pub velocity: (f64, f64),
     pub state: HardwareState,
     previous: Option<(FootPoint, FootPoint)>,
     pub weight: f64,
-    /// Accumulated |intended − actual| displacement (m) and turn (rad).
+    /// The odometry cross-check: the walk's intended displacement against the actual one, summed
+    /// per one-second window as |intended − actual| (m) and |intended − actual turn| (rad).
     pub odometry_error: (f64, f64),
+    /// The current window: actual (dx, dy, turn), intended (dx, dy, turn), seconds.
+    window: [f64; 7],
     /// Accumulated actual path length (m).
     pub distance_walked: f64,
+    /// Accumulated intended path length (m), the walk's own odometry.
+    pub distance_intended: f64,
     pub inputs: BodyInputs,
     /// Events of the last cycle (hardware → Motion level).
     pub events: Vec<BodyEvent>,
@@ -112,7 +127,9 @@ impl SimBody {
             previous: None,
             weight,
             odometry_error: (0.0, 0.0),
+            window: [0.0; 7],
             distance_walked: 0.0,
+            distance_intended: 0.0,
             inputs: BodyInputs::default(),
             events: Vec::new(),
             arms_blocked: (false, false),
@@ -214,7 +231,10 @@ impl SimBody {
         let feet = (self.state.left_foot, self.state.right_foot);
         let previous = self.previous.replace(feet);
         self.foot_advance = previous.map_or((0.0, 0.0), |(l, r)| (feet.0.x - l.x, feet.1.x - r.x));
-        self.velocity = (0.0, 0.0);
+        let moving = self.posture == Posture::Standing;
+        if !moving {
+            self.velocity = (0.0, 0.0);
+        }
         match self.posture {
             Posture::Standing => {
                 if let Some(before) = previous {
@@ -248,27 +268,20 @@ impl SimBody {
         let draw = rng.gen::<f64>();
         let motion = self.state.playing;
         // A stand-up motion starts: decide its outcome once.
-        if stand_up.is_none() {
-            match motion {
-                Some(m @ (StaticMotion::StandUpFromProne | StaticMotion::StandUpFromSupine)) => {
-                    let right = matches!(
-                        (pose, m),
-                        (LyingPose::Prone, StaticMotion::StandUpFromProne)
-                            | (LyingPose::Supine, StaticMotion::StandUpFromSupine)
-                    );
-                    if !right {
-                        out.push(Physical::WrongStandUp { pose, motion: m });
-                    }
-                    stand_up = Some(right && draw < physics.stand_up_success_probability);
-                }
-                _ => {}
+        if let (None, Some(m @ (StaticMotion::StandUpFromProne | StaticMotion::StandUpFromSupine))) = (stand_up, motion)
+        {
+            let right = matches!(
+                (pose, m),
+                (LyingPose::Prone, StaticMotion::StandUpFromProne)
+                    | (LyingPose::Supine, StaticMotion::StandUpFromSupine)
+            );
+            if !right {
+                out.push(Physical::WrongStandUp { pose, motion: m });
             }
+            stand_up = Some(right && draw < physics.stand_up_success_probability);
         }
         let finished = self.events.iter().any(|e| {
-            matches!(
-                e,
-                BodyEvent::MotionFinished(StaticMotion::StandUpFromProne | StaticMotion::StandUpFromSupine)
-            )
+            matches!(e, BodyEvent::MotionFinished(StaticMotion::StandUpFromProne | StaticMotion::StandUpFromSupine))
         });
         if finished {
             if stand_up == Some(true) {
@@ -327,15 +340,32 @@ impl SimBody {
         left += physics.slip_translation * step * slip.1;
         let turn = turn + physics.slip_rotation * turn.abs() * slip.2;
         let intended = self.state.intended;
-        self.odometry_error.0 += (intended.forward - forward).hypot(intended.left - left);
-        self.odometry_error.1 += (intended.turn - turn).abs();
+        self.distance_intended += intended.forward.hypot(intended.left);
+        let (sin, cos) = self.pose.heading.sin_cos();
+        let w = &mut self.window;
+        w[0] += cos * forward - sin * left;
+        w[1] += sin * forward + cos * left;
+        w[2] += turn;
+        w[3] += cos * intended.forward - sin * intended.left;
+        w[4] += sin * intended.forward + cos * intended.left;
+        w[5] += intended.turn;
+        w[6] += dt;
+        if w[6] >= 1.0 {
+            self.odometry_error.0 += (w[0] - w[3]).hypot(w[1] - w[4]);
+            self.odometry_error.1 += (w[2] - w[5]).abs();
+            *w = [0.0; 7];
+        }
         let start = self.pose.position;
         self.pose.position = self.pose.body_to_absolute(forward, left);
         self.pose.heading = crate::world::geometry::normalize_angle(self.pose.heading + turn);
         let (dx, dy) = (self.pose.position.x - start.x, self.pose.position.y - start.y);
         self.distance_walked += dx.hypot(dy);
         if dt > 0.0 {
-            self.velocity = (dx / dt, dy / dt);
+            let alpha = (dt / physics.velocity_smoothing_s).min(1.0);
+            self.velocity = (
+                self.velocity.0 + alpha * (dx / dt - self.velocity.0),
+                self.velocity.1 + alpha * (dy / dt - self.velocity.1),
+            );
         }
     }
 }

@@ -53,6 +53,7 @@ pub struct BallConfig {
 pub struct PhysicsConfig {
     pub body_cycle_hz: u32,
     pub robot_radius: f64,
+    pub velocity_smoothing_s: f64,
     pub slip_translation: f64,
     pub slip_rotation: f64,
     pub weight_2009: f64,
@@ -138,6 +139,7 @@ pub struct RefereeConfig {
     pub set_s: f64,
     pub goal_pause_s: f64,
     pub packet_period_s: f64,
+    pub blue_attacks_yellow_first_half: bool,
     pub players_per_team: u8,
     pub ball_out_delay_s: f64,
     pub throw_in_back: f64,
@@ -235,7 +237,8 @@ impl SimConfig {
 
     fn from_layers(layers: &Layers) -> Result<SimConfig, ConfigError> {
         let config: SimConfig = layers.section("")?;
-        let checks: [(&str, &dyn Fn(&mut Validation)); 9] = [
+        type Check<'a> = (&'a str, &'a dyn Fn(&mut Validation));
+        let checks: [Check; 9] = [
             ("field", &|v| config.field.validate(v)),
             ("ball", &|v| config.ball.validate(v)),
             ("physics", &|v| config.physics.validate(v)),
@@ -302,6 +305,7 @@ impl PhysicsConfig {
     pub fn validate(&self, v: &mut Validation) {
         v.range("body_cycle_hz", self.body_cycle_hz, 10, 1000);
         v.range("robot_radius", self.robot_radius, 0.03, 0.5);
+        v.range("velocity_smoothing_s", self.velocity_smoothing_s, 0.001, 5.0);
         v.range("slip_translation", self.slip_translation, 0.0, 1.0);
         v.range("slip_rotation", self.slip_rotation, 0.0, 1.0);
         v.range("weight_2009", self.weight_2009, 1.0, 200.0);

@@ -22,6 +22,8 @@ const ARM_BLOCK_MARGIN: f64 = 0.05;
 /// The engine and its emulated servos.
 pub struct EngineBody {
     engine: MotionEngine,
+    /// What the engine is built from: powering on again reboots it (a fresh engine).
+    parts: (BodyProfile, HardwareConfig, MotionLibrary),
     chain: EmulatedChain,
     layout: BodyLayout,
     positions: Vec<u16>,
@@ -37,15 +39,15 @@ impl EngineBody {
     /// generation.
     pub fn shipped(generation: Generation) -> Result<EngineBody, String> {
         let profile = BodyProfile::shipped(generation).map_err(|e| e.to_string())?;
-        let config: HardwareConfig = crate::config::default_layers()
-            .and_then(|layers| layers.section("hardware"))
-            .map_err(|e| e.to_string())?;
+        let config: HardwareConfig =
+            crate::config::default_layers().and_then(|layers| layers.section("hardware")).map_err(|e| e.to_string())?;
         let layout = BodyLayout::from_profile(&profile);
         let motions = MotionLibrary::shipped(&layout).map_err(|e| e.to_string())?;
         Self::new(&profile, &config, motions)
     }
 
     pub fn new(profile: &BodyProfile, config: &HardwareConfig, motions: MotionLibrary) -> Result<EngineBody, String> {
+        let parts = (profile.clone(), config.clone(), motions.clone());
         let engine = MotionEngine::new(profile, config, motions, None).map_err(|e| e.to_string())?;
         let layout = engine.layout().clone();
         let find = |name: &str| {
@@ -58,6 +60,7 @@ impl EngineBody {
         Ok(EngineBody {
             positions: vec![512; layout.len()],
             engine,
+            parts,
             chain,
             layout,
             head,
@@ -157,6 +160,14 @@ impl BodyHardware for EngineBody {
         let fault = (!powered).then_some(FaultMode::NoAnswer);
         for id in self.layout.ids.clone() {
             let _ = self.chain.set_failed(id, fault);
+        }
+        if powered {
+            // The robot boots: its software starts from scratch with the servos where they lie.
+            let (profile, config, motions) = &self.parts;
+            if let Ok(engine) = MotionEngine::new(profile, config, motions.clone(), None) {
+                self.engine = engine;
+                self.dynamic_kick = None;
+            }
         }
     }
 

@@ -1,6 +1,7 @@
 //! Fault injection: scheduled faults from the config (`[faults] schedule`) and from `--fault`.
 //!
-//! Spec grammar (times in seconds of match time, robots as `<team>:<number>`, team `blue`/`red`):
+//! Spec grammar (times in seconds of match time, robots as `<team>:<number>`, team `blue`/`red`
+//! by colour or `home`/`away` by side):
 //!
 //! | spec | effect |
 //! |---|---|
@@ -19,22 +20,24 @@ use crate::config::TeamColour;
 /// A robot named by team colour and number.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 pub struct RobotRef {
-    pub team: TeamColourKey,
+    pub team: TeamRef,
     pub number: u8,
 }
 
-/// `TeamColour` with an order (for sorting fault lists deterministically).
+/// A team named in a fault: by field-player colour or as the home / away side of the match.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-pub enum TeamColourKey {
+pub enum TeamRef {
     Blue,
     Red,
+    Home,
+    Away,
 }
 
-impl From<TeamColour> for TeamColourKey {
+impl From<TeamColour> for TeamRef {
     fn from(c: TeamColour) -> Self {
         match c {
-            TeamColour::Blue => TeamColourKey::Blue,
-            TeamColour::Red => TeamColourKey::Red,
+            TeamColour::Blue => TeamRef::Blue,
+            TeamColour::Red => TeamRef::Red,
         }
     }
 }
@@ -46,13 +49,24 @@ pub enum FaultKind {
     Revive(RobotRef),
     Push(RobotRef),
     /// Camera blind from the fault's time to `until_s` (None: for the rest of the match).
-    Blind { robot: RobotRef, until_s: Option<f64> },
+    Blind {
+        robot: RobotRef,
+        until_s: Option<f64>,
+    },
     /// Packet-loss rate from the fault's time on.
     Loss(f64),
     /// No packets between the two sets of robot numbers until `until_s` (one team or both).
-    Partition { team: Option<TeamColourKey>, left: Vec<u8>, right: Vec<u8>, until_s: f64 },
+    Partition {
+        team: Option<TeamRef>,
+        left: Vec<u8>,
+        right: Vec<u8>,
+        until_s: f64,
+    },
     /// A servo stops answering.
-    Servo { robot: RobotRef, servo_id: u8 },
+    Servo {
+        robot: RobotRef,
+        servo_id: u8,
+    },
 }
 
 /// One scheduled fault.
@@ -102,9 +116,8 @@ impl FaultSpec {
                 FaultKind::Loss(p)
             }
             "partition" => {
-                let until_s = until_s.ok_or_else(|| {
-                    format!("fault `{text}`: a partition needs a time range `@<t1>-<t2>`")
-                })?;
+                let until_s =
+                    until_s.ok_or_else(|| format!("fault `{text}`: a partition needs a time range `@<t1>-<t2>`"))?;
                 let (team, sets) = match args.as_slice() {
                     [sets] => (None, *sets),
                     [team, sets] => (Some(parse_team(text, team)?), *sets),
@@ -134,8 +147,8 @@ impl FaultSpec {
             }
             other => {
                 return Err(format!(
-                    "fault `{text}`: unknown kind `{other}` (expected kill, revive, push, blind, loss, partition, servo)"
-                ))
+                "fault `{text}`: unknown kind `{other}` (expected kill, revive, push, blind, loss, partition, servo)"
+            ))
             }
         };
         Ok(FaultSpec { at_s, kind, text: text.to_string() })
@@ -162,11 +175,13 @@ fn parse_time(text: &str, time: &str) -> Result<(f64, Option<f64>), String> {
     }
 }
 
-fn parse_team(text: &str, team: &str) -> Result<TeamColourKey, String> {
+fn parse_team(text: &str, team: &str) -> Result<TeamRef, String> {
     match team {
-        "blue" => Ok(TeamColourKey::Blue),
-        "red" => Ok(TeamColourKey::Red),
-        other => Err(format!("fault `{text}`: team `{other}` is not `blue` or `red`")),
+        "blue" => Ok(TeamRef::Blue),
+        "red" => Ok(TeamRef::Red),
+        "home" => Ok(TeamRef::Home),
+        "away" => Ok(TeamRef::Away),
+        other => Err(format!("fault `{text}`: team `{other}` is not `blue`, `red`, `home` or `away`")),
     }
 }
 
@@ -175,7 +190,8 @@ fn parse_robot(text: &str, args: &[&str], expected: usize) -> Result<RobotRef, S
         return Err(format!("fault `{text}`: expected `<team>:<robot number>` after the kind"));
     }
     let team = parse_team(text, args[0])?;
-    let number: u8 = args[1].parse().map_err(|_| format!("fault `{text}`: robot `{}` is not a number 1..=11", args[1]))?;
+    let number: u8 =
+        args[1].parse().map_err(|_| format!("fault `{text}`: robot `{}` is not a number 1..=11", args[1]))?;
     if !(1..=11).contains(&number) {
         return Err(format!("fault `{text}`: robot {number} is not a number 1..=11"));
     }
@@ -203,7 +219,7 @@ mod tests {
 
     #[test]
     fn every_kind_parses() {
-        let blue2 = RobotRef { team: TeamColourKey::Blue, number: 2 };
+        let blue2 = RobotRef { team: TeamRef::Blue, number: 2 };
         assert_eq!(FaultSpec::parse("kill:blue:2@120").map(|f| (f.at_s, f.kind)), Ok((120.0, FaultKind::Kill(blue2))));
         assert_eq!(FaultSpec::parse("revive:blue:2@150").map(|f| f.kind), Ok(FaultKind::Revive(blue2)));
         assert_eq!(FaultSpec::parse("loss:0.3@10").map(|f| f.kind), Ok(FaultKind::Loss(0.3)));
@@ -213,7 +229,7 @@ mod tests {
         );
         assert_eq!(
             FaultSpec::parse("servo:red:1:14@5.5").map(|f| (f.at_s, f.kind)),
-            Ok((5.5, FaultKind::Servo { robot: RobotRef { team: TeamColourKey::Red, number: 1 }, servo_id: 14 }))
+            Ok((5.5, FaultKind::Servo { robot: RobotRef { team: TeamRef::Red, number: 1 }, servo_id: 14 }))
         );
         assert_eq!(
             FaultSpec::parse("blind:blue:2@1-2").map(|f| f.kind),
@@ -226,6 +242,10 @@ mod tests {
         let err = |s: &str| FaultSpec::parse(s).err().unwrap_or_default();
         assert!(err("kill:blue:2").contains("missing `@<time>`"));
         assert!(err("kill:green:2@1").contains("team `green`"));
+        assert_eq!(
+            FaultSpec::parse("kill:home:2@1").map(|f| f.kind),
+            Ok(FaultKind::Kill(RobotRef { team: TeamRef::Home, number: 2 }))
+        );
         assert!(err("kill:blue:x@1").contains("robot `x`"));
         assert!(err("loss:1.5@1").contains("outside 0 ..= 1"));
         assert!(err("partition:1|2@5").contains("time range"));

@@ -177,8 +177,11 @@ impl Field {
     /// Inside a goal box (behind the goal line, between the side walls).
     pub fn inside_goal(&self, p: AbsolutePosition) -> Option<GoalColour> {
         let behind = p.x.abs() > self.half_length() && p.x.abs() <= self.half_length() + self.config.goal_depth;
-        (behind && p.y.abs() < self.config.goal_width / 2.0)
-            .then_some(if p.x > 0.0 { GoalColour::Yellow } else { GoalColour::Blue })
+        (behind && p.y.abs() < self.config.goal_width / 2.0).then_some(if p.x > 0.0 {
+            GoalColour::Yellow
+        } else {
+            GoalColour::Blue
+        })
     }
 
     /// How the ball (centre at `p`, fully across a line) left the field, if it did.

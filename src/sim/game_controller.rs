@@ -15,11 +15,7 @@ pub fn data(referee: &Referee, now_ms: u64) -> GameControlData {
         TeamColour::Blue => COLOUR_BLUE,
         TeamColour::Red => COLOUR_RED,
     };
-    let mut data = GameControlData::new_game(
-        state.teams[0].number,
-        state.teams[1].number,
-        referee.players_per_team(),
-    );
+    let mut data = GameControlData::new_game(state.teams[0].number, state.teams[1].number, referee.players_per_team());
     data.packet_number = state.packet_number;
     data.state = match state.phase {
         GamePhase::Initial => State::Initial,

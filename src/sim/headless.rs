@@ -41,8 +41,7 @@ impl Headless {
         let (mut ports, mut sinks, mut recorders) = (Vec::new(), Vec::new(), Vec::new());
         for (team, info) in [home, away].into_iter().enumerate() {
             for number in 1..=3u8 {
-                let identity =
-                    RobotIdentity { number, team_number: info.number, generation, goal_keeper: number == 3 };
+                let identity = RobotIdentity { number, team_number: info.number, generation, goal_keeper: number == 3 };
                 let hardware = EngineBody::shipped(generation)?;
                 let start = default_start_pose(number, false);
                 let mut handles = world.add_robot(team, identity, Box::new(hardware), start);

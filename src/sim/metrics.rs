@@ -21,6 +21,10 @@ pub struct RobotMetrics {
     pub team: u8,
     pub number: u8,
     pub falls: u32,
+    /// Falls started by a push, by a collision with another robot, by an unstable walk command.
+    pub falls_pushed: u32,
+    pub falls_collision: u32,
+    pub falls_unstable: u32,
     pub standups: u32,
     pub failed_standups: u32,
     pub wrong_standups: u32,

@@ -47,7 +47,8 @@ pub struct Partition {
 impl Partition {
     fn separates(&self, team: u8, a: u8, b: u8) -> bool {
         self.team.map_or(true, |t| t == team)
-            && ((self.left.contains(&a) && self.right.contains(&b)) || (self.left.contains(&b) && self.right.contains(&a)))
+            && ((self.left.contains(&a) && self.right.contains(&b))
+                || (self.left.contains(&b) && self.right.contains(&a)))
     }
 }
 

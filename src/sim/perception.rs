@@ -150,7 +150,9 @@ impl Camera {
             let measured = self.measure(&view, self.config.goal_max_range, rng);
             if hit && self.in_range(&view, self.config.goal_max_range) && !self.occluded(viewer, &view, scene, None) {
                 if let Some(image) = self.image_of_upright(viewer, &view, field_config.goal_height) {
-                    percepts.goals.push(GoalSighting { colour: goal.colour, sighting: Sighting { image, body: measured } });
+                    percepts
+                        .goals
+                        .push(GoalSighting { colour: goal.colour, sighting: Sighting { image, body: measured } });
                 }
             }
         }

@@ -61,13 +61,24 @@ pub enum RefereeAction {
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Stage {
-    Initial { until: u64 },
-    Ready { until: u64 },
-    Set { until: u64 },
+    Initial {
+        until: u64,
+    },
+    Ready {
+        until: u64,
+    },
+    Set {
+        until: u64,
+    },
     Playing,
     /// Ball out, being replaced at `until` to this point.
-    BallOut { until: u64, to: AbsolutePosition },
-    Break { until: u64 },
+    BallOut {
+        until: u64,
+        to: AbsolutePosition,
+    },
+    Break {
+        until: u64,
+    },
     Finished,
 }
 
@@ -95,9 +106,17 @@ fn ms(seconds: f64) -> u64 {
 }
 
 impl Referee {
-    /// Home (index 0) attacks yellow in the first half and kicks off.
+    /// Home (index 0) kicks off. The blue team attacks the goal `blue_attacks_yellow_first_half`
+    /// says in the first half, the red team the other (two teams of one colour: home attacks
+    /// yellow).
     pub fn new(config: &RefereeConfig, field: &FieldConfig, home: (u8, TeamColour), away: (u8, TeamColour)) -> Self {
         let team = |(number, colour), attacks| RefereeTeam { number, colour, end: TeamEnd { attacks }, score: 0 };
+        let blue_attacks = if config.blue_attacks_yellow_first_half { GoalColour::Yellow } else { GoalColour::Blue };
+        let home_attacks = match (home.1, away.1) {
+            (TeamColour::Blue, TeamColour::Red) => blue_attacks,
+            (TeamColour::Red, TeamColour::Blue) => blue_attacks.other(),
+            _ => GoalColour::Yellow,
+        };
         Referee {
             config: config.clone(),
             field: field.clone(),
@@ -106,7 +125,7 @@ impl Referee {
                 first_half: true,
                 kick_off: 0,
                 seconds_remaining: config.half_duration_s.round() as i32,
-                teams: [team(home, GoalColour::Yellow), team(away, GoalColour::Blue)],
+                teams: [team(home, home_attacks), team(away, home_attacks.other())],
                 penalties: BTreeMap::new(),
                 packet_number: 0,
             },
@@ -215,7 +234,10 @@ impl Referee {
                 self.state.kick_off = 1 - scorer;
                 actions.push(RefereeAction::Goal { team: scorer });
                 actions.push(RefereeAction::BallOut);
-                self.enter(Stage::Ready { until: now_ms + ms(self.config.goal_pause_s + self.config.ready_s) }, actions);
+                self.enter(
+                    Stage::Ready { until: now_ms + ms(self.config.goal_pause_s + self.config.ready_s) },
+                    actions,
+                );
             }
             Some(exit) => {
                 let to = self.placement(exit, seen);
@@ -277,6 +299,9 @@ impl Referee {
 
     /// Seconds until a penalised robot returns (for the packet).
     pub fn seconds_till_unpenalised(&self, team: usize, number: u8, now_ms: u64) -> u8 {
-        self.state.penalties.get(&(team, number)).map_or(0, |&until| (until.saturating_sub(now_ms) / 1000).min(255) as u8)
+        self.state
+            .penalties
+            .get(&(team, number))
+            .map_or(0, |&until| (until.saturating_sub(now_ms) / 1000).min(255) as u8)
     }
 }

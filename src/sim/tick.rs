@@ -20,6 +20,9 @@ use crate::log::MatchEvent;
 use crate::net::transport::IncomingPacket;
 use crate::world::{BodyPosition, BodySensors, Percepts};
 
+/// Robots this close (m) beyond touching still count as one continuing contact.
+const CONTACT_MARGIN: f64 = 0.03;
+
 impl World {
     /// Match time of the next tick.
     pub fn now_ms(&self) -> u64 {
@@ -103,9 +106,7 @@ impl World {
                 }
                 FaultKind::Loss(p) => self.network.borrow_mut().set_loss(p),
                 FaultKind::Partition { team, left, right, until_s } => {
-                    let team = team.and_then(|t| {
-                        self.teams.iter().find(|info| super::faults::TeamColourKey::from(info.colour) == t).map(|i| i.number)
-                    });
+                    let team = team.and_then(|t| (0..2).find(|&i| self.is_team(i, t)).map(|i| self.teams[i].number));
                     let until = Timestamp::from_millis((until_s * 1000.0).round() as u64);
                     self.network.borrow_mut().add_partition(Partition { team, left, right, until });
                 }
@@ -133,11 +134,17 @@ impl World {
         }
     }
 
-    fn start_fall(&mut self, index: usize, _cause: FallCause) {
+    fn start_fall(&mut self, index: usize, cause: FallCause) {
         let physics = &self.config.physics;
         let robot = &mut self.robots[index];
         if robot.body.fall(physics, &mut robot.rng) {
             robot.down_since_ms.get_or_insert(self.ticks * self.dt_ms);
+            match cause {
+                FallCause::Push => robot.metrics.falls_pushed += 1,
+                FallCause::Collision => robot.metrics.falls_collision += 1,
+                FallCause::UnstableWalk => robot.metrics.falls_unstable += 1,
+                FallCause::PowerOff => {}
+            }
         }
     }
 
@@ -237,7 +244,8 @@ impl World {
             let reach = ball_config.kick_reach_forward + ball_config.radius;
             let speed_noise: f64 = robot.rng.sample(StandardNormal);
             let direction_noise: f64 = robot.rng.sample(StandardNormal);
-            let in_reach = (-0.02..=reach).contains(&ahead) && (by - foot.y).abs() <= ball_config.kick_reach_sideways + ball_config.radius;
+            let in_reach = (-0.02..=reach).contains(&ahead)
+                && (by - foot.y).abs() <= ball_config.kick_reach_sideways + ball_config.radius;
             if robot.kicked_in_this_motion || !in_reach || robot.body.foot_advance(side) <= 0.0 {
                 continue;
             }
@@ -256,25 +264,39 @@ impl World {
         let on_field: Vec<usize> = (0..self.robots.len()).filter(|&i| !self.robots[i].removed).collect();
         let circles: Vec<(u8, u8, AbsolutePosition, f64)> = on_field
             .iter()
-            .map(|&i| (self.robots[i].identity.team_number, self.robots[i].identity.number, self.robots[i].body.pose.position, radius))
+            .map(|&i| {
+                (
+                    self.robots[i].identity.team_number,
+                    self.robots[i].identity.number,
+                    self.robots[i].body.pose.position,
+                    radius,
+                )
+            })
             .collect();
         self.invariants.check_overlaps(at, &circles, &self.log);
+        let mut contacts = std::collections::BTreeSet::new();
         for (n, &a) in on_field.iter().enumerate() {
             for &b in &on_field[n + 1..] {
                 let (pa, pb) = (self.robots[a].body.pose.position, self.robots[b].body.pose.position);
                 let (dx, dy) = (pb.x - pa.x, pb.y - pa.y);
                 let distance = dx.hypot(dy);
-                if distance >= 2.0 * radius {
+                // In contact (with a little hysteresis, so robots pressing on each other are one
+                // contact, not a new one every tick).
+                if distance >= 2.0 * radius + CONTACT_MARGIN {
                     continue;
                 }
+                let new_contact = !self.contacts.contains(&(a, b));
+                contacts.insert((a, b));
                 let (nx, ny) = if distance > 1e-9 { (dx / distance, dy / distance) } else { (1.0, 0.0) };
-                let push = (2.0 * radius - distance) / 2.0;
-                self.robots[a].body.pose.position = AbsolutePosition::new(pa.x - nx * push, pa.y - ny * push);
-                self.robots[b].body.pose.position = AbsolutePosition::new(pb.x + nx * push, pb.y + ny * push);
+                if distance < 2.0 * radius {
+                    let push = (2.0 * radius - distance) / 2.0;
+                    self.robots[a].body.pose.position = AbsolutePosition::new(pa.x - nx * push, pa.y - ny * push);
+                    self.robots[b].body.pose.position = AbsolutePosition::new(pb.x + nx * push, pb.y + ny * push);
+                }
                 let (va, vb) = (self.robots[a].body.velocity, self.robots[b].body.velocity);
                 let closing = (va.0 - vb.0) * nx + (va.1 - vb.1) * ny;
                 let draws = (self.rng.gen::<f64>(), self.rng.gen::<f64>());
-                if closing > self.config.physics.collision_fall_speed {
+                if new_contact && closing > self.config.physics.collision_fall_speed {
                     let p = self.config.physics.collision_fall_probability;
                     if draws.0 < p {
                         self.start_fall(a, FallCause::Collision);
@@ -285,6 +307,7 @@ impl World {
                 }
             }
         }
+        self.contacts = contacts;
     }
 
     fn step_ball(&mut self, dt: f64) {
@@ -326,7 +349,11 @@ impl World {
                         r.metrics.goals += 1;
                         r.identity.number
                     });
-                    self.goals.push(super::metrics::GoalRecord { time_s: now_ms as f64 / 1000.0, team: number, scorer });
+                    self.goals.push(super::metrics::GoalRecord {
+                        time_s: now_ms as f64 / 1000.0,
+                        team: number,
+                        scorer,
+                    });
                     self.log.record_match(at, number, scorer.unwrap_or(0), MatchEvent::Goal { team: number });
                 }
                 RefereeAction::BallOut => {
@@ -352,6 +379,20 @@ impl World {
                 }
                 RefereeAction::Return { team, number, at: place, heading } => {
                     if let Some(i) = self.robots.iter().position(|r| r.team == team && r.identity.number == number) {
+                        // Not onto another robot: further along the touch line towards the own goal.
+                        let step = if place.x <= 0.0 { -0.3 } else { 0.3 };
+                        let clearance = 2.0 * self.config.physics.robot_radius + 0.05;
+                        let mut place = place;
+                        for _ in 0..20 {
+                            let taken =
+                                self.robots.iter().enumerate().any(|(j, r)| {
+                                    j != i && !r.removed && r.body.pose.position.distance(place) < clearance
+                                });
+                            if !taken {
+                                break;
+                            }
+                            place = AbsolutePosition::new(place.x + step, place.y);
+                        }
                         self.robots[i].removed = false;
                         self.robots[i].body.pose = AbsolutePose { position: place, heading };
                         self.log_robot(i, MatchEvent::Unpenalised);
@@ -435,7 +476,9 @@ impl World {
         let robots = self
             .robots
             .iter()
-            .map(|r| (cm(r.body.pose.position.x), cm(r.body.pose.position.y), (r.body.pose.heading * 1000.0).round() as i32))
+            .map(|r| {
+                (cm(r.body.pose.position.x), cm(r.body.pose.position.y), (r.body.pose.heading * 1000.0).round() as i32)
+            })
             .collect();
         let ball = (cm(self.ball.position.x), cm(self.ball.position.y));
         self.log.record_match(Timestamp::from_millis(now_ms), 0, 0, MatchEvent::GroundTruth { ball, robots });
@@ -454,7 +497,8 @@ impl World {
         for index in 0..self.robots.len() {
             let r = &self.robots[index];
             let key = (r.identity.team_number, r.identity.number);
-            let behavior = if playing && r.powered && !r.removed { self.behaviors.borrow().get(&key).copied() } else { None };
+            let behavior =
+                if playing && r.powered && !r.removed { self.behaviors.borrow().get(&key).copied() } else { None };
             let (position, ball) = (r.body.pose.position, self.ball.position);
             self.invariants.check_progress(at, key.0, key.1, behavior, position, ball, &self.log);
         }

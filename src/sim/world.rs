@@ -19,7 +19,7 @@ use super::attachment::RobotAttachment;
 use super::ball::Ball;
 use super::body::{SimBody, SimBodyPort};
 use super::config::SimConfig;
-use super::faults::{FaultSpec, TeamColourKey};
+use super::faults::{FaultSpec, TeamRef};
 use super::field::{AbsolutePose, AbsolutePosition, Field, TeamEnd};
 use super::hardware::BodyHardware;
 use super::invariants::Invariants;
@@ -104,10 +104,13 @@ pub struct World {
     pub(super) behaviors: Rc<RefCell<BTreeMap<(u8, u8), BehaviorId>>>,
     pub(super) teams: [TeamInfo; 2],
     pub(super) over: bool,
+    /// Pairs of robots (world indices) in contact in the last tick: a collision may make them
+    /// fall only when the contact starts.
+    pub(super) contacts: std::collections::BTreeSet<(usize, usize)>,
 }
 
 impl World {
-    /// A world for a match of `home` (attacks yellow, kicks off first) against `away`. The
+    /// A world for a match of `home` (kicks off first; ends by colour, see the referee) against `away`. The
     /// faults of `config.faults.schedule` and `extra_faults` are scheduled.
     pub fn new(
         config: SimConfig,
@@ -141,14 +144,15 @@ impl World {
             }
         }));
         let field = Field::new(&config.field);
-        let referee = Referee::new(&config.referee, &config.field, (home.number, home.colour), (away.number, away.colour));
+        let referee =
+            Referee::new(&config.referee, &config.field, (home.number, home.colour), (away.number, away.colour));
         let dt_ms = (1000 / config.physics.body_cycle_hz.max(1)) as u64;
         Ok(World {
             field,
             ball: Ball::at(AbsolutePosition::new(0.0, 0.0)),
             ball_in_play: true,
             referee,
-            network: Rc::new(RefCell::new(SimNetwork::new(&config.sim_network, seed ^ 0x6e65_7477_6f72_6b))),
+            network: Rc::new(RefCell::new(SimNetwork::new(&config.sim_network, seed ^ 0x006e_6574_776f_726b))),
             robots: Vec::new(),
             invariants: Invariants::new(&config.invariants),
             rng: ChaCha8Rng::seed_from_u64(seed),
@@ -165,6 +169,7 @@ impl World {
             behaviors,
             teams: [home, away],
             over: false,
+            contacts: std::collections::BTreeSet::new(),
             config,
         })
     }
@@ -233,10 +238,17 @@ impl World {
     }
 
     /// The robot with this team colour and number.
-    pub fn find(&self, team: TeamColourKey, number: u8) -> Option<usize> {
-        self.robots.iter().position(|r| {
-            TeamColourKey::from(self.teams[r.team].colour) == team && r.identity.number == number
-        })
+    pub fn find(&self, team: TeamRef, number: u8) -> Option<usize> {
+        self.robots.iter().position(|r| self.is_team(r.team, team) && r.identity.number == number)
+    }
+
+    /// Team index `index` (0 home, 1 away) is the team `team` names.
+    pub fn is_team(&self, index: usize, team: TeamRef) -> bool {
+        match team {
+            TeamRef::Home => index == 0,
+            TeamRef::Away => index == 1,
+            colour => TeamRef::from(self.teams[index.min(1)].colour) == colour,
+        }
     }
 
     /// The match is over (second half ended).

@@ -88,7 +88,7 @@ pub fn serve(port: u16, hello: Hello) -> anyhow::Result<ViewerHandle> {
     let thread_shared = shared.clone();
     let thread = std::thread::Builder::new().name("viewer".into()).spawn(move || {
         let system = actix_rt::System::new();
-        let result = system.block_on(async move {
+        system.block_on(async move {
             let data = web::Data::from(thread_shared.clone());
             let server = HttpServer::new(move || {
                 App::new()
@@ -118,7 +118,6 @@ pub fn serve(port: u16, hello: Hello) -> anyhow::Result<ViewerHandle> {
                 tracing::warn!("viewer server stopped: {e}");
             }
         });
-        let () = result;
     })?;
     let (port, system) =
         ready_rx.recv().map_err(|_| anyhow::anyhow!("viewer: the server thread ended before listening"))??;

@@ -219,7 +219,10 @@ impl Kinematics {
                 BodyCommand::PlayStatic(motion) => {
                     self.walking = false;
                     self.playing = Some((motion, 6));
-                    if matches!(motion, csbp::hw::body::StaticMotion::KickLeft | csbp::hw::body::StaticMotion::KickRight) {
+                    if matches!(
+                        motion,
+                        csbp::hw::body::StaticMotion::KickLeft | csbp::hw::body::StaticMotion::KickRight
+                    ) {
                         self.kicks.push(motion);
                     }
                 }
@@ -269,14 +272,24 @@ impl Kinematics {
     pub fn percepts(&self) -> Percepts {
         Percepts {
             ball: self.sighting(self.ball),
-            robots: self.others.iter().filter_map(|&o| self.sighting(o)).map(|sighting| RobotSighting { sighting }).collect(),
+            robots: self
+                .others
+                .iter()
+                .filter_map(|&o| self.sighting(o))
+                .map(|sighting| RobotSighting { sighting })
+                .collect(),
             localisation: Some(self.pose),
             ..Percepts::default()
         }
     }
 
     /// Runs frames until `done` or `seconds` of virtual time have passed.
-    pub async fn run_until(&mut self, robot: &TestRobot, seconds: f64, mut done: impl FnMut(&TestRobot) -> bool) -> bool {
+    pub async fn run_until(
+        &mut self,
+        robot: &TestRobot,
+        seconds: f64,
+        mut done: impl FnMut(&TestRobot) -> bool,
+    ) -> bool {
         let frames = (seconds / FRAME_S).ceil() as usize;
         for _ in 0..frames {
             self.step(robot);

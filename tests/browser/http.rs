@@ -19,10 +19,19 @@ pub fn request(method: &str, port: u16, path: &str, body: Option<&str>) -> anyho
     );
     stream.write_all(head.as_bytes())?;
     stream.write_all(body.as_bytes())?;
+    // Servers may keep the connection open: read the header, then exactly the body.
     let mut raw = Vec::new();
-    stream.read_to_end(&mut raw).with_context(|| format!("{method} {path}: read the response"))?;
-    let split =
-        raw.windows(4).position(|w| w == b"\r\n\r\n").ok_or_else(|| anyhow!("{method} {path}: no header end"))?;
+    let mut chunk = [0u8; 8192];
+    let split = loop {
+        if let Some(split) = raw.windows(4).position(|w| w == b"\r\n\r\n") {
+            break split;
+        }
+        let n = stream.read(&mut chunk).with_context(|| format!("{method} {path}: read the response"))?;
+        if n == 0 {
+            bail!("{method} {path}: connection closed before the header ended");
+        }
+        raw.extend_from_slice(&chunk[..n]);
+    };
     let header = String::from_utf8_lossy(&raw[..split]).to_string();
     let mut content = raw[split + 4..].to_vec();
     let status: u16 = header
@@ -30,8 +39,23 @@ pub fn request(method: &str, port: u16, path: &str, body: Option<&str>) -> anyho
         .nth(1)
         .and_then(|s| s.parse().ok())
         .ok_or_else(|| anyhow!("{method} {path}: bad status line in {header:?}"))?;
-    if header.to_ascii_lowercase().contains("transfer-encoding: chunked") {
-        content = dechunk(&content)?;
+    let lower = header.to_ascii_lowercase();
+    let length =
+        lower.lines().find_map(|l| l.strip_prefix("content-length:")).and_then(|v| v.trim().parse::<usize>().ok());
+    if let Some(length) = length {
+        while content.len() < length {
+            let n = stream.read(&mut chunk)?;
+            if n == 0 {
+                bail!("{method} {path}: body shorter than its content-length {length}");
+            }
+            content.extend_from_slice(&chunk[..n]);
+        }
+        content.truncate(length);
+    } else {
+        stream.read_to_end(&mut content)?;
+        if lower.contains("transfer-encoding: chunked") {
+            content = dechunk(&content)?;
+        }
     }
     Ok((status, String::from_utf8(content).context("response body is not UTF-8")?))
 }

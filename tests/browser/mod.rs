@@ -2,4 +2,5 @@
 #![allow(dead_code)]
 pub mod http;
 pub mod png;
+pub mod synthetic;
 pub mod webdriver;

@@ -2,6 +2,8 @@
 //! access to the world-model writers.
 #![allow(dead_code)]
 
+pub mod matches;
+
 use std::cell::RefCell;
 use std::future::Future;
 use std::rc::Rc;

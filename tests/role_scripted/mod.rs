@@ -121,9 +121,8 @@ impl BehaviorLibrary for ScriptedLibrary {
     fn build(&self, plan: BehaviorPlan) -> Box<dyn Scenario<Behavior>> {
         self.built.lock().expect("built lock").push(plan);
         let queued = self.runs.lock().expect("script lock").get_mut(kind(&plan)).and_then(VecDeque::pop_front);
-        let steps = queued
-            .or_else(|| self.always.lock().expect("script lock").get(kind(&plan)).cloned())
-            .unwrap_or_default();
+        let steps =
+            queued.or_else(|| self.always.lock().expect("script lock").get(kind(&plan)).cloned()).unwrap_or_default();
         Box::new(ScriptedBehavior { id: first_id(&plan), steps: steps.into(), started: Timestamp::ZERO })
     }
 }

@@ -22,10 +22,11 @@
 //! | go-to-ball, nearer than `enter_distance`, misaligned < `enter_angle` | go-behind-ball |
 //! | go-behind-ball, farther than `exit_distance` or misaligned > `exit_angle` | go-to-ball |
 //! | go-behind-ball, errors within tolerance `confirm_frames` frames in a row | Done(Success) |
+//! | ball beyond `turn_in_place_angle` to the side | turn towards it on the spot |
 //! | otherwise | walk the arc |
 
 use super::ball::{ball, seen_within};
-use super::drive::{fallen, request, Legs};
+use super::drive::{attack_turn, fallen, request, Legs};
 use super::field::{obstacles, opponent_goal};
 use super::head_control::{center_ball, look_at};
 use super::position_error::position_error;
@@ -85,7 +86,13 @@ impl ApproachBall {
             if !seen_within(&world, now, params.ball.lost_s) {
                 return Progress::Done(Report::with(Status::Failure, Detail::BallLost));
             }
-            (ball(&world, now, &params.ball), opponent_goal(&world), world.sensors, world.game.may_walk(), obstacles(&world))
+            (
+                ball(&world, now, &params.ball),
+                opponent_goal(&world),
+                world.sensors,
+                world.game.may_walk(),
+                obstacles(&world),
+            )
         };
         let Some(belief) = belief else {
             return Progress::Done(Report::with(Status::Failure, Detail::BallLost));
@@ -106,15 +113,19 @@ impl ApproachBall {
         let align = alignment(b, goal);
         // The state table (hysteresis between enter and exit).
         self.state = match self.state {
-            State::GoToBall if b.distance() < a.enter_distance && align.misalignment < a.enter_angle => State::GoBehindBall,
-            State::GoBehindBall if b.distance() > a.exit_distance || align.misalignment > a.exit_angle => State::GoToBall,
+            State::GoToBall if b.distance() < a.enter_distance && align.misalignment < a.enter_angle => {
+                State::GoBehindBall
+            }
+            State::GoBehindBall if b.distance() > a.exit_distance || align.misalignment > a.exit_angle => {
+                State::GoToBall
+            }
             same => same,
         };
 
         // getPositionError to the target point, moved out along the arc while misaligned.
         let wished = a.behind_distance + a.arc_gain * align.misalignment;
         let error = position_error(b, BodyPosition::new(wished, 0.0));
-        let mut turn = normalize_angle(error.angle + align.goal_angle);
+        let mut turn = attack_turn(error.angle, align.goal_angle);
         if turn.abs() > 0.8 * std::f64::consts::PI {
             turn = self.turn_sign * turn.abs();
         } else if turn.abs() > 0.05 {
@@ -135,7 +146,11 @@ impl ApproachBall {
         } else {
             self.confirmed = 0;
         }
-        let r = request(&a.walk, error.forward, error.sideways, turn, &obstacles, &params.motor_schema);
+        // A ball far to the side or behind: turn towards it on the spot first (never walk
+        // backwards into it).
+        let (forward, sideways) =
+            if error.angle.abs() > a.turn_in_place_angle { (0.0, 0.0) } else { (error.forward, error.sideways) };
+        let r = request(&a.walk, forward, sideways, turn, &obstacles, params);
         self.legs.walk(ctx, r);
         Progress::Running
     }

@@ -13,7 +13,7 @@
 //! | kicking | the kick ended | chasing |
 
 use super::ball::own_ball;
-use super::drive::{fallen, motion_status, request, Legs};
+use super::drive::{attack_turn, fallen, motion_status, request, Legs};
 use super::field::{obstacles, opponent_goal};
 use super::head_control::{center_ball, look_at};
 use super::position_error::position_error;
@@ -23,7 +23,6 @@ use crate::actors::paths::identification::{BehaviorId, MotionId, ScenarioId};
 use crate::actors::paths::status::{Report, Status};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use crate::hw::body::Side;
-use crate::world::geometry::normalize_angle;
 use crate::world::BodyPosition;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -59,7 +58,13 @@ impl ChaseBall {
         let now = ctx.now();
         let (belief, goal, sensors, may_walk, obstacles) = {
             let world = ctx.world();
-            (own_ball(&world, now, &params.ball), opponent_goal(&world), world.sensors, world.game.may_walk(), obstacles(&world))
+            (
+                own_ball(&world, now, &params.ball),
+                opponent_goal(&world),
+                world.sensors,
+                world.game.may_walk(),
+                obstacles(&world),
+            )
         };
         self.frames = self.frames.wrapping_add(1);
         if !may_walk {
@@ -69,11 +74,13 @@ impl ChaseBall {
         let Some(belief) = belief else {
             if self.frames % params.search_ball.head_step_frames.max(1) == 0 {
                 let pattern = super::find_ball::scan_pattern(ctx.me().generation, params, 0.0);
-                if let Some(&(pan, tilt)) = pattern.get((self.frames / params.search_ball.head_step_frames.max(1)) as usize % pattern.len().max(1)) {
+                if let Some(&(pan, tilt)) = pattern
+                    .get((self.frames / params.search_ball.head_step_frames.max(1)) as usize % pattern.len().max(1))
+                {
                     ctx.motion().head(pan, tilt);
                 }
             }
-            let turn = request(&c.walk, 0.0, 0.0, c.search_rotation / c.walk.rotation_gain.max(1e-6), &[], &params.motor_schema);
+            let turn = request(&c.walk, 0.0, 0.0, c.search_rotation / c.walk.rotation_gain.max(1e-6), &[], params);
             self.legs.walk(ctx, turn);
             return Progress::Running;
         };
@@ -85,15 +92,19 @@ impl ChaseBall {
         ctx.motion().head(pan, tilt);
         let b = belief.body;
         let goal_angle = goal.map_or(0.0, |g| g.angle());
-        if b.x > 0.0 && b.x < c.kick_distance && b.y.abs() < c.kick_half_width && goal_angle.abs() < c.kick_angle_tolerance {
+        if b.x > 0.0
+            && b.x < c.kick_distance
+            && b.y.abs() < c.kick_half_width
+            && goal_angle.abs() < c.kick_angle_tolerance
+        {
             let side = if b.y >= 0.0 { Side::Left } else { Side::Right };
             self.phase = Phase::Stopping(side);
             self.legs.stand(ctx);
             return Progress::Running;
         }
         let error = position_error(b, BodyPosition::new(0.8 * c.kick_distance, 0.0));
-        let turn = normalize_angle(error.angle + goal_angle);
-        let r = request(&c.walk, error.forward, error.sideways, turn, &obstacles, &params.motor_schema);
+        let turn = attack_turn(error.angle, goal_angle);
+        let r = request(&c.walk, error.forward, error.sideways, turn, &obstacles, params);
         self.legs.walk(ctx, r);
         Progress::Running
     }

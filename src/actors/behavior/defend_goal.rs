@@ -94,9 +94,10 @@ impl DefendGoal {
             return Progress::Running;
         }
         let ball_y = belief.and_then(|b| b.field).map_or(0.0, |f| f.y);
-        let spot = FieldPosition::new(-HALF_LENGTH + k.line_offset, (ball_y * k.ball_follow_factor).clamp(-k.max_y, k.max_y));
+        let spot =
+            FieldPosition::new(-HALF_LENGTH + k.line_offset, (ball_y * k.ball_follow_factor).clamp(-k.max_y, k.max_y));
         let gp = &params.go_to_position;
-        let s = steer(pose, spot, Some(0.0), gp.face_travel_distance, &k.walk, &obstacles, &params.motor_schema);
+        let s = steer(pose, spot, Some(0.0), gp.face_travel_distance, &k.walk, &obstacles, params);
         if self.hold.update(s.distance, s.heading_error, k.stop_tolerance, k.restart_tolerance, gp.heading_tolerance) {
             self.legs.stand(ctx);
         } else {

@@ -17,7 +17,7 @@
 //! | frontal | walk: f, s from the error to the feet target plus the push, r = ball + goal angle |
 
 use super::ball::{ball, seen_within};
-use super::drive::{fallen, request, Legs};
+use super::drive::{attack_turn, fallen, request, Legs};
 use super::feet::Feet;
 use super::field::{obstacles, opponent_goal, OPPONENT_GOAL};
 use super::head_control::center_ball;
@@ -29,7 +29,6 @@ use crate::actors::paths::status::{Detail, Report, Status};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use crate::config::Generation;
 use crate::hw::body::Side;
-use crate::world::geometry::normalize_angle;
 use crate::world::BodyPosition;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -50,7 +49,13 @@ impl Dribble {
     /// `shot_distance_m`: dribble until the ball is this close to the opponent goal centre
     /// (0: dribble over the line).
     pub fn new(shot_distance_m: f64) -> Self {
-        Dribble { shot_distance: shot_distance_m.max(0.0), mode: Mode::Frontal, clear_frames: 0, feet: Feet::default(), legs: Legs::Unknown }
+        Dribble {
+            shot_distance: shot_distance_m.max(0.0),
+            mode: Mode::Frontal,
+            clear_frames: 0,
+            feet: Feet::default(),
+            legs: Legs::Unknown,
+        }
     }
 
     fn frame(&mut self, ctx: &Ctx<Behavior>) -> Progress {
@@ -133,9 +138,10 @@ impl Dribble {
         let error = position_error(b, target);
         let goal_angle = goal.map_or(0.0, |g| g.angle());
         // 2008 against an obstacle: r = 0, push on until the ball rolls free.
-        let turn = if ahead.is_some() { 0.0 } else { normalize_angle(error.angle + goal_angle) };
+        let turn = if ahead.is_some() { 0.0 } else { attack_turn(error.angle, goal_angle) };
         let push = d.push_speed * (1.0 - (error.sideways.abs() / d.obstacle_half_width).min(1.0));
-        let r = request(&d.walk, error.forward + push / d.walk.forward_gain.max(1e-6), error.sideways, turn, &[], &params.motor_schema);
+        let r =
+            request(&d.walk, error.forward + push / d.walk.forward_gain.max(1e-6), error.sideways, turn, &[], params);
         self.legs.walk(ctx, r);
         Progress::Running
     }

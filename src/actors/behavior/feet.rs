@@ -14,7 +14,13 @@ pub struct Feet {
 impl Feet {
     /// (left, right) in the body frame: the last sighting if younger than `fallback_s`, else the
     /// constant positions of the kick parameters.
-    pub fn update(&mut self, world: &WorldModel, now: Timestamp, fallback_s: f64, kick: &KickParams) -> (BodyPosition, BodyPosition) {
+    pub fn update(
+        &mut self,
+        world: &WorldModel,
+        now: Timestamp,
+        fallback_s: f64,
+        kick: &KickParams,
+    ) -> (BodyPosition, BodyPosition) {
         if let Some(feet) = world.percepts.feet {
             self.last = Some((feet, now));
         }

@@ -44,7 +44,14 @@ pub struct FindBall {
 
 impl FindBall {
     pub fn new() -> Self {
-        FindBall { state: State::Scanning, steps: Vec::new(), step: 0, frames_at_step: 0, centre_frames: 0, legs: Legs::Unknown }
+        FindBall {
+            state: State::Scanning,
+            steps: Vec::new(),
+            step: 0,
+            frames_at_step: 0,
+            centre_frames: 0,
+            legs: Legs::Unknown,
+        }
     }
 
     fn command_step(&mut self, ctx: &Ctx<Behavior>) {
@@ -86,7 +93,8 @@ impl FindBall {
                     return Progress::Done(Report::with(Status::Failure, Detail::BallLost));
                 };
                 let tolerance = ctx.params().motion.head_tolerance_rad;
-                let arrived = (sensors.head_pan - pan).abs() <= tolerance && (sensors.head_tilt - tilt).abs() <= tolerance;
+                let arrived =
+                    (sensors.head_pan - pan).abs() <= tolerance && (sensors.head_tilt - tilt).abs() <= tolerance;
                 if !arrived && self.frames_at_step < params.find_ball.settle_frames_max {
                     return Progress::Running;
                 }

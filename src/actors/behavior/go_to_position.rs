@@ -12,7 +12,7 @@
 
 use super::drive::{fallen, request, Legs};
 use super::field::obstacles;
-use super::params::{MotorSchemaParams, WalkGains};
+use super::params::{BehaviorParams, WalkGains};
 use crate::actors::levels::Behavior;
 use crate::actors::paths::identification::BehaviorId;
 use crate::actors::paths::status::{Detail, Report, Status};
@@ -41,13 +41,13 @@ pub fn steer(
     face_travel_distance: f64,
     gains: &WalkGains,
     obstacles: &[BodyPosition],
-    schema: &MotorSchemaParams,
+    params: &BehaviorParams,
 ) -> Steering {
     let body = pose.to_body(target);
     let distance = body.distance();
     let heading_error = heading.map_or(0.0, |h| normalize_angle(h - pose.heading));
     let turn = if distance > face_travel_distance { body.angle() } else { heading_error };
-    Steering { distance, heading_error, request: request(gains, body.x, body.y, turn, obstacles, schema) }
+    Steering { distance, heading_error, request: request(gains, body.x, body.y, turn, obstacles, params) }
 }
 
 pub struct GoToPosition {
@@ -93,7 +93,7 @@ impl GoToPosition {
             self.legs.stand(ctx);
             return Progress::Running;
         }
-        let s = steer(pose, self.target, self.heading, p.face_travel_distance, &p.walk, &obstacles, &params.motor_schema);
+        let s = steer(pose, self.target, self.heading, p.face_travel_distance, &p.walk, &obstacles, params);
         if s.distance <= p.position_tolerance && s.heading_error.abs() <= p.heading_tolerance {
             self.legs.stand(ctx);
             return Progress::Done(Report::with(Status::Success, Detail::TargetReached));

@@ -137,7 +137,7 @@ impl Kick {
         }
         self.confirmed = 0;
         let goal_angle = goal.map_or(0.0, |g| g.angle());
-        let r = request(&k.walk, error.forward, error.sideways, goal_angle, &[], &params.motor_schema);
+        let r = request(&k.walk, error.forward, error.sideways, goal_angle, &[], params);
         self.legs.walk(ctx, r);
         Progress::Running
     }

@@ -12,6 +12,7 @@ pub struct BehaviorParams {
     pub head: HeadParams,
     pub ball: BallParams,
     pub motor_schema: MotorSchemaParams,
+    pub walk_safety: WalkSafetyParams,
     pub find_ball: FindBallParams,
     pub search_ball: SearchBallParams,
     pub stand_up: StandUpParams,
@@ -75,6 +76,15 @@ pub struct MotorSchemaParams {
     pub goal_weight: f64,
     pub obstacle_weight: f64,
     pub obstacle_radius: f64,
+}
+
+/// Rotation and sideways walking together are unstable (R-MOT-4): behaviors keep
+/// |r| / `rotation` + |s| / `sideways` ≤ 1 (rad/s, m/s).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WalkSafetyParams {
+    pub sideways: f64,
+    pub rotation: f64,
 }
 
 /// How a behavior turns a position error into a walk request (before the central filter).
@@ -142,6 +152,7 @@ pub struct ApproachBallParams {
     pub success_y_tolerance: f64,
     pub success_angle_tolerance: f64,
     pub confirm_frames: u32,
+    pub turn_in_place_angle: f64,
     pub walk: WalkGains,
 }
 
@@ -252,6 +263,8 @@ impl BehaviorParams {
         v.range("behavior.motor_schema.goal_weight", m.goal_weight, 0.0, 10.0);
         v.range("behavior.motor_schema.obstacle_weight", m.obstacle_weight, 0.0, 10.0);
         v.range("behavior.motor_schema.obstacle_radius", m.obstacle_radius, 0.0, 3.0);
+        v.range("behavior.walk_safety.sideways", self.walk_safety.sideways, 0.01, 1.0);
+        v.range("behavior.walk_safety.rotation", self.walk_safety.rotation, 0.05, 10.0);
         let f = &self.find_ball;
         v.range("behavior.find_ball.overlap", f.overlap, 0.0, 0.9);
         v.range("behavior.find_ball.scan_tilt_2009", f.scan_tilt_2009, h.min_tilt, h.max_tilt);
@@ -286,6 +299,7 @@ impl BehaviorParams {
         v.range("behavior.approach_ball.success_y_tolerance", a.success_y_tolerance, 0.005, 0.5);
         v.range("behavior.approach_ball.success_angle_tolerance", a.success_angle_tolerance, 0.01, 1.5);
         v.range("behavior.approach_ball.confirm_frames", a.confirm_frames, 1, 100);
+        v.range("behavior.approach_ball.turn_in_place_angle", a.turn_in_place_angle, 0.3, 3.2);
         gains(v, "behavior.approach_ball.walk", &a.walk);
         let d = &self.dribble;
         v.range("behavior.dribble.ball_ahead_of_feet", d.ball_ahead_of_feet, 0.0, 0.5);
@@ -369,4 +383,36 @@ fn gains(v: &mut Validation, key: &str, g: &WalkGains) {
     v.range(&format!("{key}.max_speed"), g.max_speed, 0.0, 2.0);
     v.range(&format!("{key}.max_rotation"), g.max_rotation, 0.0, 10.0);
     v.range(&format!("{key}.inertia"), g.inertia, 0.0, 0.99);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::actors::motion::MotionParams;
+
+    #[test]
+    fn the_shipped_defaults_load_and_validate() {
+        let layers = crate::config::default_layers().expect("the compiled-in defaults parse");
+        let behavior: BehaviorParams = layers.section("planning.behavior").expect("[planning.behavior] loads");
+        let motion: MotionParams = layers.section("planning.motion").expect("[planning.motion] loads");
+        let mut v = Validation::default();
+        behavior.validate(&mut v);
+        motion.validate(&mut v);
+        let problems: Vec<String> =
+            v.into_problems().into_iter().map(|p| format!("{} = {}: {}", p.key, p.value, p.expected)).collect();
+        assert!(problems.is_empty(), "{problems:?}");
+        assert_eq!(BehaviorParams::default(), behavior);
+    }
+
+    #[test]
+    fn an_out_of_range_value_is_named() {
+        let mut params = BehaviorParams::default();
+        params.kick.confirmations = 0;
+        params.approach_ball.exit_distance = params.approach_ball.enter_distance / 2.0;
+        let mut v = Validation::default();
+        params.validate(&mut v);
+        let keys: Vec<String> = v.into_problems().into_iter().map(|p| p.key).collect();
+        assert!(keys.contains(&"behavior.kick.confirmations".to_string()), "{keys:?}");
+        assert!(keys.contains(&"behavior.approach_ball.exit_distance".to_string()), "{keys:?}");
+    }
 }

@@ -89,7 +89,7 @@ impl SearchBall {
             self.legs.stand(ctx);
             return Progress::Done(Report::with(Status::Failure, Detail::BallLost));
         }
-        let turn = request(&s.walk, 0.0, 0.0, s.look_around_rotation / s.walk.rotation_gain.max(1e-6), &[], &params.motor_schema);
+        let turn = request(&s.walk, 0.0, 0.0, s.look_around_rotation / s.walk.rotation_gain.max(1e-6), &[], params);
         self.legs.walk(ctx, turn);
         Progress::Running
     }
@@ -136,7 +136,7 @@ impl SearchBall {
         }
         match (own, opponent) {
             (Some(goal), _) if goal.distance() > s.own_goal_stop_distance => {
-                let r = request(&s.walk, goal.x - s.own_goal_stop_distance, goal.y, goal.angle(), &obstacles, &params.motor_schema);
+                let r = request(&s.walk, goal.x - s.own_goal_stop_distance, goal.y, goal.angle(), &obstacles, params);
                 self.legs.walk(ctx, r);
                 Progress::Running
             }
@@ -147,7 +147,7 @@ impl SearchBall {
             (None, Some(goal)) if goal.distance() < 2.0 * HALF_LENGTH - s.own_goal_stop_distance => {
                 // Back away from the opponent goal while facing it: the own goal is behind.
                 let away = goal.distance() - (2.0 * HALF_LENGTH - s.own_goal_stop_distance);
-                let r = request(&s.walk, away, 0.0, goal.angle(), &[], &params.motor_schema);
+                let r = request(&s.walk, away, 0.0, goal.angle(), &[], params);
                 self.legs.walk(ctx, r);
                 Progress::Running
             }
@@ -160,7 +160,8 @@ impl SearchBall {
                     self.legs.stand(ctx);
                     return Progress::Done(Report::with(Status::Failure, Detail::Disoriented));
                 }
-                let turn = request(&s.walk, 0.0, 0.0, s.look_around_rotation / s.walk.rotation_gain.max(1e-6), &[], &params.motor_schema);
+                let turn =
+                    request(&s.walk, 0.0, 0.0, s.look_around_rotation / s.walk.rotation_gain.max(1e-6), &[], params);
                 self.legs.walk(ctx, turn);
                 Progress::Running
             }
@@ -171,11 +172,11 @@ impl SearchBall {
         if ctx.world().percepts.ball.is_some() {
             return Progress::Done(Report::new(Status::Success));
         }
-        let params = ctx.params().behavior.clone();
-        self.sweep_head(ctx, &params);
+        let params = &ctx.params().behavior;
+        self.sweep_head(ctx, params);
         match ctx.me().generation {
-            Generation::Gen2009 => self.global(ctx, &params),
-            Generation::Gen2008 => self.by_goals(ctx, &params),
+            Generation::Gen2009 => self.global(ctx, params),
+            Generation::Gen2008 => self.by_goals(ctx, params),
         }
     }
 }

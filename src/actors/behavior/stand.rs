@@ -56,7 +56,8 @@ impl Scenario<Behavior> for Stand {
                 match ball {
                     Some(ball) => {
                         let lens = params.camera.lens(ctx.me().generation);
-                        let (pan, tilt) = center_ball(sensors.head_pan, sensors.head_tilt, ball.image, lens, &params.head);
+                        let (pan, tilt) =
+                            center_ball(sensors.head_pan, sensors.head_tilt, ball.image, lens, &params.head);
                         ctx.motion().head(pan, tilt);
                         self.looking_ahead = false;
                     }

@@ -14,6 +14,7 @@
 //! | arm test | one arm only / no result / fell | arm test again |
 //! | stand up | feet report standing (Success) | Done(Success) |
 //! | stand up | not standing (Failure, Fallen) | idle position again |
+//! | idle position / arm test about to start | not fallen and both feet loaded | Done(Success) |
 
 use super::drive::motion_status;
 use crate::actors::levels::{Behavior, Motion};
@@ -51,8 +52,12 @@ impl Step {
     fn next(self, report: Report) -> Option<Step> {
         match (self, report.status, report.detail) {
             (Step::Idle, _, _) => Some(Step::ArmTest),
-            (Step::ArmTest, Status::Success, Detail::TargetReached) => Some(Step::GetUp(StaticMotion::StandUpFromSupine)),
-            (Step::ArmTest, Status::Success, Detail::ObstacleAhead) => Some(Step::GetUp(StaticMotion::StandUpFromProne)),
+            (Step::ArmTest, Status::Success, Detail::TargetReached) => {
+                Some(Step::GetUp(StaticMotion::StandUpFromSupine))
+            }
+            (Step::ArmTest, Status::Success, Detail::ObstacleAhead) => {
+                Some(Step::GetUp(StaticMotion::StandUpFromProne))
+            }
             (Step::ArmTest, _, _) => Some(Step::ArmTest),
             (Step::GetUp(_), Status::Success, _) => None,
             (Step::GetUp(_), _, _) => Some(Step::Idle),
@@ -111,8 +116,15 @@ impl Scenario<Behavior> for StandUp {
                 Progress::Running
             }
             _ => match motion_status(&trigger) {
-                Some((ScenarioId::Motion(id), report)) if id == self.step.motion_id() && report.status.is_terminal() => {
+                Some((ScenarioId::Motion(id), report))
+                    if id == self.step.motion_id() && report.status.is_terminal() =>
+                {
                     match self.step.next(report) {
+                        // Never test the arms of a robot already on its feet (a wrong stand-up
+                        // motion would follow).
+                        Some(Step::Idle | Step::ArmTest) if Self::standing(ctx) => {
+                            Progress::Done(Report::new(Status::Success))
+                        }
                         Some(step) => {
                             self.enter(step, ctx);
                             Progress::Running

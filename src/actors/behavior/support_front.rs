@@ -18,7 +18,7 @@ use nalgebra::Vector2;
 
 use super::ball::ball;
 use super::drive::{fallen, request, Hold, Legs};
-use super::field::{own_goal, opponent_goal};
+use super::field::{opponent_goal, own_goal};
 use super::head_control::{center_ball, look_at};
 use crate::actors::levels::Behavior;
 use crate::actors::paths::identification::BehaviorId;
@@ -105,7 +105,7 @@ impl SupportFront {
         if self.hold.update(target.distance(), heading_error, p.stop_tolerance, p.restart_tolerance, tolerance) {
             self.legs.stand(ctx);
         } else {
-            let r = request(&p.walk, target.x, target.y, heading_error, &[], &params.motor_schema);
+            let r = request(&p.walk, target.x, target.y, heading_error, &[], params);
             self.legs.walk(ctx, r);
         }
         Progress::Running

@@ -141,7 +141,8 @@ impl SupportSide {
         let first_wish = if ball_left_of_me { Side::Right } else { Side::Left };
         let (taken, neutral) = announcements(&world);
         let long_enough = now.since(self.neutral_since).as_secs_f64() >= w.neutral_min_s;
-        let (side, wish) = negotiate(self.side, self.wish.unwrap_or(first_wish), ctx.me().number, &taken, &neutral, long_enough);
+        let (side, wish) =
+            negotiate(self.side, self.wish.unwrap_or(first_wish), ctx.me().number, &taken, &neutral, long_enough);
         if self.side.is_some() && side.is_none() {
             self.neutral_since = now;
         }
@@ -172,7 +173,7 @@ impl SupportSide {
         let point = FieldPosition::new(ball_field.x + w.ahead, ball_field.y + lateral);
         let heading = (OPPONENT_GOAL.y - point.y).atan2(OPPONENT_GOAL.x - point.x);
         let gp = &params.go_to_position;
-        let s = steer(pose, point, Some(heading), gp.face_travel_distance, &w.walk, &obstacles, &params.motor_schema);
+        let s = steer(pose, point, Some(heading), gp.face_travel_distance, &w.walk, &obstacles, params);
         if self.hold.update(s.distance, s.heading_error, w.stop_tolerance, w.restart_tolerance, gp.heading_tolerance) {
             self.legs.stand(ctx);
         } else {

@@ -5,10 +5,11 @@
 //! |---|---|
 //! | started | send `PlayStatic(motion)` |
 //! | body `Standing` | remember the feet carry the robot |
-//! | body `Fallen` | the robot is (still / again) down: forget `Standing` |
+//! | body `Fallen` before the motion ended | the robot is (still / again) down: forget `Standing` |
 //! | body `MotionFinished(motion)`, feet standing | Done(Success, TargetReached) |
-//! | `Standing` within `standing_check_timeout_s` after the motion | Done(Success, TargetReached) |
-//! | no `Standing` by then, or no `MotionFinished` by `static_motion_timeout_s` | Done(Failure) |
+//! | `Standing` after the motion (the body's foot check) | Done(Success, TargetReached) |
+//! | `Fallen` after the motion (the check failed) | Done(Failure) |
+//! | neither within `standing_check_timeout_s` after the motion, or no `MotionFinished` by `static_motion_timeout_s` | Done(Failure) |
 
 use std::time::Duration;
 
@@ -64,6 +65,7 @@ impl Scenario<Motion> for GetUp {
                 self.standing = true;
                 self.progress(ctx)
             }
+            Trigger::Body(BodyEvent::Fallen(_)) if self.finished => Progress::Done(Report::new(Status::Failure)),
             Trigger::Body(BodyEvent::Fallen(_)) => {
                 self.standing = false;
                 self.progress(ctx)

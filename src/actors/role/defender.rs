@@ -18,7 +18,13 @@ impl RoleTable for DefenderTable {
         BehaviorPlan::HoldSpot { spot: by_robot_number(&params.defender_spots, situation.me.number) }
     }
 
-    fn next(&mut self, ended: BehaviorPlan, report: Report, situation: &Situation, params: &RoleParams) -> BehaviorPlan {
+    fn next(
+        &mut self,
+        ended: BehaviorPlan,
+        report: Report,
+        situation: &Situation,
+        params: &RoleParams,
+    ) -> BehaviorPlan {
         match (ended, report.status) {
             // Failed (ball out of view): look for it once, then back to the spot either way.
             (BehaviorPlan::HoldSpot { .. }, Status::Failure) => BehaviorPlan::FindBall,

@@ -53,7 +53,13 @@ impl RoleTable for GoalkeeperTable {
         }
     }
 
-    fn next(&mut self, ended: BehaviorPlan, report: Report, situation: &Situation, params: &RoleParams) -> BehaviorPlan {
+    fn next(
+        &mut self,
+        ended: BehaviorPlan,
+        report: Report,
+        situation: &Situation,
+        params: &RoleParams,
+    ) -> BehaviorPlan {
         use BehaviorPlan as P;
         let mode = KeeperMode::of(&situation.game);
         if self.mode != Some(mode) {

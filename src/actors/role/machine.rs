@@ -74,9 +74,15 @@ pub trait RoleTable: Send + 'static {
     /// Where the cycle starts, and starts again after StandUp.
     fn first(&mut self, situation: &Situation, params: &RoleParams) -> BehaviorPlan;
     /// The behavior after `ended` finished with `report` (never Fallen: the machine handles it).
-    fn next(&mut self, ended: BehaviorPlan, report: Report, situation: &Situation, params: &RoleParams) -> BehaviorPlan;
+    fn next(&mut self, ended: BehaviorPlan, report: Report, situation: &Situation, params: &RoleParams)
+        -> BehaviorPlan;
     /// The game state changed while `current` runs: a new behavior, or None to carry on.
-    fn game_changed(&mut self, _current: BehaviorPlan, _situation: &Situation, _params: &RoleParams) -> Option<BehaviorPlan> {
+    fn game_changed(
+        &mut self,
+        _current: BehaviorPlan,
+        _situation: &Situation,
+        _params: &RoleParams,
+    ) -> Option<BehaviorPlan> {
         None
     }
 }
@@ -126,11 +132,8 @@ impl<T: RoleTable> RoleMachine<T> {
 
     fn start_over(&mut self, ctx: &mut Ctx<Role>) {
         let down = ctx.ids().behavior == Some(BehaviorId::StandUp) || ctx.world().sensors.fallen;
-        let plan = if down {
-            BehaviorPlan::StandUp
-        } else {
-            self.table.first(&Self::situation(ctx), &ctx.params().role)
-        };
+        let plan =
+            if down { BehaviorPlan::StandUp } else { self.table.first(&Self::situation(ctx), &ctx.params().role) };
         self.switch(plan, ctx);
     }
 

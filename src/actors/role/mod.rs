@@ -24,6 +24,7 @@ pub mod kick_off_position;
 pub mod machine;
 pub mod params;
 pub mod plan;
+pub mod standard;
 pub mod striker;
 pub mod supporter;
 pub mod wing;
@@ -31,6 +32,7 @@ pub mod wing;
 pub use machine::{RoleMachine, RoleTable, Situation};
 pub use params::RoleParams;
 pub use plan::{BehaviorLibrary, BehaviorPlan, Library};
+pub use standard::StandardBehaviors;
 
 use crate::actors::levels::Role;
 use crate::actors::paths::identification::RoleId;
@@ -41,7 +43,9 @@ pub fn role_for(id: RoleId, library: &Library) -> Box<dyn Scenario<Role>> {
     let library = library.clone();
     match id {
         RoleId::Inactive => Box::new(RoleMachine::new(inactive::inactive(), library)),
-        RoleId::KickOffPosition => Box::new(RoleMachine::new(kick_off_position::KickOffPositionTable::default(), library)),
+        RoleId::KickOffPosition => {
+            Box::new(RoleMachine::new(kick_off_position::KickOffPositionTable::default(), library))
+        }
         RoleId::Striker => Box::new(RoleMachine::new(striker::StrikerTable, library)),
         RoleId::Wing => Box::new(RoleMachine::new(wing::WingTable, library)),
         RoleId::Supporter => Box::new(RoleMachine::new(supporter::SupporterTable, library)),

@@ -62,7 +62,10 @@ impl RoleParams {
     }
 
     fn inside(&self, p: FieldPosition) -> bool {
-        p.x.is_finite() && p.y.is_finite() && p.x.abs() <= self.field_half_length_m && p.y.abs() <= self.field_half_width_m
+        p.x.is_finite()
+            && p.y.is_finite()
+            && p.x.abs() <= self.field_half_length_m
+            && p.y.abs() <= self.field_half_width_m
     }
 
     /// The values of `configs/defaults/planning.toml`, for when that file cannot be read

@@ -19,7 +19,13 @@ impl RoleTable for StrikerTable {
         BehaviorPlan::FindBall
     }
 
-    fn next(&mut self, ended: BehaviorPlan, report: Report, situation: &Situation, params: &RoleParams) -> BehaviorPlan {
+    fn next(
+        &mut self,
+        ended: BehaviorPlan,
+        report: Report,
+        situation: &Situation,
+        params: &RoleParams,
+    ) -> BehaviorPlan {
         use BehaviorPlan as P;
         use Status::{Failure, Success};
         match (ended, report.status, report.detail) {

@@ -20,7 +20,13 @@ impl RoleTable for SupporterTable {
         BehaviorPlan::FindBall
     }
 
-    fn next(&mut self, ended: BehaviorPlan, report: Report, situation: &Situation, params: &RoleParams) -> BehaviorPlan {
+    fn next(
+        &mut self,
+        ended: BehaviorPlan,
+        report: Report,
+        situation: &Situation,
+        params: &RoleParams,
+    ) -> BehaviorPlan {
         use BehaviorPlan as P;
         match (ended, report.status) {
             (P::FindBall | P::SearchBall, Status::Success) => go_to_ball(situation, params),

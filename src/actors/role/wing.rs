@@ -66,7 +66,10 @@ mod tests {
         for ended in [P::FindBall, P::SearchBall, P::SupportSide, P::Kick, P::ApproachBall] {
             for status in [Status::Success, Status::Failure] {
                 let plan = next(ended, Report::new(status));
-                assert!(matches!(plan, P::FindBall | P::SearchBall | P::SupportSide), "{ended:?} {status:?} → {plan:?}");
+                assert!(
+                    matches!(plan, P::FindBall | P::SearchBall | P::SupportSide),
+                    "{ended:?} {status:?} → {plan:?}"
+                );
             }
         }
     }

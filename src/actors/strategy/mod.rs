@@ -24,7 +24,7 @@ pub use team_strategy::{TeamStrategy, Tree};
 pub use team_view::{Player, TeamView};
 
 use crate::actors::levels::Strategy;
-use crate::actors::role::Library;
+use crate::actors::role::{Library, StandardBehaviors};
 use crate::actors::scenario::Scenario;
 use crate::config::StrategyChoice;
 
@@ -38,7 +38,17 @@ pub fn tree_of(choice: StrategyChoice) -> Tree {
     }
 }
 
+/// The strategy for a configured `choice` (`team.strategy`, `team.goalkeeper_subtree`), its
+/// roles running the real behaviors.
+pub fn strategy_for(choice: StrategyChoice, goalkeeper_subtree: bool) -> Box<dyn Scenario<Strategy>> {
+    strategy_with(choice, goalkeeper_subtree, StandardBehaviors::library())
+}
+
 /// The strategy for `choice` whose roles build their behaviors with `library`.
-pub fn strategy_with(choice: StrategyChoice, goalkeeper_subtree: bool, library: Library) -> Box<dyn Scenario<Strategy>> {
+pub fn strategy_with(
+    choice: StrategyChoice,
+    goalkeeper_subtree: bool,
+    library: Library,
+) -> Box<dyn Scenario<Strategy>> {
     Box::new(TeamStrategy::new(tree_of(choice), goalkeeper_subtree, library))
 }

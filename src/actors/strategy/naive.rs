@@ -21,7 +21,8 @@ mod tests {
 
     #[test]
     fn everybody_chases_whatever_the_teammates_do() {
-        let me = Player { robot: 1, role: Some(RoleId::KickOffPosition), behavior: Some(BehaviorId::Stand), fallen: false };
+        let me =
+            Player { robot: 1, role: Some(RoleId::KickOffPosition), behavior: Some(BehaviorId::Stand), fallen: false };
         let striker = Player { robot: 2, role: Some(RoleId::Striker), behavior: Some(BehaviorId::Kick), fallen: false };
         assert_eq!(decide(&TeamView::new(me, [])), RoleId::Chaser);
         assert_eq!(decide(&TeamView::new(me, [striker])), RoleId::Chaser);

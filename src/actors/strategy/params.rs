@@ -16,18 +16,23 @@ pub struct StrategyParams {
     /// for a lesser one (striker → wing, wing ↔ supporter). Taking over as striker when no
     /// able striker is left (R-STR-3) is never delayed, seconds.
     pub min_role_hold_s: f64,
+    /// R-STR-6: when the striker is down or gone, only the best-placed wing takes over (one
+    /// striker, not a race of all); if after this long there is still no able striker (the
+    /// robots' views disagree on the successor), every wing takes over, seconds.
+    pub successor_grace_s: f64,
 }
 
 impl StrategyParams {
     pub fn validate(&self, v: &mut Validation) {
         v.range("strategy.race_timeout_s", self.race_timeout_s, 1.0, 120.0);
         v.range("strategy.min_role_hold_s", self.min_role_hold_s, 0.0, 60.0);
+        v.range("strategy.successor_grace_s", self.successor_grace_s, 0.0, 1.8);
     }
 
     /// The values of `configs/defaults/planning.toml`, for when that file cannot be read
     /// (a test keeps the two equal).
     pub fn fallback() -> Self {
-        StrategyParams { race_timeout_s: 12.0, min_role_hold_s: 4.0 }
+        StrategyParams { race_timeout_s: 12.0, min_role_hold_s: 1.0, successor_grace_s: 1.0 }
     }
 }
 

@@ -21,6 +21,11 @@ pub struct Memory {
     /// This robot comes back into a game in progress (after a penalty, or its strategy was
     /// started during play) rather than starting with everybody at the kick-off.
     pub returning: bool,
+    /// This robot was a striker, fell, and a teammate took over while it was down: once up
+    /// again it gives way to that teammate instead of making a second striker.
+    pub replaced_while_down: bool,
+    /// Since when no able striker is on the field (as this robot sees it).
+    pub striker_missing_since: Option<Timestamp>,
 }
 
 impl Memory {
@@ -34,6 +39,13 @@ impl Memory {
     pub fn race_due(&self, now: Timestamp, params: &StrategyParams) -> bool {
         let since = self.last_near_ball.max(self.role_since);
         now.since(since) >= Duration::from_secs_f64(params.race_timeout_s)
+    }
+
+    /// No able striker for the successor grace time: every wing takes over, not only the
+    /// chosen successor (in case the robots' views disagree on who that is).
+    pub fn successor_overdue(&self, now: Timestamp, params: &StrategyParams) -> bool {
+        self.striker_missing_since
+            .is_some_and(|since| now.since(since) >= Duration::from_secs_f64(params.successor_grace_s))
     }
 }
 
@@ -55,6 +67,17 @@ pub fn beaten_at_ball(view: &TeamView) -> bool {
         .any(|p| !me.near_ball() || p.robot > me.robot)
 }
 
+/// Another able field striker is further on its way to the ball than this robot (by
+/// behavior id; equal: the higher number). A striker that was replaced while down gives way
+/// only to such a one, so two strikers can never both give way to each other.
+pub fn striker_ahead(view: &TeamView) -> bool {
+    let me = view.own();
+    let mine = (progress_to_ball(me.behavior), me.robot);
+    view.others()
+        .filter(|p| able_field(p) && p.has_role(RoleId::Striker))
+        .any(|p| (progress_to_ball(p.behavior), p.robot) > mine)
+}
+
 /// Some other field player can carry the attack: a striker that is not down (R-STR-3).
 pub fn able_striker_among_others(view: &TeamView) -> bool {
     view.others().any(|p| able_field(p) && p.has_role(RoleId::Striker))
@@ -63,6 +86,23 @@ pub fn able_striker_among_others(view: &TeamView) -> bool {
 /// Another field player holds `role` (down or not: a fallen player keeps its role, R-STR-4).
 pub fn held_by_other(view: &TeamView, role: RoleId) -> bool {
     view.others().any(|p| p.field_player() && p.has_role(role))
+}
+
+/// The wing that takes over when the striker is down or gone: the one best placed by its
+/// behavior id (beside the ball, looking for it, anything else), ties to the higher number.
+pub fn successor(view: &TeamView) -> Option<u8> {
+    let placed = |behavior: Option<BehaviorId>| match behavior {
+        Some(id) if id.is_near_ball() => 4,
+        Some(BehaviorId::SupportLeft | BehaviorId::SupportRight) => 3,
+        Some(BehaviorId::SupportLr | BehaviorId::GoToBall) => 2,
+        Some(BehaviorId::FindBall | BehaviorId::SearchBall) => 1,
+        _ => 0,
+    };
+    view.players
+        .iter()
+        .filter(|p| able_field(p) && p.has_role(RoleId::Wing))
+        .max_by_key(|p| (placed(p.behavior), p.robot))
+        .map(|p| p.robot)
 }
 
 /// How far a striker has got on its way to the ball, from its behavior id ("order of
@@ -99,12 +139,32 @@ mod tests {
 
     #[test]
     fn timers() {
-        let params = StrategyParams { race_timeout_s: 10.0, min_role_hold_s: 4.0 };
+        let params = StrategyParams { race_timeout_s: 10.0, min_role_hold_s: 4.0, successor_grace_s: 1.0 };
         let at = |s: u64| Timestamp::from_millis(s * 1000);
-        let memory = Memory { role_since: at(5), last_near_ball: at(2), returning: false };
+        let memory = Memory { role_since: at(5), last_near_ball: at(2), ..Memory::default() };
         assert!(!memory.held(at(8), &params));
         assert!(memory.held(at(9), &params));
         assert!(!memory.race_due(at(14), &params));
         assert!(memory.race_due(at(15), &params));
+        let missing = Memory { striker_missing_since: Some(at(20)), ..memory };
+        assert!(!missing.successor_overdue(at(20), &params));
+        assert!(missing.successor_overdue(at(21), &params));
+        assert!(!memory.successor_overdue(at(100), &params));
+    }
+
+    #[test]
+    fn the_successor_is_the_best_placed_able_wing_ties_to_the_higher_number() {
+        let view = TeamView::new(
+            player(1, RoleId::Wing, BehaviorId::SupportLeft),
+            [player(2, RoleId::Striker, BehaviorId::StandUp), player(3, RoleId::Wing, BehaviorId::SearchBall)],
+        );
+        assert_eq!(successor(&view), Some(1));
+        let view = TeamView::new(
+            player(1, RoleId::Wing, BehaviorId::SupportLeft),
+            [player(3, RoleId::Wing, BehaviorId::SupportRight)],
+        );
+        assert_eq!(successor(&view), Some(3));
+        let fallen = Player { fallen: true, ..player(3, RoleId::Wing, BehaviorId::SupportRight) };
+        assert_eq!(successor(&TeamView::new(player(1, RoleId::Striker, BehaviorId::Kick), [fallen])), None);
     }
 }

@@ -4,7 +4,7 @@
 //! returning to play joins as a wing — SupportSide's id negotiation gives it the free side.
 
 use super::params::StrategyParams;
-use super::rules::{able_striker_among_others, beaten_at_ball, current_role, Memory};
+use super::rules::{able_striker_among_others, beaten_at_ball, current_role, striker_ahead, successor, Memory};
 use super::team_view::TeamView;
 use crate::actors::paths::identification::RoleId;
 use crate::clock::Timestamp;
@@ -17,16 +17,22 @@ pub fn decide(view: &TeamView, memory: &Memory, now: Timestamp, params: &Strateg
     if me.is_down() {
         return current;
     }
+    let striker_left = able_striker_among_others(view);
     match current {
-        // 2. The striker gives way to a striker at the ball before it (ties: higher number),
+        // 2. Back on its feet after a teammate replaced it, the striker gives way.
+        RoleId::Striker if memory.replaced_while_down && striker_ahead(view) => RoleId::Wing,
+        // 3. The striker gives way to a striker at the ball before it (ties: higher number),
         //    once it has held the role for the minimum hold time.
         RoleId::Striker if beaten_at_ball(view) && memory.held(now, params) => RoleId::Wing,
         RoleId::Striker => RoleId::Striker,
-        // 3. A wing takes over at once when no able striker is left (R-STR-3: replaced within
-        //    the next packet), or races again when nobody has been near the ball for long.
-        RoleId::Wing if !able_striker_among_others(view) || memory.race_due(now, params) => RoleId::Striker,
+        // 4. No able striker left (R-STR-3): the best-placed wing takes over at once (within
+        //    the next packet), every wing if the successor has not after the grace time.
+        RoleId::Wing if !striker_left && successor(view) == Some(me.robot) => RoleId::Striker,
+        RoleId::Wing if !striker_left && memory.successor_overdue(now, params) => RoleId::Striker,
+        // 5. Nobody near the ball for the race timeout: the wings race again.
+        RoleId::Wing if memory.race_due(now, params) => RoleId::Striker,
         RoleId::Wing => RoleId::Wing,
-        // 4. Coming into play: at the kick-off everybody is a striker; a robot returning to
+        // 6. Coming into play: at the kick-off everybody is a striker; a robot returning to
         //    a game that has a striker joins as a wing.
         _ if memory.returning && able_striker_among_others(view) => RoleId::Wing,
         _ => RoleId::Striker,
@@ -40,7 +46,8 @@ pub(crate) mod tests {
     use crate::actors::strategy::team_view::Player;
     use proptest::prelude::*;
 
-    const PARAMS: StrategyParams = StrategyParams { race_timeout_s: 10.0, min_role_hold_s: 4.0 };
+    const PARAMS: StrategyParams =
+        StrategyParams { race_timeout_s: 10.0, min_role_hold_s: 4.0, successor_grace_s: 1.0 };
 
     fn at(seconds: u64) -> Timestamp {
         Timestamp::from_millis(seconds * 1000)
@@ -52,7 +59,7 @@ pub(crate) mod tests {
 
     /// Settled memory: role held long, someone near the ball just now.
     fn settled() -> Memory {
-        Memory { role_since: at(0), last_near_ball: at(100), returning: false }
+        Memory { role_since: at(0), last_near_ball: at(100), returning: false, ..Memory::default() }
     }
 
     #[test]
@@ -62,9 +69,18 @@ pub(crate) mod tests {
         assert_eq!(decide(&view, &Memory::default(), at(0), &PARAMS), RoleId::Striker);
         let striker = |robot, behavior| player(robot, RoleId::Striker, behavior);
         let views = [
-            TeamView::new(striker(1, BehaviorId::GoToBall), [striker(2, BehaviorId::GoBehindBall), striker(3, BehaviorId::GoToBall)]),
-            TeamView::new(striker(2, BehaviorId::GoBehindBall), [striker(1, BehaviorId::GoToBall), striker(3, BehaviorId::GoToBall)]),
-            TeamView::new(striker(3, BehaviorId::GoToBall), [striker(1, BehaviorId::GoToBall), striker(2, BehaviorId::GoBehindBall)]),
+            TeamView::new(
+                striker(1, BehaviorId::GoToBall),
+                [striker(2, BehaviorId::GoBehindBall), striker(3, BehaviorId::GoToBall)],
+            ),
+            TeamView::new(
+                striker(2, BehaviorId::GoBehindBall),
+                [striker(1, BehaviorId::GoToBall), striker(3, BehaviorId::GoToBall)],
+            ),
+            TeamView::new(
+                striker(3, BehaviorId::GoToBall),
+                [striker(1, BehaviorId::GoToBall), striker(2, BehaviorId::GoBehindBall)],
+            ),
         ];
         let roles: Vec<RoleId> = views.iter().map(|v| decide(v, &settled(), at(100), &PARAMS)).collect();
         assert_eq!(roles, vec![RoleId::Wing, RoleId::Striker, RoleId::Wing]);
@@ -81,7 +97,7 @@ pub(crate) mod tests {
             player(1, RoleId::Striker, BehaviorId::GoToBall),
             [player(2, RoleId::Striker, BehaviorId::Kick)],
         );
-        let fresh = Memory { role_since: at(10), last_near_ball: at(12), returning: false };
+        let fresh = Memory { role_since: at(10), last_near_ball: at(12), returning: false, ..Memory::default() };
         assert_eq!(decide(&view, &fresh, at(12), &PARAMS), RoleId::Striker);
         assert_eq!(decide(&view, &fresh, at(14), &PARAMS), RoleId::Wing);
     }
@@ -92,7 +108,7 @@ pub(crate) mod tests {
             player(1, RoleId::Wing, BehaviorId::SupportLeft),
             [player(2, RoleId::Striker, BehaviorId::GoToBall), player(3, RoleId::Wing, BehaviorId::SupportRight)],
         );
-        let memory = Memory { role_since: at(0), last_near_ball: at(20), returning: false };
+        let memory = Memory { role_since: at(0), last_near_ball: at(20), returning: false, ..Memory::default() };
         assert_eq!(decide(&view, &memory, at(29), &PARAMS), RoleId::Wing);
         assert_eq!(decide(&view, &memory, at(30), &PARAMS), RoleId::Striker);
     }
@@ -101,18 +117,42 @@ pub(crate) mod tests {
     fn a_fallen_striker_is_replaced_at_once_and_keeps_its_own_role() {
         let fallen_striker = Player { fallen: true, ..player(2, RoleId::Striker, BehaviorId::Kick) };
         let wing = player(1, RoleId::Wing, BehaviorId::SupportLeft);
-        let fresh = Memory { role_since: at(99), last_near_ball: at(99), returning: false };
+        let fresh = Memory { role_since: at(99), last_near_ball: at(99), returning: false, ..Memory::default() };
         assert_eq!(decide(&TeamView::new(wing, [fallen_striker]), &fresh, at(100), &PARAMS), RoleId::Striker);
         // The striker itself, standing up, keeps Striker whatever the others do (R-STR-4).
         let getting_up = player(2, RoleId::Striker, BehaviorId::StandUp);
         let striker_at_ball = player(3, RoleId::Striker, BehaviorId::Kick);
-        assert_eq!(decide(&TeamView::new(getting_up, [striker_at_ball]), &settled(), at(100), &PARAMS), RoleId::Striker);
+        assert_eq!(
+            decide(&TeamView::new(getting_up, [striker_at_ball]), &settled(), at(100), &PARAMS),
+            RoleId::Striker
+        );
+    }
+
+    #[test]
+    fn only_the_best_placed_wing_takes_over_and_the_replaced_striker_gives_way_once_up() {
+        let fallen_striker = player(2, RoleId::Striker, BehaviorId::StandUp);
+        let beside = player(1, RoleId::Wing, BehaviorId::SupportLeft);
+        let searching = player(3, RoleId::Wing, BehaviorId::SearchBall);
+        let fresh = Memory { role_since: at(99), last_near_ball: at(99), ..Memory::default() };
+        let team = [beside, fallen_striker, searching];
+        let roles: Vec<RoleId> =
+            team.iter().map(|me| decide(&TeamView::new(*me, team), &fresh, at(100), &PARAMS)).collect();
+        assert_eq!(roles, vec![RoleId::Striker, RoleId::Striker, RoleId::Wing]);
+        // Still no able striker after the grace time (views disagreed): every wing takes over.
+        let overdue = Memory { striker_missing_since: Some(at(98)), ..fresh };
+        assert_eq!(decide(&TeamView::new(searching, team), &overdue, at(100), &PARAMS), RoleId::Striker);
+        // Robot 2 is up again; robot 1 replaced it: 2 gives way at once, without hold time.
+        let up = player(2, RoleId::Striker, BehaviorId::FindBall);
+        let team = [player(1, RoleId::Striker, BehaviorId::GoToBall), up, searching];
+        let replaced = Memory { replaced_while_down: true, ..fresh };
+        assert_eq!(decide(&TeamView::new(up, team), &replaced, at(100), &PARAMS), RoleId::Wing);
     }
 
     #[test]
     fn a_returning_robot_joins_as_wing() {
         let back = player(3, RoleId::Inactive, BehaviorId::Stand);
-        let others = [player(1, RoleId::Striker, BehaviorId::Dribble), player(2, RoleId::Wing, BehaviorId::SupportLeft)];
+        let others =
+            [player(1, RoleId::Striker, BehaviorId::Dribble), player(2, RoleId::Wing, BehaviorId::SupportLeft)];
         let returning = Memory { returning: true, ..settled() };
         assert_eq!(decide(&TeamView::new(back, others), &returning, at(100), &PARAMS), RoleId::Wing);
         // With no able striker around it is the striker.
@@ -125,7 +165,7 @@ pub(crate) mod tests {
         // Robot 2 is striker; its ApproachBall drops between "go behind ball" and "go to ball"
         // every 0.5 s (R-BEH-4). Wing 1 decides every 0.5 s for two minutes: no switch.
         let mut role = RoleId::Wing;
-        let mut memory = Memory { role_since: at(0), last_near_ball: at(0), returning: false };
+        let mut memory = Memory { role_since: at(0), last_near_ball: at(0), returning: false, ..Memory::default() };
         let mut switches = 0;
         for step in 0..240u64 {
             let now = Timestamp::from_millis(step * 500);
@@ -169,7 +209,12 @@ pub(crate) mod tests {
             Some(BehaviorId::Stand),
             None,
         ]);
-        (roles, behaviors, any::<bool>()).prop_map(move |(role, behavior, fallen)| Player { robot, role, behavior, fallen })
+        (roles, behaviors, any::<bool>()).prop_map(move |(role, behavior, fallen)| Player {
+            robot,
+            role,
+            behavior,
+            fallen,
+        })
     }
 
     pub(crate) fn arbitrary_team() -> impl Strategy<Value = Vec<Player>> {
@@ -177,11 +222,15 @@ pub(crate) mod tests {
     }
 
     fn arbitrary_memory() -> impl Strategy<Value = Memory> {
-        (0u64..30, 0u64..30, any::<bool>()).prop_map(|(since, near, returning)| Memory {
-            role_since: at(since),
-            last_near_ball: at(near),
-            returning,
-        })
+        (0u64..30, 0u64..30, any::<bool>(), any::<bool>(), prop::option::of(0u64..40)).prop_map(
+            |(since, near, returning, replaced_while_down, missing)| Memory {
+                role_since: at(since),
+                last_near_ball: at(near),
+                returning,
+                replaced_while_down,
+                striker_missing_since: missing.map(at),
+            },
+        )
     }
 
     /// Every robot decides from the same team state (its own memory each).

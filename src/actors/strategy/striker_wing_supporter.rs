@@ -5,7 +5,7 @@
 
 use super::params::StrategyParams;
 use super::rules::{
-    able_striker_among_others, beaten_at_ball, current_role, held_by_other, progress_to_ball, Memory,
+    able_striker_among_others, beaten_at_ball, current_role, held_by_other, progress_to_ball, striker_ahead, Memory,
 };
 use super::team_view::TeamView;
 use crate::actors::paths::identification::RoleId;
@@ -23,14 +23,16 @@ pub fn decide(view: &TeamView, memory: &Memory, now: Timestamp, params: &Strateg
         return current;
     }
     match current {
-        // 2. A striker beaten to the ball takes the best role still free, in order of arrival.
+        // 2. Back on its feet after the others took over, the striker takes the best free role.
+        RoleId::Striker if memory.replaced_while_down && striker_ahead(view) => best_free_role(view),
+        // 3. A striker beaten to the ball takes the best role still free, in order of arrival.
         RoleId::Striker if beaten_at_ball(view) && memory.held(now, params) => role_in_order_of_arrival(view),
         RoleId::Striker => RoleId::Striker,
-        // 3. The striker cannot continue: all others become strikers (R-STR-3).
+        // 4. The striker cannot continue: all others become strikers (R-STR-3).
         RoleId::Wing | RoleId::Supporter if !able_striker_among_others(view) || memory.race_due(now, params) => {
             RoleId::Striker
         }
-        // 4. Each role once: of two robots with the same role the lower number moves to the
+        // 5. Each role once: of two robots with the same role the lower number moves to the
         //    other one if it is free (the higher number stays, so this cannot ping-pong).
         RoleId::Wing | RoleId::Supporter if memory.held(now, params) => {
             let other = if current == RoleId::Wing { RoleId::Supporter } else { RoleId::Wing };
@@ -42,7 +44,7 @@ pub fn decide(view: &TeamView, memory: &Memory, now: Timestamp, params: &Strateg
             }
         }
         RoleId::Wing | RoleId::Supporter => current,
-        // 5. Coming into play: a striker at the kick-off; a robot returning to a game that has
+        // 6. Coming into play: a striker at the kick-off; a robot returning to a game that has
         //    a striker takes the best free role.
         _ if memory.returning && able_striker_among_others(view) => best_free_role(view),
         _ => RoleId::Striker,
@@ -84,7 +86,8 @@ mod tests {
     use crate::actors::strategy::team_view::Player;
     use proptest::prelude::*;
 
-    const PARAMS: StrategyParams = StrategyParams { race_timeout_s: 10.0, min_role_hold_s: 4.0 };
+    const PARAMS: StrategyParams =
+        StrategyParams { race_timeout_s: 10.0, min_role_hold_s: 4.0, successor_grace_s: 1.0 };
 
     fn at(seconds: u64) -> Timestamp {
         Timestamp::from_millis(seconds * 1000)
@@ -95,7 +98,7 @@ mod tests {
     }
 
     fn settled() -> Memory {
-        Memory { role_since: at(0), last_near_ball: at(100), returning: false }
+        Memory { role_since: at(0), last_near_ball: at(100), returning: false, ..Memory::default() }
     }
 
     fn everybody_decides(team: &[Player]) -> Vec<RoleId> {
@@ -133,7 +136,11 @@ mod tests {
     #[test]
     fn when_the_striker_cannot_continue_all_others_become_strikers() {
         let fallen = Player { fallen: true, ..player(2, RoleId::Striker, BehaviorId::Dribble) };
-        let team = [player(1, RoleId::Supporter, BehaviorId::SupportFront), fallen, player(3, RoleId::Wing, BehaviorId::SupportLr)];
+        let team = [
+            player(1, RoleId::Supporter, BehaviorId::SupportFront),
+            fallen,
+            player(3, RoleId::Wing, BehaviorId::SupportLr),
+        ];
         assert_eq!(everybody_decides(&team), vec![RoleId::Striker, RoleId::Striker, RoleId::Striker]);
         // Nobody near the ball for the race timeout: the same.
         let team = [
@@ -141,7 +148,7 @@ mod tests {
             player(2, RoleId::Striker, BehaviorId::SearchBall),
             player(3, RoleId::Wing, BehaviorId::SupportLr),
         ];
-        let stale = Memory { role_since: at(0), last_near_ball: at(80), returning: false };
+        let stale = Memory { role_since: at(0), last_near_ball: at(80), returning: false, ..Memory::default() };
         let roles: Vec<RoleId> =
             team.iter().map(|me| decide(&TeamView::new(*me, team), &stale, at(95), &PARAMS)).collect();
         assert_eq!(roles, vec![RoleId::Striker, RoleId::Striker, RoleId::Striker]);
@@ -169,7 +176,8 @@ mod tests {
         let returning = Memory { returning: true, ..settled() };
         let others = [player(2, RoleId::Striker, BehaviorId::Kick), player(3, RoleId::Wing, BehaviorId::SupportLeft)];
         assert_eq!(decide(&TeamView::new(back, others), &returning, at(100), &PARAMS), RoleId::Supporter);
-        let others = [player(2, RoleId::Striker, BehaviorId::Kick), player(3, RoleId::Supporter, BehaviorId::SupportFront)];
+        let others =
+            [player(2, RoleId::Striker, BehaviorId::Kick), player(3, RoleId::Supporter, BehaviorId::SupportFront)];
         assert_eq!(decide(&TeamView::new(back, others), &returning, at(100), &PARAMS), RoleId::Wing);
     }
 
@@ -179,7 +187,7 @@ mod tests {
             team in crate::actors::strategy::striker_two_wings::tests::arbitrary_team(),
             since in 0u64..30, near in 0u64..30, returning in any::<bool>(), now in 0u64..40
         ) {
-            let memory = Memory { role_since: at(since), last_near_ball: at(near), returning };
+            let memory = Memory { role_since: at(since), last_near_ball: at(near), returning, ..Memory::default() };
             let decided: Vec<(Player, RoleId)> = team.iter()
                 .map(|me| (*me, decide(&TeamView::new(*me, team.iter().copied()), &memory, at(now), &PARAMS)))
                 .collect();

@@ -21,7 +21,7 @@
 use std::time::Duration;
 
 use super::game_gate::Gate;
-use super::rules::Memory;
+use super::rules::{self, Memory};
 use super::team_view::TeamView;
 use super::{naive, static_defence, striker_two_wings, striker_wing_supporter};
 use crate::actors::levels::Strategy;
@@ -55,7 +55,8 @@ pub struct TeamStrategy {
 impl TeamStrategy {
     /// `goalkeeper_subtree` applies to the two role-exchange trees; the baselines have no keeper.
     pub fn new(tree: Tree, goalkeeper_subtree: bool, library: Library) -> Self {
-        let goalkeeper_subtree = goalkeeper_subtree && matches!(tree, Tree::StrikerTwoWings | Tree::StrikerWingSupporter);
+        let goalkeeper_subtree =
+            goalkeeper_subtree && matches!(tree, Tree::StrikerTwoWings | Tree::StrikerWingSupporter);
         TeamStrategy {
             tree,
             goalkeeper_subtree,
@@ -88,6 +89,7 @@ impl TeamStrategy {
         if view.anyone_near_ball() {
             self.memory.last_near_ball = now;
         }
+        self.track_striker(&view, now);
         let wanted = match self.assigned {
             // 1. R-STR-4.
             Some(role) if view.own().is_down() => role,
@@ -103,6 +105,9 @@ impl TeamStrategy {
             ctx.roles().switch(role_for(wanted, &self.library));
             self.assigned = Some(wanted);
             self.memory.role_since = now;
+        }
+        if !view.own().is_down() {
+            self.memory.replaced_while_down = false;
         }
         if gate == Gate::Play && matches!(wanted, RoleId::Striker | RoleId::Wing | RoleId::Supporter) {
             self.memory.returning = false;
@@ -120,15 +125,28 @@ impl TeamStrategy {
         }
     }
 
+    /// Whether an able striker is on the field, and whether one took over from this robot
+    /// while it was down.
+    fn track_striker(&mut self, view: &TeamView, now: crate::clock::Timestamp) {
+        let own = view.own();
+        let other_striker = rules::able_striker_among_others(view);
+        if own.is_down() && own.has_role(RoleId::Striker) && other_striker {
+            self.memory.replaced_while_down = true;
+        }
+        let able_striker = other_striker || (own.has_role(RoleId::Striker) && !own.is_down());
+        self.memory.striker_missing_since = match able_striker {
+            true => None,
+            false => Some(self.memory.striker_missing_since.unwrap_or(now)),
+        };
+    }
+
     /// Entering play from SET (or READY, INITIAL) is the kick-off: everybody starts afresh.
     /// Entering it any other way — the penalty is over, or the strategy started during play —
     /// the robot returns to a game in progress.
     fn track_play(&mut self, gate: Gate, game: &GameState, now: crate::clock::Timestamp) {
-        let was_playing = self.last_game.is_some_and(|(phase, penalised)| Gate::of(&GameState {
-            phase,
-            penalised,
-            ..*game
-        }) == Gate::Play);
+        let was_playing = self
+            .last_game
+            .is_some_and(|(phase, penalised)| Gate::of(&GameState { phase, penalised, ..*game }) == Gate::Play);
         if gate == Gate::Play && !was_playing {
             self.memory.returning = match self.last_game {
                 Some((_, true)) | None => true,
@@ -158,7 +176,7 @@ impl Scenario<Strategy> for TeamStrategy {
         if trigger == Trigger::Started {
             self.period = Duration::from_secs_f64(ctx.params().strategy_period_s);
             self.assigned = ctx.ids().role;
-            self.memory = Memory { role_since: ctx.now(), last_near_ball: ctx.now(), returning: false };
+            self.memory = Memory { role_since: ctx.now(), last_near_ball: ctx.now(), ..Memory::default() };
         }
         self.evaluate(ctx);
         Progress::Running

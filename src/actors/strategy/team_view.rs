@@ -59,7 +59,12 @@ impl TeamView {
         let mates = world
             .alive_teammates()
             .filter(|mate| !mate.penalised && !mate.benched && mate.robot != me.robot)
-            .map(|mate| Player { robot: mate.robot, role: mate.ids.role, behavior: mate.ids.behavior, fallen: mate.fallen });
+            .map(|mate| Player {
+                robot: mate.robot,
+                role: mate.ids.role,
+                behavior: mate.ids.behavior,
+                fallen: mate.fallen,
+            });
         TeamView::new(me, mates)
     }
 
@@ -143,7 +148,8 @@ mod tests {
 
     #[test]
     fn queries_break_ties_to_the_higher_robot_number() {
-        let player = |robot, role, behavior| Player { robot, role: Some(role), behavior: Some(behavior), fallen: false };
+        let player =
+            |robot, role, behavior| Player { robot, role: Some(role), behavior: Some(behavior), fallen: false };
         let view = TeamView::new(
             player(2, RoleId::Striker, BehaviorId::GoToBall),
             [player(3, RoleId::Striker, BehaviorId::GoToBall), player(1, RoleId::Striker, BehaviorId::FindBall)],

@@ -33,3 +33,38 @@ impl ServoBusConfig {
         (self.return_delay_us / 2).min(254) as u8
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use std::path::Path;
+
+    use crate::config::{default_layers, Validation};
+    use crate::hw::config::HardwareConfig;
+
+    fn check(robot_file: &str) -> Result<HardwareConfig, String> {
+        let mut layers = default_layers().map_err(|e| e.to_string())?;
+        layers.add_text(Path::new("robot1.toml"), robot_file).map_err(|e| e.to_string())?;
+        let hardware: HardwareConfig = layers.section("hardware").map_err(|e| e.to_string())?;
+        let mut v = Validation::default();
+        hardware.validate(&mut v);
+        layers.check("hardware", v).map_err(|e| e.to_string())?;
+        Ok(hardware)
+    }
+
+    #[test]
+    fn the_defaults_are_valid() {
+        let hardware = check("");
+        assert_eq!(hardware.as_ref().map(|h| (h.baud_rate, h.servo_bus.status_return_level)), Ok((1_000_000, 2)));
+        assert_eq!(hardware.map(|h| h.servo_bus.return_delay_register()), Ok(10));
+    }
+
+    #[test]
+    fn a_bad_value_names_the_file_and_the_key() {
+        let error = check("[hardware.servo_bus]\nstatus_return_level = 3\n").err().unwrap_or_default();
+        assert!(error.contains("robot1.toml") && error.contains("hardware.servo_bus.status_return_level"), "{error}");
+        let error = check("[hardware.servo_bus]\nreturn_delay_us = 21\n").err().unwrap_or_default();
+        assert!(error.contains("hardware.servo_bus.return_delay_us") && error.contains("even"), "{error}");
+        let error = check("[hardware.servo_bus]\nretry = 1\n").err().unwrap_or_default();
+        assert!(error.contains("unknown key") && error.contains("retry"), "{error}");
+    }
+}

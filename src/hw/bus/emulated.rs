@@ -104,7 +104,10 @@ impl Servos {
 }
 
 /// Executes an instruction on one servo: the error bits it causes and, for READ, what to send.
-fn apply(servo: &mut EmulatedServo, parsed: &Result<Instruction<'_>, InstructionError>) -> (ErrorBits, Option<(u8, u8)>) {
+fn apply(
+    servo: &mut EmulatedServo,
+    parsed: &Result<Instruction<'_>, InstructionError>,
+) -> (ErrorBits, Option<(u8, u8)>) {
     let outcome = match parsed {
         Ok(Instruction::Ping) => Ok(()),
         Ok(Instruction::Read { address, length }) => match servo.read(*address, *length) {
@@ -314,7 +317,8 @@ impl ServoBus for EmulatedChain {
     }
 
     fn read(&mut self, id: u8, address: u8, out: &mut [u8]) -> Result<(), BusError> {
-        let length = u8::try_from(out.len()).map_err(|_| BusError::Request { reason: "READ of more than 255 bytes" })?;
+        let length =
+            u8::try_from(out.len()).map_err(|_| BusError::Request { reason: "READ of more than 255 bytes" })?;
         self.transact(id, Instruction::Read { address, length }, out)
     }
 

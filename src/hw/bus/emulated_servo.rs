@@ -322,7 +322,8 @@ impl EmulatedServo {
         } else {
             let goal = f64::from(self.goal_position());
             let commanded = f64::from(self.word(address::MOVING_SPEED));
-            let speed = if commanded == 0.0 { max_speed } else { speed_units_to_steps_per_second(commanded).min(max_speed) };
+            let speed =
+                if commanded == 0.0 { max_speed } else { speed_units_to_steps_per_second(commanded).min(max_speed) };
             let step = speed * seconds;
             let error = goal - self.position;
             self.position += error.clamp(-step, step);

@@ -93,21 +93,14 @@ impl SerialBus {
         })
     }
 
-    /// Writes the configured return delay and status return level to each servo (at start-up).
-    /// The level is written first under the old assumption "every instruction answered".
+    /// Sets every servo to the configured status return level and return delay (at start-up),
+    /// by broadcast WRITEs — never answered, whatever level the servos had — then pings each
+    /// id (PING is answered at every level) to check it is there.
     pub fn apply_settings(&mut self, ids: &[u8]) -> Result<(), BusError> {
-        let delay = self.config.return_delay_register();
+        self.write(BROADCAST_ID, address::STATUS_RETURN_LEVEL, &[self.config.status_return_level])?;
+        self.write(BROADCAST_ID, address::RETURN_DELAY_TIME, &[self.config.return_delay_register()])?;
         for id in ids.iter().copied().filter(|id| *id != BROADCAST_ID) {
-            self.write(id, address::RETURN_DELAY_TIME, &[delay])?;
-        }
-        for id in ids.iter().copied().filter(|id| *id != BROADCAST_ID) {
-            let mut assume_all = Transactor::new(self.config.retries, 2);
-            assume_all.transact(
-                &mut self.link,
-                id,
-                Instruction::Write { address: address::STATUS_RETURN_LEVEL, data: &[self.config.status_return_level] },
-                &mut [],
-            )?;
+            self.ping(id)?;
         }
         Ok(())
     }
@@ -127,7 +120,8 @@ impl ServoBus for SerialBus {
     }
 
     fn read(&mut self, id: u8, address: u8, out: &mut [u8]) -> Result<(), BusError> {
-        let length = u8::try_from(out.len()).map_err(|_| BusError::Request { reason: "READ of more than 255 bytes" })?;
+        let length =
+            u8::try_from(out.len()).map_err(|_| BusError::Request { reason: "READ of more than 255 bytes" })?;
         self.transact(id, Instruction::Read { address, length }, out)
     }
 

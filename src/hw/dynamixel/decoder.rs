@@ -45,7 +45,11 @@ impl<'a> Frame<'a> {
 pub enum DecodeEvent<'a> {
     Frame(Frame<'a>),
     /// A complete frame whose checksum did not match.
-    BadChecksum { id: u8, expected: u8, received: u8 },
+    BadChecksum {
+        id: u8,
+        expected: u8,
+        received: u8,
+    },
 }
 
 /// The streaming decoder.
@@ -164,7 +168,10 @@ impl Decoder {
 mod tests {
     use super::*;
 
-    fn frames(decoder: &mut Decoder) -> Vec<Result<(u8, u8, Vec<u8>), u8>> {
+    /// A decoded frame (id, first byte, parameters), or the id of a damaged one.
+    type Seen = Result<(u8, u8, Vec<u8>), u8>;
+
+    fn frames(decoder: &mut Decoder) -> Vec<Seen> {
         let mut out = Vec::new();
         while let Some(event) = decoder.next_event() {
             out.push(match event {
@@ -200,7 +207,9 @@ mod tests {
     #[test]
     fn a_triple_ff_header_and_a_short_length_resynchronise() {
         let mut decoder = Decoder::new();
-        decoder.feed(&[0xFF, 0xFF, 0xFF, 0x01, 0x02, 0x01, 0xFB, 0xFF, 0xFF, 0x05, 0x01, 0xFF, 0xFF, 0x01, 0x02, 0x01, 0xFB]);
+        decoder.feed(&[
+            0xFF, 0xFF, 0xFF, 0x01, 0x02, 0x01, 0xFB, 0xFF, 0xFF, 0x05, 0x01, 0xFF, 0xFF, 0x01, 0x02, 0x01, 0xFB,
+        ]);
         let parsed = frames(&mut decoder);
         assert_eq!(parsed, vec![Ok((1, 1, vec![])), Ok((1, 1, vec![]))]);
     }

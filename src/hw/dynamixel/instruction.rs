@@ -83,7 +83,8 @@ impl<'a> Instruction<'a> {
 
     /// Parses the instruction byte and parameters of a decoded frame.
     pub fn parse(instruction: u8, parameters: &'a [u8]) -> Result<Self, InstructionError> {
-        let wrong = |expected| InstructionError::WrongParameterCount { code: instruction, got: parameters.len(), expected };
+        let wrong =
+            |expected| InstructionError::WrongParameterCount { code: instruction, got: parameters.len(), expected };
         match instruction {
             code::PING | code::ACTION | code::RESET => {
                 if !parameters.is_empty() {
@@ -201,7 +202,8 @@ mod tests {
             Instruction::parse(code::SYNC_WRITE, &[30, 2, 1, 0, 2]),
             Ok(Instruction::SyncWrite { address: 30, data_length: 2, entries: &[1, 0, 2] })
         );
-        let pairs: Vec<(u8, Vec<u8>)> = sync_entries(2, &[1, 10, 11, 2, 20, 21]).map(|(i, d)| (i, d.to_vec())).collect();
+        let pairs: Vec<(u8, Vec<u8>)> =
+            sync_entries(2, &[1, 10, 11, 2, 20, 21]).map(|(i, d)| (i, d.to_vec())).collect();
         assert_eq!(pairs, vec![(1, vec![10, 11]), (2, vec![20, 21])]);
     }
 }

@@ -68,6 +68,9 @@ impl Motion {
             })?;
             servos.push(index);
         }
+        // Columns in the body profile's order, whatever order the file lists them in.
+        servos.sort_unstable();
+        servos.dedup();
         let mut steps = Vec::with_capacity(file.steps.len());
         for (number, raw) in file.steps.iter().enumerate().map(|(i, s)| (i + 1, s)) {
             let duration_s = match &raw.duration_s {
@@ -103,16 +106,15 @@ impl Motion {
                 // (a quarter of a position step of slack for the two-decimal degrees).
                 let (low, high) = body.angle_range_deg(index);
                 let (low, high) = (low.max(POSITION_RANGE_DEG.0) - 0.08, high.min(POSITION_RANGE_DEG.1) + 0.08);
-                let degrees = as_number(value).filter(|d| (low..=high).contains(d)).ok_or_else(|| {
-                    MotionError::BadPosition {
+                let degrees =
+                    as_number(value).filter(|d| (low..=high).contains(d)).ok_or_else(|| MotionError::BadPosition {
                         file: path(),
                         step: number,
                         servo: servo.clone(),
                         value: value.to_string(),
                         min: (low * 100.0).round() / 100.0,
                         max: (high * 100.0).round() / 100.0,
-                    }
-                })?;
+                    })?;
                 if let Some(slot) = positions.get_mut(column) {
                     *slot = degrees.to_radians();
                 }

@@ -10,7 +10,13 @@ use super::ServoNames;
 
 /// Sets `servo` in step `step` (counted from 1) to `degrees` and writes the file back. The file
 /// is checked against the body before and after, so a bad edit never reaches the disk.
-pub fn set_position(path: &Path, body: &ServoNames, step: usize, servo: &str, degrees: f64) -> Result<Motion, MotionError> {
+pub fn set_position(
+    path: &Path,
+    body: &ServoNames,
+    step: usize,
+    servo: &str,
+    degrees: f64,
+) -> Result<Motion, MotionError> {
     let text =
         std::fs::read_to_string(path).map_err(|source| MotionError::Read { file: path.to_path_buf(), source })?;
     let edited = edit_text(path, &text, body, step, servo, degrees)?;
@@ -53,7 +59,10 @@ pub fn edit_text(
         .and_then(|steps| steps.get_mut(step - 1))
         .and_then(|table| table.get_mut("positions_deg"))
         .and_then(|item| item.as_table_like_mut())
-        .ok_or_else(|| MotionError::Format { file: file(), message: format!("step {step}: no [step.positions_deg] table") })?;
+        .ok_or_else(|| MotionError::Format {
+            file: file(),
+            message: format!("step {step}: no [step.positions_deg] table"),
+        })?;
     let rounded = (degrees * 100.0).round() / 100.0;
     let mut value = toml_edit::value(rounded);
     // Keep the comment or spacing that followed the old value.

@@ -60,7 +60,10 @@ impl MotionFile {
             match (key.as_str(), value) {
                 ("description", Value::String(text)) => description = text,
                 ("profile", Value::Integer(year)) => {
-                    profile = Some(u16::try_from(year).map_err(|_| format(format!("`profile` = {year}: expected 2008 or 2009")))?)
+                    profile = Some(
+                        u16::try_from(year)
+                            .map_err(|_| format(format!("`profile` = {year}: expected 2008 or 2009")))?,
+                    )
                 }
                 ("step", Value::Array(items)) => {
                     for (index, item) in items.into_iter().enumerate() {
@@ -120,7 +123,9 @@ fn parse_step(item: Value, step: usize) -> Result<RawStep, String> {
         match (key.as_str(), value) {
             ("duration_s", value) => duration_s = Some(value),
             ("positions_deg", Value::Table(positions)) => positions_deg.extend(positions),
-            ("positions_deg", _) => return Err(format!("step {step}: `positions_deg` must be a table of servo = degrees")),
+            ("positions_deg", _) => {
+                return Err(format!("step {step}: `positions_deg` must be a table of servo = degrees"))
+            }
             (other, _) => {
                 return Err(format!("step {step}: unknown key `{other}` (expected duration_s, [step.positions_deg])"))
             }

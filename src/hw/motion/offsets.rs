@@ -62,7 +62,12 @@ impl Offsets {
                             known: body.names.join(", "),
                         })?;
                         let degrees = as_number(&value).filter(|d| d.abs() <= MAX_OFFSET_DEG).ok_or_else(|| {
-                            MotionError::BadOffset { file: file(), servo: servo.clone(), value: value.to_string(), max: MAX_OFFSET_DEG }
+                            MotionError::BadOffset {
+                                file: file(),
+                                servo: servo.clone(),
+                                value: value.to_string(),
+                                max: MAX_OFFSET_DEG,
+                            }
                         })?;
                         if let Some(slot) = offsets.radians.get_mut(index) {
                             *slot = degrees.to_radians();

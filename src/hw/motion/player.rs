@@ -30,13 +30,12 @@ pub enum PlayerProgress {
 /// Never 0 (which would mean "as fast as possible"); capped at the register's maximum.
 pub fn step_speed(from: u16, to: u16, seconds: f64) -> u16 {
     let distance = f64::from(from.abs_diff(to));
-    if !(seconds > 0.0) {
+    if seconds.is_nan() || seconds <= 0.0 {
         return SPEED_MAX;
     }
     let units = steps_per_second_to_speed_units(distance / seconds).ceil();
     units.clamp(1.0, f64::from(SPEED_MAX)) as u16
 }
-
 
 #[derive(Debug, Clone, Copy)]
 struct Playing {

@@ -179,7 +179,9 @@ mod tests {
         assert_eq!(ServoModel::Rx28.no_load_speed_units(), 539);
         assert_eq!(ServoModel::Ax12.no_load_speed_units(), 460);
         assert_eq!(ServoModel::Rx64.no_load_speed_units(), 479);
-        assert!(ServoModel::Rx28.no_load_speed_radians_per_second() > ServoModel::Ax12.no_load_speed_radians_per_second());
+        assert!(
+            ServoModel::Rx28.no_load_speed_radians_per_second() > ServoModel::Ax12.no_load_speed_radians_per_second()
+        );
     }
 
     #[test]

@@ -99,7 +99,11 @@ impl BodyProfile {
             let snake = !servo.name.is_empty()
                 && servo.name.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_');
             v.rule(&key("name"), snake, &format!("a snake_case joint name, not {:?}", servo.name));
-            v.rule(&key("name"), names.insert(servo.name.clone()), &format!("a name not used twice ({:?})", servo.name));
+            v.rule(
+                &key("name"),
+                names.insert(servo.name.clone()),
+                &format!("a name not used twice ({:?})", servo.name),
+            );
             v.range(&key("max_position"), servo.max_position, 0, POSITION_MAX);
             v.rule(
                 &key("min_position"),
@@ -176,8 +180,10 @@ mod tests {
         let message = BodyProfile::parse(Path::new("b.toml"), &text).err().map(|e| e.to_string()).unwrap_or_default();
         assert!(message.contains("b.toml") && message.contains("model"), "{message}");
         let cut = SHIPPED_2008.1.rfind("[[servo]]").unwrap_or(0);
-        let message =
-            BodyProfile::parse(Path::new("b.toml"), &SHIPPED_2008.1[..cut]).err().map(|e| e.to_string()).unwrap_or_default();
+        let message = BodyProfile::parse(Path::new("b.toml"), &SHIPPED_2008.1[..cut])
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default();
         assert!(message.contains("18 servos for 2008, found 17"), "{message}");
     }
 }

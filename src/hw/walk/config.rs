@@ -92,11 +92,13 @@ impl GaitParameters {
         self.leg.validate(v, &key("leg"));
         // The stance must be reachable with room to step and lift.
         let stance = self.walk_height - self.leg.foot_height;
-        v.rule(&key("walk_height"),
+        v.rule(
+            &key("walk_height"),
             stance > self.leg.min_reach() && self.walk_height < self.leg.max_reach() + self.leg.foot_height,
             "a hip height the leg can reach with a bent knee",
         );
-        v.rule(&key("max_sideways"),
+        v.rule(
+            &key("max_sideways"),
             self.max_sideways * self.step_duration_s < 2.0 * (self.leg.hip_offset + self.foot_spread),
             "a sideways step shorter than the distance between the feet",
         );

@@ -32,7 +32,11 @@ struct FootOffset {
 
 impl FootOffset {
     fn lerp(self, to: FootOffset, s: f64) -> FootOffset {
-        FootOffset { x: self.x + (to.x - self.x) * s, y: self.y + (to.y - self.y) * s, yaw: self.yaw + (to.yaw - self.yaw) * s }
+        FootOffset {
+            x: self.x + (to.x - self.x) * s,
+            y: self.y + (to.y - self.y) * s,
+            yaw: self.yaw + (to.yaw - self.yaw) * s,
+        }
     }
     fn size(self) -> f64 {
         self.x.abs().max(self.y.abs()).max(self.yaw.abs())
@@ -363,7 +367,11 @@ impl Gait {
             Side::Left => Side::Right,
             Side::Right => Side::Left,
         };
-        let half = |sign: f64, side: Side| FootOffset { x: sign * d.x / 2.0 + stagger(side), y: sign * d.y / 2.0, yaw: sign * d.yaw / 2.0 };
+        let half = |sign: f64, side: Side| FootOffset {
+            x: sign * d.x / 2.0 + stagger(side),
+            y: sign * d.y / 2.0,
+            yaw: sign * d.yaw / 2.0,
+        };
         let (swing_from, support_from) = match swing {
             Side::Left => (self.left, self.right),
             Side::Right => (self.right, self.left),

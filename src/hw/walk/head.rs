@@ -55,13 +55,7 @@ pub struct ImageOffset {
 
 /// centerBall (seed §4.1.1): turn pan and tilt by the normalised pixel offset of the ball,
 /// converted to an angle with the camera's opening, clamped to the league's maximum head angle.
-pub fn center_ball(
-    head: &HeadConfig,
-    camera: CameraOpening,
-    pan: f64,
-    tilt: f64,
-    offset: ImageOffset,
-) -> (f64, f64) {
+pub fn center_ball(head: &HeadConfig, camera: CameraOpening, pan: f64, tilt: f64, offset: ImageOffset) -> (f64, f64) {
     let right = offset.right.clamp(-1.0, 1.0);
     let down = offset.down.clamp(-1.0, 1.0);
     let pan = pan - head.center_gain * right * camera.horizontal / 2.0;

@@ -139,7 +139,7 @@ pub fn inverse(leg: &LegGeometry, target: &FootTarget) -> Result<LegAngles, Unre
     let planar_down = (local.y * local.y + local.z * local.z).sqrt();
     let distance = (local.x * local.x + planar_down * planar_down).sqrt();
     let (min, max) = (leg.min_reach(), leg.max_reach());
-    if !(distance >= min - 1e-12 && distance <= max + 1e-12) || !distance.is_finite() {
+    if !(distance >= min - 1e-12 && distance <= max + 1e-12 && distance.is_finite()) {
         return Err(Unreachable { distance, min, max });
     }
     let knee = knee_for_reach(leg, distance);

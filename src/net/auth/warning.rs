@@ -31,3 +31,18 @@ impl RateLimitedWarning {
         due
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn warns_at_most_once_per_interval() {
+        let mut warning = RateLimitedWarning::new("test", Duration::from_secs(5));
+        let warned: Vec<bool> = [0, 1000, 4999, 5000, 6000, 12_000]
+            .iter()
+            .map(|ms| warning.note(Timestamp::from_millis(*ms), &"x"))
+            .collect();
+        assert_eq!(warned, vec![true, false, false, true, false, true]);
+    }
+}

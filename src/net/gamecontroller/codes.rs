@@ -46,9 +46,20 @@ pub enum SecondaryState {
 impl SecondaryState {
     pub fn from_code(code: u8) -> Option<SecondaryState> {
         use SecondaryState::*;
-        [Normal, PenaltyShoot, Overtime, Timeout, DirectFreekick, IndirectFreekick, PenaltyKick, CornerKick, GoalKick, ThrowIn]
-            .get(usize::from(code))
-            .copied()
+        [
+            Normal,
+            PenaltyShoot,
+            Overtime,
+            Timeout,
+            DirectFreekick,
+            IndirectFreekick,
+            PenaltyKick,
+            CornerKick,
+            GoalKick,
+            ThrowIn,
+        ]
+        .get(usize::from(code))
+        .copied()
     }
 }
 

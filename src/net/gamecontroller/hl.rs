@@ -149,7 +149,8 @@ impl GameControlData {
         let players_per_team = r.u8()?;
         let game_type = r.u8()?;
         let state_code = r.u8()?;
-        let state = State::from_code(state_code).filter(|s| *s != State::Standby).ok_or(ParseError::State(state_code))?;
+        let state =
+            State::from_code(state_code).filter(|s| *s != State::Standby).ok_or(ParseError::State(state_code))?;
         let first_half = r.u8()? != 0;
         let kick_off_team = r.u8()?;
         let secondary_code = r.u8()?;
@@ -232,7 +233,10 @@ impl GameControlData {
             drop_in_time: 0xFFFF,
             secs_remaining: 600,
             secondary_time: 0,
-            teams: [TeamInfo::new(blue_team, super::codes::COLOUR_BLUE), TeamInfo::new(red_team, super::codes::COLOUR_RED)],
+            teams: [
+                TeamInfo::new(blue_team, super::codes::COLOUR_BLUE),
+                TeamInfo::new(red_team, super::codes::COLOUR_RED),
+            ],
         }
     }
 }

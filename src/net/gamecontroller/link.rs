@@ -17,6 +17,7 @@ use super::receiver::{GameControllerCounters, GameControllerReceiver, GcOutcome}
 use super::return_message::{ReturnKind, ReturnMessage};
 use crate::actors::robot::WorldChange;
 use crate::clock::Clock;
+use crate::net::config::NetworkConfig;
 use crate::net::team::WorldChanged;
 use crate::net::transport::udp::{spawn_receiver, ReceiveTask};
 use crate::net::transport::IncomingPacket;
@@ -34,7 +35,8 @@ pub struct GetGameControllerCounters;
 
 /// Where return messages go.
 pub struct ReturnChannel {
-    pub socket: Arc<UdpSocket>,
+    /// A second handle on the receiving socket (plain non-blocking sends).
+    pub socket: std::net::UdpSocket,
     pub port: u16,
     pub interval: Duration,
 }
@@ -67,6 +69,21 @@ pub fn bind_socket(port: u16, group: Option<(Ipv4Addr, Ipv4Addr)>) -> std::io::R
     Ok(socket.into())
 }
 
+/// [`bind_socket`] as `[network.gamecontroller]` says: its port, and its `listen_group`
+/// (joined on `network.interface`) when set.
+pub fn bind_configured(config: &NetworkConfig) -> std::io::Result<std::net::UdpSocket> {
+    let invalid = |what: &str| std::io::Error::new(std::io::ErrorKind::InvalidInput, what.to_string());
+    let gc = &config.gamecontroller;
+    let group = if gc.listen_group.is_empty() {
+        None
+    } else {
+        let group = gc.listen_group.parse().map_err(|_| invalid("network.gamecontroller.listen_group"))?;
+        let interface = config.interface.parse().map_err(|_| invalid("network.interface"))?;
+        Some((group, interface))
+    };
+    bind_socket(gc.port, group)
+}
+
 impl GameControllerLink {
     /// A link fed by `IncomingPacket` messages (the simulator, tests); no return messages.
     pub fn new(
@@ -89,9 +106,10 @@ impl GameControllerLink {
         return_port: u16,
         return_interval: Duration,
     ) -> std::io::Result<actix::Addr<Self>> {
+        let sending = socket.try_clone()?;
         let socket = Arc::new(UdpSocket::from_std(socket)?);
         let mut link = self;
-        link.returns = Some(ReturnChannel { socket: socket.clone(), port: return_port, interval: return_interval });
+        link.returns = Some(ReturnChannel { socket: sending, port: return_port, interval: return_interval });
         Ok(GameControllerLink::create(move |ctx| {
             link.task = Some(spawn_receiver(socket, ctx.address().recipient()));
             link
@@ -101,7 +119,7 @@ impl GameControllerLink {
     fn send_return(&self, kind: ReturnKind) {
         let (Some(returns), Some(controller)) = (&self.returns, self.receiver.controller()) else { return };
         let message = ReturnMessage { team: self.team, player: self.player, message: kind }.encode();
-        if let Err(error) = returns.socket.try_send_to(&message, SocketAddr::new(controller, returns.port)) {
+        if let Err(error) = returns.socket.send_to(&message, SocketAddr::new(controller, returns.port)) {
             tracing::debug!(%error, "GameController return message not sent");
         }
     }

@@ -15,7 +15,7 @@ pub mod view;
 
 pub use codes::{SecondaryState, State};
 pub use hl::{GameControlData, ParseError, RobotInfo, TeamInfo};
-pub use link::{bind_socket, GameControllerLink, GetGameControllerCounters, SendReturn};
+pub use link::{bind_configured, bind_socket, GameControllerLink, GetGameControllerCounters, SendReturn};
 pub use receiver::{GameControllerCounters, GameControllerReceiver, GcOutcome, ReceiverSettings};
 pub use return_message::{ReturnKind, ReturnMessage};
 pub use spl::SplGameControlData;

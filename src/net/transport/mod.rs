@@ -18,7 +18,7 @@ pub mod udp;
 
 use std::net::SocketAddr;
 
-pub use multicast::{MulticastEndpoint, MulticastSettings};
+pub use multicast::{MulticastEndpoint, MulticastSettings, PendingReceiver};
 pub use pacing::SendPacer;
 pub use udp::ReceiveTask;
 

@@ -26,8 +26,7 @@ pub struct MulticastSettings {
 
 impl MulticastSettings {
     pub fn from_config(config: &NetworkConfig) -> Result<Self, String> {
-        let group: Ipv4Addr =
-            config.group.parse().map_err(|e| format!("network.group `{}`: {e}", config.group))?;
+        let group: Ipv4Addr = config.group.parse().map_err(|e| format!("network.group `{}`: {e}", config.group))?;
         let interface: Ipv4Addr =
             config.interface.parse().map_err(|e| format!("network.interface `{}`: {e}", config.interface))?;
         Ok(MulticastSettings { group, port: config.port, interface, ttl: config.ttl })
@@ -62,20 +61,46 @@ pub fn open_socket(settings: &MulticastSettings) -> std::io::Result<std::net::Ud
 
 /// One robot's multicast endpoint: the sending half, and the task feeding its receiver.
 pub struct MulticastEndpoint {
-    socket: Arc<UdpSocket>,
+    /// A second handle on the receiving socket, for plain non-blocking sends (tokio's
+    /// `try_send_to` refuses until the reactor has seen the socket writable).
+    socket: std::net::UdpSocket,
     destination: SocketAddr,
 }
 
+/// The receiving half of a freshly opened endpoint, not yet delivering anywhere.
+pub struct PendingReceiver(std::net::UdpSocket);
+
+impl PendingReceiver {
+    /// Starts delivering every datagram to `deliver`. Call inside a tokio runtime (an actix
+    /// System). Keep the [`ReceiveTask`]: dropping it stops receiving.
+    pub fn deliver_to(self, deliver: Recipient<IncomingPacket>) -> std::io::Result<ReceiveTask> {
+        Ok(spawn_receiver(Arc::new(UdpSocket::from_std(self.0)?), deliver))
+    }
+}
+
 impl MulticastEndpoint {
-    /// Opens the socket and starts delivering every datagram to `deliver`. Call inside a tokio
-    /// runtime (an actix System). Keep the [`ReceiveTask`]: dropping it stops receiving.
+    /// Opens the socket: the sending half (a [`PacketSink`] for `TeamCommSetup::sink`) and the
+    /// receiving half, to be pointed at the actor once it has an address:
+    ///
+    /// ```text
+    /// let (sink, receiver) = MulticastEndpoint::open(&settings)?;
+    /// let comm = TeamComm::new(TeamCommSetup { sink: Box::new(sink), .. }).start();
+    /// let _task = receiver.deliver_to(comm.clone().recipient())?;
+    /// ```
+    pub fn open(settings: &MulticastSettings) -> std::io::Result<(MulticastEndpoint, PendingReceiver)> {
+        let receiving = open_socket(settings)?;
+        let socket = receiving.try_clone()?;
+        Ok((MulticastEndpoint { socket, destination: settings.destination() }, PendingReceiver(receiving)))
+    }
+
+    /// Opens the socket and starts delivering every datagram to `deliver` at once.
+    /// Call inside a tokio runtime (an actix System). Keep the [`ReceiveTask`].
     pub fn start(
         settings: &MulticastSettings,
         deliver: Recipient<IncomingPacket>,
     ) -> std::io::Result<(MulticastEndpoint, ReceiveTask)> {
-        let socket = Arc::new(UdpSocket::from_std(open_socket(settings)?)?);
-        let task = spawn_receiver(socket.clone(), deliver);
-        Ok((MulticastEndpoint { socket, destination: settings.destination() }, task))
+        let (endpoint, receiver) = Self::open(settings)?;
+        Ok((endpoint, receiver.deliver_to(deliver)?))
     }
 
     pub fn local_addr(&self) -> std::io::Result<SocketAddr> {
@@ -85,6 +110,6 @@ impl MulticastEndpoint {
 
 impl PacketSink for MulticastEndpoint {
     fn send(&mut self, bytes: &[u8]) -> std::io::Result<()> {
-        self.socket.try_send_to(bytes, self.destination).map(|_| ())
+        self.socket.send_to(bytes, self.destination).map(|_| ())
     }
 }

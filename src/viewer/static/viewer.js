@@ -106,7 +106,7 @@ function connect() {
   const socket = new WebSocket((location.protocol === "https:" ? "wss://" : "ws://") + location.host + "/ws");
   socket.binaryType = "arraybuffer";
   viewer.socket = socket;
-  socket.onopen = () => setConnection("live", true);
+  socket.onopen = () => setConnection(viewer.hello && viewer.hello.mode === "replay" ? "replay" : "connected", true);
   socket.onclose = () => { setConnection("disconnected — retrying", false); setTimeout(connect, 1000); };
   socket.onmessage = (event) => {
     if (typeof event.data === "string") return onText(event.data);
@@ -135,6 +135,7 @@ function onText(text) {
   try { message = JSON.parse(text); } catch (e) { return status("bad message: " + text); }
   if (message.type === "hello") {
     viewer.hello = message;
+    setConnection(message.mode === "replay" ? "replay" : "live", true);
     buildTeams();
     buildTimeline();
   } else if (message.type === "error") {
@@ -323,7 +324,7 @@ function draw() {
     const colour = teamInfo(r.team).colour;
     if (showFov && !r.dead && r.fov > 0) {
       const dir = r.heading + r.pan;
-      g.fillStyle = "rgba(255,255,255,0.10)";
+      g.fillStyle = "rgba(255,255,255,0.06)";
       g.beginPath();
       g.moveTo(X(r.x), Y(r.y));
       g.arc(X(r.x), Y(r.y), r.range * scale, -(dir + r.fov / 2), -(dir - r.fov / 2));

@@ -1,0 +1,192 @@
+//! One whole match in one process: the simulated world and both teams' full planning stacks
+//! (four levels each, team communication through the simulated network, the game state from
+//! GameController packets), all on one actix arbiter on tokio's paused clock. A match is a
+//! pure function of its configurations and seed.
+
+use std::cell::RefCell;
+use std::net::{IpAddr, Ipv4Addr, SocketAddr};
+use std::path::PathBuf;
+use std::rc::Rc;
+use std::time::Duration;
+
+use actix::Actor;
+use anyhow::Context as _;
+use serde::Serialize;
+
+use super::metrics::{self, Metrics};
+use crate::actors::robot::{Robot, RobotSetup, WorldChange};
+use crate::actors::strategy::strategy_for;
+use crate::clock::Clock;
+use crate::config::{RobotConfig, StrategyChoice, TeamConfig};
+use crate::log::{Event, EventLog};
+use crate::net::gamecontroller::receiver::{GameControllerReceiver, GcOutcome, ReceiverSettings};
+use crate::net::team::comm::{TeamComm, TeamCommSetup};
+use crate::sim::attachment::StackAttachment;
+use crate::sim::config::SimConfig;
+use crate::sim::engine_body::EngineBody;
+use crate::sim::faults::FaultSpec;
+use crate::sim::metrics::MatchResult;
+use crate::sim::world::{default_start_pose, TeamInfo, World};
+
+/// Everything a match is a function of.
+#[derive(Clone)]
+pub struct MatchSetup {
+    pub home: TeamConfig,
+    pub away: TeamConfig,
+    pub sim: SimConfig,
+    pub seed: u64,
+    pub faults: Vec<FaultSpec>,
+    /// Stop after this much match time (None: play the whole match).
+    pub limit: Option<Duration>,
+    /// Write the event log to this file.
+    pub log_file: Option<PathBuf>,
+    /// Hand the decoded event log back in the outcome (scenario tests read it).
+    pub keep_events: bool,
+}
+
+/// What a match produced.
+#[derive(Debug, Clone, Serialize)]
+pub struct MatchOutcome {
+    pub home: String,
+    pub away: String,
+    pub result: MatchResult,
+    pub metrics: Metrics,
+    pub wall_seconds: f64,
+    /// The event log, when `MatchSetup::keep_events` asked for it.
+    #[serde(skip)]
+    pub events: Option<Vec<Event>>,
+}
+
+/// The address the simulated GameController sends from (robots check it like a real one).
+const REFEREE: SocketAddr = SocketAddr::new(IpAddr::V4(Ipv4Addr::new(10, 0, 0, 1)), 3838);
+
+/// Plays a match to its end (or to `setup.limit`).
+pub fn play(setup: &MatchSetup) -> anyhow::Result<MatchOutcome> {
+    let started = std::time::Instant::now();
+    let system = crate::sim_runtime::paused_system();
+    let outcome = system.block_on(play_on_arbiter(setup));
+    let (result, metrics, events) = outcome?;
+    Ok(MatchOutcome {
+        home: setup.home.team().name.clone(),
+        away: setup.away.team().name.clone(),
+        result,
+        metrics,
+        wall_seconds: started.elapsed().as_secs_f64(),
+        events: setup.keep_events.then_some(events),
+    })
+}
+
+async fn play_on_arbiter(setup: &MatchSetup) -> anyhow::Result<(MatchResult, Metrics, Vec<Event>)> {
+    let clock = Clock::start();
+    let log = EventLog::in_memory();
+    if let Some(path) = &setup.log_file {
+        let file = std::fs::File::create(path).with_context(|| format!("{}: cannot create the log", path.display()))?;
+        log.set_sink(Box::new(std::io::BufWriter::new(file)));
+    }
+    let info = |team: &TeamConfig| TeamInfo { number: team.team().number, colour: team.team().colour };
+    let mut world = World::new(
+        setup.sim.clone(),
+        setup.seed,
+        info(&setup.home),
+        info(&setup.away),
+        clock,
+        log.clone(),
+        &setup.faults,
+    )
+    .map_err(|e| anyhow::anyhow!("the simulation cannot start: {e}"))?;
+
+    let mut robots = Vec::new();
+    for (side, team) in [&setup.home, &setup.away].into_iter().enumerate() {
+        for config in &team.robots {
+            robots.push(add_robot(&mut world, side, config, clock, &log, setup.seed)?);
+        }
+    }
+    let world = Rc::new(RefCell::new(world));
+    let result = crate::sim::run::run(world.clone(), setup.limit).await;
+    log.flush();
+    let teams = [setup.home.team().number, setup.away.team().number];
+    let members: Vec<(u8, u8)> =
+        [&setup.home, &setup.away].iter().flat_map(|t| t.robots.iter().map(|r| (r.team.number, r.robot.number))).collect();
+    let end_ms = (result.sim_seconds * 1000.0).round() as u64;
+    let events = log.events();
+    let metrics = metrics::compute(&events, &teams, &members, end_ms);
+    drop(robots);
+    Ok((result, metrics, events))
+}
+
+/// Builds one robot: its simulated body through the real hardware layer, its planning stack,
+/// its team communication and its game-state side, and attaches them to the world.
+fn add_robot(
+    world: &mut World,
+    side: usize,
+    config: &RobotConfig,
+    clock: Clock,
+    log: &EventLog,
+    seed: u64,
+) -> anyhow::Result<Robot> {
+    let identity = config.identity();
+    let hardware = EngineBody::shipped(identity.generation)
+        .map_err(|e| anyhow::anyhow!("robot {} of team {}: body: {e}", identity.number, config.team.name))?;
+    let start = default_start_pose(identity.number, identity.goal_keeper);
+    let handles = world.add_robot(side, identity, Box::new(hardware), start);
+    let model = crate::world::World::new(identity);
+    let robot = Robot::spawn(RobotSetup {
+        identity,
+        params: config.planning.clone(),
+        clock,
+        world: model.view.clone(),
+        body: Box::new(handles.body_port),
+        log: log.clone(),
+        seed: seed ^ (u64::from(identity.team_number) << 40) ^ (u64::from(identity.number) << 32),
+    });
+
+    // Team communication: the baseline `naive` plays without it.
+    let team_inbox = if config.team.strategy == StrategyChoice::Naive {
+        None
+    } else {
+        let comm_setup = TeamCommSetup::from_config(
+            config,
+            clock,
+            model.view.clone(),
+            model.network,
+            Rc::new(robot.clone()),
+            Box::new(handles.packet_sink),
+            0,
+        )
+        .map_err(|e| anyhow::anyhow!("robot {} of team {}: network: {e}", identity.number, config.team.name))?;
+        let comm = TeamComm::new(comm_setup).start();
+        robot.tap_ids(comm.clone().recipient());
+        Some(comm.recipient())
+    };
+
+    // The game-state side: GameController packets → world model → the levels.
+    let mut receiver = GameControllerReceiver::new(ReceiverSettings::new(
+        identity.team_number,
+        identity.number,
+        config.team.colour,
+        &config.network.gamecontroller,
+    ));
+    let game_state = model.game_state;
+    let notify = robot.clone();
+    let game_controller = Box::new(move |bytes: &[u8]| {
+        if let GcOutcome::Applied { state, changed } = receiver.receive(bytes, REFEREE, clock.now()) {
+            game_state.set(state);
+            if changed {
+                notify.world_changed(WorldChange::Game);
+            }
+        }
+    });
+
+    world.attach(
+        handles.index,
+        Box::new(StackAttachment {
+            robot: robot.clone(),
+            perception: model.perception,
+            old_weight: config.planning.position_filter_old_weight,
+            team_inbox,
+            game_controller,
+        }),
+    );
+    robot.operator().switch_strategy(strategy_for(config.team.strategy, config.team.goalkeeper_subtree));
+    Ok(robot)
+}

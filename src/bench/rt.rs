@@ -1,0 +1,215 @@
+//! `csbp bench rt`: lateness of the real-time loop against its deadlines.
+//!
+//! At 100 Hz and at 200 Hz, idle and with two background threads spinning, for `--seconds`
+//! each: the pinned SCHED_FIFO loop of [`crate::hw::realtime`] and, as the baseline, a tokio
+//! interval on an ordinary thread doing the same work (one engine cycle of a walking 2009 robot
+//! on the emulated chain per tick). Lateness = time from the deadline to the start of the cycle.
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use std::time::Duration;
+
+use serde::Serialize;
+
+use crate::config::{default_layers, Generation};
+use crate::hw::body::{BodyCommand, BodyPort, StaticMotion, WalkRequest};
+use crate::hw::bus::emulated::EmulatedChain;
+use crate::hw::config::HardwareConfig;
+use crate::hw::engine::MotionEngine;
+use crate::hw::motion::{BodyLayout, MotionLibrary};
+use crate::hw::realtime::timing::LatenessRecord;
+use crate::hw::realtime::{EmulatedHardware, RealtimeBody, RealtimeOptions};
+use crate::hw::servo::profile::BodyProfile;
+use crate::hw::walk::{BodyInputs, FeetPressure, FootPressure};
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Print one JSON object.
+    #[arg(long)]
+    pub json: bool,
+    /// Seconds of each run (8 runs: 2 rates × idle/load × real-time/tokio).
+    #[arg(long, default_value_t = 5.0)]
+    pub seconds: f64,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Lateness {
+    pub cycles: u64,
+    pub p50_us: u32,
+    pub p99_us: u32,
+    pub max_us: u32,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Run {
+    pub rate_hz: u32,
+    /// "idle" or "two spinning threads".
+    pub load: &'static str,
+    pub realtime: Lateness,
+    /// Baseline: tokio interval, same work.
+    pub tokio_interval: Lateness,
+    /// tokio p99 / real-time p99 (real-time p99 counted as at least 1 µs).
+    pub p99_ratio_tokio_over_realtime: f64,
+}
+
+#[derive(Debug, Serialize)]
+pub struct RtBench {
+    pub seconds_per_run: f64,
+    pub realtime_thread_pinned_core: Option<usize>,
+    pub realtime_thread_fifo: bool,
+    pub runs: Vec<Run>,
+    pub target_p99_under_load_us: u32,
+    pub worst_realtime_p99_under_load_us: u32,
+    pub meets_target: bool,
+}
+
+pub fn run(args: Args) -> anyhow::Result<()> {
+    anyhow::ensure!(args.seconds > 0.0 && args.seconds.is_finite(), "--seconds must be positive");
+    let result = measure(args.seconds)?;
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&result)?);
+    } else {
+        println!(
+            "real-time thread: core {:?}, SCHED_FIFO {}",
+            result.realtime_thread_pinned_core, result.realtime_thread_fifo
+        );
+        println!("rate  load                   real-time p50/p99/max µs   tokio p50/p99/max µs   p99 ratio");
+        for r in &result.runs {
+            println!(
+                "{:>3}   {:<22} {:>6} {:>6} {:>8}         {:>6} {:>6} {:>8}   {:>8.1}",
+                r.rate_hz,
+                r.load,
+                r.realtime.p50_us,
+                r.realtime.p99_us,
+                r.realtime.max_us,
+                r.tokio_interval.p50_us,
+                r.tokio_interval.p99_us,
+                r.tokio_interval.max_us,
+                r.p99_ratio_tokio_over_realtime
+            );
+        }
+        println!(
+            "target p99 under load ≤ {} µs: worst {} µs ({})",
+            result.target_p99_under_load_us,
+            result.worst_realtime_p99_under_load_us,
+            if result.meets_target { "met" } else { "missed" }
+        );
+    }
+    Ok(())
+}
+
+/// A walking 2009 robot on an emulated chain.
+fn walking_engine(hardware: &HardwareConfig) -> anyhow::Result<(MotionEngine, EmulatedChain)> {
+    let profile = BodyProfile::shipped(Generation::Gen2009)?;
+    let layout = BodyLayout::from_profile(&profile);
+    let library = MotionLibrary::shipped(&layout)?;
+    let engine = MotionEngine::new(&profile, hardware, library, None)?;
+    Ok((engine, EmulatedChain::new(&profile.chain())))
+}
+
+fn feet() -> BodyInputs {
+    let foot = FootPressure { front: 7.0, back: 7.0 };
+    BodyInputs { feet: Some(FeetPressure { left: foot, right: foot }), tilt: None }
+}
+
+const WALK: WalkRequest = WalkRequest { forward: 0.1, sideways: 0.02, rotation: 0.1, inertia: 0.2 };
+
+fn summary(record: &LatenessRecord) -> Lateness {
+    let (p50_us, p99_us, max_us) = record.percentiles();
+    Lateness { cycles: record.count, p50_us, p99_us, max_us }
+}
+
+/// Two threads spinning until the flag drops.
+fn spinners(stop: &Arc<AtomicBool>) -> Vec<std::thread::JoinHandle<u64>> {
+    (0..2)
+        .map(|_| {
+            let stop = Arc::clone(stop);
+            std::thread::spawn(move || {
+                let mut counter = 0u64;
+                while !stop.load(Ordering::Relaxed) {
+                    counter = std::hint::black_box(counter.wrapping_add(1));
+                }
+                counter
+            })
+        })
+        .collect()
+}
+
+fn measure(seconds: f64) -> anyhow::Result<RtBench> {
+    let hardware: HardwareConfig = default_layers()?.section("hardware")?;
+    let mut runs = Vec::new();
+    let mut setup = None;
+    for rate_hz in [100u32, 200] {
+        for loaded in [false, true] {
+            let stop = Arc::new(AtomicBool::new(false));
+            let load = if loaded { spinners(&stop) } else { Vec::new() };
+            let (realtime, thread_setup) = realtime_run(&hardware, rate_hz, seconds)?;
+            setup = Some(thread_setup);
+            let tokio_interval = tokio_run(&hardware, rate_hz, seconds)?;
+            stop.store(true, Ordering::Relaxed);
+            for spinner in load {
+                let _spun = spinner.join();
+            }
+            let ratio = f64::from(tokio_interval.p99_us) / f64::from(realtime.p99_us.max(1));
+            runs.push(Run {
+                rate_hz,
+                load: if loaded { "two spinning threads" } else { "idle" },
+                realtime,
+                tokio_interval,
+                p99_ratio_tokio_over_realtime: ratio,
+            });
+        }
+    }
+    let worst = runs.iter().filter(|r| r.load != "idle").map(|r| r.realtime.p99_us).max().unwrap_or(0);
+    let setup = setup.unwrap_or_default();
+    Ok(RtBench {
+        seconds_per_run: seconds,
+        realtime_thread_pinned_core: setup.core,
+        realtime_thread_fifo: setup.fifo,
+        runs,
+        target_p99_under_load_us: 50,
+        worst_realtime_p99_under_load_us: worst,
+        meets_target: worst <= 50,
+    })
+}
+
+fn realtime_run(
+    hardware: &HardwareConfig,
+    rate_hz: u32,
+    seconds: f64,
+) -> anyhow::Result<(Lateness, crate::hw::realtime::thread::ThreadSetup)> {
+    let (engine, chain) = walking_engine(hardware)?;
+    let mut options = RealtimeOptions::from_config(hardware);
+    options.rate_hz = rate_hz;
+    options.record_lateness = (seconds * f64::from(rate_hz)) as usize + 1_000;
+    options.shutdown_timeout_s = 0.0;
+    let mut body = RealtimeBody::spawn(engine, EmulatedHardware { chain, inputs: feet() }, options)?;
+    body.command(BodyCommand::PlayStatic(StaticMotion::Idle));
+    body.command(BodyCommand::Walk(WALK));
+    std::thread::sleep(Duration::from_secs_f64(seconds));
+    let stats = body.shutdown();
+    Ok((summary(&stats.lateness), stats.setup))
+}
+
+fn tokio_run(hardware: &HardwareConfig, rate_hz: u32, seconds: f64) -> anyhow::Result<Lateness> {
+    let (mut engine, mut chain) = walking_engine(hardware)?;
+    let period = Duration::from_nanos(1_000_000_000 / u64::from(rate_hz));
+    let cycles = (seconds * f64::from(rate_hz)) as u64;
+    let runtime = tokio::runtime::Builder::new_current_thread().enable_time().build()?;
+    let mut record = LatenessRecord::with_capacity(cycles as usize + 1);
+    let inputs = feet();
+    engine.command(BodyCommand::PlayStatic(StaticMotion::Idle));
+    engine.command(BodyCommand::Walk(WALK));
+    runtime.block_on(async {
+        let start = tokio::time::Instant::now() + period;
+        let mut interval = tokio::time::interval_at(start, period);
+        for _ in 0..cycles {
+            let deadline = interval.tick().await;
+            let lateness = tokio::time::Instant::now().saturating_duration_since(deadline);
+            record.record(lateness.as_nanos() as u64);
+            let _report = engine.cycle(period.as_secs_f64(), &mut chain, &inputs);
+            chain.step(period);
+        }
+    });
+    Ok(summary(&record))
+}

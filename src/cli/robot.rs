@@ -1,0 +1,96 @@
+//! `csbp robot`: one robot's whole stack in this process (four levels, team communication
+//! over UDP multicast, the GameController link, the motion engine on the real-time thread),
+//! its body simulated by `csbp world` (`--world`) or on a real servo bus (`--serial`).
+
+use std::net::{Ipv4Addr, SocketAddr};
+use std::path::{Path, PathBuf};
+
+use crate::arena::setup::resolve;
+use crate::config::{default_layers, from_layers};
+use crate::process::config::ProcessConfig;
+use crate::process::robot::{self, BodyLink, RobotOptions};
+
+#[derive(Debug, Clone, clap::Args)]
+pub struct Args {
+    /// The robot's file, e.g. configs/two_wings/robot1.toml (its team.toml beside it).
+    #[arg(long)]
+    pub config: PathBuf,
+    /// The `csbp world` simulating the body, e.g. 127.0.0.1:10040.
+    #[arg(long, conflicts_with = "serial")]
+    pub world: Option<SocketAddr>,
+    /// The serial device of a real servo bus, e.g. /dev/ttyUSB0.
+    #[arg(long)]
+    pub serial: Option<String>,
+    /// Interface for team packets and GameController packets (overrides `network.interface`);
+    /// 127.0.0.1 keeps everything on this host (TTL 0).
+    #[arg(long)]
+    pub group_interface: Option<Ipv4Addr>,
+    /// UDP port of the team packets (overrides `network.port`).
+    #[arg(long)]
+    pub team_port: Option<u16>,
+    /// UDP port the GameController packets arrive on (overrides `network.gamecontroller.port`).
+    #[arg(long)]
+    pub gc_port: Option<u16>,
+    /// UDP port of the return messages (overrides `network.gamecontroller.return_port`).
+    #[arg(long)]
+    pub gc_return_port: Option<u16>,
+    /// Multicast group of the GameController packets (overrides
+    /// `network.gamecontroller.listen_group`; with --world: `process.gamecontroller_group`).
+    #[arg(long)]
+    pub gc_group: Option<Ipv4Addr>,
+    /// A file merged over configs/defaults/process.toml.
+    #[arg(long)]
+    pub process_config: Option<PathBuf>,
+    /// Write the event log here.
+    #[arg(long)]
+    pub log: Option<PathBuf>,
+    /// Write a JSON summary here on exit (teammates heard, seconds per role and striker count).
+    #[arg(long)]
+    pub report: Option<PathBuf>,
+}
+
+/// The `[network]` overrides the flags ask for, as a TOML layer.
+fn overrides(args: &Args, process: &ProcessConfig) -> String {
+    let mut network = String::new();
+    if let Some(interface) = args.group_interface {
+        network += &format!("interface = \"{interface}\"\n");
+        if interface.is_loopback() {
+            network += "ttl = 0\n";
+        }
+    }
+    if let Some(port) = args.team_port {
+        network += &format!("port = {port}\n");
+    }
+    let mut gc = String::new();
+    if let Some(port) = args.gc_port {
+        gc += &format!("port = {port}\n");
+    }
+    if let Some(port) = args.gc_return_port {
+        gc += &format!("return_port = {port}\n");
+    }
+    match (args.gc_group, args.world.is_some()) {
+        (Some(group), _) => gc += &format!("listen_group = \"{group}\"\n"),
+        (None, true) => gc += &format!("listen_group = \"{}\"\n", process.gamecontroller_group),
+        (None, false) => {}
+    }
+    format!("[network]\n{network}\n[network.gamecontroller]\n{gc}")
+}
+
+pub fn run(args: Args) -> anyhow::Result<()> {
+    let process = ProcessConfig::load(args.process_config.as_deref().map(resolve).as_deref())?;
+    let robot_file = resolve(&args.config);
+    let team_file = robot_file.parent().unwrap_or(Path::new(".")).join("team.toml");
+    let mut layers = default_layers()?;
+    layers.add_file(&team_file)?;
+    layers.add_file(&robot_file)?;
+    layers.add_text(Path::new("<command line>"), &overrides(&args, &process))?;
+    let config = from_layers(&layers)?;
+    let body = match (args.world, &args.serial) {
+        (Some(world), _) => BodyLink::World(world),
+        (None, Some(path)) => BodyLink::Serial(path.clone()),
+        (None, None) => {
+            anyhow::bail!("give --world ADDRESS (a body simulated by `csbp world`) or --serial PATH (a real servo bus)")
+        }
+    };
+    robot::run(RobotOptions { config, body, process, log: args.log, report: args.report })
+}

@@ -1,0 +1,76 @@
+//! `csbp tournament`: N seeded matches in parallel across the cores.
+
+use std::io::Write;
+use std::path::PathBuf;
+
+use crate::arena::setup::{self, MatchOptions};
+use crate::arena::tournament;
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[arg(long, default_value = setup::DEFAULT_HOME)]
+    pub home: PathBuf,
+    #[arg(long, default_value = setup::DEFAULT_AWAY)]
+    pub away: PathBuf,
+    #[arg(long, default_value_t = 20)]
+    pub games: usize,
+    /// Seed of the first game; game k plays with seed + k.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Total match length in seconds (default: the configured two halves).
+    #[arg(long)]
+    pub duration: Option<f64>,
+    #[arg(long = "fault")]
+    pub faults: Vec<String>,
+    #[arg(long = "sim-config")]
+    pub sim_configs: Vec<PathBuf>,
+    /// Worker threads (default: the machine's cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    #[arg(long)]
+    pub json: bool,
+}
+
+pub fn run(args: Args) -> anyhow::Result<()> {
+    let options = MatchOptions {
+        seed: args.seed,
+        duration_s: args.duration,
+        faults: args.faults.clone(),
+        sim_files: args.sim_configs.clone(),
+        log_file: None,
+    };
+    let match_setup = setup::build(&args.home, &args.away, &options)?;
+    let threads = args.threads.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let progress = |done: usize, total: usize| {
+        let width = 30;
+        let filled = done * width / total.max(1);
+        eprint!("\r[{}{}] {done}/{total} games", "#".repeat(filled), "-".repeat(width - filled));
+        if done == total {
+            eprintln!();
+        }
+        let _ = std::io::stderr().flush();
+    };
+    let summary = tournament::run(&match_setup, args.games, args.seed, threads, &progress)?;
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&summary)?);
+        return Ok(());
+    }
+    println!("{} (home) vs {} (away): {} games", summary.home, summary.away, summary.games);
+    println!(
+        "mean goal difference {:+.2}  (95 % CI {:+.2} .. {:+.2})",
+        summary.mean_goal_difference, summary.goal_difference_ci95.0, summary.goal_difference_ci95.1
+    );
+    println!("wins {}  draws {}  losses {}", summary.wins, summary.draws, summary.losses);
+    println!(
+        "home team: exactly one striker {:.1} % of playing time, {:.2} role switches per robot-minute, \
+         longest without striker {:.1} s",
+        summary.mean_one_striker_fraction * 100.0,
+        summary.mean_role_switches_per_robot_minute,
+        summary.max_no_striker_seconds
+    );
+    println!(
+        "longest down {:.1} s, invariant violations {}, {:.1} s wall",
+        summary.max_down_seconds, summary.invariant_violations, summary.wall_seconds
+    );
+    Ok(())
+}

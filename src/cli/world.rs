@@ -1,0 +1,67 @@
+//! `csbp world`: the simulator in real time as a server for `csbp robot` processes (their
+//! bodies' servos and sensors over the loopback world link, GameController packets to a
+//! loopback multicast group).
+
+use std::path::PathBuf;
+
+use crate::arena::setup::{self, resolve};
+use crate::config::load_team;
+use crate::process::config::ProcessConfig;
+use crate::process::world_server::{self, WorldOptions};
+use crate::sim::config::SimConfig;
+
+#[derive(Debug, Clone, clap::Args)]
+pub struct Args {
+    /// Simulation parameters merged over configs/sim/*.toml (e.g. a short READY and SET).
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+    /// Home team file (team.toml; its robot<N>.toml files beside it).
+    #[arg(long, default_value = setup::DEFAULT_HOME)]
+    pub home: PathBuf,
+    /// Away team file; without it the home team plays alone.
+    #[arg(long)]
+    pub away: Option<PathBuf>,
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// UDP port of the world link on 127.0.0.1.
+    #[arg(long, default_value_t = 10040)]
+    pub port: u16,
+    /// UDP port the GameController packets are sent to (on `process.gamecontroller_group`).
+    #[arg(long, default_value_t = 3838)]
+    pub gc_port: u16,
+    /// A file merged over configs/defaults/process.toml.
+    #[arg(long)]
+    pub process_config: Option<PathBuf>,
+    /// Write the event log here.
+    #[arg(long)]
+    pub log: Option<PathBuf>,
+    /// Write the JSON summary here on exit (it is printed on stdout too).
+    #[arg(long)]
+    pub report: Option<PathBuf>,
+}
+
+pub fn run(args: Args) -> anyhow::Result<()> {
+    let process = ProcessConfig::load(args.process_config.as_deref().map(resolve).as_deref())?;
+    let sim = match &args.config {
+        Some(file) => SimConfig::load(&[&resolve(file)])?,
+        None => SimConfig::defaults()?,
+    };
+    let (home, away) = match &args.away {
+        Some(away) => {
+            let (home, away) = setup::teams(&args.home, away)?;
+            (home, Some(away))
+        }
+        None => (load_team(&resolve(&args.home))?, None),
+    };
+    world_server::run(WorldOptions {
+        sim,
+        home,
+        away,
+        seed: args.seed,
+        port: args.port,
+        gamecontroller_port: args.gc_port,
+        process,
+        log: args.log,
+        report: args.report,
+    })
+}

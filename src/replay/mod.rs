@@ -1,0 +1,9 @@
+//! Replaying a saved event log: [`timeline::Timeline`] gives the frame at any time from the
+//! log's periodic [`snapshot`]s and the events between them; [`player`] plays it into the
+//! viewer page with a timeline scrubber.
+pub mod player;
+pub mod snapshot;
+pub mod timeline;
+
+pub use snapshot::SnapshotWriter;
+pub use timeline::Timeline;

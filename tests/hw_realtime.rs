@@ -1,0 +1,148 @@
+//! The real-time actor: the engine on a pinned thread at 200 Hz with the emulated chain; counts
+//! (cycles, lateness samples, events), not timing, are asserted.
+
+use std::time::{Duration, Instant};
+
+use csbp::config::{default_layers, Generation};
+use csbp::hw::body::{BodyCommand, BodyEvent, BodyPort, StaticMotion, WalkRequest};
+use csbp::hw::bus::emulated::EmulatedChain;
+use csbp::hw::config::HardwareConfig;
+use csbp::hw::engine::{EngineMode, MotionEngine};
+use csbp::hw::motion::{BodyLayout, MotionLibrary};
+use csbp::hw::realtime::{EmulatedHardware, RealtimeBody, RealtimeOptions};
+use csbp::hw::servo::profile::BodyProfile;
+use csbp::hw::walk::{BodyInputs, FeetPressure, FootPressure};
+
+fn wait_for_event(body: &mut RealtimeBody, wanted: BodyEvent, seen: &mut Vec<BodyEvent>) -> bool {
+    let start = Instant::now();
+    while start.elapsed() < Duration::from_secs(10) {
+        body.drain_events(|e| seen.push(e));
+        if seen.contains(&wanted) {
+            return true;
+        }
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    false
+}
+
+#[test]
+fn the_real_time_loop_runs_the_engine_at_200_hz() {
+    let hardware: HardwareConfig = default_layers()
+        .map_err(|e| e.to_string())
+        .and_then(|l| l.section("hardware").map_err(|e| e.to_string()))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let profile = BodyProfile::shipped(Generation::Gen2009).unwrap_or_else(|e| panic!("{e}"));
+    let layout = BodyLayout::from_profile(&profile);
+    let library = MotionLibrary::shipped(&layout).unwrap_or_else(|e| panic!("{e}"));
+    let raise = library.get(StaticMotion::RaiseArms).map(|m| m.duration_s()).unwrap_or(0.0);
+    let engine = MotionEngine::new(&profile, &hardware, library, None).unwrap_or_else(|e| panic!("{e}"));
+    let foot = FootPressure { front: 7.0, back: 7.0 };
+    let emulated = EmulatedHardware {
+        chain: EmulatedChain::new(&profile.chain()),
+        inputs: BodyInputs { feet: Some(FeetPressure { left: foot, right: foot }), tilt: None },
+    };
+    let mut options = RealtimeOptions::from_config(&hardware);
+    options.rate_hz = 200;
+    options.record_lateness = 10_000;
+    let mut body = RealtimeBody::spawn(engine, emulated, options).unwrap_or_else(|e| panic!("{e}"));
+    let mut seen = Vec::new();
+    body.command(BodyCommand::PlayStatic(StaticMotion::RaiseArms));
+    assert!(wait_for_event(&mut body, BodyEvent::MotionFinished(StaticMotion::RaiseArms), &mut seen), "{seen:?}");
+    // The motion lasts `raise` seconds of engine time: at 200 Hz that many cycles at least ran.
+    assert!(body.cycles() as f64 >= raise * 200.0, "{} cycles", body.cycles());
+    assert!(
+        seen.iter().any(|e| matches!(e, BodyEvent::ArmsTested(t) if t.left_reached && t.right_reached)),
+        "{seen:?}"
+    );
+    body.command(BodyCommand::Walk(WalkRequest { forward: 0.1, ..WalkRequest::default() }));
+    let start = Instant::now();
+    while body.state().mode != EngineMode::Walking && start.elapsed() < Duration::from_secs(10) {
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    assert_eq!(body.state().mode, EngineMode::Walking);
+    let cycles = body.cycles();
+    let stats = body.shutdown();
+    // Shutdown stopped the walk: the loop ran on until it settled.
+    assert!(stats.cycles > cycles, "{} ≤ {cycles}", stats.cycles);
+    assert_eq!(stats.lateness.count, stats.cycles + 1, "one lateness sample per deadline");
+    assert_eq!(stats.lateness.samples().len() as u64, stats.lateness.count.min(10_000));
+    assert_eq!(stats.dropped_events, 0);
+    let (p50, p99, max) = stats.lateness.percentiles();
+    assert!(p50 <= p99 && p99 <= max);
+    eprintln!("200 Hz: {} cycles, lateness p50 {p50} µs p99 {p99} µs max {max} µs, {:?}", stats.cycles, stats.setup);
+}
+
+/// Counts allocations made by the thread that switched counting on.
+struct CountingAllocator;
+
+static ALLOCATIONS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+
+thread_local! {
+    static COUNTING: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+// SAFETY: every call is forwarded to the system allocator unchanged; the counter is a side effect.
+unsafe impl std::alloc::GlobalAlloc for CountingAllocator {
+    unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
+        if COUNTING.with(|c| c.get()) {
+            ALLOCATIONS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        }
+        // SAFETY: same layout contract as the caller's.
+        unsafe { std::alloc::System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: std::alloc::Layout) {
+        // SAFETY: `ptr` came from `alloc` above with this layout.
+        unsafe { std::alloc::System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: CountingAllocator = CountingAllocator;
+
+/// The engine's cycle allocates nothing after construction: walking, a static motion, a servo
+/// fault and a fall, cycle after cycle on the emulated chain.
+#[test]
+fn an_engine_cycle_allocates_nothing() {
+    let hardware: HardwareConfig = default_layers()
+        .map_err(|e| e.to_string())
+        .and_then(|l| l.section("hardware").map_err(|e| e.to_string()))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let profile = BodyProfile::shipped(Generation::Gen2009).unwrap_or_else(|e| panic!("{e}"));
+    let layout = BodyLayout::from_profile(&profile);
+    let library = MotionLibrary::shipped(&layout).unwrap_or_else(|e| panic!("{e}"));
+    let mut engine = MotionEngine::new(&profile, &hardware, library, None).unwrap_or_else(|e| panic!("{e}"));
+    let mut chain = EmulatedChain::new(&profile.chain());
+    let foot = FootPressure { front: 7.0, back: 7.0 };
+    let standing = BodyInputs { feet: Some(FeetPressure { left: foot, right: foot }), tilt: None };
+    let air = BodyInputs { feet: Some(FeetPressure::default()), tilt: None };
+    let elbow = layout.index_of("left_elbow").and_then(|i| layout.ids.get(i).copied()).unwrap_or(0);
+    let dt = Duration::from_millis(10);
+    let mut events = 0usize;
+    let mut cycle = |engine: &mut MotionEngine, chain: &mut EmulatedChain, inputs: &BodyInputs, n: usize| {
+        for _ in 0..n {
+            COUNTING.with(|c| c.set(true));
+            let report = engine.cycle(0.01, chain, inputs);
+            events += report.events.len();
+            COUNTING.with(|c| c.set(false));
+            chain.step(dt);
+        }
+    };
+    cycle(&mut engine, &mut chain, &standing, 2);
+    let before = ALLOCATIONS.load(std::sync::atomic::Ordering::Relaxed);
+    engine.command(BodyCommand::PlayStatic(StaticMotion::Idle));
+    cycle(&mut engine, &mut chain, &standing, 200);
+    engine.command(BodyCommand::Walk(WalkRequest { forward: 0.1, sideways: 0.02, rotation: 0.2, inertia: 0.3 }));
+    cycle(&mut engine, &mut chain, &standing, 200);
+    let _ = chain.set_failed(elbow, Some(csbp::hw::bus::emulated_servo::FaultMode::Overload));
+    cycle(&mut engine, &mut chain, &standing, 50);
+    cycle(&mut engine, &mut chain, &air, 100);
+    let after = ALLOCATIONS.load(std::sync::atomic::Ordering::Relaxed);
+    assert!(events >= 3, "idle finished, servo fault, fallen: {events} events");
+    assert_eq!(after - before, 0, "allocations inside MotionEngine::cycle");
+    // The counter does count: one allocation while counting is seen.
+    COUNTING.with(|c| c.set(true));
+    let probe: Vec<u8> = Vec::with_capacity(64);
+    COUNTING.with(|c| c.set(false));
+    drop(std::hint::black_box(probe));
+    assert_eq!(ALLOCATIONS.load(std::sync::atomic::Ordering::Relaxed), after + 1);
+}

@@ -1,0 +1,165 @@
+//! Real UDP multicast on the loopback interface (TTL 0: nothing leaves the host): two robot
+//! endpoints sharing one port hear each other's datagrams, and themselves.
+
+use std::net::Ipv4Addr;
+use std::time::Duration;
+
+use actix::{Actor, Context, Handler};
+use csbp::net::transport::{IncomingPacket, MulticastEndpoint, MulticastSettings, PacketSink};
+use tokio::sync::mpsc;
+
+struct Forward(mpsc::UnboundedSender<(usize, Vec<u8>)>, usize);
+
+impl Actor for Forward {
+    type Context = Context<Self>;
+}
+
+impl Handler<IncomingPacket> for Forward {
+    type Result = ();
+    fn handle(&mut self, packet: IncomingPacket, _: &mut Context<Self>) {
+        assert!(packet.from.ip().is_loopback(), "loopback only: {}", packet.from);
+        let _ = self.0.send((self.1, packet.bytes));
+    }
+}
+
+#[test]
+fn two_endpoints_on_one_port_hear_each_other() {
+    actix_rt::System::new().block_on(async {
+        // Ports derived from the process id keep parallel test runs apart; each test of this
+        // file has its own range (Linux delivers every joined group's datagrams to a port).
+        let port = 20_000 + (std::process::id() % 5_000) as u16;
+        let settings = MulticastSettings::loopback(Ipv4Addr::new(239, 255, 38, 77), port);
+        let (tx, mut rx) = mpsc::unbounded_channel();
+        let a = Forward(tx.clone(), 1).start();
+        let b = Forward(tx, 2).start();
+        let (mut end_a, _task_a) = MulticastEndpoint::start(&settings, a.recipient()).expect("endpoint a");
+        let (_end_b, _task_b) = MulticastEndpoint::start(&settings, b.recipient()).expect("endpoint b");
+        end_a.send(b"hello team").expect("sends");
+        let mut heard = Vec::new();
+        while heard.len() < 2 {
+            match tokio::time::timeout(Duration::from_secs(5), rx.recv()).await {
+                Ok(Some((who, bytes))) => {
+                    assert_eq!(bytes, b"hello team");
+                    heard.push(who);
+                }
+                _ => break,
+            }
+        }
+        heard.sort();
+        assert_eq!(heard, vec![1, 2], "both sockets on the port got the datagram");
+    });
+}
+
+#[test]
+fn the_gamecontroller_link_hears_the_referee_and_answers_alive_on_the_return_port() {
+    use csbp::clock::Clock;
+    use csbp::config::{Generation, RobotIdentity, TeamColour};
+    use csbp::net::gamecontroller::{
+        bind_socket, GameControlData, GameControllerLink, GameControllerReceiver, ReceiverSettings, ReturnKind,
+        ReturnMessage, State,
+    };
+    use csbp::net::team::WorldChanged;
+    use csbp::world::percepts::GoalColour;
+    use csbp::world::{GamePhase, World};
+    use std::rc::Rc;
+
+    actix_rt::System::new().block_on(async {
+        let data_port = 40_000 + (std::process::id() % 10_000) as u16;
+        let return_port = data_port + 10_000;
+        let group = Ipv4Addr::new(239, 255, 38, 78);
+        let me = RobotIdentity { number: 2, team_number: 5, generation: Generation::Gen2009, goal_keeper: false };
+        let world = World::new(me);
+        let view = world.view.clone();
+        let notify: Rc<dyn WorldChanged> = Rc::new(|_| {});
+        let receiver = GameControllerReceiver::new(ReceiverSettings {
+            team: 5,
+            robot: 2,
+            fallback_colour: TeamColour::Blue,
+            blue_first_half: GoalColour::Yellow,
+            source_timeout: Duration::from_secs(2),
+            confirm_packets: 2,
+            resync_after_packets: 4,
+        });
+        let socket = bind_socket(data_port, Some((group, Ipv4Addr::LOCALHOST))).expect("binds");
+        let _link = GameControllerLink::new(receiver, world.game_state, notify, Clock::start(), 5, 2)
+            .start_udp(socket, return_port, Duration::from_millis(100))
+            .expect("starts");
+
+        let referee = tokio::net::UdpSocket::bind((Ipv4Addr::LOCALHOST, return_port)).await.expect("referee");
+        referee.set_multicast_ttl_v4(0).expect("ttl");
+        let mut data = GameControlData::new_game(5, 6, 3);
+        data.state = State::Ready;
+        let mut buffer = [0u8; 64];
+        let mut answer = None;
+        for number in 1..=30u8 {
+            data.packet_number = number;
+            referee.send_to(&data.encode(), (group, data_port)).await.expect("sends");
+            if let Ok(Ok((n, _))) =
+                tokio::time::timeout(Duration::from_millis(200), referee.recv_from(&mut buffer)).await
+            {
+                answer = ReturnMessage::parse(&buffer[..n]);
+                break;
+            }
+        }
+        assert_eq!(answer, Some(ReturnMessage { team: 5, player: 2, message: ReturnKind::Alive }));
+        assert_eq!(view.read().game.phase, GamePhase::Ready);
+    });
+}
+
+/// One robot's whole network side over real loopback multicast, for `run_for`; returns the
+/// robot numbers it heard and its counters.
+fn robot_on_multicast(number: u8, port: u16, run_for: Duration) -> (Vec<u8>, csbp::net::auth::PacketCounters) {
+    use csbp::clock::Clock;
+    use csbp::config::{Generation, RobotIdentity, TeamColour};
+    use csbp::net::auth::{Authenticator, Opener, Sealer};
+    use csbp::net::team::{GetCounters, TeamComm, TeamCommSetup, WorldChanged};
+    use csbp::net::transport::SendPacer;
+    use csbp::world::World;
+    use std::rc::Rc;
+
+    actix_rt::System::new().block_on(async move {
+        let identity = RobotIdentity { number, team_number: 3, generation: Generation::Gen2009, goal_keeper: false };
+        let world = World::new(identity);
+        let view = world.view.clone();
+        let settings = MulticastSettings::loopback(Ipv4Addr::new(239, 255, 38, 79), port);
+        let (sink, receiver) = MulticastEndpoint::open(&settings).expect("opens");
+        let auth = Authenticator::with_key(b"multicast test key, 32 bytes ok!");
+        let notify: Rc<dyn WorldChanged> = Rc::new(|_| {});
+        let comm = TeamComm::new(TeamCommSetup {
+            identity,
+            team_colour: TeamColour::Red,
+            clock: Clock::start(),
+            world: view.clone(),
+            network: world.network,
+            notify,
+            sink: Box::new(sink),
+            sealer: Sealer::new(3, number, 0, auth.clone()),
+            opener: Opener::new(3, number, auth),
+            pacer: SendPacer::new(20.0, None, 0),
+            teammate_timeout: Duration::from_secs(2),
+            malformed_warning_interval: Duration::from_secs(5),
+        })
+        .start();
+        let _task = receiver.deliver_to(comm.clone().recipient()).expect("delivers");
+        tokio::time::sleep(run_for).await;
+        let heard: Vec<u8> = view.read().teammates.values().filter(|t| !t.lost).map(|t| t.robot).collect();
+        (heard, comm.send(GetCounters).await.expect("counters"))
+    })
+}
+
+#[test]
+fn two_robots_hear_each_other_over_loopback_multicast() {
+    let port = 26_000 + (std::process::id() % 5_000) as u16;
+    let run_for = Duration::from_millis(800);
+    let first = std::thread::spawn(move || robot_on_multicast(1, port, run_for));
+    let second = std::thread::spawn(move || robot_on_multicast(2, port, run_for));
+    let (heard_1, counters_1) = first.join().expect("robot 1");
+    let (heard_2, counters_2) = second.join().expect("robot 2");
+    assert_eq!(heard_1, vec![2], "robot 1 heard robot 2");
+    assert_eq!(heard_2, vec![1], "robot 2 heard robot 1");
+    for counters in [counters_1, counters_2] {
+        assert!(counters.sent >= 5 && counters.accepted >= 3, "{counters:?}");
+        assert!(counters.own >= 3, "its own packets came back through the loop: {counters:?}");
+        assert_eq!(counters.forged + counters.malformed + counters.replayed + counters.duplicated, 0);
+    }
+}

@@ -1,0 +1,90 @@
+//! The camera model: the ball only inside the field of view and the range and not behind a
+//! robot; the 2008 and 2009 profiles differ as specified (rate, lens, localisation).
+
+use csbp::clock::Timestamp;
+use csbp::config::Generation;
+use csbp::sim::config::SimConfig;
+use csbp::sim::field::{AbsolutePose, AbsolutePosition, Field};
+use csbp::sim::perception::{Camera, HeadAngles, Scene, Viewer};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+fn config() -> SimConfig {
+    let sure = "[perception.gen2009]\ndetection_probability = 1.0\n[perception.gen2008]\ndetection_probability = 1.0\n";
+    SimConfig::with_overrides(sure).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// Does a robot at the origin facing +x, head straight (slightly down), see the ball?
+fn sees(generation: Generation, ball: (f64, f64), robots: &[(AbsolutePosition, f64)]) -> bool {
+    let config = config();
+    let field = Field::new(&config.field);
+    let camera = Camera::new(config.perception.camera(generation));
+    let viewer =
+        Viewer { pose: AbsolutePose::new(0.0, 0.0, 0.0), head: HeadAngles { pan: 0.0, tilt: 0.2 }, feet: None };
+    let scene = Scene { field: &field, ball: Some(AbsolutePosition::new(ball.0, ball.1)), ball_radius: 0.04, robots };
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    camera.frame(Timestamp::ZERO, &viewer, &scene, &mut rng).ball.is_some()
+}
+
+#[test]
+fn the_ball_is_seen_only_inside_fov_and_range() {
+    assert!(sees(Generation::Gen2009, (1.0, 0.0), &[]));
+    assert!(sees(Generation::Gen2008, (1.0, 0.0), &[]));
+    // 60° to the left: inside the 2009 fisheye, outside the 2008 80° lens.
+    let side = (1.0 * 60f64.to_radians().cos(), 1.0 * 60f64.to_radians().sin());
+    assert!(sees(Generation::Gen2009, side, &[]));
+    assert!(!sees(Generation::Gen2008, side, &[]));
+    // Behind the robot: nobody sees it.
+    assert!(!sees(Generation::Gen2009, (-1.0, 0.0), &[]));
+    // Beyond the range (4 m for 2009).
+    assert!(!sees(Generation::Gen2009, (4.5, 0.0), &[]));
+}
+
+#[test]
+fn a_robot_in_between_hides_the_ball() {
+    let blocker = [(AbsolutePosition::new(1.0, 0.0), 0.11)];
+    assert!(!sees(Generation::Gen2009, (2.0, 0.0), &blocker));
+    // Beside the line of sight it does not.
+    let aside = [(AbsolutePosition::new(1.0, 0.5), 0.11)];
+    assert!(sees(Generation::Gen2009, (2.0, 0.0), &aside));
+}
+
+#[test]
+fn measured_positions_are_noisier_far_away() {
+    let config = config();
+    let field = Field::new(&config.field);
+    let camera = Camera::new(config.perception.camera(Generation::Gen2009));
+    let viewer =
+        Viewer { pose: AbsolutePose::new(0.0, 0.0, 0.0), head: HeadAngles { pan: 0.0, tilt: 0.2 }, feet: None };
+    let mut rng = ChaCha8Rng::seed_from_u64(2);
+    let mut spread = |x: f64| {
+        let scene = Scene { field: &field, ball: Some(AbsolutePosition::new(x, 0.0)), ball_radius: 0.04, robots: &[] };
+        let errors: Vec<f64> = (0..400)
+            .filter_map(|_| camera.frame(Timestamp::ZERO, &viewer, &scene, &mut rng).ball)
+            .map(|s| (s.body.x - x).hypot(s.body.y))
+            .collect();
+        errors.iter().sum::<f64>() / errors.len() as f64
+    };
+    let (near, far) = (spread(0.5), spread(3.0));
+    assert!(far > 2.0 * near, "near {near}, far {far}");
+}
+
+#[test]
+fn profiles_differ_in_rate_lens_and_localisation() {
+    let config = config();
+    let (c9, c8) = (config.perception.camera(Generation::Gen2009), config.perception.camera(Generation::Gen2008));
+    assert_eq!((c9.fps, c8.fps), (12.0, 8.0));
+    assert!(c9.fov_horizontal > 2.9 && (c8.fov_horizontal - 80f64.to_radians()).abs() < 0.01);
+    // In a world: 2009 frames carry a localisation, 2008 frames none; 12 vs 8 frames a second.
+    for (generation, fps, localised) in [(Generation::Gen2009, 12, true), (Generation::Gen2008, 8, false)] {
+        let mut h = csbp::sim::headless::Headless::walking(config.clone(), 4, generation, csbp::clock::Clock::start())
+            .unwrap_or_else(|e| panic!("{e}"));
+        for r in &h.recorders {
+            r.0.borrow_mut().counts_only = false;
+        }
+        h.run_for(10.0);
+        let recorder = h.recorders[0].0.borrow();
+        assert!((recorder.frame_count as i64 - 10 * fps).abs() <= 1, "{generation:?}: {} frames", recorder.frame_count);
+        assert!(recorder.frames.iter().all(|f| f.localisation.is_some() == localised));
+    }
+}
