@@ -106,6 +106,7 @@ fn team(clock: Clock, worlds: &mut Vec<World>) -> Vec<Node> {
                 outgoing: Box::new(move |data| *store.borrow_mut() = Some(data)),
                 reports: None,
                 plan: plan.clone(),
+                log: None,
             })
             .start();
             worlds.push(world);

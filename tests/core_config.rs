@@ -89,7 +89,8 @@ fn a_wrong_type_names_file_key_and_expectation() {
 
 #[test]
 fn an_unknown_key_is_rejected_not_ignored() {
-    let (error, text, dir) = error_of(&TEAM.replace("captain = false", "captain = false\ncaptian = true"), ROBOT, "unknown");
+    let (error, text, dir) =
+        error_of(&TEAM.replace("captain = false", "captain = false\ncaptian = true"), ROBOT, "unknown");
     assert!(matches!(error, ConfigError::UnknownKey { .. }), "{text}");
     assert_names(&text, &dir.join("team.toml"), "team.captian");
     assert!(text.contains("captain"), "lists the expected keys: {text}");

@@ -217,7 +217,10 @@ fn fallen_from_motion_stops_the_behavior_with_fallen_and_reaches_the_role() {
         setup.robot.body_event(BodyEvent::Fallen(LyingPose::Prone));
         advance(0.5).await;
         let journal = lines(&setup.journal);
-        assert_eq!(journal, ["start GoToBall", "start Walk", "GoToBall heard Fallen", "role heard Fallen from behavior/GoToBall"]);
+        assert_eq!(
+            journal,
+            ["start GoToBall", "start Walk", "GoToBall heard Fallen", "role heard Fallen from behavior/GoToBall"]
+        );
         // The behavior level is now idle: its id is cleared at the role.
         let last = setup.role_ids.lock().map(|s| s.last().copied()).ok().flatten();
         assert_eq!(last.map(|ids| ids.behavior), Some(None));
@@ -295,18 +298,14 @@ fn a_same_id_switch_keeps_the_running_scenario() {
                 Progress::Running
             }
         }
-        robot.robot.operator().switch_strategy(Box::new(OneStrategy(Some(OneRole(Some(Walker {
-            journal: journal.clone(),
-            asked: 0,
-        }))))));
+        robot
+            .robot
+            .operator()
+            .switch_strategy(Box::new(OneStrategy(Some(OneRole(Some(Walker { journal: journal.clone(), asked: 0 }))))));
         advance(1.0).await;
         assert_eq!(lines(&journal), ["start Walk", "walk speed 0.2", "walk speed 0.3"]);
-        let walk_starts = robot
-            .log
-            .events()
-            .iter()
-            .filter(|e| e.kind == EventKind::Started(MotionId::Walk.into()))
-            .count();
+        let walk_starts =
+            robot.log.events().iter().filter(|e| e.kind == EventKind::Started(MotionId::Walk.into())).count();
         assert_eq!(walk_starts, 1, "the walk was started once and never restarted");
     });
 }
@@ -318,9 +317,9 @@ fn a_level_is_active_as_soon_as_its_scenario_starts() {
         advance(0.1).await;
         let events = setup.robot.log.events();
         let started = events.iter().position(|e| e.kind == EventKind::Started(BehaviorId::FindBall.into()));
-        let active = events.iter().position(|e| {
-            e.kind == EventKind::Status(BehaviorId::FindBall.into(), Report::new(Status::Active))
-        });
+        let active = events
+            .iter()
+            .position(|e| e.kind == EventKind::Status(BehaviorId::FindBall.into(), Report::new(Status::Active)));
         assert!(started.is_some() && active == started.map(|i| i + 1), "Active right after the start: {events:?}");
     });
 }

@@ -119,7 +119,7 @@ fn the_filter_limits_scales_and_normalises() {
     let speed = filter.step(&request, &gait, config.walk.inertia_period_s, DT);
     let limited = gait.max_speed_vector / 2f64.sqrt();
     assert!((speed.forward - limited.min(gait.max_forward)).abs() < 1e-12);
-    assert!(speed.sideways.abs() <= gait.max_sideways * (1.0 - gait.rotation_sideways_coupling) + 1e-12);
+    assert!(speed.sideways.abs() <= gait.sideways_limit(gait.max_rotation) + 1e-12);
     assert_eq!(speed.rotation, gait.max_rotation);
     // 2008: backwards is slower than forwards.
     filter.reset();
@@ -138,6 +138,43 @@ fn the_filter_limits_scales_and_normalises() {
     assert!((slow.current().forward - 0.1).abs() < 1e-3);
     let garbage = WalkFilter::new().step(&WalkRequest { forward: f64::NAN, ..WalkRequest::default() }, &gait, 0.1, DT);
     assert_eq!(garbage.forward, 0.0);
+}
+
+/// R-MOT-4: rotation and sideways walking together is a known instability. Whatever a behavior
+/// requests, and however the inertia blends successive requests, the filtered command never
+/// rotates faster than the simulator's `unstable_rotation` while walking sideways faster than its
+/// `unstable_sideways` (configs/sim/physics.toml), and the guard only costs sideways speed.
+#[test]
+fn the_filter_keeps_rotation_and_sideways_walking_apart() {
+    let config = hardware();
+    let physics = csbp::sim::config::SimConfig::defaults().unwrap_or_else(|e| panic!("{e}")).physics;
+    for generation in [Generation::Gen2009, Generation::Gen2008] {
+        let gait = config.walk.gait(generation).clone();
+        // Without rotation the whole sideways range is there; at full rotation none of it.
+        assert_eq!(gait.sideways_limit(0.0), gait.max_sideways);
+        assert!(gait.sideways_limit(gait.max_rotation) < physics.unstable_sideways);
+        let mut filter = WalkFilter::new();
+        let mut worst: f64 = 0.0;
+        let requests = [(0.0, 1.0, 1.0), (0.0, -1.0, 0.7), (0.2, 0.3, -0.65), (0.0, 1.0, 0.0), (0.1, 0.0, 1.0)];
+        for inertia in [0.0, 0.5, 0.9] {
+            for step in 0..400 {
+                // Switch between the requests every 0.2 s: the inertia blends them.
+                let (forward, sideways, rotation) = requests[(step / 20) % requests.len()];
+                let request = WalkRequest { forward, sideways, rotation, inertia };
+                let speed = filter.step(&request, &gait, config.walk.inertia_period_s, DT);
+                assert!(speed.sideways.abs() <= gait.sideways_limit(speed.rotation) + 1e-12, "{speed:?}");
+                let unstable = speed.rotation.abs() > physics.unstable_rotation
+                    && speed.sideways.abs() > physics.unstable_sideways;
+                assert!(!unstable, "{generation:?} inertia {inertia}: {speed:?}");
+                worst = worst.max(speed.sideways.abs().min(speed.rotation.abs()));
+            }
+        }
+        assert!(worst > 0.0, "the requests did combine rotation and sideways walking");
+        // The rotation is not cut by the guard, only the sideways speed.
+        filter.reset();
+        let turn = WalkRequest { forward: 0.0, sideways: 1.0, rotation: 1.0, inertia: 0.0 };
+        assert_eq!(filter.step(&turn, &gait, config.walk.inertia_period_s, DT).rotation, gait.max_rotation);
+    }
 }
 
 #[test]

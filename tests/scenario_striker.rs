@@ -10,8 +10,7 @@ const TWO_WINGS: u8 = 11;
 
 #[test]
 fn a_lone_striker_scores_from_kick_off_against_an_empty_field_within_60_s() {
-    let outcome =
-        play_scripted(team("two_wings", &[1]), team("naive", &[]), quick_sim(120.0), 3, &[], Some(90.0));
+    let outcome = play_scripted(team("two_wings", &[1]), team("naive", &[]), quick_sim(120.0), 3, &[], Some(90.0));
     let events = events(&outcome);
     let start = playing_start_ms(events).expect("the game reached PLAYING");
     let first = goals(events).into_iter().find(|(_, t)| *t == TWO_WINGS);

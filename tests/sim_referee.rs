@@ -127,3 +127,85 @@ fn a_robot_leaving_the_field_is_penalised_for_a_while() {
     assert!(!world.robots[0].removed, "back after the penalty");
     assert!(world.field.inside(world.robots[0].body.pose.position));
 }
+
+#[test]
+fn the_ball_is_off_the_field_through_the_break_and_back_on_the_spot_at_set() {
+    let (mut world, _) = world(Clock::start());
+    // FAST: PLAYING from 4 s, the half ends at 34 s, the break lasts 2 s.
+    world.run_for(34.5);
+    assert_eq!(world.referee.state.phase, GamePhase::Finished, "half-time break");
+    assert!(!world.ball_in_play, "the referee picked the ball up at the whistle");
+    // Wherever it lies in the break (robots may walk it out in READY), it is no violation.
+    world.ball = csbp::sim::ball::Ball::at(AbsolutePosition::new(0.5, 2.6));
+    world.run_for(4.0);
+    assert_eq!(world.referee.state.phase, GamePhase::Ready);
+    world.run_for(1.0);
+    assert_eq!(world.referee.state.phase, GamePhase::Set);
+    assert!(world.ball_in_play);
+    assert_eq!(world.ball.position, AbsolutePosition::new(0.0, 0.0));
+    assert_eq!(world.result().invariant_total, 0, "{:?}", world.result().invariant_violations);
+}
+
+#[test]
+fn a_ball_outside_the_field_without_a_referee_decision_is_a_violation() {
+    let (mut world, _) = world(Clock::start());
+    world.run_for(5.0);
+    // The world takes the ball out of play behind the referee's back: nobody replaces it.
+    world.ball_in_play = false;
+    world.ball = csbp::sim::ball::Ball::at(AbsolutePosition::new(0.0, 2.5));
+    world.run_for(1.0);
+    let counts = world.invariants.counts.clone();
+    assert_eq!(counts.get(csbp::sim::invariants::BALL_OUTSIDE_FIELD), Some(&50), "every tick of 1 s: {counts:?}");
+}
+
+#[test]
+fn defenders_keep_out_of_the_centre_circle_until_the_kick_off_is_taken() {
+    use csbp::net::gamecontroller::codes::penalty;
+    use csbp::sim::field::AbsolutePose;
+    let (mut world, recorder) = world(Clock::start());
+    // PLAYING from 4 s; home (index 0, team 5) kicks off.
+    world.run_for(4.1);
+    assert_eq!(world.referee.state.phase, GamePhase::Playing);
+    assert_eq!(last_packet(&recorder).secondary_time, 10, "the kick-off seconds count down in the packet");
+    // The kick-off team may be in the circle.
+    world.robots[0].body.pose = AbsolutePose::new(-0.3, 0.3, 0.0);
+    world.run_for(0.5);
+    assert!(!world.robots[0].removed);
+    // A defender walking into the circle before the ball is touched is penalised.
+    world.robots[1].body.pose = AbsolutePose::new(0.3, 0.0, std::f64::consts::PI);
+    world.run_for(0.1);
+    assert!(world.robots[1].removed, "defender in the centre circle at the kick-off");
+    assert_eq!(world.referee.state.kick_off_violations, [0, 1]);
+    world.run_for(0.5);
+    let packet = last_packet(&recorder);
+    assert_eq!(packet.teams[1].players[0].penalty, penalty::ILLEGAL_DEFENSE);
+    assert!(packet.secondary_time > 0 && packet.secondary_time < 10);
+    world.run_for(10.0);
+    assert_eq!(last_packet(&recorder).secondary_time, 0, "10 s are over: the circle is free");
+    assert!(world.robots[1].removed, "still penalised");
+    assert_eq!(world.referee.state.kick_off_violations, [0, 1]);
+}
+
+#[test]
+fn after_ten_seconds_the_centre_circle_is_free_without_a_touch() {
+    use csbp::sim::field::AbsolutePose;
+    let (mut world, _) = world(Clock::start());
+    world.run_for(14.5);
+    world.robots[1].body.pose = AbsolutePose::new(0.3, 0.0, std::f64::consts::PI);
+    world.run_for(1.0);
+    assert!(!world.robots[1].removed);
+    assert_eq!(world.referee.state.kick_off_violations, [0, 0]);
+}
+
+#[test]
+fn the_kick_off_rule_ends_when_the_kick_off_team_touches_the_ball() {
+    use csbp::sim::field::AbsolutePose;
+    let (mut world, recorder) = world(Clock::start());
+    world.run_for(4.5);
+    world.ball.kick(0.0, 0.3, 0); // the home robot (kick-off team) plays the ball
+    world.run_for(0.1);
+    world.robots[1].body.pose = AbsolutePose::new(0.3, 0.3, std::f64::consts::PI);
+    world.run_for(1.0);
+    assert!(!world.robots[1].removed, "the ball is in play for both teams");
+    assert_eq!(last_packet(&recorder).secondary_time, 0);
+}

@@ -15,9 +15,11 @@ use browser::png::png_size;
 use browser::webdriver::{wait_until, Browser};
 use serde_json::Value;
 
-/// The program serving the viewer, and its arguments. When `csbp sim --viewer` exists this
-/// becomes `["sim", "--viewer", "--port", "0"]`; it must print `viewer: <url>` on stdout.
-const VIEWER_COMMAND: [&str; 3] = ["viewer-demo", "--port", "0"];
+/// The program serving the viewer, and its arguments: the simulated match of the default
+/// teams (home `two_wings`, team 11; away `wing_supporter`, team 12). It prints `viewer: <url>`.
+const VIEWER_COMMAND: [&str; 4] = ["sim", "--viewer", "--port", "0"];
+const HOME: u64 = 11;
+const AWAY: u64 = 12;
 
 struct Served {
     child: Child,
@@ -107,6 +109,13 @@ fn the_page_streams_frames_and_switches_strategy() -> anyhow::Result<()> {
     assert_eq!(errors, Value::Array(vec![]), "decoding errors on the page");
     assert_eq!(browser.eval("return window.csbpViewer.frame.robots.length;")?, 6);
 
+    // The robots stand in their kick-off positions during most of READY: run the match faster
+    // from the page until it plays.
+    browser.click("#speed-x8")?;
+    wait_until(Duration::from_secs(20), || Ok(browser.eval("return window.csbpViewer.frame.phase;")? == "PLAYING"))
+        .context("the match never reached PLAYING at ×8")?;
+    assert_eq!(browser.eval("return window.csbpViewer.frame.speed;")?, "×8", "the page shows the speed it asked for");
+
     // Robot positions change between two screenshots.
     let first = browser.screenshot()?;
     let before = positions(&browser)?;
@@ -124,26 +133,29 @@ fn the_page_streams_frames_and_switches_strategy() -> anyhow::Result<()> {
     assert!(moved > 0.05, "no robot moved more than 5 cm between the screenshots ({moved} m)");
 
     // Pressing the strategy-switch control changes the strategy the simulation reports.
-    let was = team_strategy(&reported_frame(served.port)?, 1);
+    let was = team_strategy(&reported_frame(served.port)?, HOME);
     assert_eq!(was, serde_json::json!({"StrikerTwoWings": {"goalkeeper": false}}));
     let naive = browser.eval("return window.csbpViewer.hello.strategies.findIndex(s => s.value === 'Naive');")?;
-    browser.click(&format!("#strategy-select-1 option[value=\"{}\"]", naive.as_i64().unwrap_or(-1)))?;
-    browser.click("#switch-1")?;
-    wait_until(Duration::from_secs(5), || Ok(team_strategy(&reported_frame(served.port)?, 1) == "Naive"))
+    browser.click(&format!("#strategy-select-{HOME} option[value=\"{}\"]", naive.as_i64().unwrap_or(-1)))?;
+    browser.click(&format!("#switch-{HOME}"))?;
+    wait_until(Duration::from_secs(5), || Ok(team_strategy(&reported_frame(served.port)?, HOME) == "Naive"))
         .context("the simulation never reported the new strategy")?;
     let frame = reported_frame(served.port)?;
-    let roles: Vec<&Value> = frame["robots"]
+    let strategies: Vec<&Value> = frame["robots"]
         .as_array()
-        .map_or(vec![], |r| r.iter().filter(|r| r["team"] == 1).map(|r| &r["ids"]["role"]).collect());
-    assert!(roles.iter().all(|r| *r == "Chaser"), "team 1 roles after the switch: {roles:?}");
+        .map_or(vec![], |r| r.iter().filter(|r| r["team"] == HOME).map(|r| &r["ids"]["strategy"]).collect());
+    assert!(
+        strategies.len() == 3 && strategies.iter().all(|s| *s == "Naive"),
+        "home robots' strategies after the switch: {strategies:?}"
+    );
     assert_eq!(
-        team_strategy(&frame, 2),
-        serde_json::json!({"StrikerWingSupporter": {"goalkeeper": true}}),
+        team_strategy(&frame, AWAY),
+        serde_json::json!({"StrikerWingSupporter": {"goalkeeper": false}}),
         "team 2 untouched"
     );
     wait_until(Duration::from_secs(5), || {
         Ok(browser
-            .eval("return document.getElementById('strategy-1').textContent;")?
+            .eval(&format!("return document.getElementById('strategy-{HOME}').textContent;"))?
             .as_str()
             .unwrap_or("")
             .contains("Naive"))

@@ -82,14 +82,13 @@ impl<L: LevelKind> LevelActor<L> {
         self.generation += 1;
         let generation = self.generation;
         let id = scenario.id();
-        let scenario_ctx =
-            Ctx::<L> {
-                shared: self.shared.clone(),
-                downlink: self.downlink.clone(),
-                ids: self.ids_below.clone(),
-                level: ctx.address(),
-                generation,
-            };
+        let scenario_ctx = Ctx::<L> {
+            shared: self.shared.clone(),
+            downlink: self.downlink.clone(),
+            ids: self.ids_below.clone(),
+            level: ctx.address(),
+            generation,
+        };
         self.log(EventKind::Started(id.into()));
         // Status Active and the id are visible before the scenario's first reaction.
         self.report(id.into(), Report::new(Status::Active));

@@ -38,9 +38,8 @@ impl PlanningParams {
 impl Default for PlanningParams {
     /// The values of `configs/defaults/planning.toml` (for tests that build robots by hand).
     fn default() -> Self {
-        crate::config::default_layers()
-            .and_then(|layers| layers.section::<PlanningParams>("planning"))
-            .unwrap_or_else(|_| PlanningParams {
+        crate::config::default_layers().and_then(|layers| layers.section::<PlanningParams>("planning")).unwrap_or_else(
+            |_| PlanningParams {
                 fall_event: true,
                 position_filter_old_weight: 0.1,
                 strategy_period_s: 0.5,
@@ -48,6 +47,7 @@ impl Default for PlanningParams {
                 strategy: crate::actors::strategy::StrategyParams::fallback(),
                 motion: crate::actors::motion::MotionParams::default(),
                 behavior: crate::actors::behavior::BehaviorParams::default(),
-            })
+            },
+        )
     }
 }

@@ -14,6 +14,7 @@
 //! PlayableAgain once the last one has cleared.
 
 use std::collections::VecDeque;
+use std::sync::{Arc, Mutex, MutexGuard};
 use std::time::Duration;
 
 use serde::{Deserialize, Serialize};
@@ -186,5 +187,52 @@ impl PlayabilityJudge {
             (Some(_), None) => Some(Detail::PlayableAgain),
             _ => None,
         }
+    }
+}
+
+/// The judge of one robot, shared by every role its strategy starts: the judgement and its
+/// counters survive role switches (the Benched role keeps watching for the condition to clear).
+/// Scenarios are `Send`, hence the `Arc<Mutex<_>>`; on one arbiter it is never contended.
+#[derive(Debug, Clone)]
+pub struct JudgeHandle {
+    inner: Arc<Mutex<(PlayabilityJudge, Option<Timestamp>)>>,
+}
+
+impl JudgeHandle {
+    pub fn new(params: PlayabilityParams) -> Self {
+        JudgeHandle { inner: Arc::new(Mutex::new((PlayabilityJudge::new(params), None))) }
+    }
+
+    fn lock(&self) -> MutexGuard<'_, (PlayabilityJudge, Option<Timestamp>)> {
+        self.inner.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+    }
+
+    pub fn observe(&self, observation: Observation, now: Timestamp) -> Option<Detail> {
+        self.lock().0.observe(observation, now)
+    }
+
+    pub fn tick(&self, now: Timestamp) -> Option<Detail> {
+        self.lock().0.tick(now)
+    }
+
+    /// The robot's own latest ball sighting: a sighting newer than the last one seen here is
+    /// [`Observation::BallSeen`].
+    pub fn sighting(&self, seen_at: Option<Timestamp>, now: Timestamp) -> Option<Detail> {
+        let mut inner = self.lock();
+        match seen_at {
+            Some(seen) if inner.1.map_or(true, |last| seen > last) => {
+                inner.1 = Some(seen);
+                inner.0.observe(Observation::BallSeen, now)
+            }
+            _ => None,
+        }
+    }
+
+    pub fn reset(&self) -> Option<Detail> {
+        self.lock().0.reset()
+    }
+
+    pub fn unplayable(&self) -> Option<Unplayability> {
+        self.lock().0.unplayable()
     }
 }

@@ -140,6 +140,10 @@ impl Robot {
         if let (true, BodyEvent::Fallen(pose)) = (self.fall_event, event) {
             self.role.do_send(Notify(Trigger::Fall(pose)));
         }
+        // R-EXT-2: the role judges repeated servo faults.
+        if let BodyEvent::ServoFault(_) = event {
+            self.role.do_send(Notify(Trigger::Body(event)));
+        }
         self.motion.do_send(BodyEventMessage(event));
     }
 

@@ -2,7 +2,10 @@
 //! the same numbers as the live match).
 //!
 //! PLAYING time is read from the referee's phase events; a robot's role from the role level's
-//! id events; falls and stand-ups from the bodies' match events.
+//! id events; falls and stand-ups from the bodies' match events. A striker counts as on the
+//! field while it is not lying down (between its fall and its stand-up). A role switch is a
+//! playing role replaced by another playing role; the roles the game state imposes (Inactive,
+//! KickOffPosition) and Benched are not counted as switches.
 
 use std::collections::BTreeMap;
 
@@ -80,17 +83,16 @@ pub fn compute(events: &[Event], teams: &[u8], robots: &[(u8, u8)], end_ms: u64)
     let mut invariant_violations = 0u32;
 
     let advance = |to_ms: u64,
-                       playing: bool,
-                       tracks: &BTreeMap<(u8, u8), RobotTrack>,
-                       one: &mut BTreeMap<u8, u64>,
-                       last: &mut u64,
-                       playing_total: &mut u64| {
+                   playing: bool,
+                   tracks: &BTreeMap<(u8, u8), RobotTrack>,
+                   one: &mut BTreeMap<u8, u64>,
+                   last: &mut u64,
+                   playing_total: &mut u64| {
         if playing && to_ms > *last {
             let dt = to_ms - *last;
             *playing_total += dt;
             for (&team, total) in one.iter_mut() {
-                let strikers =
-                    tracks.iter().filter(|((t, _), tr)| *t == team && tr.role == Some(RoleId::Striker)).count();
+                let strikers = active_strikers(tracks, team);
                 if strikers == 1 {
                     *total += dt;
                 }
@@ -126,11 +128,11 @@ pub fn compute(events: &[Event], teams: &[u8], robots: &[(u8, u8)], end_ms: u64)
                     close_role_time(track, event.time_ms);
                 }
                 // A switch clears the id and shows the next one at the same instant: count a
-                // switch only when a different role appears.
-                if let (Some(new), true) = (new_role, playing) {
-                    if track.metrics.role_switches == 0 && track.role.is_none() {
-                        // the first role of the half is an assignment, not a switch
-                    } else if Some(new) != track.role {
+                // switch only when a different playing role replaces a playing role. The roles
+                // the game state imposes (Inactive in SET, KickOffPosition in READY, Benched)
+                // are not re-assignments: leaving them is the kick-off's assignment.
+                if let (Some(new), Some(old), true) = (new_role, track.role, playing) {
+                    if new != old && is_playing_role(new) && is_playing_role(old) {
                         track.metrics.role_switches += 1;
                     }
                 }
@@ -164,8 +166,7 @@ pub fn compute(events: &[Event], teams: &[u8], robots: &[(u8, u8)], end_ms: u64)
         }
         // No-striker stretches, per team, only while playing.
         for &team in teams {
-            let strikers =
-                tracks.iter().filter(|((t, _), tr)| *t == team && tr.role == Some(RoleId::Striker)).count();
+            let strikers = active_strikers(&tracks, team);
             let since = no_striker_since.entry(team).or_insert(None);
             match (playing && strikers == 0, *since) {
                 (true, None) => *since = Some(event.time_ms),
@@ -231,6 +232,22 @@ pub fn compute(events: &[Event], teams: &[u8], robots: &[(u8, u8)], end_ms: u64)
     }
 }
 
+/// Roles the strategy assigns in play (as opposed to the ones the game state or the operator
+/// imposes).
+fn is_playing_role(role: RoleId) -> bool {
+    !matches!(role, RoleId::Inactive | RoleId::KickOffPosition | RoleId::Benched)
+}
+
+/// Strikers on the field: robots with the Striker role that are not lying down. A fallen striker
+/// keeps its role while it stands up (R-STR-4) but is not playing; its stand-in is the team's
+/// striker meanwhile (R-STR-3).
+fn active_strikers(tracks: &BTreeMap<(u8, u8), RobotTrack>, team: u8) -> usize {
+    tracks
+        .iter()
+        .filter(|((t, _), track)| *t == team && track.role == Some(RoleId::Striker) && track.down_since_ms.is_none())
+        .count()
+}
+
 fn close_role_time(track: &mut RobotTrack, now_ms: u64) {
     if let Some(role) = track.role {
         let seconds = now_ms.saturating_sub(track.role_since_ms) as f64 / 1000.0;
@@ -275,6 +292,35 @@ mod tests {
         assert_eq!(r1.role_switches, 2);
         assert!((r1.role_seconds["Striker"] - 27.0).abs() < 1e-9, "{r1:?}");
         assert!((r1.role_seconds["Wing"] - 3.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_fallen_striker_standing_up_is_not_on_the_field() {
+        let fall = Event {
+            time_ms: 10_000,
+            team: 1,
+            robot: 1,
+            level: None,
+            kind: EventKind::Match(MatchEvent::Fall(crate::hw::body::LyingPose::Supine)),
+        };
+        let up = Event { time_ms: 20_000, kind: EventKind::Match(MatchEvent::StoodUp), ..fall.clone() };
+        let events = vec![
+            phase(0, GamePhase::Playing),
+            role(0, 1, 1, Some(RoleId::Striker)),
+            role(0, 1, 2, Some(RoleId::Wing)),
+            fall,
+            // The wing stands in; the fallen striker keeps its role (R-STR-4).
+            role(11_000, 1, 2, None),
+            role(11_000, 1, 2, Some(RoleId::Striker)),
+            up,
+            // Back up, it gives way.
+            role(21_000, 1, 1, None),
+            role(21_000, 1, 1, Some(RoleId::Wing)),
+        ];
+        let m = compute(&events, &[1], &[(1, 1), (1, 2)], 30_000);
+        // Without a striker on the field 10..11 s, two strikers 20..21 s: 28 of 30 s with one.
+        assert!((m.teams[0].one_striker_fraction - 28.0 / 30.0).abs() < 1e-9, "{:?}", m.teams[0]);
+        assert!((m.teams[0].no_striker_max_seconds - 1.0).abs() < 1e-9);
     }
 
     #[test]

@@ -14,8 +14,9 @@ use anyhow::Context as _;
 use serde::Serialize;
 
 use super::metrics::{self, Metrics};
+use crate::actors::captain::{to_team_comm, Captain, CaptainSetup, Formation, PlanHandle};
 use crate::actors::robot::{Robot, RobotSetup, WorldChange};
-use crate::actors::strategy::strategy_for;
+use crate::actors::strategy::strategy_for_robot;
 use crate::clock::Clock;
 use crate::config::{RobotConfig, StrategyChoice, TeamConfig};
 use crate::log::{Event, EventLog};
@@ -62,9 +63,24 @@ const REFEREE: SocketAddr = SocketAddr::new(IpAddr::V4(Ipv4Addr::new(10, 0, 0, 1
 
 /// Plays a match to its end (or to `setup.limit`).
 pub fn play(setup: &MatchSetup) -> anyhow::Result<MatchOutcome> {
+    play_with(setup, None)
+}
+
+/// What [`play_live`] calls after every body cycle (see [`crate::sim::run::run_observed`]).
+pub type Observer = Box<dyn FnMut(&mut World) -> crate::sim::run::Flow>;
+
+/// Builds the observer once the world and the robots (in world order) are assembled.
+pub type MakeObserver<'a> = Box<dyn FnOnce(&World, &[Robot]) -> anyhow::Result<Observer> + 'a>;
+
+/// [`play`] with an observer of every body cycle (the live viewer, `crate::arena::live`).
+pub fn play_live(setup: &MatchSetup, make: MakeObserver<'_>) -> anyhow::Result<MatchOutcome> {
+    play_with(setup, Some(make))
+}
+
+fn play_with(setup: &MatchSetup, make: Option<MakeObserver<'_>>) -> anyhow::Result<MatchOutcome> {
     let started = std::time::Instant::now();
     let system = crate::sim_runtime::paused_system();
-    let outcome = system.block_on(play_on_arbiter(setup));
+    let outcome = system.block_on(play_on_arbiter(setup, make));
     let (result, metrics, events) = outcome?;
     Ok(MatchOutcome {
         home: setup.home.team().name.clone(),
@@ -76,7 +92,10 @@ pub fn play(setup: &MatchSetup) -> anyhow::Result<MatchOutcome> {
     })
 }
 
-async fn play_on_arbiter(setup: &MatchSetup) -> anyhow::Result<(MatchResult, Metrics, Vec<Event>)> {
+async fn play_on_arbiter(
+    setup: &MatchSetup,
+    make: Option<MakeObserver<'_>>,
+) -> anyhow::Result<(MatchResult, Metrics, Vec<Event>)> {
     let clock = Clock::start();
     let log = EventLog::in_memory();
     if let Some(path) = &setup.log_file {
@@ -97,16 +116,25 @@ async fn play_on_arbiter(setup: &MatchSetup) -> anyhow::Result<(MatchResult, Met
 
     let mut robots = Vec::new();
     for (side, team) in [&setup.home, &setup.away].into_iter().enumerate() {
+        let keeper = team.robots.iter().find(|r| r.robot.goal_keeper).map(|r| r.robot.number);
         for config in &team.robots {
-            robots.push(add_robot(&mut world, side, config, clock, &log, setup.seed)?);
+            robots.push(add_robot(&mut world, side, config, keeper, clock, &log, setup.seed)?);
         }
     }
     let world = Rc::new(RefCell::new(world));
-    let result = crate::sim::run::run(world.clone(), setup.limit).await;
+    let result = match make {
+        None => crate::sim::run::run(world.clone(), setup.limit).await,
+        Some(make) => {
+            let mut observe = make(&world.borrow(), &robots)?;
+            crate::sim::run::run_observed(world.clone(), setup.limit, &mut *observe).await
+        }
+    };
     log.flush();
     let teams = [setup.home.team().number, setup.away.team().number];
-    let members: Vec<(u8, u8)> =
-        [&setup.home, &setup.away].iter().flat_map(|t| t.robots.iter().map(|r| (r.team.number, r.robot.number))).collect();
+    let members: Vec<(u8, u8)> = [&setup.home, &setup.away]
+        .iter()
+        .flat_map(|t| t.robots.iter().map(|r| (r.team.number, r.robot.number)))
+        .collect();
     let end_ms = (result.sim_seconds * 1000.0).round() as u64;
     let events = log.events();
     let metrics = metrics::compute(&events, &teams, &members, end_ms);
@@ -115,11 +143,13 @@ async fn play_on_arbiter(setup: &MatchSetup) -> anyhow::Result<(MatchResult, Met
 }
 
 /// Builds one robot: its simulated body through the real hardware layer, its planning stack,
-/// its team communication and its game-state side, and attaches them to the world.
+/// its team communication (with the captain actor in captain mode, R-EXT-1) and its
+/// game-state side, and attaches them to the world. `keeper`: the team's robot marked goalkeeper.
 fn add_robot(
     world: &mut World,
     side: usize,
     config: &RobotConfig,
+    keeper: Option<u8>,
     clock: Clock,
     log: &EventLog,
     seed: u64,
@@ -141,6 +171,7 @@ fn add_robot(
     });
 
     // Team communication: the baseline `naive` plays without it.
+    let mut captain_plan = None;
     let team_inbox = if config.team.strategy == StrategyChoice::Naive {
         None
     } else {
@@ -156,6 +187,32 @@ fn add_robot(
         .map_err(|e| anyhow::anyhow!("robot {} of team {}: network: {e}", identity.number, config.team.name))?;
         let comm = TeamComm::new(comm_setup).start();
         robot.tap_ids(comm.clone().recipient());
+        // Captain mode (R-EXT-1), for the role-exchange strategies.
+        let formation = match config.team.strategy {
+            StrategyChoice::StrikerTwoWings => Some(Formation::StrikerTwoWings),
+            StrategyChoice::StrikerWingSupporter => Some(Formation::StrikerWingSupporter),
+            StrategyChoice::Naive | StrategyChoice::Static => None,
+        };
+        if let (true, Some(formation)) = (config.team.captain, formation) {
+            let plan = PlanHandle::new(config.captain.plan_freshness());
+            let captain = Captain::new(CaptainSetup {
+                identity,
+                team: config.team.robots.clone(),
+                keeper,
+                goalkeeper_subtree: config.team.goalkeeper_subtree,
+                formation,
+                params: config.captain.clone(),
+                clock,
+                world: model.view.clone(),
+                outgoing: to_team_comm(comm.clone().recipient()),
+                reports: Some(comm.clone().recipient()),
+                plan: plan.clone(),
+                log: Some(log.clone()),
+            })
+            .start();
+            robot.tap_ids(captain.recipient());
+            captain_plan = Some(plan);
+        }
         Some(comm.recipient())
     };
 
@@ -187,6 +244,6 @@ fn add_robot(
             game_controller,
         }),
     );
-    robot.operator().switch_strategy(strategy_for(config.team.strategy, config.team.goalkeeper_subtree));
+    robot.operator().switch_strategy(strategy_for_robot(config, captain_plan));
     Ok(robot)
 }

@@ -44,6 +44,9 @@ pub struct TournamentSummary {
     pub invariant_violations: u64,
     pub wall_seconds: f64,
     pub lines: Vec<GameLine>,
+    /// Per game, what `csbp tournament --report` draws (`crate::report::tournament`).
+    #[serde(skip)]
+    pub reports: Vec<crate::report::GameSummary>,
 }
 
 /// Plays `games` matches with seeds `first_seed ..`, `threads` at a time; `progress` is called
@@ -79,11 +82,26 @@ pub fn run(
     });
     let slots = results.into_inner().map_err(|_| anyhow::anyhow!("a game thread panicked"))?;
     let mut lines = Vec::with_capacity(games);
+    let mut reports = Vec::with_capacity(games);
+    let numbers = [setup.home.team().number, setup.away.team().number];
     for (game, slot) in slots.into_iter().enumerate() {
         let outcome = slot.ok_or_else(|| anyhow::anyhow!("game {game} did not run"))??;
         lines.push(line(&outcome));
+        let (home_goals, away_goals) = outcome.result.score;
+        reports.push(crate::report::GameSummary::from_metrics(
+            &format!("seed {}", outcome.result.seed),
+            [(numbers[0], &outcome.home, u32::from(home_goals)), (numbers[1], &outcome.away, u32::from(away_goals))],
+            &outcome.metrics,
+        ));
     }
-    Ok(summarise(setup.home.team().name.clone(), setup.away.team().name.clone(), lines, started.elapsed().as_secs_f64()))
+    let mut summary = summarise(
+        setup.home.team().name.clone(),
+        setup.away.team().name.clone(),
+        lines,
+        started.elapsed().as_secs_f64(),
+    );
+    summary.reports = reports;
+    Ok(summary)
 }
 
 fn line(outcome: &MatchOutcome) -> GameLine {
@@ -142,6 +160,7 @@ pub fn summarise(home: String, away: String, lines: Vec<GameLine>, wall_seconds:
         invariant_violations: lines.iter().map(|l| l.invariant_violations).sum(),
         wall_seconds,
         lines,
+        reports: Vec::new(),
     }
 }
 

@@ -2,9 +2,10 @@
 //!
 //! * switch: the operator switches the strategy back and forth (stop + start of a scenario
 //!   actor, with the level waiting for the stop);
-//! * status hop: a behavior reports an interim status; measured until the role's scenario has it
-//!   (scenario → level → level above → its scenario);
-//! * id hop: a behavior changes its shown id; measured until the strategy's scenario has it;
+//! * status hop: a behavior reports interim statuses in bursts; measured until the role's scenario
+//!   has them all (scenario → level → level above → its scenario);
+//! * id hop: a behavior changes its shown id; measured until the strategy's scenario has it, minus
+//!   the cost of delivering the trigger that made it change;
 //! * hierarchy: 6 synthetic robots, 4 levels each, scenarios ticking at their own rates, on the
 //!   paused clock: virtual seconds per wall second.
 //!
@@ -132,7 +133,8 @@ fn measure_switch(iterations: u64) -> f64 {
         let log = EventLog::hash_only();
         let robot = robot(&log);
         let starts = Arc::new(AtomicU64::new(0));
-        let ids = [StrategyId::StrikerTwoWings { goalkeeper: false }, StrategyId::StrikerWingSupporter { goalkeeper: false }];
+        let ids =
+            [StrategyId::StrikerTwoWings { goalkeeper: false }, StrategyId::StrikerWingSupporter { goalkeeper: false }];
         let started = Instant::now();
         for i in 0..iterations {
             let id = ids[(i % 2) as usize];
@@ -169,7 +171,11 @@ impl Scenario<Behavior> for Emitter {
                 Hop::Delivery => {
                     self.seen.fetch_add(1, Ordering::Relaxed);
                 }
-                Hop::Status => ctx.report(Detail::None),
+                Hop::Status => {
+                    for _ in 0..STATUS_BURST {
+                        ctx.report(Detail::None);
+                    }
+                }
                 Hop::Id => {
                     self.id =
                         if self.id == BehaviorId::GoToBall { BehaviorId::GoBehindBall } else { BehaviorId::GoToBall };
@@ -228,8 +234,17 @@ impl Scenario<Strategy> for Top {
     }
 }
 
-/// Wall µs per iteration of `hop`, triggered by percept notifications.
+/// Interim statuses a behavior reports per trigger: the trigger's own delivery is spread over
+/// this many status hops.
+const STATUS_BURST: u64 = 100;
+
+/// Wall µs per iteration of `hop`, triggered by percept notifications (the best of three runs:
+/// the machine may be busy with other work).
 fn measure_chain(iterations: u64, hop: Hop) -> f64 {
+    (0..3).map(|_| measure_chain_once(iterations, hop)).fold(f64::INFINITY, f64::min)
+}
+
+fn measure_chain_once(iterations: u64, hop: Hop) -> f64 {
     let system = crate::sim_runtime::real_time_system();
     system.block_on(async move {
         let log = EventLog::hash_only();
@@ -242,17 +257,23 @@ fn measure_chain(iterations: u64, hop: Hop) -> f64 {
         }
         let base = seen.load(Ordering::Relaxed);
         let started = Instant::now();
-        for _ in 0..iterations {
+        let triggers = if hop == Hop::Status { iterations.div_ceil(STATUS_BURST) } else { iterations };
+        let per_trigger = if hop == Hop::Status { STATUS_BURST } else { 1 };
+        for _ in 0..triggers {
             robot.world_changed(WorldChange::Percepts);
         }
-        wait_for(&seen, base + iterations).await;
-        started.elapsed().as_secs_f64() * 1e6 / iterations as f64
+        wait_for(&seen, base + triggers * per_trigger).await;
+        started.elapsed().as_secs_f64() * 1e6 / (triggers * per_trigger) as f64
     })
 }
 
 fn measure_hops(iterations: u64, hop: Hop) -> f64 {
-    let delivery = measure_chain(iterations, Hop::Delivery);
-    (measure_chain(iterations, hop) - delivery).max(0.0)
+    match hop {
+        // The trigger delivery is amortised over the burst.
+        Hop::Status => measure_chain(iterations, Hop::Status),
+        // One id change per trigger: subtract the trigger's delivery.
+        _ => (measure_chain(iterations, hop) - measure_chain(iterations, Hop::Delivery)).max(0.0),
+    }
 }
 
 struct Sink(u64);

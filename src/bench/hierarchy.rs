@@ -161,7 +161,7 @@ fn spawn_seeded(robots: u8, seed: u64, log: &EventLog, clock: Clock) -> Vec<Robo
                 goal_keeper: false,
             };
             let world = World::new(identity);
-            let robot = Robot::spawn(RobotSetup {
+            Robot::spawn(RobotSetup {
                 identity,
                 params: crate::actors::params::PlanningParams::default(),
                 clock,
@@ -169,8 +169,7 @@ fn spawn_seeded(robots: u8, seed: u64, log: &EventLog, clock: Clock) -> Vec<Robo
                 body: Box::new(NullBody::default()),
                 log: log.clone(),
                 seed: seed ^ (u64::from(number) << 32),
-            });
-            robot
+            })
         })
         .collect()
 }

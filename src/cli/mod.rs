@@ -4,14 +4,14 @@
 use clap::{Parser, Subcommand};
 
 pub mod bench;
-pub mod sim;
-pub mod tournament;
 pub mod motion;
-pub mod servo_emulator;
 pub mod replay;
 pub mod report;
-pub mod viewer_demo;
 pub mod robot;
+pub mod servo_emulator;
+pub mod sim;
+pub mod tournament;
+pub mod viewer_demo;
 pub mod world;
 
 /// csbp — Concurrent Scenario-Based Planning for humanoid soccer robots.

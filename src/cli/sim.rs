@@ -30,6 +30,13 @@ pub struct Args {
     /// Print one JSON object instead of the summary.
     #[arg(long)]
     pub json: bool,
+    /// Watch the match in the live viewer (a web page on 127.0.0.1; prints `viewer: <url>`):
+    /// the match runs at the page's pace and takes its operator commands.
+    #[arg(long)]
+    pub viewer: bool,
+    /// The viewer's port on 127.0.0.1 (0: any free port).
+    #[arg(long, default_value_t = 8700, requires = "viewer")]
+    pub port: u16,
 }
 
 impl Default for Args {
@@ -43,6 +50,8 @@ impl Default for Args {
             sim_configs: Vec::new(),
             log: None,
             json: false,
+            viewer: false,
+            port: 8700,
         }
     }
 }
@@ -56,7 +65,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         log_file: args.log.clone(),
     };
     let match_setup = setup::build(&args.home, &args.away, &options)?;
-    let outcome = play::play(&match_setup)?;
+    let outcome = if args.viewer {
+        crate::arena::live::play_with_viewer(&match_setup, args.port)?
+    } else {
+        play::play(&match_setup)?
+    };
     if args.json {
         println!("{}", serde_json::to_string_pretty(&summary::MatchJson::of(&outcome))?);
     } else {

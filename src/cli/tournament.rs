@@ -29,6 +29,10 @@ pub struct Args {
     pub threads: Option<usize>,
     #[arg(long)]
     pub json: bool,
+    /// Also draw the goal differences and metrics across the games into this directory
+    /// (tournament.png, tournament.svg, tournament.json).
+    #[arg(long)]
+    pub report: Option<PathBuf>,
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -51,6 +55,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         let _ = std::io::stderr().flush();
     };
     let summary = tournament::run(&match_setup, args.games, args.seed, threads, &progress)?;
+    if let Some(dir) = &args.report {
+        for file in crate::report::tournament(&summary.reports, dir)? {
+            eprintln!("report: {}", file.display());
+        }
+    }
     if args.json {
         println!("{}", serde_json::to_string_pretty(&summary)?);
         return Ok(());

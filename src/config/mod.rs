@@ -20,7 +20,9 @@ use serde::{Deserialize, Serialize};
 pub use error::{ConfigError, Validation};
 pub use layers::Layers;
 
+use crate::actors::captain::CaptainParams;
 use crate::actors::params::PlanningParams;
+use crate::actors::playability::PlayabilityParams;
 use crate::hw::config::HardwareConfig;
 use crate::net::config::NetworkConfig;
 
@@ -121,6 +123,10 @@ pub struct RobotConfig {
     pub planning: PlanningParams,
     pub hardware: HardwareConfig,
     pub network: NetworkConfig,
+    /// R-EXT-1: captain election and assignment (used when `team.captain` is on).
+    pub captain: CaptainParams,
+    /// R-EXT-2: when a role judges its robot unable to play.
+    pub playability: PlayabilityParams,
 }
 
 impl RobotConfig {
@@ -135,10 +141,11 @@ impl RobotConfig {
 }
 
 /// The defaults compiled into the binary, with the path they are known by in errors.
-pub const DEFAULTS: [(&str, &str); 3] = [
+pub const DEFAULTS: [(&str, &str); 4] = [
     ("configs/defaults/planning.toml", include_str!("../../configs/defaults/planning.toml")),
     ("configs/defaults/hardware.toml", include_str!("../../configs/defaults/hardware.toml")),
     ("configs/defaults/network.toml", include_str!("../../configs/defaults/network.toml")),
+    ("configs/defaults/captain.toml", include_str!("../../configs/defaults/captain.toml")),
 ];
 
 /// The defaults layer alone.
@@ -179,6 +186,12 @@ pub fn from_layers(layers: &Layers) -> Result<RobotConfig, ConfigError> {
     let mut v = Validation::default();
     config.network.validate(&mut v);
     layers.check("network", v)?;
+    let mut v = Validation::default();
+    config.captain.validate(&mut v);
+    layers.check("captain", v)?;
+    let mut v = Validation::default();
+    config.playability.validate(&mut v);
+    layers.check("playability", v)?;
     Ok(config)
 }
 

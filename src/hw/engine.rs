@@ -31,7 +31,9 @@ use crate::hw::config::HardwareConfig;
 use crate::hw::dynamixel::BROADCAST_ID;
 use crate::hw::motion::{BodyLayout, MotionLibrary, MotionPlayer, Offsets, PlayerProgress};
 use crate::hw::servo::control_table::address;
-use crate::hw::servo::model::{steps_per_second_to_speed_units, POSITION_RANGE_DEGREES, SPEED_MAX, TORQUE_MAX};
+use crate::hw::servo::model::{
+    ceil_up, steps_per_second_to_speed_units, POSITION_RANGE_DEGREES, SPEED_MAX, TORQUE_MAX,
+};
 use crate::hw::servo::profile::BodyProfile;
 use crate::hw::walk::fall::pose_of_tilt;
 use crate::hw::walk::{
@@ -835,7 +837,7 @@ impl MotionEngine {
         }
         // The head servos' speed in control-table units.
         let steps_per_second = self.config.head.speed.to_degrees() * 1024.0 / POSITION_RANGE_DEGREES;
-        let speed = (steps_per_second_to_speed_units(steps_per_second).ceil()).clamp(1.0, f64::from(SPEED_MAX)) as u16;
+        let speed = ceil_up(steps_per_second_to_speed_units(steps_per_second)).clamp(1.0, f64::from(SPEED_MAX)) as u16;
         for (servo, angle) in [(self.head_servos.0, self.head.pan), (self.head_servos.1, self.head.tilt)] {
             let Some(servo) = servo else { continue };
             let position = self.layout.position_of(servo, angle, self.offsets.of(servo));
@@ -930,7 +932,7 @@ fn speed_for(from: u16, to: u16, dt: f64) -> u16 {
         return SPEED_MAX;
     }
     let steps_per_second = f64::from(from.abs_diff(to)) / dt;
-    steps_per_second_to_speed_units(steps_per_second).ceil().clamp(1.0, f64::from(SPEED_MAX)) as u16
+    ceil_up(steps_per_second_to_speed_units(steps_per_second)).clamp(1.0, f64::from(SPEED_MAX)) as u16
 }
 
 fn lerp_angles(from: &LegAngles, to: &LegAngles, s: f64) -> LegAngles {

@@ -40,4 +40,11 @@ pub enum MatchEvent {
     /// A replay keyframe: the viewer's whole frame (`crate::replay::snapshot`: version byte +
     /// bincode of `viewer::Frame`, robots in world order), written every few seconds.
     Snapshot(Vec<u8>),
+    /// R-EXT-1: this robot's view of the captain election changed: the term, the captain it
+    /// follows (None: none known), and whether it is itself the issuing captain.
+    Captain { term: u32, captain: Option<u8>, issuing: bool },
+    /// R-EXT-2: an operator alarm raised by the robot's strategy (e.g. the robot was benched).
+    Alarm { reason: String },
+    /// R-EXT-2: the condition behind an alarm cleared; the robot plays again.
+    AlarmCleared { reason: String },
 }

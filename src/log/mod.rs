@@ -51,8 +51,11 @@ struct Inner {
     hasher: Sha256,
     keep: bool,
     sink: Option<Box<dyn Write>>,
-    taps: Vec<Box<dyn FnMut(&Event)>>,
+    taps: Vec<EventTap>,
 }
+
+/// A callback that sees every event as it is appended.
+pub type EventTap = Box<dyn FnMut(&Event)>;
 
 /// A shared, append-only event log (one per process: a robot, or a whole simulated match).
 #[derive(Clone)]

@@ -26,8 +26,9 @@ use super::config::ProcessConfig;
 use super::link::{EngineStatus, Message, RemoteServoBus, RobotKey, WorldLine, MAX_DATAGRAM};
 use super::report::{GetReport, ReportRecorder};
 use super::shutdown::ShutdownSignals;
+use crate::actors::captain::{to_team_comm, Captain, CaptainSetup, Formation, PlanHandle};
 use crate::actors::robot::{Robot, RobotSetup, WorldChange};
-use crate::actors::strategy::strategy_for;
+use crate::actors::strategy::strategy_for_robot;
 use crate::clock::Clock;
 use crate::config::{RobotConfig, StrategyChoice};
 use crate::hw::body::{BodyCommand, BodyEvent, BodyPort, Side};
@@ -145,7 +146,7 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
             let control = Rc::new(control);
             let perception =
                 Perception { writer: model.perception, old_weight: config.planning.position_filter_old_weight };
-            tasks.push(actix_rt::spawn(receive_world(control.clone(), inputs_in, perception, robot.clone())));
+            tasks.push(actix_rt::spawn(receive_world(control.clone(), inputs_in, perception, robot.clone(), clock)));
             Some((control, world))
         }
         None => None,
@@ -162,6 +163,7 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
 
     // Team communication over real multicast (the baseline `naive` plays without it).
     let mut _team_task = None;
+    let mut captain_plan = None;
     if config.team.strategy != StrategyChoice::Naive {
         let settings = MulticastSettings::from_config(&config.network).map_err(|e| anyhow::anyhow!("{who}: {e}"))?;
         let (sink, receiver) = MulticastEndpoint::open(&settings).with_context(|| {
@@ -182,7 +184,34 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
         .map_err(|e| anyhow::anyhow!("{who}: network: {e}"))?;
         let comm = TeamComm::new(comm_setup).start();
         _team_task = Some(receiver.deliver_to(comm.clone().recipient())?);
-        robot.tap_ids(comm.recipient());
+        robot.tap_ids(comm.clone().recipient());
+        // Captain mode (R-EXT-1), for the role-exchange strategies. The teammates' keeper is
+        // known from its Goalkeeper role id in its packets.
+        let formation = match config.team.strategy {
+            StrategyChoice::StrikerTwoWings => Some(Formation::StrikerTwoWings),
+            StrategyChoice::StrikerWingSupporter => Some(Formation::StrikerWingSupporter),
+            StrategyChoice::Naive | StrategyChoice::Static => None,
+        };
+        if let (true, Some(formation)) = (config.team.captain, formation) {
+            let plan = PlanHandle::new(config.captain.plan_freshness());
+            let captain = Captain::new(CaptainSetup {
+                identity,
+                team: config.team.robots.clone(),
+                keeper: config.robot.goal_keeper.then_some(identity.number),
+                goalkeeper_subtree: config.team.goalkeeper_subtree,
+                formation,
+                params: config.captain.clone(),
+                clock,
+                world: model.view.clone(),
+                outgoing: to_team_comm(comm.clone().recipient()),
+                reports: Some(comm.clone().recipient()),
+                plan: plan.clone(),
+                log: Some(log.clone()),
+            })
+            .start();
+            robot.tap_ids(captain.recipient());
+            captain_plan = Some(plan);
+        }
     }
 
     // The GameController link on UDP.
@@ -208,7 +237,7 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
     let recorder =
         ReportRecorder::new(clock, model.view.clone(), options.process.report_period(), key.team, key.robot).start();
     robot.tap_ids(recorder.clone().recipient());
-    robot.operator().switch_strategy(strategy_for(config.team.strategy, config.team.goalkeeper_subtree));
+    robot.operator().switch_strategy(strategy_for_robot(config, captain_plan));
     tracing::info!(robot = identity.number, team = identity.team_number, "running");
 
     let signal = signals.wait().await;
@@ -324,6 +353,7 @@ async fn receive_world(
     mut inputs: triple_buffer::Input<BodyInputs>,
     perception: Perception,
     robot: Robot,
+    clock: Clock,
 ) {
     let mut buffer = vec![0u8; MAX_DATAGRAM];
     let mut malformed = 0u64;
@@ -341,7 +371,10 @@ async fn receive_world(
                 inputs.write(raw);
                 perception.writer.sensors(sensors);
             }
-            Ok(Message::Frame(percepts)) => {
+            Ok(Message::Frame(mut percepts)) => {
+                // The world stamps frames with its match time; this robot's clock is its own
+                // (started with the process). The image was taken just now, on loopback.
+                percepts.frame_time = clock.now();
                 perception.writer.frame(percepts, perception.old_weight);
                 robot.world_changed(WorldChange::Percepts);
             }

@@ -2,7 +2,6 @@
 //! before it plus the few events after it, with robot and ball positions interpolated between
 //! ground-truth samples.
 
-use crate::actors::paths::identification::{Level, ScenarioId, StrategyId};
 use crate::log::{Event, EventKind, MatchEvent};
 use crate::sim::field::{AbsolutePose, AbsolutePosition};
 use crate::viewer::frame::{Alarm, CameraView, RobotFrame, TeamFrame};
@@ -13,6 +12,7 @@ use crate::world::percepts::GoalColour;
 use crate::world::GamePhase;
 
 use super::snapshot;
+use crate::viewer::tracker::{alarm_text, apply, truth_pose};
 
 /// Ground-truth samples further apart than this are not interpolated (a gap in the log).
 const MAX_INTERPOLATION_GAP_MS: u64 = 5_000;
@@ -204,86 +204,5 @@ impl Timeline {
 
     pub fn hello_timeline(&self) -> hello::Timeline {
         hello::Timeline { start_ms: self.start_ms, end_ms: self.end_ms, marks: self.marks() }
-    }
-}
-
-fn truth_pose(x_cm: i32, y_cm: i32, heading_mrad: i32) -> AbsolutePose {
-    AbsolutePose::new(f64::from(x_cm) / 100.0, f64::from(y_cm) / 100.0, f64::from(heading_mrad) / 1000.0)
-}
-
-/// The page shows these events as alarms.
-fn alarm_text(event: &Event) -> Option<String> {
-    match &event.kind {
-        EventKind::Match(MatchEvent::Hazard(text)) => Some(format!("hazard: {text}")),
-        EventKind::Match(MatchEvent::StandUpFailed) => Some("stand-up failed".into()),
-        EventKind::Match(MatchEvent::Invariant(name)) => Some(format!("invariant: {name}")),
-        EventKind::Match(MatchEvent::Fault(text)) => Some(format!("fault: {text}")),
-        _ => None,
-    }
-}
-
-/// Applies one event to the frame.
-fn apply(frame: &mut Frame, event: &Event, half_over: &mut bool) {
-    let (team, id) = (event.team, event.robot);
-    // match table: event → what it changes in the picture.
-    match (&event.kind, event.level) {
-        (EventKind::Id(scenario), Some(level)) => {
-            if let Some(robot) = frame.robot_mut(team, id) {
-                robot.ids.set(level, *scenario);
-                if level == Level::Role {
-                    robot.state.benched = robot.ids.role == Some(crate::actors::paths::identification::RoleId::Benched);
-                }
-            }
-            if let (Level::Strategy, Some(ScenarioId::Strategy(strategy))) = (level, scenario) {
-                if *strategy != StrategyId::Stopped {
-                    if let Some(t) = frame.team_mut(team) {
-                        t.strategy = Some(*strategy);
-                    }
-                }
-                if let Some(robot) = frame.robot_mut(team, id) {
-                    robot.state.stopped = *strategy == StrategyId::Stopped;
-                }
-            }
-        }
-        (EventKind::Match(MatchEvent::Phase(phase)), _) => {
-            if frame.phase == GamePhase::Finished && *phase != GamePhase::Finished && !*half_over {
-                *half_over = true;
-                frame.first_half = false;
-                for t in frame.teams.iter_mut() {
-                    t.attacks = t.attacks.other();
-                }
-            }
-            frame.phase = *phase;
-        }
-        (EventKind::Match(MatchEvent::Goal { team: scoring }), _) => {
-            if let Some(t) = frame.team_mut(*scoring) {
-                t.score = t.score.saturating_add(1);
-            }
-        }
-        (EventKind::Match(MatchEvent::Fall(_)), _) => set_state(frame, team, id, |s| s.fallen = true),
-        (EventKind::Match(MatchEvent::StoodUp), _) => set_state(frame, team, id, |s| s.fallen = false),
-        (EventKind::Match(MatchEvent::Penalised), _) => set_state(frame, team, id, |s| s.penalised = true),
-        (EventKind::Match(MatchEvent::Unpenalised), _) => set_state(frame, team, id, |s| s.penalised = false),
-        (EventKind::Match(MatchEvent::BallOut), _) => frame.ball = None,
-        (EventKind::Match(MatchEvent::BallPlaced { x_cm, y_cm }), _) => {
-            frame.ball = Some(AbsolutePosition::new(f64::from(*x_cm) / 100.0, f64::from(*y_cm) / 100.0));
-        }
-        (EventKind::Match(MatchEvent::GroundTruth { ball, robots }), _) => {
-            if robots.len() == frame.robots.len() {
-                for (robot, &(x, y, heading)) in frame.robots.iter_mut().zip(robots) {
-                    robot.pose = truth_pose(x, y, heading);
-                }
-            }
-            if frame.ball.is_some() {
-                frame.ball = Some(AbsolutePosition::new(f64::from(ball.0) / 100.0, f64::from(ball.1) / 100.0));
-            }
-        }
-        _ => {}
-    }
-}
-
-fn set_state(frame: &mut Frame, team: u8, id: u8, change: impl FnOnce(&mut crate::viewer::frame::RobotState)) {
-    if let Some(robot) = frame.robot_mut(team, id) {
-        change(&mut robot.state);
     }
 }

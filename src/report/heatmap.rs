@@ -77,7 +77,8 @@ impl Picture for HeatMap<'_> {
                 let (x0, y0) = (x.start + c * self.cell, y.start + r * self.cell);
                 // Light yellow (rare) to dark red (most often).
                 let heat = f64::from(n) / f64::from(max);
-                let colour = RGBColor((255.0 - 75.0 * heat) as u8, (245.0 * (1.0 - heat)) as u8, (160.0 * (1.0 - heat)) as u8);
+                let colour =
+                    RGBColor((255.0 - 75.0 * heat) as u8, (245.0 * (1.0 - heat)) as u8, (160.0 * (1.0 - heat)) as u8);
                 Rectangle::new([(x0, y0), (x0 + self.cell, y0 + self.cell)], colour.filled())
             });
             chart.draw_series(cells)?;

@@ -145,6 +145,9 @@ pub struct RefereeConfig {
     pub throw_in_back: f64,
     pub corner_inset: f64,
     pub robot_out_penalty_s: f64,
+    /// The kick-off rule: the defending team may enter the centre circle this long after the
+    /// kick-off whistle even if the kick-off team has not touched the ball.
+    pub kick_off_free_s: f64,
 }
 
 /// `[sim_network]`: WLAN impairments.
@@ -373,6 +376,7 @@ impl RefereeConfig {
         v.range("throw_in_back", self.throw_in_back, 0.0, 5.0);
         v.range("corner_inset", self.corner_inset, 0.0, 5.0);
         v.range("robot_out_penalty_s", self.robot_out_penalty_s, 0.0, 600.0);
+        v.range("kick_off_free_s", self.kick_off_free_s, 0.0, 60.0);
     }
 }
 

@@ -4,7 +4,7 @@
 
 use super::referee::Referee;
 use crate::config::TeamColour;
-use crate::net::gamecontroller::codes::{penalty, State, COLOUR_BLUE, COLOUR_RED};
+use crate::net::gamecontroller::codes::{State, COLOUR_BLUE, COLOUR_RED};
 use crate::net::gamecontroller::hl::GameControlData;
 use crate::world::GamePhase;
 
@@ -27,6 +27,9 @@ pub fn data(referee: &Referee, now_ms: u64) -> GameControlData {
     data.first_half = state.first_half;
     data.kick_off_team = state.teams[state.kick_off.min(1)].number;
     data.secs_remaining = state.seconds_remaining.clamp(i16::MIN.into(), i16::MAX.into()) as i16;
+    // While the kick-off rule holds, the seconds the defending team must still keep out of the
+    // centre circle (as the HL GameController counts the kick-off down in secondaryTime).
+    data.secondary_time = referee.kick_off_seconds_left(now_ms);
     for (index, team) in state.teams.iter().enumerate() {
         let info = &mut data.teams[index];
         info.team_number = team.number;
@@ -35,7 +38,7 @@ pub fn data(referee: &Referee, now_ms: u64) -> GameControlData {
         for (slot, player) in info.players.iter_mut().enumerate() {
             let number = (slot + 1) as u8;
             if referee.penalised(index, number) {
-                player.penalty = penalty::PICKUP_OR_INCAPABLE;
+                player.penalty = referee.penalty_code(index, number);
                 player.secs_till_unpenalised = referee.seconds_till_unpenalised(index, number, now_ms);
             }
         }

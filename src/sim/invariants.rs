@@ -4,7 +4,7 @@
 //! | invariant | violated when |
 //! |---|---|
 //! | `robot_inside_robot` | two robots' footprints overlap by more than the tolerance |
-//! | `ball_outside_field` | the ball is outside the field and the referee is not replacing it |
+//! | `ball_outside_field` | the ball is outside the field (fully across a line) while the referee is not replacing it (in SET or PLAYING, not out) |
 //! | `behavior_stuck` | a robot showed one behavior longer than `stuck_behavior_s` while neither it nor the ball moved `stuck_progress_m` |
 //! | `wrong_stand_up` | a stand-up motion not matching the lying pose was played |
 //! | `packet_too_long` | a team packet longer than the limit (128 bytes) was sent |

@@ -48,6 +48,14 @@ pub struct Camera {
     pub config: CameraConfig,
 }
 
+/// A robot that may hide objects behind it: distance and bearing from the camera, and the
+/// angle half its footprint covers (`None` when the camera is inside the footprint).
+struct Blocker {
+    distance: f64,
+    bearing: f64,
+    half_width: Option<f64>,
+}
+
 /// How an object looks from the camera: bearing in the body frame, distance, depression.
 struct View {
     body: (f64, f64),
@@ -92,17 +100,27 @@ impl Camera {
         self.image(viewer, view.bearing, centre)
     }
 
+    /// How every other robot looks from the viewer, as [`Camera::occluded`] needs it: computed
+    /// once per frame instead of once per object seen (the same values, so the same result).
+    fn blockers(&self, viewer: &Viewer, scene: &Scene) -> Vec<Blocker> {
+        scene
+            .robots
+            .iter()
+            .map(|&(centre, radius)| {
+                let robot = self.view(viewer, centre);
+                let half_width = (robot.distance > radius).then(|| (radius / robot.distance).asin());
+                Blocker { distance: robot.distance, bearing: robot.bearing, half_width }
+            })
+            .collect()
+    }
+
     /// Is the line of sight to `view` blocked by a robot nearer than it?
-    fn occluded(&self, viewer: &Viewer, view: &View, scene: &Scene, skip: Option<usize>) -> bool {
-        scene.robots.iter().enumerate().any(|(index, &(centre, radius))| {
-            if Some(index) == skip {
+    fn occluded(view: &View, blockers: &[Blocker], skip: Option<usize>) -> bool {
+        blockers.iter().enumerate().any(|(index, robot)| {
+            if Some(index) == skip || robot.distance >= view.distance {
                 return false;
             }
-            let robot = self.view(viewer, centre);
-            if robot.distance >= view.distance || robot.distance <= radius {
-                return false;
-            }
-            let half_width = (radius / robot.distance).asin();
+            let Some(half_width) = robot.half_width else { return false };
             crate::world::geometry::normalize_angle(view.bearing - robot.bearing).abs() < half_width
         })
     }
@@ -131,13 +149,14 @@ impl Camera {
         let mut percepts = Percepts { frame_time: at, ..Percepts::default() };
         let h = self.config.camera_height;
         let field_config: &FieldConfig = &scene.field.config;
+        let blockers = self.blockers(viewer, scene);
 
         if let Some(ball) = scene.ball {
             let view = self.view(viewer, ball);
             let depression = ((h - scene.ball_radius) / view.distance.max(1e-6)).atan();
             let hit = self.detected(rng);
             let measured = self.measure(&view, self.config.ball_max_range, rng);
-            if hit && self.in_range(&view, self.config.ball_max_range) && !self.occluded(viewer, &view, scene, None) {
+            if hit && self.in_range(&view, self.config.ball_max_range) && !Self::occluded(&view, &blockers, None) {
                 if let Some(image) = self.image(viewer, view.bearing, depression) {
                     percepts.ball = Some(Sighting { image, body: measured });
                 }
@@ -148,7 +167,7 @@ impl Camera {
             let view = self.view(viewer, goal.centre);
             let hit = self.detected(rng);
             let measured = self.measure(&view, self.config.goal_max_range, rng);
-            if hit && self.in_range(&view, self.config.goal_max_range) && !self.occluded(viewer, &view, scene, None) {
+            if hit && self.in_range(&view, self.config.goal_max_range) && !Self::occluded(&view, &blockers, None) {
                 if let Some(image) = self.image_of_upright(viewer, &view, field_config.goal_height) {
                     percepts
                         .goals
@@ -161,7 +180,7 @@ impl Camera {
             let view = self.view(viewer, pole);
             let hit = self.detected(rng);
             let measured = self.measure(&view, self.config.pole_max_range, rng);
-            if hit && self.in_range(&view, self.config.pole_max_range) && !self.occluded(viewer, &view, scene, None) {
+            if hit && self.in_range(&view, self.config.pole_max_range) && !Self::occluded(&view, &blockers, None) {
                 if let Some(image) = self.image_of_upright(viewer, &view, field_config.pole_height) {
                     percepts.poles.push(PoleSighting { colour, sighting: Sighting { image, body: measured } });
                 }
@@ -174,7 +193,7 @@ impl Camera {
             let measured = self.measure(&view, self.config.robot_max_range, rng);
             if hit
                 && self.in_range(&view, self.config.robot_max_range)
-                && !self.occluded(viewer, &view, scene, Some(index))
+                && !Self::occluded(&view, &blockers, Some(index))
             {
                 let depression = (h / view.distance.max(1e-6)).atan();
                 if let Some(image) = self.image(viewer, view.bearing, depression) {

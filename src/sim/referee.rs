@@ -2,6 +2,16 @@
 //! goals, two halves with a break and a side change, the ball out of the field placed back, a
 //! robot that left the field penalised for a while.
 //!
+//! Kick-off (RoboCup KidSize rules): after the whistle to PLAYING the defending team must stay
+//! outside the centre circle until the kick-off team has touched the ball or
+//! `referee.kick_off_free_s` have passed; a defender inside the circle before that is penalised like a
+//! robot that left the field (taken off, `robot_out_penalty_s`, penalty ILLEGAL_DEFENSE in the
+//! packet). While the rule holds the packets carry the seconds left of it as `secondary_time`.
+//!
+//! The ball is live only while PLAYING: at the end of a half the referee takes it off the field
+//! (it is being replaced through the break, INITIAL and READY, and put on the centre spot at
+//! SET); a ball that leaves the field in READY or SET is taken off or put back on the spot.
+//!
 //! It only decides; the world carries out its [`RefereeAction`]s and sends its
 //! [`RefereeState`] to the robots as GameController packets (see `sim::game_controller`).
 
@@ -10,6 +20,7 @@ use std::collections::BTreeMap;
 use super::config::{FieldConfig, RefereeConfig};
 use super::field::{AbsolutePosition, Exit, TeamEnd};
 use crate::config::TeamColour;
+use crate::net::gamecontroller::codes::penalty;
 use crate::world::percepts::GoalColour;
 use crate::world::GamePhase;
 
@@ -35,6 +46,12 @@ pub struct RefereeState {
     pub teams: [RefereeTeam; 2],
     /// Penalised robots: (team index, robot number) → match time (ms) they come back.
     pub penalties: BTreeMap<(usize, u8), u64>,
+    /// The GameController penalty code of each penalised robot (`codes::penalty`).
+    pub penalty_codes: BTreeMap<(usize, u8), u8>,
+    /// While the kick-off rule holds: the match time (ms) it ends at the latest.
+    pub kick_off_until: Option<u64>,
+    /// Defenders penalised for entering the centre circle during a kick-off, per team index.
+    pub kick_off_violations: [u32; 2],
     pub packet_number: u8,
 }
 
@@ -49,7 +66,7 @@ pub enum RefereeAction {
     PlaceBall(AbsolutePosition),
     /// The ball left the field: it is being replaced until the next `PlaceBall`.
     BallOut,
-    /// Take the robot off the field (it left it).
+    /// Take the robot off the field (it left it, or broke the kick-off rule).
     Remove { team: usize, number: u8 },
     /// Put a penalised robot back on the touch line at this point, facing into the field.
     Return { team: usize, number: u8, at: AbsolutePosition, heading: f64 },
@@ -127,6 +144,9 @@ impl Referee {
                 seconds_remaining: config.half_duration_s.round() as i32,
                 teams: [team(home, home_attacks), team(away, home_attacks.other())],
                 penalties: BTreeMap::new(),
+                penalty_codes: BTreeMap::new(),
+                kick_off_until: None,
+                kick_off_violations: [0, 0],
                 packet_number: 0,
             },
             stage: Stage::Initial { until: ms(config.initial_s) },
@@ -143,9 +163,27 @@ impl Referee {
         self.stage == Stage::Finished
     }
 
-    /// The ball is being replaced (out of the field on purpose).
+    /// The ball is not live and may lie anywhere: it is being replaced after leaving the field,
+    /// or the game is not being played (INITIAL, READY, the half-time break, FINISHED). In SET
+    /// and PLAYING the ball must be on the field.
     pub fn replacing_ball(&self) -> bool {
-        matches!(self.stage, Stage::BallOut { .. } | Stage::Ready { .. } | Stage::Break { .. })
+        matches!(
+            self.stage,
+            Stage::BallOut { .. } | Stage::Initial { .. } | Stage::Ready { .. } | Stage::Break { .. } | Stage::Finished
+        )
+    }
+
+    /// Whole seconds (rounded up) the kick-off rule still holds at `now_ms` (0: it does not).
+    pub fn kick_off_seconds_left(&self, now_ms: u64) -> u16 {
+        self.state.kick_off_until.map_or(0, |until| (until.saturating_sub(now_ms).div_ceil(1000)).min(255) as u16)
+    }
+
+    /// The GameController penalty code of a penalised robot (`codes::penalty::NONE` if not).
+    pub fn penalty_code(&self, team: usize, number: u8) -> u8 {
+        match self.state.penalties.contains_key(&(team, number)) {
+            true => self.state.penalty_codes.get(&(team, number)).copied().unwrap_or(penalty::PICKUP_OR_INCAPABLE),
+            false => penalty::NONE,
+        }
     }
 
     pub fn penalised(&self, team: usize, number: u8) -> bool {
@@ -181,16 +219,27 @@ impl Referee {
     pub fn step(&mut self, now_ms: u64, dt_ms: u64, seen: &Observation) -> Vec<RefereeAction> {
         let mut actions = Vec::new();
         self.penalties(now_ms, seen, &mut actions);
+        self.kick_off_rule(now_ms, seen, &mut actions);
+        let centre = AbsolutePosition::new(0.0, 0.0);
         // The stage table: what ends each stage, and what follows it.
         match self.stage {
             Stage::Initial { until } if now_ms >= until => {
                 self.enter(Stage::Ready { until: now_ms + ms(self.config.ready_s) }, &mut actions)
             }
             Stage::Ready { until } if now_ms >= until => {
-                actions.push(RefereeAction::PlaceBall(AbsolutePosition::new(0.0, 0.0)));
+                actions.push(RefereeAction::PlaceBall(centre));
                 self.enter(Stage::Set { until: now_ms + ms(self.config.set_s) }, &mut actions)
             }
-            Stage::Set { until } if now_ms >= until => self.enter(Stage::Playing, &mut actions),
+            Stage::Set { until } if now_ms >= until => {
+                self.enter(Stage::Playing, &mut actions);
+                self.state.kick_off_until = Some(now_ms + ms(self.config.kick_off_free_s));
+            }
+            // Not live: a ball still on the field from before (the first READY) that leaves it
+            // is taken off until SET; in SET it goes back on the centre spot.
+            Stage::Initial { .. } | Stage::Ready { .. } if seen.ball_exit.is_some() => {
+                actions.push(RefereeAction::BallOut)
+            }
+            Stage::Set { .. } if seen.ball_exit.is_some() => actions.push(RefereeAction::PlaceBall(centre)),
             Stage::Playing | Stage::BallOut { .. } => self.play(now_ms, dt_ms, seen, &mut actions),
             Stage::Break { until } if now_ms >= until => {
                 for team in self.state.teams.iter_mut() {
@@ -211,6 +260,11 @@ impl Referee {
     fn play(&mut self, now_ms: u64, dt_ms: u64, seen: &Observation, actions: &mut Vec<RefereeAction>) {
         self.remaining_ms = self.remaining_ms.saturating_sub(dt_ms);
         if self.remaining_ms == 0 {
+            // The whistle: the referee picks the ball up (unless it is already off the field).
+            self.state.kick_off_until = None;
+            if !matches!(self.stage, Stage::BallOut { .. }) {
+                actions.push(RefereeAction::BallOut);
+            }
             if self.state.first_half {
                 self.enter(Stage::Break { until: now_ms + ms(self.config.half_time_break_s) }, actions);
             } else {
@@ -234,6 +288,7 @@ impl Referee {
                 self.state.kick_off = 1 - scorer;
                 actions.push(RefereeAction::Goal { team: scorer });
                 actions.push(RefereeAction::BallOut);
+                self.state.kick_off_until = None;
                 self.enter(
                     Stage::Ready { until: now_ms + ms(self.config.goal_pause_s + self.config.ready_s) },
                     actions,
@@ -280,20 +335,47 @@ impl Referee {
         for &(team, number, at) in seen.robots {
             let outside = at.x.abs() > hl + self.field.border || at.y.abs() > hw + self.field.border;
             if outside && !self.state.penalties.contains_key(&(team, number)) {
-                self.state.penalties.insert((team, number), now_ms + ms(self.config.robot_out_penalty_s));
-                actions.push(RefereeAction::Remove { team, number });
+                self.penalise(team, number, penalty::PICKUP_OR_INCAPABLE, now_ms, actions);
             }
         }
         let due: Vec<(usize, u8)> =
             self.state.penalties.iter().filter(|(_, &until)| until <= now_ms).map(|(&k, _)| k).collect();
         for (team, number) in due {
             self.state.penalties.remove(&(team, number));
+            self.state.penalty_codes.remove(&(team, number));
             // Back on the touch line in the own half, facing into the field.
             let own = if self.state.teams[team].end.attacks == GoalColour::Yellow { -1.0 } else { 1.0 };
             let side = if number % 2 == 0 { 1.0 } else { -1.0 };
             let at = AbsolutePosition::new(own * hl / 2.0, side * hw);
             let heading = -side * std::f64::consts::FRAC_PI_2;
             actions.push(RefereeAction::Return { team, number, at, heading });
+        }
+    }
+
+    fn penalise(&mut self, team: usize, number: u8, code: u8, now_ms: u64, actions: &mut Vec<RefereeAction>) {
+        self.state.penalties.insert((team, number), now_ms + ms(self.config.robot_out_penalty_s));
+        self.state.penalty_codes.insert((team, number), code);
+        actions.push(RefereeAction::Remove { team, number });
+    }
+
+    /// The kick-off rule: it ends when the kick-off team touches the ball or its time is up;
+    /// until then a robot of the defending team with its footprint centre inside the centre
+    /// circle is penalised (ILLEGAL_DEFENSE).
+    fn kick_off_rule(&mut self, now_ms: u64, seen: &Observation, actions: &mut Vec<RefereeAction>) {
+        let Some(until) = self.state.kick_off_until else { return };
+        let kicker = self.state.kick_off.min(1);
+        if now_ms >= until || seen.last_touch_team == Some(kicker) || self.stage != Stage::Playing {
+            self.state.kick_off_until = None;
+            return;
+        }
+        let radius = self.field.centre_circle_diameter / 2.0;
+        let centre = AbsolutePosition::new(0.0, 0.0);
+        for &(team, number, at) in seen.robots {
+            let offends = team != kicker && at.distance(centre) < radius;
+            if offends && !self.state.penalties.contains_key(&(team, number)) {
+                self.state.kick_off_violations[team] += 1;
+                self.penalise(team, number, penalty::ILLEGAL_DEFENSE, now_ms, actions);
+            }
         }
     }
 

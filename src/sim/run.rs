@@ -48,6 +48,57 @@ pub async fn run(world: Rc<RefCell<World>>, limit: Option<Duration>) -> MatchRes
     result
 }
 
+/// What an observer of [`run_observed`] wants after a tick.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Flow {
+    Continue,
+    /// End the match here (the viewer's page closed the simulation, say).
+    Stop,
+}
+
+/// [`run`] with `observe` called after every body cycle, while no actor runs: the live viewer
+/// paces the match and takes its pictures there. The match itself still runs on the paused
+/// clock, so the observer changes the world only through what it does to it (operator
+/// commands, injected faults), never through wall time.
+pub async fn run_observed(
+    world: Rc<RefCell<World>>,
+    limit: Option<Duration>,
+    observe: &mut dyn FnMut(&mut World) -> Flow,
+) -> MatchResult {
+    let clock = world.borrow().clock;
+    let limit_ms = limit.map(|l| l.as_millis() as u64);
+    loop {
+        let (tick_ms, over) = {
+            let w = world.borrow();
+            (w.now_ms(), w.is_over())
+        };
+        if over || limit_ms.is_some_and(|l| tick_ms >= l) {
+            break;
+        }
+        loop {
+            let next = world.borrow().network.borrow().next_arrival_us();
+            match next {
+                Some(us) if us < tick_ms * 1000 => {
+                    let at = Timestamp(Duration::from_micros(us));
+                    tokio::time::sleep_until(clock.instant_of(at)).await;
+                    world.borrow_mut().deliver_packets(at);
+                }
+                _ => break,
+            }
+        }
+        let at = Timestamp::from_millis(tick_ms);
+        tokio::time::sleep_until(clock.instant_of(at)).await;
+        let mut w = world.borrow_mut();
+        w.deliver_packets(at);
+        w.tick();
+        if observe(&mut w) == Flow::Stop {
+            break;
+        }
+    }
+    let result = world.borrow().result();
+    result
+}
+
 impl World {
     /// Runs `ticks` body cycles without tokio (headless: no planning stacks attached; team
     /// packets are delivered at tick granularity).

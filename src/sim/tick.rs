@@ -155,13 +155,25 @@ impl World {
             let unstable = {
                 let robot = &mut self.robots[index];
                 robot.body.cycle(dt, &self.config.physics, &mut robot.rng, &mut physical);
-                let intended = robot.body.state.intended;
                 let p = &self.config.physics;
+                // The walk's speeds over about a step, as for the body velocity: the gait moves
+                // the support foot by whole steps, and one cycle at a step boundary may carry
+                // up to two cycles' share of a step, which is no faster walking.
+                if dt > 0.0 {
+                    let intended = robot.body.state.intended;
+                    let alpha = (dt / p.velocity_smoothing_s).min(1.0);
+                    let (sideways, rotation) = robot.walk_rates;
+                    robot.walk_rates = (
+                        sideways + alpha * (intended.left / dt - sideways),
+                        rotation + alpha * (intended.turn / dt - rotation),
+                    );
+                }
+                let (sideways, rotation) = robot.walk_rates;
                 let draw = robot.rng.gen::<f64>();
                 robot.body.standing()
                     && dt > 0.0
-                    && (intended.turn / dt).abs() > p.unstable_rotation
-                    && (intended.left / dt).abs() > p.unstable_sideways
+                    && rotation.abs() > p.unstable_rotation
+                    && sideways.abs() > p.unstable_sideways
                     && draw < p.unstable_fall_rate * dt
             };
             if unstable {
@@ -485,7 +497,11 @@ impl World {
     }
 
     fn check_invariants(&mut self, at: Timestamp) {
-        if self.ball_in_play && self.field.exit(self.ball.position, self.config.ball.radius).is_some() {
+        // The ball must be on the field whenever the referee is not replacing it (SET and
+        // PLAYING): whether the world still rolls it or took it out of play without a referee
+        // decision.
+        let outside = self.field.exit(self.ball.position, self.config.ball.radius).is_some();
+        if outside && !self.referee.replacing_ball() {
             self.invariants.violated(BALL_OUTSIDE_FIELD, at, 0, 0, &self.log);
         }
         let oversize = self.network.borrow().stats().oversize;

@@ -74,6 +74,9 @@ pub struct SimRobot {
     pub removed: bool,
     pub powered: bool,
     pub(super) kicked_in_this_motion: bool,
+    /// The walk's intended sideways speed (m/s) and rotation (rad/s), smoothed over about a step
+    /// (`physics.velocity_smoothing_s`): what the walk-instability rule judges.
+    pub(super) walk_rates: (f64, f64),
     pub(super) down_since_ms: Option<u64>,
     pub metrics: RobotMetrics,
 }
@@ -224,6 +227,7 @@ impl World {
             removed: false,
             powered: true,
             kicked_in_this_motion: false,
+            walk_rates: (0.0, 0.0),
             down_since_ms: None,
             metrics: RobotMetrics { team: identity.team_number, number: identity.number, ..RobotMetrics::default() },
         });
@@ -249,6 +253,14 @@ impl World {
             TeamRef::Away => index == 1,
             colour => TeamRef::from(self.teams[index.min(1)].colour) == colour,
         }
+    }
+
+    /// Schedules fault `kind` (`text`: how the log names it) for the next body cycle, through
+    /// the same mechanism as the scheduled faults (the live viewer's kill, revive and push).
+    pub fn inject(&mut self, kind: super::faults::FaultKind, text: String) {
+        let at_s = self.now_ms() as f64 / 1000.0;
+        let at = self.next_fault.min(self.faults.len());
+        self.faults.insert(at, FaultSpec { at_s, kind, text });
     }
 
     /// The match is over (second half ended).

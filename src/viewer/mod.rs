@@ -15,6 +15,7 @@ pub mod hello;
 pub mod labels;
 pub mod pace;
 pub mod server;
+pub mod tracker;
 
 pub use command::{SimSpeed, ViewerCommand};
 pub use frame::Frame;

@@ -43,7 +43,7 @@ pub struct ViewerHandle {
     /// The port the server listens on (127.0.0.1), useful when 0 was asked for.
     pub port: u16,
     shared: Arc<Shared>,
-    system: actix_rt::System,
+    server: actix_web::dev::ServerHandle,
     thread: Option<JoinHandle<()>>,
 }
 
@@ -84,7 +84,7 @@ pub fn serve(port: u16, hello: Hello) -> anyhow::Result<ViewerHandle> {
         commands_received: AtomicU64::new(0),
         pages_connected: AtomicU64::new(0),
     });
-    let (ready_tx, ready_rx) = std::sync::mpsc::channel::<anyhow::Result<(u16, actix_rt::System)>>();
+    let (ready_tx, ready_rx) = std::sync::mpsc::channel::<anyhow::Result<(u16, actix_web::dev::ServerHandle)>>();
     let thread_shared = shared.clone();
     let thread = std::thread::Builder::new().name("viewer".into()).spawn(move || {
         let system = actix_rt::System::new();
@@ -112,16 +112,17 @@ pub fn serve(port: u16, hello: Hello) -> anyhow::Result<ViewerHandle> {
                 }
             };
             let bound = server.addrs().first().map(|a| a.port()).unwrap_or(port);
-            let _ = ready_tx.send(Ok((bound, actix_rt::System::current())));
+            let server = server.run();
+            let _ = ready_tx.send(Ok((bound, server.handle())));
             actix_rt::spawn(encode_frames(frames_rx, thread_shared));
-            if let Err(e) = server.run().await {
+            if let Err(e) = server.await {
                 tracing::warn!("viewer server stopped: {e}");
             }
         });
     })?;
-    let (port, system) =
+    let (port, server) =
         ready_rx.recv().map_err(|_| anyhow::anyhow!("viewer: the server thread ended before listening"))??;
-    Ok(ViewerHandle { frames: frames_tx, commands: commands_rx, port, shared, system, thread: Some(thread) })
+    Ok(ViewerHandle { frames: frames_tx, commands: commands_rx, port, shared, server, thread: Some(thread) })
 }
 
 impl ViewerHandle {
@@ -151,7 +152,8 @@ impl ViewerHandle {
     }
 
     fn shutdown(&mut self) {
-        self.system.stop();
+        // The stop command is sent when `stop` is called; its future only waits for it.
+        drop(self.server.stop(false));
         if let Some(thread) = self.thread.take() {
             let _ = thread.join();
         }

@@ -19,6 +19,7 @@
 //! | Fallen from the motion level | Done(Fallen) |
 //! | ball not seen for `ball.lost_s` | Done(Failure, BallLost) |
 //! | the game does not allow walking | stand, wait |
+//! | the opponent's kick-off rule holds ([`super::kick_off_rule`]) | wait at the centre circle's edge, facing the ball |
 //! | go-to-ball, nearer than `enter_distance`, misaligned < `enter_angle` | go-behind-ball |
 //! | go-behind-ball, farther than `exit_distance` or misaligned > `exit_angle` | go-to-ball |
 //! | go-behind-ball, errors within tolerance `confirm_frames` frames in a row | Done(Success) |
@@ -26,9 +27,12 @@
 //! | otherwise | walk the arc |
 
 use super::ball::{ball, seen_within};
+use super::drive::Hold;
 use super::drive::{attack_turn, fallen, request, Legs};
 use super::field::{obstacles, opponent_goal};
+use super::go_to_position::steer;
 use super::head_control::{center_ball, look_at};
+use super::kick_off_rule::{edge_point, KickOffGuard};
 use super::position_error::position_error;
 use crate::actors::levels::Behavior;
 use crate::actors::paths::identification::BehaviorId;
@@ -69,19 +73,28 @@ pub struct ApproachBall {
     confirmed: u32,
     /// The turning direction kept while the goal lies behind (r would flip sign at ±π).
     turn_sign: f64,
+    kick_off: KickOffGuard,
+    hold: Hold,
     legs: Legs,
 }
 
 impl ApproachBall {
     pub fn new() -> Self {
-        ApproachBall { state: State::GoToBall, confirmed: 0, turn_sign: 1.0, legs: Legs::Unknown }
+        ApproachBall {
+            state: State::GoToBall,
+            confirmed: 0,
+            turn_sign: 1.0,
+            kick_off: KickOffGuard::default(),
+            hold: Hold::default(),
+            legs: Legs::Unknown,
+        }
     }
 
     fn frame(&mut self, ctx: &Ctx<Behavior>) -> Progress {
         let params = &ctx.params().behavior;
         let a = &params.approach_ball;
         let now = ctx.now();
-        let (belief, goal, sensors, may_walk, obstacles) = {
+        let (belief, goal, sensors, may_walk, obstacles, game, pose) = {
             let world = ctx.world();
             if !seen_within(&world, now, params.ball.lost_s) {
                 return Progress::Done(Report::with(Status::Failure, Detail::BallLost));
@@ -92,6 +105,8 @@ impl ApproachBall {
                 world.sensors,
                 world.game.may_walk(),
                 obstacles(&world),
+                world.game,
+                world.own_pose(),
             )
         };
         let Some(belief) = belief else {
@@ -106,6 +121,27 @@ impl ApproachBall {
         ctx.motion().head(pan, tilt);
         if !may_walk {
             self.legs.stand(ctx);
+            return Progress::Running;
+        }
+        if let Some(pose) = pose.filter(|_| self.kick_off.holds(&game, belief.field, now, &params.kick_off_rule)) {
+            // The opponent kicks off: wait at the circle's edge, facing the ball, as go-to-ball.
+            self.state = State::GoToBall;
+            self.confirmed = 0;
+            let point = edge_point(pose.position, &params.kick_off_rule);
+            let facing = (-point.y).atan2(-point.x);
+            let gp = &params.go_to_position;
+            let s = steer(pose, point, Some(facing), gp.face_travel_distance, &a.walk, &obstacles, params);
+            if self.hold.update(
+                s.distance,
+                s.heading_error,
+                gp.position_tolerance,
+                gp.restart_distance,
+                gp.heading_tolerance,
+            ) {
+                self.legs.stand(ctx);
+            } else {
+                self.legs.walk(ctx, s.request);
+            }
             return Progress::Running;
         }
 

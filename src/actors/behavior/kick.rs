@@ -17,6 +17,7 @@
 //! | positioning | ball not seen for `ball.lost_s` | Done(Failure, BallLost) |
 //! | positioning | ball farther than `ball_too_far` | Done(Failure, BallTooFar) |
 //! | positioning | kickable `confirmations` frames in a row | stop walking (static) / kick (dynamic) |
+//! | (choice) | `use_dynamic_kick`, or a robot in view nearer than `dynamic_kick_robot_distance` | dynamic kick (fast) |
 //! | positioning | kickable | stand still in place, count |
 //! | positioning | not kickable | reset the count, reposition |
 //! | stopping | the walk stopped | play the static kick |
@@ -26,7 +27,7 @@
 use super::ball::{seen_within, PositionFilter};
 use super::drive::{fallen, motion_status, request, Legs};
 use super::feet::Feet;
-use super::field::opponent_goal;
+use super::field::{obstacles, opponent_goal};
 use super::position_error::position_error;
 use crate::actors::levels::Behavior;
 use crate::actors::motion::{DynamicKick, StaticKick};
@@ -63,6 +64,8 @@ pub struct Kick {
     feet: Feet,
     confirmed: u32,
     started_at: Timestamp,
+    /// The kick being played is the dynamic one.
+    dynamic: bool,
     legs: Legs,
 }
 
@@ -75,6 +78,7 @@ impl Kick {
             feet: Feet::default(),
             confirmed: 0,
             started_at: Timestamp::ZERO,
+            dynamic: false,
             legs: Legs::Unknown,
         }
     }
@@ -97,13 +101,14 @@ impl Kick {
         let k = &params.kick;
         let now = ctx.now();
         let old_weight = ctx.params().position_filter_old_weight;
-        let (measured, goal, feet) = {
+        let (measured, goal, feet, robot_near) = {
             let world = ctx.world();
             if !seen_within(&world, now, params.ball.lost_s) {
                 return Progress::Done(Report::with(Status::Failure, Detail::BallLost));
             }
             let feet = self.feet.update(&world, now, k.feet_fallback_s, k);
-            (world.percepts.ball.map(|b| b.body), opponent_goal(&world), feet)
+            let robot_near = obstacles(&world).iter().any(|o| o.distance() < k.dynamic_kick_robot_distance);
+            (world.percepts.ball.map(|b| b.body), opponent_goal(&world), feet, robot_near)
         };
         let Some(measured) = measured else {
             // A dropped frame: hold still until the ball is seen again.
@@ -129,7 +134,7 @@ impl Kick {
         if kickable {
             self.confirmed += 1;
             if self.confirmed >= k.confirmations {
-                return self.kick(ctx, side);
+                return self.kick(ctx, side, k.use_dynamic_kick || robot_near);
             }
             // Stop in the right place at once.
             self.legs.walk(ctx, WalkRequest { inertia: k.walk.inertia, ..WalkRequest::default() });
@@ -142,8 +147,10 @@ impl Kick {
         Progress::Running
     }
 
-    fn kick(&mut self, ctx: &Ctx<Behavior>, side: Side) -> Progress {
-        if ctx.params().behavior.kick.use_dynamic_kick {
+    /// `dynamic`: the fast, short kick (an opponent close by); else stop and play the static one.
+    fn kick(&mut self, ctx: &Ctx<Behavior>, side: Side, dynamic: bool) -> Progress {
+        self.dynamic = dynamic;
+        if dynamic {
             self.phase = Phase::Kicking;
             self.legs.play(ctx, Box::new(DynamicKick::new(side)));
         } else {
@@ -169,7 +176,7 @@ impl Scenario<Behavior> for Kick {
         if fallen(&trigger) {
             return Progress::Done(Report::new(Status::Fallen));
         }
-        let dynamic = ctx.params().behavior.kick.use_dynamic_kick;
+        let dynamic = self.dynamic;
         match (self.phase, trigger) {
             (_, Trigger::Started) => {
                 self.started_at = ctx.now();

@@ -21,6 +21,7 @@ pub mod go_to_position;
 pub mod head_control;
 pub mod hold_spot;
 pub mod kick;
+pub mod kick_off_rule;
 pub mod motor_schema;
 pub mod params;
 pub mod position_error;

@@ -21,6 +21,7 @@ pub struct BehaviorParams {
     pub dribble: DribbleParams,
     pub kick: KickParams,
     pub support_side: SupportSideParams,
+    pub kick_off_rule: KickOffRuleParams,
     pub support_front: SupportFrontParams,
     pub defend_goal: DefendGoalParams,
     pub chase_ball: ChaseBallParams,
@@ -184,6 +185,7 @@ pub struct KickParams {
     pub relax_after_s: f64,
     pub relax_per_s: f64,
     pub use_dynamic_kick: bool,
+    pub dynamic_kick_robot_distance: f64,
     pub walk: WalkGains,
 }
 
@@ -196,6 +198,16 @@ pub struct SupportSideParams {
     pub stop_tolerance: f64,
     pub restart_tolerance: f64,
     pub walk: WalkGains,
+}
+
+/// The kick-off rule (see [`super::kick_off_rule`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct KickOffRuleParams {
+    pub circle_radius: f64,
+    pub margin: f64,
+    pub ball_on_spot_distance: f64,
+    pub free_s: f64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -322,6 +334,7 @@ impl BehaviorParams {
         v.range("behavior.kick.ball_too_far", k.ball_too_far, 0.1, 5.0);
         v.range("behavior.kick.relax_after_s", k.relax_after_s, 0.0, 60.0);
         v.range("behavior.kick.relax_per_s", k.relax_per_s, 0.0, 10.0);
+        v.range("behavior.kick.dynamic_kick_robot_distance", k.dynamic_kick_robot_distance, 0.0, 3.0);
         gains(v, "behavior.kick.walk", &k.walk);
         let w = &self.support_side;
         v.range("behavior.support_side.ahead", w.ahead, -3.0, 3.0);
@@ -330,6 +343,11 @@ impl BehaviorParams {
         v.range("behavior.support_side.stop_tolerance", w.stop_tolerance, 0.01, 2.0);
         v.range("behavior.support_side.restart_tolerance", w.restart_tolerance, w.stop_tolerance, 5.0);
         gains(v, "behavior.support_side.walk", &w.walk);
+        let o = &self.kick_off_rule;
+        v.range("behavior.kick_off_rule.circle_radius", o.circle_radius, 0.0, 3.0);
+        v.range("behavior.kick_off_rule.margin", o.margin, 0.0, 2.0);
+        v.range("behavior.kick_off_rule.ball_on_spot_distance", o.ball_on_spot_distance, 0.01, 1.0);
+        v.range("behavior.kick_off_rule.free_s", o.free_s, 0.0, 60.0);
         let p = &self.support_front;
         v.range("behavior.support_front.front_distance", p.front_distance, 0.1, 3.0);
         v.range("behavior.support_front.clear_offset", p.clear_offset, 0.1, 3.0);

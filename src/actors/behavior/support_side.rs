@@ -19,7 +19,8 @@
 //! | committed, a higher-id teammate announces the same side | take the other side (or neutral if taken) |
 //! | committed | stay: no re-deciding, no oscillation |
 //!
-//! Positioning: walk to the point, stand within `stop_tolerance`, walk again beyond
+//! Positioning: walk to the point (moved out of the centre circle while the opponent's kick-off
+//! rule holds, [`super::kick_off_rule`]), stand within `stop_tolerance`, walk again beyond
 //! `restart_tolerance`. Lost teammates are left out of every decision.
 
 use super::ball::ball;
@@ -27,6 +28,7 @@ use super::drive::{fallen, Hold, Legs};
 use super::field::{obstacles, OPPONENT_GOAL};
 use super::go_to_position::steer;
 use super::head_control::{center_ball, look_at};
+use super::kick_off_rule::{outside_circle, KickOffGuard};
 use crate::actors::levels::Behavior;
 use crate::actors::paths::identification::BehaviorId;
 use crate::actors::paths::status::{Detail, Report, Status};
@@ -97,6 +99,7 @@ pub struct SupportSide {
     wish: Option<Side>,
     neutral_since: Timestamp,
     last_ball_at: Timestamp,
+    kick_off: KickOffGuard,
     hold: Hold,
     legs: Legs,
 }
@@ -108,6 +111,7 @@ impl SupportSide {
             wish: None,
             neutral_since: Timestamp::ZERO,
             last_ball_at: Timestamp::ZERO,
+            kick_off: KickOffGuard::default(),
             hold: Hold::default(),
             legs: Legs::Unknown,
         }
@@ -157,6 +161,7 @@ impl SupportSide {
             None => look_at(belief.body, sensors.head_pan, sensors.head_tilt, &params.head),
         };
         let may_walk = world.game.may_walk();
+        let game = world.game;
         let obstacles = obstacles(&world);
         drop(world);
         ctx.motion().head(pan, tilt);
@@ -170,7 +175,11 @@ impl SupportSide {
             return Progress::Running;
         };
         let lateral = if wish == Side::Left { w.side } else { -w.side };
-        let point = FieldPosition::new(ball_field.x + w.ahead, ball_field.y + lateral);
+        let mut point = FieldPosition::new(ball_field.x + w.ahead, ball_field.y + lateral);
+        // The opponent's kick-off: stay outside the centre circle (RoboCup kick-off rule).
+        if self.kick_off.holds(&game, Some(ball_field), now, &params.kick_off_rule) {
+            point = outside_circle(point, &params.kick_off_rule);
+        }
         let heading = (OPPONENT_GOAL.y - point.y).atan2(OPPONENT_GOAL.x - point.x);
         let gp = &params.go_to_position;
         let s = steer(pose, point, Some(heading), gp.face_travel_distance, &w.walk, &obstacles, params);

@@ -25,6 +25,7 @@ use super::plan::{CaptainPlan, PlanHandle};
 use crate::actors::paths::identification::{IdSet, IdUpdate, RoleId};
 use crate::clock::{Clock, Timestamp};
 use crate::config::RobotIdentity;
+use crate::log::{EventLog, MatchEvent};
 use crate::net::packet::CaptainData;
 use crate::net::team::{AllReports, SetCaptainData, TeammateReport};
 use crate::world::{FieldPosition, WorldView};
@@ -53,6 +54,8 @@ pub struct CaptainSetup {
     /// Polled every tick for the teammates' latest packets (None: only [`Observe`] feeds it).
     pub reports: Option<Recipient<AllReports>>,
     pub plan: PlanHandle,
+    /// Where the election's changes are recorded as [`MatchEvent::Captain`] (None: nowhere).
+    pub log: Option<EventLog>,
 }
 
 /// A teammate's captain data as its packet carried it.
@@ -135,6 +138,11 @@ impl Captain {
         if self.last_status != Some(summary) {
             tracing::debug!(robot = self.setup.identity.number, term = status.term, captain = ?status.captain,
                 issuing = status.issuing, "captain election");
+            if let Some(log) = &self.setup.log {
+                let me = self.setup.identity;
+                let event = MatchEvent::Captain { term: status.term, captain: status.captain, issuing: status.issuing };
+                log.record_match(now, me.team_number, me.number, event);
+            }
             self.last_status = Some(summary);
         }
     }

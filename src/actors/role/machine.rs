@@ -16,6 +16,11 @@
 //! | game state changed | the table may re-plan (never while standing up) |
 //! | behaviors ending again and again with no time passing | loop guard: Stand until the next tick, then start over (R-ARCH-9) |
 //!
+//! With a [`JudgeHandle`] (R-EXT-2) the machine also tells the judge what it sees — FindBall
+//! failed / succeeded, StandUp started / succeeded, the own camera saw the ball, a servo fault
+//! (`Trigger::Body`) — and reports the judge's changed verdict upward (`Ctx::report`:
+//! [`crate::actors::paths::status::Detail::Unplayable`] / `PlayableAgain`).
+//!
 //! A role never ends by itself: it repeats until the strategy switches it (seed §4.1).
 
 use std::time::Duration;
@@ -25,9 +30,11 @@ use super::plan::{BehaviorPlan, Library};
 use crate::actors::levels::Role;
 use crate::actors::paths::identification::{BehaviorId, Level, RoleId, ScenarioId};
 use crate::actors::paths::status::{Report, Status};
+use crate::actors::playability::{JudgeHandle, Observation};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use crate::clock::Timestamp;
 use crate::config::RobotIdentity;
+use crate::hw::body::BodyEvent;
 use crate::world::{FieldPosition, GameState, Pose, WorldModel};
 
 /// What a role's decisions may look at: a snapshot of the world model.
@@ -97,6 +104,7 @@ pub struct RoleMachine<T: RoleTable> {
     ends_at_last_instant: u32,
     paused: bool,
     tick: Duration,
+    judge: Option<JudgeHandle>,
 }
 
 impl<T: RoleTable> RoleMachine<T> {
@@ -109,7 +117,35 @@ impl<T: RoleTable> RoleMachine<T> {
             ends_at_last_instant: 0,
             paused: false,
             tick: Duration::from_secs(1),
+            judge: None,
         }
+    }
+
+    /// The machine feeds `judge` (R-EXT-2) and reports its verdicts upward.
+    pub fn with_judge(mut self, judge: Option<JudgeHandle>) -> Self {
+        self.judge = judge;
+        self
+    }
+
+    fn tell(&self, observation: Observation, ctx: &Ctx<Role>) {
+        if let Some(detail) = self.judge.as_ref().and_then(|judge| judge.observe(observation, ctx.now())) {
+            ctx.report(detail);
+        }
+    }
+
+    /// Time passing and the own camera's latest sighting, every tick.
+    fn judge_tick(&self, ctx: &Ctx<Role>) {
+        let Some(judge) = &self.judge else { return };
+        let (now, seen_at) = (ctx.now(), ctx.world().own_ball.seen_at);
+        for detail in [judge.sighting(seen_at, now), judge.tick(now)].into_iter().flatten() {
+            ctx.report(detail);
+        }
+    }
+
+    /// StandUp starts (again).
+    fn stand_up(&mut self, ctx: &mut Ctx<Role>) {
+        self.tell(Observation::StandUpStarted, ctx);
+        self.switch(BehaviorPlan::StandUp, ctx);
     }
 
     /// The behavior the role currently runs.
@@ -131,7 +167,11 @@ impl<T: RoleTable> RoleMachine<T> {
     }
 
     fn start_over(&mut self, ctx: &mut Ctx<Role>) {
-        let down = ctx.ids().behavior == Some(BehaviorId::StandUp) || ctx.world().sensors.fallen;
+        let running_stand_up = ctx.ids().behavior == Some(BehaviorId::StandUp);
+        let down = running_stand_up || ctx.world().sensors.fallen;
+        if down && !running_stand_up {
+            return self.stand_up(ctx);
+        }
         let plan =
             if down { BehaviorPlan::StandUp } else { self.table.first(&Self::situation(ctx), &ctx.params().role) };
         self.switch(plan, ctx);
@@ -144,6 +184,12 @@ impl<T: RoleTable> RoleMachine<T> {
         } else {
             self.last_end = Some(now);
             self.ends_at_last_instant = 1;
+        }
+        match (ended, report.status) {
+            (BehaviorPlan::FindBall, Status::Success) => self.tell(Observation::FindBallSucceeded, ctx),
+            (BehaviorPlan::FindBall, Status::Failure) => self.tell(Observation::FindBallFailed, ctx),
+            (BehaviorPlan::StandUp, Status::Success) => self.tell(Observation::StoodUp, ctx),
+            _ => {}
         }
         let params = &ctx.params().role;
         let next = match (report.status, ended) {
@@ -158,7 +204,10 @@ impl<T: RoleTable> RoleMachine<T> {
             self.switch(BehaviorPlan::Stand, ctx);
             return;
         }
-        self.switch(next, ctx);
+        match next {
+            BehaviorPlan::StandUp => self.stand_up(ctx),
+            _ => self.switch(next, ctx),
+        }
     }
 }
 
@@ -172,6 +221,9 @@ impl<T: RoleTable> Scenario<Role> for RoleMachine<T> {
     }
 
     fn react(&mut self, trigger: Trigger, ctx: &mut Ctx<Role>) -> Progress {
+        if trigger == Trigger::Tick {
+            self.judge_tick(ctx);
+        }
         match trigger {
             Trigger::Started => {
                 self.tick = Duration::from_secs_f64(ctx.params().role.tick_s);
@@ -180,9 +232,10 @@ impl<T: RoleTable> Scenario<Role> for RoleMachine<T> {
             Trigger::Fall(_) => {
                 self.paused = false;
                 if !self.standing_up() {
-                    self.switch(BehaviorPlan::StandUp, ctx);
+                    self.stand_up(ctx);
                 }
             }
+            Trigger::Body(BodyEvent::ServoFault(_)) => self.tell(Observation::ServoError, ctx),
             Trigger::Below(update) => {
                 let (Level::Behavior, ScenarioId::Behavior(id)) = (update.from, update.id) else {
                     return Progress::Running;

@@ -36,23 +36,30 @@ pub use standard::StandardBehaviors;
 
 use crate::actors::levels::Role;
 use crate::actors::paths::identification::RoleId;
+use crate::actors::playability::JudgeHandle;
 use crate::actors::scenario::Scenario;
 
 /// The role scenario for `id`, building its behaviors with `library`.
 pub fn role_for(id: RoleId, library: &Library) -> Box<dyn Scenario<Role>> {
-    let library = library.clone();
+    role_judged(id, library, None)
+}
+
+/// The role scenario for `id` whose machine feeds `judge` (R-EXT-2, shared by all the roles of
+/// one robot's strategy).
+pub fn role_judged(id: RoleId, library: &Library, judge: Option<JudgeHandle>) -> Box<dyn Scenario<Role>> {
+    fn machine<T: RoleTable>(table: T, library: &Library, judge: Option<JudgeHandle>) -> Box<dyn Scenario<Role>> {
+        Box::new(RoleMachine::new(table, library.clone()).with_judge(judge))
+    }
     match id {
-        RoleId::Inactive => Box::new(RoleMachine::new(inactive::inactive(), library)),
-        RoleId::KickOffPosition => {
-            Box::new(RoleMachine::new(kick_off_position::KickOffPositionTable::default(), library))
-        }
-        RoleId::Striker => Box::new(RoleMachine::new(striker::StrikerTable, library)),
-        RoleId::Wing => Box::new(RoleMachine::new(wing::WingTable, library)),
-        RoleId::Supporter => Box::new(RoleMachine::new(supporter::SupporterTable, library)),
-        RoleId::Goalkeeper => Box::new(RoleMachine::new(goalkeeper::GoalkeeperTable::default(), library)),
-        RoleId::Benched => Box::new(RoleMachine::new(benched::benched(), library)),
-        RoleId::Chaser => Box::new(RoleMachine::new(chaser::ChaserTable, library)),
-        RoleId::Defender => Box::new(RoleMachine::new(defender::DefenderTable, library)),
+        RoleId::Inactive => machine(inactive::inactive(), library, judge),
+        RoleId::KickOffPosition => machine(kick_off_position::KickOffPositionTable::default(), library, judge),
+        RoleId::Striker => machine(striker::StrikerTable, library, judge),
+        RoleId::Wing => machine(wing::WingTable, library, judge),
+        RoleId::Supporter => machine(supporter::SupporterTable, library, judge),
+        RoleId::Goalkeeper => machine(goalkeeper::GoalkeeperTable::default(), library, judge),
+        RoleId::Benched => machine(benched::benched(), library, judge),
+        RoleId::Chaser => machine(chaser::ChaserTable, library, judge),
+        RoleId::Defender => machine(defender::DefenderTable, library, judge),
     }
 }
 

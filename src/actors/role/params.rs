@@ -75,7 +75,7 @@ impl RoleParams {
         RoleParams {
             field_half_length_m: 3.0,
             field_half_width_m: 2.0,
-            shot_distance_m: 1.5,
+            shot_distance_m: 5.0,
             dribble_margin_m: 0.3,
             supporter_go_to_ball_min_m: 0.8,
             loop_guard_ends: 8,

@@ -20,6 +20,9 @@ pub struct StrategyParams {
     /// striker, not a race of all); if after this long there is still no able striker (the
     /// robots' views disagree on the successor), every wing takes over, seconds.
     pub successor_grace_s: f64,
+    /// At a kick-off, the field player placed nearest the ball is striker at once and the others
+    /// start as wings (no race). Off: all start as striker and race (R-STR-6 as the thesis has it).
+    pub kick_off_striker_from_table: bool,
 }
 
 impl StrategyParams {
@@ -32,7 +35,12 @@ impl StrategyParams {
     /// The values of `configs/defaults/planning.toml`, for when that file cannot be read
     /// (a test keeps the two equal).
     pub fn fallback() -> Self {
-        StrategyParams { race_timeout_s: 12.0, min_role_hold_s: 1.0, successor_grace_s: 1.0 }
+        StrategyParams {
+            race_timeout_s: 20.0,
+            min_role_hold_s: 1.0,
+            successor_grace_s: 1.0,
+            kick_off_striker_from_table: false,
+        }
     }
 }
 

@@ -9,7 +9,9 @@ use std::time::Duration;
 use super::params::StrategyParams;
 use super::team_view::{Player, TeamView};
 use crate::actors::paths::identification::{BehaviorId, RoleId};
+use crate::actors::role::params::by_robot_number;
 use crate::clock::Timestamp;
+use crate::world::FieldPosition;
 
 /// What one robot's strategy remembers between evaluations.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -26,6 +28,9 @@ pub struct Memory {
     pub replaced_while_down: bool,
     /// Since when no able striker is on the field (as this robot sees it).
     pub striker_missing_since: Option<Timestamp>,
+    /// At this kick-off, the field player placed nearest the ball ([`kick_off_striker`]): it is
+    /// the striker at once and the others start as wings, instead of a race of all.
+    pub kick_off_striker: Option<u8>,
 }
 
 impl Memory {
@@ -88,6 +93,35 @@ pub fn held_by_other(view: &TeamView, role: RoleId) -> bool {
     view.others().any(|p| p.field_player() && p.has_role(role))
 }
 
+/// The field player whose kick-off position (`positions`, by robot number) lies nearest the
+/// ball on the centre spot; ties to the higher number. Every robot computes it from the same
+/// table and team view, so all agree without extra messages.
+pub fn kick_off_striker(view: &TeamView, positions: &[FieldPosition]) -> Option<u8> {
+    let millimetres = |robot: u8| {
+        let position = by_robot_number(positions, robot);
+        (position.x.hypot(position.y) * 1000.0).round() as i64
+    };
+    view.players
+        .iter()
+        .filter(|p| able_field(p))
+        .min_by_key(|p| (millimetres(p.robot), std::cmp::Reverse(p.robot)))
+        .map(|p| p.robot)
+}
+
+/// Coming into play at a kick-off, another robot is the kick-off striker and can play it (not
+/// down, not already settled as a wing or supporter): this robot starts as a wing.
+pub fn kick_off_taken_by_other(view: &TeamView, memory: &Memory) -> bool {
+    let me = view.own();
+    memory.kick_off_striker.is_some_and(|striker| {
+        striker != me.robot
+            && view.others().any(|p| {
+                p.robot == striker
+                    && able_field(p)
+                    && !matches!(p.role, Some(RoleId::Wing | RoleId::Supporter | RoleId::Benched))
+            })
+    })
+}
+
 /// The wing that takes over when the striker is down or gone: the one best placed by its
 /// behavior id (beside the ball, looking for it, anything else), ties to the higher number.
 pub fn successor(view: &TeamView) -> Option<u8> {
@@ -139,7 +173,12 @@ mod tests {
 
     #[test]
     fn timers() {
-        let params = StrategyParams { race_timeout_s: 10.0, min_role_hold_s: 4.0, successor_grace_s: 1.0 };
+        let params = StrategyParams {
+            race_timeout_s: 10.0,
+            min_role_hold_s: 4.0,
+            successor_grace_s: 1.0,
+            kick_off_striker_from_table: false,
+        };
         let at = |s: u64| Timestamp::from_millis(s * 1000);
         let memory = Memory { role_since: at(5), last_near_ball: at(2), ..Memory::default() };
         assert!(!memory.held(at(8), &params));

@@ -4,7 +4,9 @@
 //! returning to play joins as a wing — SupportSide's id negotiation gives it the free side.
 
 use super::params::StrategyParams;
-use super::rules::{able_striker_among_others, beaten_at_ball, current_role, striker_ahead, successor, Memory};
+use super::rules::{
+    able_striker_among_others, beaten_at_ball, current_role, kick_off_taken_by_other, striker_ahead, successor, Memory,
+};
 use super::team_view::TeamView;
 use crate::actors::paths::identification::RoleId;
 use crate::clock::Timestamp;
@@ -35,6 +37,9 @@ pub fn decide(view: &TeamView, memory: &Memory, now: Timestamp, params: &Strateg
         // 6. Coming into play: at the kick-off everybody is a striker; a robot returning to
         //    a game that has a striker joins as a wing.
         _ if memory.returning && able_striker_among_others(view) => RoleId::Wing,
+        // 7. At the kick-off the robot placed nearest the ball is the striker at once and the
+        //    others start as wings: no race, no kick-off with three strikers.
+        _ if kick_off_taken_by_other(view, memory) => RoleId::Wing,
         _ => RoleId::Striker,
     }
 }
@@ -46,8 +51,12 @@ pub(crate) mod tests {
     use crate::actors::strategy::team_view::Player;
     use proptest::prelude::*;
 
-    const PARAMS: StrategyParams =
-        StrategyParams { race_timeout_s: 10.0, min_role_hold_s: 4.0, successor_grace_s: 1.0 };
+    const PARAMS: StrategyParams = StrategyParams {
+        race_timeout_s: 10.0,
+        min_role_hold_s: 4.0,
+        successor_grace_s: 1.0,
+        kick_off_striker_from_table: false,
+    };
 
     fn at(seconds: u64) -> Timestamp {
         Timestamp::from_millis(seconds * 1000)
@@ -149,6 +158,31 @@ pub(crate) mod tests {
     }
 
     #[test]
+    fn at_the_kick_off_the_robot_nearest_the_ball_is_striker_at_once_the_others_wings() {
+        let kick_off = |robot| player(robot, RoleId::Inactive, BehaviorId::Stand);
+        let table = [
+            crate::world::FieldPosition::new(-0.8, 0.9),
+            crate::world::FieldPosition::new(-0.25, 0.0),
+            crate::world::FieldPosition::new(-0.8, -0.9),
+        ];
+        let team = [kick_off(1), kick_off(2), kick_off(3)];
+        let striker = super::super::rules::kick_off_striker(&TeamView::new(team[0], team), &table);
+        assert_eq!(striker, Some(2));
+        let memory = Memory { kick_off_striker: striker, ..settled() };
+        let roles: Vec<RoleId> =
+            team.iter().map(|me| decide(&TeamView::new(*me, team), &memory, at(100), &PARAMS)).collect();
+        assert_eq!(roles, vec![RoleId::Wing, RoleId::Striker, RoleId::Wing]);
+        // The designated robot is down (or gone from the view): everybody starts as striker.
+        let down = [kick_off(1), Player { fallen: true, ..kick_off(2) }, kick_off(3)];
+        assert_eq!(decide(&TeamView::new(down[0], down), &memory, at(100), &PARAMS), RoleId::Striker);
+        assert_eq!(decide(&TeamView::new(kick_off(1), [kick_off(3)]), &memory, at(100), &PARAMS), RoleId::Striker);
+        // Equal distances: the higher number.
+        let table = [crate::world::FieldPosition::new(-0.8, 0.9), crate::world::FieldPosition::new(-0.8, -0.9)];
+        let pair = [kick_off(1), kick_off(2)];
+        assert_eq!(super::super::rules::kick_off_striker(&TeamView::new(pair[0], pair), &table), Some(2));
+    }
+
+    #[test]
     fn a_returning_robot_joins_as_wing() {
         let back = player(3, RoleId::Inactive, BehaviorId::Stand);
         let others =
@@ -229,6 +263,7 @@ pub(crate) mod tests {
                 returning,
                 replaced_while_down,
                 striker_missing_since: missing.map(at),
+                kick_off_striker: None,
             },
         )
     }

@@ -86,8 +86,12 @@ mod tests {
     use crate::actors::strategy::team_view::Player;
     use proptest::prelude::*;
 
-    const PARAMS: StrategyParams =
-        StrategyParams { race_timeout_s: 10.0, min_role_hold_s: 4.0, successor_grace_s: 1.0 };
+    const PARAMS: StrategyParams = StrategyParams {
+        race_timeout_s: 10.0,
+        min_role_hold_s: 4.0,
+        successor_grace_s: 1.0,
+        kick_off_striker_from_table: false,
+    };
 
     fn at(seconds: u64) -> Timestamp {
         Timestamp::from_millis(seconds * 1000)

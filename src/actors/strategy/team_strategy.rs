@@ -9,10 +9,17 @@
 //!
 //! | # | condition | role |
 //! |---|---|---|
+//! | 0 | the role judged the robot unable to play (R-EXT-2) | Benched, until `PlayableAgain` |
 //! | 1 | the robot is down or standing up and already has a role (R-STR-4) | unchanged |
 //! | 2 | goalkeeper subtree on and this robot is marked `goal_keeper` (R-STR-8) | Goalkeeper, all game |
 //! | 3 | the game state fixes the role ([`Gate`]) | Inactive / KickOffPosition |
-//! | 4 | PLAYING | the strategy's tree: R-STR-6, R-STR-7, or a baseline |
+//! | 4 | PLAYING, captain mode, a fresh plan names this robot (R-EXT-1) | the captain's role |
+//! | 5 | PLAYING | the strategy's tree: R-STR-6, R-STR-7, or a baseline |
+//!
+//! Benching (R-EXT-2) raises an operator alarm: an error-level log and a
+//! [`MatchEvent::Alarm`]; the packets carry the benched flag (role id Benched), so teammates
+//! leave the robot out. The operator brings it back by switching the strategy anew (one call,
+//! R-STR-1: a new strategy and a new judge).
 //!
 //! It re-evaluates on every teammate update, every id change of its own robot, every game
 //! state change and every `strategy_period_s` (R-STR-1). A decision equal to the running role
@@ -24,10 +31,15 @@ use super::game_gate::Gate;
 use super::rules::{self, Memory};
 use super::team_view::TeamView;
 use super::{naive, static_defence, striker_two_wings, striker_wing_supporter};
+use crate::actors::captain::PlanHandle;
 use crate::actors::levels::Strategy;
+use crate::actors::paths::identification::Level;
 use crate::actors::paths::identification::{RoleId, StrategyId};
-use crate::actors::role::{role_for, Library};
+use crate::actors::paths::status::{Detail, Unplayability};
+use crate::actors::playability::{JudgeHandle, PlayabilityParams};
+use crate::actors::role::{role_judged, Library};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
+use crate::log::MatchEvent;
 use crate::world::{GamePhase, GameState};
 
 /// Which decision tree plays in PLAYING.
@@ -50,6 +62,11 @@ pub struct TeamStrategy {
     /// The game state at the previous evaluation (phase, penalised).
     last_game: Option<(GamePhase, bool)>,
     period: Duration,
+    /// Captain mode (R-EXT-1): the captain's plan, followed while fresh.
+    captain: Option<PlanHandle>,
+    /// R-EXT-2: the judge all its roles feed, and why the robot is benched (if it is).
+    judge: Option<JudgeHandle>,
+    benched: Option<Unplayability>,
 }
 
 impl TeamStrategy {
@@ -65,7 +82,49 @@ impl TeamStrategy {
             assigned: None,
             last_game: None,
             period: Duration::from_millis(500),
+            captain: None,
+            judge: None,
+            benched: None,
         }
+    }
+
+    /// Captain mode (R-EXT-1): follow `plan` while it is fresh.
+    pub fn with_captain(mut self, plan: Option<PlanHandle>) -> Self {
+        self.captain = plan;
+        self
+    }
+
+    /// R-EXT-2: the roles judge whether the robot can play; an unplayable robot is benched.
+    pub fn with_playability(mut self, params: Option<PlayabilityParams>) -> Self {
+        self.judge = params.map(JudgeHandle::new);
+        self
+    }
+
+    /// Why the robot is benched (None: it plays).
+    pub fn benched(&self) -> Option<Unplayability> {
+        self.benched
+    }
+
+    /// A role's judgement arrived on the status path (R-EXT-2).
+    fn judged(&mut self, detail: Detail, ctx: &Ctx<Strategy>) {
+        let me = ctx.me();
+        let reason = match (detail, self.benched) {
+            (Detail::Unplayable(reason), None) => {
+                self.benched = Some(reason);
+                let reason = format!("robot {} of team {} benched: {reason:?}", me.number, me.team_number);
+                tracing::error!(robot = me.number, team = me.team_number, "{reason}");
+                MatchEvent::Alarm { reason }
+            }
+            (Detail::PlayableAgain, Some(reason)) => {
+                self.benched = None;
+                self.memory.returning = true;
+                let reason = format!("robot {} of team {} plays again after {reason:?}", me.number, me.team_number);
+                tracing::warn!(robot = me.number, team = me.team_number, "{reason}");
+                MatchEvent::AlarmCleared { reason }
+            }
+            _ => return,
+        };
+        ctx.log().record_match(ctx.now(), me.team_number, me.number, reason);
     }
 
     /// What this strategy remembers (for viewers and tests).
@@ -85,12 +144,22 @@ impl TeamStrategy {
             own.role = Some(role);
         }
         let gate = Gate::of(&game);
-        self.track_play(gate, &game, now);
+        if self.track_play(gate, &game, now) && ctx.params().strategy.kick_off_striker_from_table {
+            // Just entered play at a kick-off: who is placed at the ball (R-STR-6, no race).
+            let role = &ctx.params().role;
+            let table = match game.our_kick_off {
+                Some(true) => &role.kick_off_ours,
+                Some(false) | None => &role.kick_off_theirs,
+            };
+            self.memory.kick_off_striker = rules::kick_off_striker(&view, table);
+        }
         if view.anyone_near_ball() {
             self.memory.last_near_ball = now;
         }
         self.track_striker(&view, now);
         let wanted = match self.assigned {
+            // 0. R-EXT-2.
+            _ if self.benched.is_some() => RoleId::Benched,
             // 1. R-STR-4.
             Some(role) if view.own().is_down() => role,
             // 2. R-STR-8.
@@ -98,11 +167,15 @@ impl TeamStrategy {
             // 3, 4.
             _ => match gate.fixed_role() {
                 Some(role) => role,
-                None => self.play(&view, now, ctx),
+                // 4, 5.
+                None => match &self.captain {
+                    Some(plan) => plan.role_or(me.number, now, || self.play(&view, now, ctx)),
+                    None => self.play(&view, now, ctx),
+                },
             },
         };
         if self.assigned != Some(wanted) {
-            ctx.roles().switch(role_for(wanted, &self.library));
+            ctx.roles().switch(role_judged(wanted, &self.library, self.judge.clone()));
             self.assigned = Some(wanted);
             self.memory.role_since = now;
         }
@@ -111,6 +184,7 @@ impl TeamStrategy {
         }
         if gate == Gate::Play && matches!(wanted, RoleId::Striker | RoleId::Wing | RoleId::Supporter) {
             self.memory.returning = false;
+            self.memory.kick_off_striker = None;
         }
         self.last_game = Some((game.phase, game.penalised));
     }
@@ -142,8 +216,8 @@ impl TeamStrategy {
 
     /// Entering play from SET (or READY, INITIAL) is the kick-off: everybody starts afresh.
     /// Entering it any other way — the penalty is over, or the strategy started during play —
-    /// the robot returns to a game in progress.
-    fn track_play(&mut self, gate: Gate, game: &GameState, now: crate::clock::Timestamp) {
+    /// the robot returns to a game in progress. True when play starts at a kick-off.
+    fn track_play(&mut self, gate: Gate, game: &GameState, now: crate::clock::Timestamp) -> bool {
         let was_playing = self
             .last_game
             .is_some_and(|(phase, penalised)| Gate::of(&GameState { phase, penalised, ..*game }) == Gate::Play);
@@ -153,7 +227,9 @@ impl TeamStrategy {
                 Some((_, false)) => false,
             };
             self.memory.last_near_ball = now;
+            return !self.memory.returning;
         }
+        false
     }
 }
 
@@ -177,6 +253,11 @@ impl Scenario<Strategy> for TeamStrategy {
             self.period = Duration::from_secs_f64(ctx.params().strategy_period_s);
             self.assigned = ctx.ids().role;
             self.memory = Memory { role_since: ctx.now(), last_near_ball: ctx.now(), ..Memory::default() };
+        }
+        if let Trigger::Below(update) = trigger {
+            if update.from == Level::Role {
+                self.judged(update.report.detail, ctx);
+            }
         }
         self.evaluate(ctx);
         Progress::Running

@@ -31,20 +31,87 @@ use super::{BusError, ServoBus};
 #[error("no emulated servo with id {0} on the chain")]
 pub struct UnknownServo(pub u8);
 
+/// No servo has this id (in [`IdIndex`]).
+const NO_SERVO: u16 = u16::MAX;
+
+/// Id → position in the servo list of the first servo with that id; rebuilt from the control
+/// tables when not valid (after anything that may have written an id).
+#[derive(Debug, Clone)]
+struct IdIndex {
+    slots: [u16; 256],
+    valid: bool,
+}
+
+impl IdIndex {
+    fn find<'a>(&mut self, list: &'a mut [EmulatedServo], id: u8) -> Option<&'a mut EmulatedServo> {
+        if !self.valid {
+            self.slots = [NO_SERVO; 256];
+            // Backwards, so the first servo with an id wins, as in a search from the front.
+            for (position, servo) in list.iter().enumerate().rev() {
+                if let (Ok(position), Some(slot)) =
+                    (u16::try_from(position), self.slots.get_mut(usize::from(servo.id())))
+                {
+                    *slot = position;
+                }
+            }
+            self.valid = list.len() < usize::from(NO_SERVO);
+        }
+        if !self.valid {
+            return list.iter_mut().find(|s| s.id() == id);
+        }
+        match self.slots.get(usize::from(id)).copied() {
+            Some(position) if position != NO_SERVO => list.get_mut(usize::from(position)).filter(|s| s.id() == id),
+            _ => None,
+        }
+    }
+}
+
 /// The servos of the chain (the servo side of the line).
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 struct Servos {
     list: Vec<EmulatedServo>,
+    ids: IdIndex,
+    /// The status packet being answered (reused: no 259-byte buffer per instruction).
+    packet: PacketBuffer,
 }
 
 impl Servos {
+    fn new(list: Vec<EmulatedServo>) -> Self {
+        Self { list, ids: IdIndex { slots: [NO_SERVO; 256], valid: false }, packet: PacketBuffer::new() }
+    }
+
     fn find(&mut self, id: u8) -> Option<&mut EmulatedServo> {
-        self.list.iter_mut().find(|s| s.id() == id)
+        self.ids.find(&mut self.list, id)
+    }
+
+    /// Whether an instruction may change a servo's id (then the [`IdIndex`] is rebuilt).
+    fn may_change_ids(parsed: &Result<Instruction<'_>, InstructionError>) -> bool {
+        let covers_id = |address: u8, length: usize| {
+            usize::from(address) <= usize::from(address::ID) && usize::from(address) + length > usize::from(address::ID)
+        };
+        match parsed {
+            Ok(Instruction::Ping) | Ok(Instruction::Read { .. }) | Err(_) => false,
+            Ok(Instruction::SyncWrite { address, data_length, .. }) => covers_id(*address, usize::from(*data_length)),
+            Ok(Instruction::Write { address, data }) => covers_id(*address, data.len()),
+            Ok(Instruction::RegWrite { .. }) | Ok(Instruction::Action) | Ok(Instruction::Reset) => true,
+        }
     }
 
     /// Executes one instruction frame and appends the answers to `replies`.
     fn execute(&mut self, id: u8, parsed: Result<Instruction<'_>, InstructionError>, replies: &mut Vec<u8>) {
-        let mut packet = PacketBuffer::new();
+        let changes_ids = Self::may_change_ids(&parsed);
+        self.execute_instruction(id, parsed, replies);
+        if changes_ids {
+            self.ids.valid = false;
+        }
+    }
+
+    fn execute_instruction(
+        &mut self,
+        id: u8,
+        parsed: Result<Instruction<'_>, InstructionError>,
+        replies: &mut Vec<u8>,
+    ) {
         match parsed {
             Ok(Instruction::SyncWrite { address, data_length, entries }) => {
                 for (target, data) in sync_entries(data_length, entries) {
@@ -60,30 +127,9 @@ impl Servos {
                 }
             }
             parsed => {
-                let Some(servo) = self.find(id) else { return };
-                if servo.fault() == Some(FaultMode::NoAnswer) {
-                    return;
-                }
-                // The level in force when the instruction arrived decides (a WRITE of the level
-                // itself is answered under the old one).
-                let level = servo.status_return_level();
-                let (errors, data) = apply(servo, &parsed);
-                let answers = match parsed {
-                    Ok(Instruction::Ping) => true,
-                    Ok(Instruction::Read { .. }) => level >= 1,
-                    _ => level >= 2,
-                };
-                if !answers {
-                    return;
-                }
-                let errors = ErrorBits(errors.0 | servo.persistent_errors().0);
-                let parameters = match (data, parsed) {
-                    (Some((address, length)), _) => servo.read(address, length).unwrap_or(&[]),
-                    _ => &[],
-                };
-                // The id answers after the instruction: a RESET or a WRITE of the id changes it.
-                if encode_status(servo.id(), errors, parameters, &mut packet).is_ok() {
-                    push_reply(&packet, servo.fault() == Some(FaultMode::CorruptChecksum), replies);
+                let Self { list, ids, packet } = self;
+                if let Some(servo) = ids.find(list, id) {
+                    answer(servo, &parsed, packet, replies);
                 }
             }
         }
@@ -100,6 +146,39 @@ impl Servos {
         if encode_status(id, errors, &[], &mut packet).is_ok() {
             push_reply(&packet, servo.fault() == Some(FaultMode::CorruptChecksum), replies);
         }
+    }
+}
+
+/// An instruction addressed to one servo: executed, and answered as its level says.
+fn answer(
+    servo: &mut EmulatedServo,
+    parsed: &Result<Instruction<'_>, InstructionError>,
+    packet: &mut PacketBuffer,
+    replies: &mut Vec<u8>,
+) {
+    if servo.fault() == Some(FaultMode::NoAnswer) {
+        return;
+    }
+    // The level in force when the instruction arrived decides (a WRITE of the level
+    // itself is answered under the old one).
+    let level = servo.status_return_level();
+    let (errors, data) = apply(servo, parsed);
+    let answers = match parsed {
+        Ok(Instruction::Ping) => true,
+        Ok(Instruction::Read { .. }) => level >= 1,
+        _ => level >= 2,
+    };
+    if !answers {
+        return;
+    }
+    let errors = ErrorBits(errors.0 | servo.persistent_errors().0);
+    let parameters = match data {
+        Some((address, length)) => servo.read(address, length).unwrap_or(&[]),
+        None => &[],
+    };
+    // The id answers after the instruction: a RESET or a WRITE of the id changes it.
+    if encode_status(servo.id(), errors, parameters, packet).is_ok() {
+        push_reply(packet, servo.fault() == Some(FaultMode::CorruptChecksum), replies);
     }
 }
 
@@ -157,7 +236,7 @@ impl EmulatedChain {
     pub fn new(servos: &[(u8, ServoModel)]) -> Self {
         let list = servos.iter().map(|(id, model)| EmulatedServo::new(*model, *id)).collect();
         Self {
-            servos: Servos { list },
+            servos: Servos::new(list),
             decoder: Decoder::new(),
             client: Transactor::new(0, 2),
             pending: Vec::with_capacity(4096),

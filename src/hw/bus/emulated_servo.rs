@@ -18,7 +18,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::hw::dynamixel::ErrorBits;
 use crate::hw::servo::control_table::{address, factory_table, register_covering, TABLE_LENGTH};
-use crate::hw::servo::model::{encode_load, speed_units_to_steps_per_second, ServoModel, POSITION_MAX, TORQUE_MAX};
+use crate::hw::servo::model::{
+    encode_load, round_half_away, speed_units_to_steps_per_second, ServoModel, POSITION_MAX, TORQUE_MAX,
+};
 
 /// An injected fault.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -45,6 +47,8 @@ enum BlockSide {
 #[derive(Debug, Clone)]
 pub struct EmulatedServo {
     model: ServoModel,
+    /// The model's no-load speed, position steps per second (fixed per model).
+    max_speed: f64,
     table: [u8; TABLE_LENGTH],
     /// Exact position in steps (the table holds it rounded).
     position: f64,
@@ -67,6 +71,7 @@ impl EmulatedServo {
         let table = factory_table(model, id);
         Self {
             model,
+            max_speed: model.no_load_steps_per_second(),
             table,
             position: 512.0,
             velocity: 0.0,
@@ -301,7 +306,7 @@ impl EmulatedServo {
         }
         let torque_limit = f64::from(self.word(address::TORQUE_LIMIT).min(self.word(address::MAX_TORQUE)));
         let limit_fraction = torque_limit / f64::from(TORQUE_MAX);
-        let max_speed = self.model.no_load_steps_per_second();
+        let max_speed = self.max_speed;
         let start = self.position;
         let mut load = 0.0;
         self.overloaded = false;
@@ -344,16 +349,16 @@ impl EmulatedServo {
         }
         self.position = self.position.clamp(0.0, f64::from(POSITION_MAX));
         self.velocity = (self.position - start) / seconds;
-        self.set_word(address::PRESENT_LOAD, encode_load(load.round() as i32));
+        self.set_word(address::PRESENT_LOAD, encode_load(round_half_away(load) as i32));
         self.refresh_present();
         self.apply_alarm_shutdown();
     }
 
     fn refresh_present(&mut self) {
-        let position = self.position.round() as u16;
+        let position = round_half_away(self.position) as u16;
         self.set_word(address::PRESENT_POSITION, position);
         let units = crate::hw::servo::model::steps_per_second_to_speed_units(self.velocity);
-        self.set_word(address::PRESENT_SPEED, encode_load(units.round() as i32));
+        self.set_word(address::PRESENT_SPEED, encode_load(round_half_away(units) as i32));
         let moving = self.velocity.abs() > 1e-9 || (self.torque_enabled() && position != self.goal_position());
         self.set_byte(address::MOVING, u8::from(moving));
     }

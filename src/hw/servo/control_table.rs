@@ -102,9 +102,33 @@ pub fn register_at(address: u8) -> Option<&'static Register> {
     REGISTERS.iter().find(|r| r.address == address)
 }
 
+/// Marks an address no register covers in [`COVERING`].
+const UNCOVERED: u8 = u8::MAX;
+
+/// For every table address, the position in [`REGISTERS`] of the register covering it (the
+/// first one, as a search from the front finds it), computed at compile time: a WRITE checks
+/// each register it touches, every cycle, for every servo.
+const COVERING: [u8; TABLE_LENGTH] = {
+    let mut covering = [UNCOVERED; TABLE_LENGTH];
+    let mut index = REGISTERS.len();
+    while index > 0 {
+        index -= 1;
+        let register = &REGISTERS[index];
+        let mut byte = register.address as usize;
+        while byte < register.address as usize + register.size as usize && byte < TABLE_LENGTH {
+            covering[byte] = index as u8;
+            byte += 1;
+        }
+    }
+    covering
+};
+
 /// The register that covers `address` (its first or second byte).
 pub fn register_covering(address: u8) -> Option<&'static Register> {
-    REGISTERS.iter().find(|r| address >= r.address && address < r.address + r.size)
+    match COVERING.get(usize::from(address)) {
+        Some(&index) if index != UNCOVERED => REGISTERS.get(usize::from(index)),
+        _ => None,
+    }
 }
 
 /// The factory control table of a model with the given id (baud 1 = 1 Mbps, return delay
@@ -166,6 +190,11 @@ mod tests {
         }
         assert_eq!(register_covering(31).map(|r| r.name), Some("goal position"));
         assert_eq!(register_covering(10), None);
+        // The table agrees with a search of the register list at every address.
+        for address in 0..=u8::MAX {
+            let searched = REGISTERS.iter().find(|r| address >= r.address && address < r.address + r.size);
+            assert_eq!(register_covering(address).map(|r| r.name), searched.map(|r| r.name), "address {address}");
+        }
     }
 
     #[test]

@@ -137,7 +137,43 @@ pub fn radians_to_position(angle: f64) -> u16 {
     if steps.is_nan() {
         return POSITION_CENTRE;
     }
-    steps.round().clamp(0.0, f64::from(POSITION_MAX)) as u16
+    round_half_away(steps).clamp(0.0, f64::from(POSITION_MAX)) as u16
+}
+
+/// Below this magnitude an `f64` has a fractional part and truncates exactly through `i64`.
+const EXACT_TRUNCATION: f64 = 4_503_599_627_370_496.0; // 2^52
+
+/// `x.round()` (halves away from zero) without the library call the baseline x86-64 target
+/// makes for it; equal to it for every value except that `-0.0` may come out as `0.0` (the same
+/// integer). Used where positions, speeds and loads are rounded every cycle for every servo.
+pub fn round_half_away(x: f64) -> f64 {
+    if x.abs() < EXACT_TRUNCATION {
+        let truncated = (x as i64) as f64;
+        let fraction = x - truncated;
+        if fraction >= 0.5 {
+            truncated + 1.0
+        } else if fraction <= -0.5 {
+            truncated - 1.0
+        } else {
+            truncated
+        }
+    } else {
+        x.round()
+    }
+}
+
+/// `x.ceil()` without the library call; equal to it except that `-0.0` may come out as `0.0`.
+pub fn ceil_up(x: f64) -> f64 {
+    if x.abs() < EXACT_TRUNCATION {
+        let truncated = (x as i64) as f64;
+        if x > truncated {
+            truncated + 1.0
+        } else {
+            truncated
+        }
+    } else {
+        x.ceil()
+    }
 }
 
 /// A signed load (−1023..=1023, positive = counter-clockwise) as the control table encodes it:
@@ -193,5 +229,21 @@ mod tests {
         assert_eq!(encode_load(-1), 0x401);
         let steps = speed_units_to_steps_per_second(100.0);
         assert!((steps_per_second_to_speed_units(steps) - 100.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn fast_rounding_matches_the_library() {
+        let mut values = vec![0.0, -0.0, 0.5, -0.5, 1.5, -1.5, 2.5, 0.49999999999999994, -0.49999999999999994];
+        values.extend([1023.5, 1e15 + 0.5, 4_503_599_627_370_495.5, 4_503_599_627_370_497.0, 1e300, -1e300]);
+        values.extend([f64::INFINITY, f64::NEG_INFINITY, f64::MIN_POSITIVE, 1.0 - f64::EPSILON / 2.0]);
+        for step in -40_000..=40_000 {
+            values.push(f64::from(step) * 0.0625 + 1e-13 * f64::from(step % 7));
+            values.push(f64::from(step) * 0.037);
+        }
+        for x in values {
+            assert_eq!(round_half_away(x), x.round(), "round {x}");
+            assert_eq!(ceil_up(x), x.ceil(), "ceil {x}");
+        }
+        assert!(round_half_away(f64::NAN).is_nan() && ceil_up(f64::NAN).is_nan());
     }
 }

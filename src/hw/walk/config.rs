@@ -54,9 +54,17 @@ pub struct GaitParameters {
     pub max_backward: f64,
     pub max_sideways: f64,
     pub max_rotation: f64,
-    /// Sideways speed is reduced by this share of |r| / max_rotation (rotating while walking
-    /// sideways is a known instability, R-MOT-4). 0 = no coupling.
-    pub rotation_sideways_coupling: f64,
+    /// The rotation–sideways guard (R-MOT-4: rotating while walking sideways is a known
+    /// instability). The sideways speed is limited to
+    /// `sideways_guard_speed + sideways_guard_slope * (sideways_guard_rotation - |r|)`, at most
+    /// `max_sideways`, at least 0: a straight line in the (|r|, |s|) plane through the guard point,
+    /// so the allowed set is convex (a gait step blending two allowed commands stays allowed).
+    /// rad/s: the rotation at which the sideways limit is `sideways_guard_speed`.
+    pub sideways_guard_rotation: f64,
+    /// m/s: the sideways limit at `sideways_guard_rotation`.
+    pub sideways_guard_speed: f64,
+    /// (m/s) per (rad/s): how fast the sideways limit falls as the rotation grows.
+    pub sideways_guard_slope: f64,
     /// Below this step length (m) and step turn (rad) a stopping walk counts as settled.
     pub settle_tolerance: f64,
     /// Dynamic kick: how far the swing foot is thrown forwards at mid-swing.
@@ -70,6 +78,14 @@ pub struct GaitParameters {
 }
 
 impl GaitParameters {
+    /// The largest sideways speed (m/s) the central filter lets through at rotation `rotation`
+    /// (rad/s): the rotation–sideways guard, within `max_sideways`.
+    pub fn sideways_limit(&self, rotation: f64) -> f64 {
+        let guard =
+            self.sideways_guard_speed + self.sideways_guard_slope * (self.sideways_guard_rotation - rotation.abs());
+        guard.clamp(0.0, self.max_sideways.max(0.0))
+    }
+
     /// Checks ranges; keys are reported under `prefix` (e.g. `walk.gen2009`).
     pub fn validate(&self, v: &mut Validation, prefix: &str) {
         let key = |name: &str| format!("{prefix}.{name}");
@@ -83,7 +99,9 @@ impl GaitParameters {
         v.range(&key("max_backward"), self.max_backward, 0.0, 1.0);
         v.range(&key("max_sideways"), self.max_sideways, 0.0, 1.0);
         v.range(&key("max_rotation"), self.max_rotation, 0.0, 5.0);
-        v.range(&key("rotation_sideways_coupling"), self.rotation_sideways_coupling, 0.0, 1.0);
+        v.range(&key("sideways_guard_rotation"), self.sideways_guard_rotation, 0.0, 5.0);
+        v.range(&key("sideways_guard_speed"), self.sideways_guard_speed, 0.0, self.max_sideways.max(0.0));
+        v.range(&key("sideways_guard_slope"), self.sideways_guard_slope, 0.01, 10.0);
         v.range(&key("settle_tolerance"), self.settle_tolerance, 0.0, 0.05);
         v.range(&key("kick_reach"), self.kick_reach, 0.0, 0.2);
         v.range(&key("kick_step_duration_s"), self.kick_step_duration_s, 0.05, 2.0);

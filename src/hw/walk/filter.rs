@@ -6,7 +6,10 @@
 //!    value per `inertia_period_s` and takes the rest from the new request;
 //! 3. f, s and r are each normalised to their allowed range (forward and backward may differ:
 //!    the 2008 robot walks forwards much faster than sideways or backwards). Sideways speed is
-//!    reduced while rotating, the known instability of R-MOT-4.
+//!    limited while rotating, the known instability of R-MOT-4: the guard
+//!    [`GaitParameters::sideways_limit`] caps |s| on a line falling with |r|, so the allowed
+//!    (r, s) set is convex and keeps clear of the unstable corner (fast rotation and fast
+//!    sideways together) however the behaviors combine their requests; the rotation is kept.
 
 use super::config::GaitParameters;
 use crate::hw::body::WalkRequest;
@@ -71,8 +74,7 @@ fn limit_vector(request: &WalkRequest, max_length: f64) -> WalkSpeed {
 /// Step 3: each component into its allowed range.
 fn normalise(speed: WalkSpeed, gait: &GaitParameters) -> WalkSpeed {
     let rotation = speed.rotation.clamp(-gait.max_rotation, gait.max_rotation);
-    let turning = if gait.max_rotation > 0.0 { rotation.abs() / gait.max_rotation } else { 0.0 };
-    let sideways_limit = gait.max_sideways * (1.0 - gait.rotation_sideways_coupling * turning);
+    let sideways_limit = gait.sideways_limit(rotation);
     WalkSpeed {
         forward: speed.forward.clamp(-gait.max_backward, gait.max_forward),
         sideways: speed.sideways.clamp(-sideways_limit, sideways_limit),

@@ -109,8 +109,19 @@ pub struct FootPose {
 
 impl FootPose {
     /// Yaw of the foot (rotation about z), radians.
+    ///
+    /// The yaw part of `Rotation3::euler_angles`, computed alone (bit-identical to it; the
+    /// roll it would also compute costs an `atan2` per foot and body cycle).
     pub fn yaw(&self) -> f64 {
-        self.rotation.euler_angles().2
+        let m = self.rotation.matrix();
+        let (m00, m10, m20) = (m[(0, 0)], m[(1, 0)], m[(2, 0)]);
+        if m20.abs() < 1.0 {
+            let pitch = -m20.asin();
+            let pitch_cos = pitch.cos();
+            (m10 / pitch_cos).atan2(m00 / pitch_cos)
+        } else {
+            0.0
+        }
     }
     /// How far the sole is tilted from flat, radians (0 = flat on level ground).
     pub fn tilt(&self) -> f64 {
@@ -159,19 +170,27 @@ pub fn inverse(leg: &LegGeometry, target: &FootTarget) -> Result<LegAngles, Unre
     })
 }
 
-/// The knee bend whose reach is `distance` (reach falls monotonically with the bend):
-/// a fixed number of bisection steps, so the cost per cycle is constant.
+/// The knee bend whose reach is `distance`, in closed form.
+///
+/// With `h` half the knee bend, `c = cos h`, thigh `T`, shin `S` and knee link `L`, the squared
+/// reach is `4·T·S·c² + 2·(T+S)·L·c + L² + (T−S)²` (from [`LegGeometry::knee_frame`]): a
+/// quadratic in `c` whose positive root is taken in the cancellation-free form
+/// `c = 2q / (b + √(b² + 4aq))`, `q = d² − L² − (T−S)²`. The bend is clamped to
+/// `0 ..= knee_max` (the caller has checked the distance against both reaches). One `acos`
+/// instead of a bisection that evaluated the reach (a `sin_cos`) 60 times.
 fn knee_for_reach(leg: &LegGeometry, distance: f64) -> f64 {
-    let (mut low, mut high) = (0.0_f64, leg.knee_max);
-    for _ in 0..60 {
-        let middle = 0.5 * (low + high);
-        if leg.reach(middle) > distance {
-            low = middle;
-        } else {
-            high = middle;
-        }
+    let (thigh, shin, link) = (leg.thigh, leg.shin, leg.knee_link);
+    let a = 4.0 * thigh * shin;
+    let b = 2.0 * (thigh + shin) * link;
+    let q = distance * distance - link * link - (thigh - shin) * (thigh - shin);
+    let denominator = b + (b * b + 4.0 * a * q).max(0.0).sqrt();
+    let cosine = if denominator > 0.0 { 2.0 * q / denominator } else { 1.0 };
+    let knee = 2.0 * cosine.clamp(-1.0, 1.0).acos();
+    if knee.is_finite() {
+        knee.clamp(0.0, leg.knee_max)
+    } else {
+        0.0
     }
-    0.5 * (low + high)
 }
 
 /// Forward kinematics: where the sole is for the given joint angles (e.g. present positions).
@@ -217,5 +236,41 @@ mod tests {
         let leg = double_knee();
         let target = FootTarget { position: Vector3::new(0.0, 0.0, -1.0), yaw: 0.0 };
         assert!(inverse(&leg, &target).is_err());
+    }
+
+    #[test]
+    fn knee_for_reach_inverts_the_reach() {
+        let asymmetric = LegGeometry {
+            thigh: 0.12,
+            knee_link: 0.02,
+            shin: 0.09,
+            foot_height: 0.03,
+            hip_offset: 0.05,
+            knee_max: 2.2,
+        };
+        let one_knee = LegGeometry { knee_link: 0.0, ..double_knee() };
+        for leg in [double_knee(), asymmetric, one_knee] {
+            for step in 0..=100 {
+                let knee = leg.knee_max * f64::from(step) / 100.0;
+                let distance = leg.reach(knee);
+                let solved = knee_for_reach(&leg, distance);
+                assert!((leg.reach(solved) - distance).abs() < 1e-12, "{leg:?} knee {knee}");
+                if knee > 0.05 {
+                    assert!((solved - knee).abs() < 1e-9, "{leg:?} knee {knee} solved {solved}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn inverse_then_forward_returns_the_target() {
+        let leg = double_knee();
+        let target = FootTarget { position: Vector3::new(0.03, -0.02, -0.24), yaw: 0.2 };
+        let angles = inverse(&leg, &target).unwrap_or_default();
+        let pose = forward(&leg, &angles);
+        assert!((pose.position - target.position).norm() < 1e-12, "{:?}", pose.position);
+        assert!(pose.tilt() < 1e-6, "tilt {}", pose.tilt());
+        assert!((pose.yaw() - 0.2).abs() < 1e-12);
+        assert_eq!(pose.yaw().to_bits(), pose.rotation.euler_angles().2.to_bits());
     }
 }

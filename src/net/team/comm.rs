@@ -199,8 +199,15 @@ impl Handler<IncomingPacket> for TeamComm {
 
 impl Handler<SetCaptainData> for TeamComm {
     type Result = ();
+    /// A new term or captain goes out at once (faster failover, R-EXT-1); plans of the same
+    /// term ride on the periodic packets.
     fn handle(&mut self, SetCaptainData(data): SetCaptainData, _: &mut Context<Self>) {
+        let leadership = |d: &Option<CaptainData>| d.map(|d| (d.term, d.captain));
+        let changed = leadership(&self.captain) != leadership(&data);
         self.captain = data;
+        if changed && self.pacer.may_send() {
+            self.send_now();
+        }
     }
 }
 
