@@ -16,36 +16,7 @@ use crate::clock::Timestamp;
 
 /// Runs the world until the match is over or `limit` of match time has passed.
 pub async fn run(world: Rc<RefCell<World>>, limit: Option<Duration>) -> MatchResult {
-    let clock = world.borrow().clock;
-    let limit_ms = limit.map(|l| l.as_millis() as u64);
-    loop {
-        let (tick_ms, over) = {
-            let w = world.borrow();
-            (w.now_ms(), w.is_over())
-        };
-        if over || limit_ms.is_some_and(|l| tick_ms >= l) {
-            break;
-        }
-        // Team packets arriving before the next tick are delivered at their own time.
-        loop {
-            let next = world.borrow().network.borrow().next_arrival_us();
-            match next {
-                Some(us) if us < tick_ms * 1000 => {
-                    let at = Timestamp(Duration::from_micros(us));
-                    tokio::time::sleep_until(clock.instant_of(at)).await;
-                    world.borrow_mut().deliver_packets(at);
-                }
-                _ => break,
-            }
-        }
-        let at = Timestamp::from_millis(tick_ms);
-        tokio::time::sleep_until(clock.instant_of(at)).await;
-        let mut w = world.borrow_mut();
-        w.deliver_packets(at);
-        w.tick();
-    }
-    let result = world.borrow().result();
-    result
+    run_observed(world, limit, &mut |_| Flow::Continue).await
 }
 
 /// What an observer of [`run_observed`] wants after a tick.
@@ -75,6 +46,7 @@ pub async fn run_observed(
         if over || limit_ms.is_some_and(|l| tick_ms >= l) {
             break;
         }
+        // Team packets arriving before the next tick are delivered at their own time.
         loop {
             let next = world.borrow().network.borrow().next_arrival_us();
             match next {
