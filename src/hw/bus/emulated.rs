@@ -24,7 +24,7 @@ use crate::hw::servo::BodyProfile;
 
 use super::emulated_servo::{EmulatedServo, FaultMode};
 use super::transaction::{BusStatistics, Link, Transactor};
-use super::{BusError, ServoBus};
+use super::BusError;
 
 /// A hook named a servo that is not on the chain.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
@@ -390,34 +390,4 @@ impl Link for LoopLink<'_> {
     }
 }
 
-impl ServoBus for EmulatedChain {
-    fn ping(&mut self, id: u8) -> Result<(), BusError> {
-        self.transact(id, Instruction::Ping, &mut [])
-    }
-
-    fn read(&mut self, id: u8, address: u8, out: &mut [u8]) -> Result<(), BusError> {
-        let length =
-            u8::try_from(out.len()).map_err(|_| BusError::Request { reason: "READ of more than 255 bytes" })?;
-        self.transact(id, Instruction::Read { address, length }, out)
-    }
-
-    fn write(&mut self, id: u8, address: u8, data: &[u8]) -> Result<(), BusError> {
-        self.transact(id, Instruction::Write { address, data }, &mut [])
-    }
-
-    fn reg_write(&mut self, id: u8, address: u8, data: &[u8]) -> Result<(), BusError> {
-        self.transact(id, Instruction::RegWrite { address, data }, &mut [])
-    }
-
-    fn action(&mut self, id: u8) -> Result<(), BusError> {
-        self.transact(id, Instruction::Action, &mut [])
-    }
-
-    fn reset(&mut self, id: u8) -> Result<(), BusError> {
-        self.transact(id, Instruction::Reset, &mut [])
-    }
-
-    fn sync_write_raw(&mut self, address: u8, data_length: u8, entries: &[u8]) -> Result<(), BusError> {
-        self.transact(BROADCAST_ID, Instruction::SyncWrite { address, data_length, entries }, &mut [])
-    }
-}
+crate::servo_bus_via_transact!(EmulatedChain);

@@ -4,6 +4,55 @@
 //!
 //! No call allocates: the caller provides the buffers, packets are built on the stack.
 
+/// Implements [`ServoBus`] for a type with a `transact(&mut self, id, Instruction, out)`
+/// method: every instruction is one transaction (the serial line, the emulated chain and the
+/// world link differ only in how a transaction reaches the servos).
+#[macro_export]
+macro_rules! servo_bus_via_transact {
+    ($bus:ty) => {
+        impl $crate::hw::bus::ServoBus for $bus {
+            fn ping(&mut self, id: u8) -> Result<(), $crate::hw::bus::BusError> {
+                self.transact(id, $crate::hw::dynamixel::Instruction::Ping, &mut [])
+            }
+
+            fn read(&mut self, id: u8, address: u8, out: &mut [u8]) -> Result<(), $crate::hw::bus::BusError> {
+                let length = u8::try_from(out.len())
+                    .map_err(|_| $crate::hw::bus::BusError::Request { reason: "READ of more than 255 bytes" })?;
+                self.transact(id, $crate::hw::dynamixel::Instruction::Read { address, length }, out)
+            }
+
+            fn write(&mut self, id: u8, address: u8, data: &[u8]) -> Result<(), $crate::hw::bus::BusError> {
+                self.transact(id, $crate::hw::dynamixel::Instruction::Write { address, data }, &mut [])
+            }
+
+            fn reg_write(&mut self, id: u8, address: u8, data: &[u8]) -> Result<(), $crate::hw::bus::BusError> {
+                self.transact(id, $crate::hw::dynamixel::Instruction::RegWrite { address, data }, &mut [])
+            }
+
+            fn action(&mut self, id: u8) -> Result<(), $crate::hw::bus::BusError> {
+                self.transact(id, $crate::hw::dynamixel::Instruction::Action, &mut [])
+            }
+
+            fn reset(&mut self, id: u8) -> Result<(), $crate::hw::bus::BusError> {
+                self.transact(id, $crate::hw::dynamixel::Instruction::Reset, &mut [])
+            }
+
+            fn sync_write_raw(
+                &mut self,
+                address: u8,
+                data_length: u8,
+                entries: &[u8],
+            ) -> Result<(), $crate::hw::bus::BusError> {
+                self.transact(
+                    $crate::hw::dynamixel::BROADCAST_ID,
+                    $crate::hw::dynamixel::Instruction::SyncWrite { address, data_length, entries },
+                    &mut [],
+                )
+            }
+        }
+    };
+}
+
 pub mod config;
 pub mod emulated;
 pub mod emulated_servo;

@@ -10,8 +10,8 @@ use std::time::{Duration, Instant};
 
 use super::message::{Message, RobotKey, MAX_DATAGRAM};
 use crate::hw::bus::transaction::{BusStatistics, Link, Transactor};
-use crate::hw::bus::{BusError, ServoBus};
-use crate::hw::dynamixel::{Instruction, BROADCAST_ID};
+use crate::hw::bus::BusError;
+use crate::hw::dynamixel::Instruction;
 
 /// The line: a UDP socket connected to the world, and the answer awaited.
 pub struct WorldLine {
@@ -146,42 +146,13 @@ impl RemoteServoBus {
     }
 }
 
-impl ServoBus for RemoteServoBus {
-    fn ping(&mut self, id: u8) -> Result<(), BusError> {
-        self.transact(id, Instruction::Ping, &mut [])
-    }
-
-    fn read(&mut self, id: u8, address: u8, out: &mut [u8]) -> Result<(), BusError> {
-        let length =
-            u8::try_from(out.len()).map_err(|_| BusError::Request { reason: "READ of more than 255 bytes" })?;
-        self.transact(id, Instruction::Read { address, length }, out)
-    }
-
-    fn write(&mut self, id: u8, address: u8, data: &[u8]) -> Result<(), BusError> {
-        self.transact(id, Instruction::Write { address, data }, &mut [])
-    }
-
-    fn reg_write(&mut self, id: u8, address: u8, data: &[u8]) -> Result<(), BusError> {
-        self.transact(id, Instruction::RegWrite { address, data }, &mut [])
-    }
-
-    fn action(&mut self, id: u8) -> Result<(), BusError> {
-        self.transact(id, Instruction::Action, &mut [])
-    }
-
-    fn reset(&mut self, id: u8) -> Result<(), BusError> {
-        self.transact(id, Instruction::Reset, &mut [])
-    }
-
-    fn sync_write_raw(&mut self, address: u8, data_length: u8, entries: &[u8]) -> Result<(), BusError> {
-        self.transact(BROADCAST_ID, Instruction::SyncWrite { address, data_length, entries }, &mut [])
-    }
-}
+crate::servo_bus_via_transact!(RemoteServoBus);
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::hw::bus::emulated::EmulatedChain;
+    use crate::hw::bus::ServoBus;
     use crate::hw::servo::control_table::address;
     use crate::hw::servo::model::ServoModel;
 
