@@ -26,6 +26,7 @@ fn at(robot: u8, x: f64, y: f64, role: RoleId, ball: FieldPosition) -> Member {
         pose: Some(pose),
         ball_body: Some(pose.to_body(ball)),
         ball_age: Some(Duration::from_millis(100)),
+        planned: None,
     }
 }
 
@@ -97,6 +98,52 @@ fn the_current_striker_keeps_the_role_within_its_bonus_and_loses_it_beyond() {
     assert_eq!(role(&roles, 1), Some(RoleId::Wing));
 }
 
+/// Robot 1 the current striker 1 m behind robot 2 (a wing), both seeing the ball: far more than
+/// the striker bonus is worth.
+fn striker_far_behind(p: &AssignmentParams) -> Vec<Member> {
+    let behind = 4.0 * p.striker_bonus_s * p.walk_speed_mps;
+    vec![at(1, 0.5 - behind, 0.0, RoleId::Striker, BALL), at(2, 0.5, 0.0, RoleId::Wing, BALL)]
+}
+
+#[test]
+fn a_robot_just_made_striker_keeps_the_role_for_the_minimum_hold() {
+    let p = AssignmentParams { min_hold_s: 4.0, ..params() };
+    let held = |seconds: f64| Some((RoleId::Striker, Duration::from_secs_f64(seconds)));
+    let mut team = striker_far_behind(&p);
+    team[0].planned = held(1.0);
+    let roles = assign(&snapshot(team.clone(), BALL), Formation::StrikerTwoWings, &p);
+    assert_eq!([role(&roles, 1), role(&roles, 2)], [Some(RoleId::Striker), Some(RoleId::Wing)], "held");
+    team[0].planned = held(5.0);
+    let roles = assign(&snapshot(team, BALL), Formation::StrikerTwoWings, &p);
+    assert_eq!([role(&roles, 1), role(&roles, 2)], [Some(RoleId::Wing), Some(RoleId::Striker)], "hold over");
+}
+
+#[test]
+fn a_striker_at_the_ball_keeps_the_role_whatever_the_estimates() {
+    let p = params();
+    let mut team = striker_far_behind(&p);
+    team[0].behavior = Some(BehaviorId::Kick);
+    let roles = assign(&snapshot(team.clone(), BALL), Formation::StrikerTwoWings, &p);
+    assert_eq!(role(&roles, 1), Some(RoleId::Striker), "R-STR-5: near the ball by its behavior id");
+    // Going to the ball is not near it.
+    team[0].behavior = Some(BehaviorId::GoToBall);
+    let roles = assign(&snapshot(team, BALL), Formation::StrikerTwoWings, &p);
+    assert_eq!(role(&roles, 2), Some(RoleId::Striker));
+}
+
+#[test]
+fn the_role_the_plans_gave_counts_before_the_lagging_role_id() {
+    // The last plan made robot 2 striker; its id still shows Wing, robot 1's still Striker. The
+    // bonus goes to robot 2, so the next plan does not undo the last one.
+    let p = AssignmentParams { min_hold_s: 0.0, ..params() };
+    let gain = 0.5 * p.striker_bonus_s * p.walk_speed_mps;
+    let mut team = vec![at(1, 0.5 + gain, 0.0, RoleId::Striker, BALL), at(2, 0.5, 0.0, RoleId::Wing, BALL)];
+    team[0].planned = Some((RoleId::Wing, Duration::from_millis(100)));
+    team[1].planned = Some((RoleId::Striker, Duration::from_millis(100)));
+    let roles = assign(&snapshot(team, BALL), Formation::StrikerTwoWings, &p);
+    assert_eq!([role(&roles, 1), role(&roles, 2)], [Some(RoleId::Wing), Some(RoleId::Striker)]);
+}
+
 #[test]
 fn a_fallen_robot_keeps_its_role_and_an_able_one_becomes_striker() {
     let fallen = Member { fallen: true, ..at(2, 0.9, 0.0, RoleId::Striker, BALL) };
@@ -153,6 +200,12 @@ fn arbitrary_member(robot: u8) -> impl Strategy<Value = Member> {
             if !has_pose {
                 m.pose = None;
             }
+            // Some robots were given a role by the plans (possibly another than they show).
+            m.planned = match flags {
+                6 => Some((RoleId::Striker, Duration::from_secs_f64(x.abs()))),
+                7 => Some((RoleId::Wing, Duration::from_secs_f64(y.abs()))),
+                _ => None,
+            };
             m
         },
     )

@@ -196,7 +196,8 @@ fn captain_actors_elect_plan_fail_over_and_followers_fall_back_without_a_captain
 
         // Robot 3 cut off as well: no majority, no plan; after the freshness it decides alone.
         nodes[2].alive.set(false);
-        tokio::time::sleep(Duration::from_millis(600)).await;
+        let lease = CaptainParams::defaults().expect("captain defaults").lease();
+        tokio::time::sleep(lease + Duration::from_millis(100)).await;
         assert!(!issuing(&nodes[1]).await, "a lone robot holds no lease");
         tokio::time::sleep(Duration::from_secs(2)).await;
         assert_eq!(nodes[2].plan.decide(3, clock.now()), Decision::Distributed);

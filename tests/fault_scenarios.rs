@@ -297,3 +297,34 @@ fn a_benched_robot_plays_again_when_its_camera_works_again() {
     let benched = |robot: u8, t: u64| robot == 2 && (20_000..cleared + 3000).contains(&t);
     assert_team_played(&outcome, 5000, benched, &[1, 3]);
 }
+
+#[test]
+fn a_robot_whose_stand_ups_keep_failing_is_benched_after_three_failed_attempts() {
+    // Every stand-up motion fails: the pushed robot can never get up again.
+    let mut sim = quick_sim(60.0);
+    sim.physics.stand_up_success_probability = 0.0;
+    let push_ms = 12_000;
+    let outcome = play(39, &["push:home:2@12"], sim, 60.0);
+    let events = events(&outcome);
+    let mine = match_events(events, CAPTAIN_TEAM, 2);
+    let fell = mine.iter().find(|(t, e)| *t >= push_ms && matches!(e, MatchEvent::Fall(_))).map(|(t, _)| *t);
+    let fell = fell.unwrap_or_else(|| panic!("the push did not make robot 2 fall"));
+    let alarm = mine.iter().find(|(_, e)| matches!(e, MatchEvent::Alarm { .. })).cloned();
+    let (alarm_ms, alarm) = alarm.unwrap_or_else(|| panic!("robot 2 was never benched"));
+    eprintln!("robot 2 fell at {fell} ms, benched at {alarm_ms} ms: {alarm:?}");
+    assert!(matches!(&alarm, MatchEvent::Alarm { reason } if reason.contains("CannotStandUp(3)")), "{alarm:?}");
+    // Benched on the third failed attempt, reported as it failed (not at the end of StandUp,
+    // which never ends here): the body's StandUpFailed events before the alarm.
+    let failed = |from: u64, to: u64| {
+        mine.iter().filter(|(t, e)| (from..=to).contains(t) && *e == MatchEvent::StandUpFailed).count()
+    };
+    assert_eq!(failed(fell, alarm_ms), 3, "benched after exactly three failed attempts");
+    assert!(mine.iter().all(|(t, e)| *t < fell || *e != MatchEvent::StoodUp), "it cannot stand up");
+    // It stays benched (announced in its packets: the captain gives it no role) and keeps trying.
+    let end = end_ms(&outcome);
+    assert!(failed(alarm_ms + 1, end) >= 1, "StandUp carries on while benched");
+    let robot2 = roles(events, 2);
+    assert_eq!(role_in(&robot2, end), Some(RoleId::Benched));
+    assert!(robot2.iter().all(|(t, role)| *t <= alarm_ms || *role == RoleId::Benched), "{robot2:?}");
+    assert_no_invariant_violations(&outcome);
+}

@@ -269,7 +269,14 @@ fn feet_without_weight_are_a_fall_then_a_controlled_fall_then_fallen() {
     assert!(events.contains(&BodyEvent::MotionFinished(StaticMotion::StandUpFromProne)));
     assert_eq!(events.last(), Some(&BodyEvent::Fallen(LyingPose::Prone)), "feet still unloaded: {events:?}");
     engine.command(BodyCommand::PlayStatic(StaticMotion::StandUpFromProne));
-    let mut events = run(&mut engine, &mut chain, 640, &air);
+    // The feet stay unloaded until the motion has played to its end, then carry the robot.
+    let mut events = Vec::new();
+    for _ in 0..1000 {
+        events.extend(run(&mut engine, &mut chain, 1, &air));
+        if events.contains(&BodyEvent::MotionFinished(StaticMotion::StandUpFromProne)) {
+            break;
+        }
+    }
     events.extend(run(&mut engine, &mut chain, 20, &standing()));
     assert_eq!(events.last(), Some(&BodyEvent::Standing), "{events:?}");
     assert_eq!(engine.mode(), EngineMode::Ready);

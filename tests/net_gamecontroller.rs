@@ -1,5 +1,6 @@
-//! GameController: byte-exact vectors (protocol README §1), full 688-byte packets built field
-//! by field, the robot's game state, stale packets and a second controller.
+//! GameController: byte-exact vectors (protocol README §1; the SPL return version 4 from the
+//! SPL header file), full 688-byte packets built field by field, the robot's game state, stale
+//! packets and a second controller.
 
 use std::net::SocketAddr;
 use std::time::Duration;
@@ -9,7 +10,7 @@ use csbp::config::TeamColour;
 use csbp::net::gamecontroller::codes::penalty;
 use csbp::net::gamecontroller::{
     parse_any, GameControlData, GameControllerReceiver, GcOutcome, ParseError, ReceiverSettings, ReturnKind,
-    ReturnMessage, SecondaryState, SplGameControlData, State,
+    ReturnMessage, SecondaryState, SplGameControlData, SplReturnMessage, State,
 };
 use csbp::world::percepts::GoalColour;
 use csbp::world::GamePhase;
@@ -47,6 +48,40 @@ fn the_return_message_matches_the_protocol_vector() {
     assert_eq!(message.encode(), [0x52, 0x47, 0x72, 0x74, 0x02, 0x05, 0x02, 0x02]);
     assert_eq!(ReturnMessage::parse(&message.encode()), Some(message));
     assert_eq!(ReturnMessage::parse(b"RGrt\x01\x05\x02\x02"), None, "version 1 is not ours");
+}
+
+#[test]
+fn the_spl_return_message_is_32_bytes_at_the_header_files_offsets() {
+    // player 2 of team 5, standing, at (1000 mm, -500 mm) facing 0.5 rad, the ball seen 1.5 s
+    // ago 250 mm straight ahead: "RGrt", version 4, playerNum, teamNum, fallen, then six
+    // little-endian f32.
+    let message = SplReturnMessage {
+        player: 2,
+        team: 5,
+        fallen: false,
+        pose: [1000.0, -500.0, 0.5],
+        ball_age_s: 1.5,
+        ball: [250.0, 0.0],
+    };
+    let expected: [u8; 32] = [
+        0x52, 0x47, 0x72, 0x74, 0x04, 0x02, 0x05, 0x00, 0x00, 0x00, 0x7a, 0x44, 0x00, 0x00, 0xfa, 0xc3, 0x00, 0x00,
+        0x00, 0x3f, 0x00, 0x00, 0xc0, 0x3f, 0x00, 0x00, 0x7a, 0x43, 0x00, 0x00, 0x00, 0x00,
+    ];
+    assert_eq!(message.encode(), expected);
+    assert_eq!(SplReturnMessage::parse(&expected), Some(message));
+    // Fallen, never saw the ball (age -1 = 0xbf800000).
+    let lying = SplReturnMessage { fallen: true, ball_age_s: -1.0, pose: [0.0; 3], ball: [0.0; 2], ..message };
+    let bytes = lying.encode();
+    assert_eq!((bytes[7], bytes[20..24].to_vec()), (1, vec![0x00, 0x00, 0x80, 0xbf]));
+    // Not a version 4 return: the HL version 2, a wrong version byte, a short one.
+    assert_eq!(
+        SplReturnMessage::parse(&ReturnMessage { team: 5, player: 2, message: ReturnKind::Alive }.encode()),
+        None
+    );
+    let mut wrong = expected;
+    wrong[4] = 3;
+    assert_eq!(SplReturnMessage::parse(&wrong), None);
+    assert_eq!(SplReturnMessage::parse(&expected[..31]), None);
 }
 
 /// A full packet written byte by byte at the offsets of the header file.
@@ -291,4 +326,52 @@ fn packet_numbers_wrap() {
     assert!(apply(&mut r, &playing(0), controller(1), 1000).is_some());
     assert!(apply(&mut r, &playing(1), controller(1), 1500).is_some());
     assert!(apply(&mut r, &playing(255), controller(1), 2000).is_none());
+}
+
+mod random_input {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn spl_packet() -> Vec<u8> {
+        let mut bytes = vec![0u8; 118];
+        bytes[..4].copy_from_slice(b"RGme");
+        bytes[4] = 18;
+        bytes[10] = 3;
+        bytes[18] = US;
+        bytes[68] = THEM;
+        bytes
+    }
+
+    proptest! {
+        #[test]
+        fn no_bytes_panic_the_receiver_or_the_return_parsers(bytes in prop::collection::vec(any::<u8>(), 0..800)) {
+            let mut r = receiver(2);
+            let _ = r.receive(&bytes, controller(1), at(0));
+            let _ = parse_any(&bytes);
+            let _ = ReturnMessage::parse(&bytes);
+            let _ = SplReturnMessage::parse(&bytes);
+        }
+
+        #[test]
+        fn no_corruption_of_a_valid_packet_of_either_league_panics_the_receiver(
+            changes in prop::collection::vec((0usize..688, any::<u8>()), 1..12), spl in any::<bool>()
+        ) {
+            let mut bytes = if spl { spl_packet() } else { playing(1).encode() };
+            let len = bytes.len();
+            for (index, value) in changes {
+                bytes[index % len] = value;
+            }
+            let mut r = receiver(2);
+            for ms in [0, 500, 1000] {
+                // Only a packet that parses, of a game our team plays in, is ever applied.
+                if let GcOutcome::Applied { state, .. } = r.receive(&bytes, controller(1), at(ms)) {
+                    let view = parse_any(&bytes).expect("an applied packet parses");
+                    let ours = view.teams.iter().find(|t| t.number == US);
+                    prop_assert!(ours.is_some());
+                    prop_assert_eq!(state.penalised, ours.is_some_and(|t| t.penalties.get(1).is_some_and(|&p| p != 0)));
+                }
+                bytes[6] = bytes[6].wrapping_add(1);
+            }
+        }
+    }
 }

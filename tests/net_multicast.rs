@@ -106,6 +106,74 @@ fn the_gamecontroller_link_hears_the_referee_and_answers_alive_on_the_return_por
     });
 }
 
+#[test]
+fn an_spl_controller_gets_the_spl_return_message_version_4() {
+    use csbp::clock::Clock;
+    use csbp::config::{Generation, RobotIdentity, TeamColour};
+    use csbp::net::gamecontroller::{
+        bind_socket, GameControllerLink, GameControllerReceiver, ReceiverSettings, SplReturnMessage,
+    };
+    use csbp::net::team::WorldChanged;
+    use csbp::world::percepts::GoalColour;
+    use csbp::world::{GamePhase, World};
+    use std::rc::Rc;
+
+    actix_rt::System::new().block_on(async {
+        let data_port = 31_000 + (std::process::id() % 5_000) as u16;
+        let return_port = data_port + 5_000;
+        let group = Ipv4Addr::new(239, 255, 38, 80);
+        let me = RobotIdentity { number: 2, team_number: 5, generation: Generation::Gen2009, goal_keeper: false };
+        let world = World::new(me);
+        let view = world.view.clone();
+        let notify: Rc<dyn WorldChanged> = Rc::new(|_| {});
+        let receiver = GameControllerReceiver::new(ReceiverSettings {
+            team: 5,
+            robot: 2,
+            fallback_colour: TeamColour::Blue,
+            blue_first_half: GoalColour::Yellow,
+            source_timeout: Duration::from_secs(2),
+            confirm_packets: 2,
+            resync_after_packets: 4,
+        });
+        let socket = bind_socket(data_port, Some((group, Ipv4Addr::LOCALHOST))).expect("binds");
+        let _link = GameControllerLink::new(receiver, world.game_state, notify, Clock::start(), 5, 2)
+            .with_world(view.clone())
+            .start_udp(socket, return_port, Duration::from_millis(100))
+            .expect("starts");
+
+        let referee = tokio::net::UdpSocket::bind((Ipv4Addr::LOCALHOST, return_port)).await.expect("referee");
+        referee.set_multicast_ttl_v4(0).expect("ttl");
+        // An SPL data version 18 packet (118 bytes): PLAYING, team 5 against team 9.
+        let mut data = vec![0u8; 118];
+        data[..4].copy_from_slice(b"RGme");
+        data[4] = 18;
+        data[10] = 3;
+        data[12] = 1;
+        data[13] = 5;
+        data[18] = 5;
+        data[68] = 9;
+        let mut buffer = [0u8; 64];
+        let mut answer = None;
+        for number in 1..=30u8 {
+            data[6] = number;
+            referee.send_to(&data, (group, data_port)).await.expect("sends");
+            if let Ok(Ok((n, _))) =
+                tokio::time::timeout(Duration::from_millis(200), referee.recv_from(&mut buffer)).await
+            {
+                answer = Some(buffer[..n].to_vec());
+                break;
+            }
+        }
+        let answer = answer.expect("a return message");
+        assert_eq!(answer.len(), 32, "the SPL return, not the HL one: {answer:?}");
+        // Not localised, never saw the ball, standing.
+        let expected =
+            SplReturnMessage { player: 2, team: 5, fallen: false, pose: [0.0; 3], ball_age_s: -1.0, ball: [0.0; 2] };
+        assert_eq!(SplReturnMessage::parse(&answer), Some(expected));
+        assert_eq!(view.read().game.phase, GamePhase::Playing);
+    });
+}
+
 /// One robot's whole network side over real loopback multicast, for `run_for`; returns the
 /// robot numbers it heard and its counters.
 fn robot_on_multicast(number: u8, port: u16, run_for: Duration) -> (Vec<u8>, csbp::net::auth::PacketCounters) {

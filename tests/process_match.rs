@@ -1,21 +1,33 @@
-//! One process per robot: `csbp world` plus three `csbp robot` processes of one team on loopback
-//! multicast for about 35 s of real time. Every robot must hear its teammates, the team must
-//! have exactly one striker for most of PLAYING, and every process must exit 0 on SIGTERM.
+//! One process per robot: `csbp world` plus six `csbp robot` processes, two teams (the 6 + 1
+//! processes of a match), on loopback multicast for about 35 s of real time. Every robot must
+//! hear its teammates (and drop the other team's packets on the shared group), each team must
+//! have exactly one striker for most of PLAYING as each of its robots sees it, every robot must
+//! send the GameController its ALIVE return message, and every process must exit 0 on SIGTERM (the away team's robots: on SIGINT).
+//!
+//! Two teams, not one: a team alone on the field has an absent opponent that gets every
+//! kick-off after a goal, and for the kick-off rule's 10 s (and longer) nobody may go to the
+//! ball — in that wait every robot that raced for the ball stays striker. That made the one-team
+//! variant show two strikers most of the time, with the three robots' views in agreement.
 //!
 //! Slow by nature (real time); a single test.
 
+use std::collections::BTreeMap;
 use std::io::{BufRead, BufReader};
 use std::net::UdpSocket;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 const CSBP: &str = env!("CARGO_BIN_EXE_csbp");
 const PLAY_FOR: Duration = Duration::from_secs(35);
 
 /// A free UDP port on 127.0.0.1 (bound once, then released).
-fn free_port() -> u16 {
-    UdpSocket::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port()
+/// N distinct free UDP ports: all are held at once while picking, so none is handed out twice.
+fn free_ports<const N: usize>() -> [u16; N] {
+    let sockets: Vec<UdpSocket> = (0..N).map(|_| UdpSocket::bind("127.0.0.1:0").unwrap()).collect();
+    std::array::from_fn(|i| sockets[i].local_addr().unwrap().port())
 }
 
 /// Kills the processes still running when the test fails half-way.
@@ -30,17 +42,33 @@ impl Drop for Processes {
     }
 }
 
-fn terminate_and_wait(name: &str, child: &mut Child) -> std::process::ExitStatus {
-    // SAFETY: kill sends SIGTERM to our own child process.
-    unsafe { libc::kill(child.id() as libc::pid_t, libc::SIGTERM) };
+fn terminate_and_wait(name: &str, child: &mut Child, signal: libc::c_int) -> std::process::ExitStatus {
+    // SAFETY: kill sends a signal to our own child process.
+    unsafe { libc::kill(child.id() as libc::pid_t, signal) };
     let deadline = Instant::now() + Duration::from_secs(20);
     loop {
         if let Some(status) = child.try_wait().unwrap() {
             return status;
         }
-        assert!(Instant::now() < deadline, "{name} did not exit within 20 s of SIGTERM");
+        assert!(Instant::now() < deadline, "{name} did not exit within 20 s of signal {signal}");
         std::thread::sleep(Duration::from_millis(50));
     }
+}
+
+/// Counts the GameController return messages (HL version 2, 8 bytes) arriving on `socket`
+/// until `stop`, by (team, player, message).
+fn count_returns(socket: UdpSocket, stop: Arc<AtomicBool>) -> BTreeMap<(u8, u8, u8), u64> {
+    socket.set_read_timeout(Some(Duration::from_millis(200))).unwrap();
+    let mut counts = BTreeMap::new();
+    let mut buffer = [0u8; 64];
+    while !stop.load(Ordering::Relaxed) {
+        if let Ok((8, _)) = socket.recv_from(&mut buffer) {
+            if buffer[..5] == *b"RGrt\x02" {
+                *counts.entry((buffer[5], buffer[6], buffer[7])).or_insert(0) += 1;
+            }
+        }
+    }
+    counts
 }
 
 fn read_json(path: &Path) -> serde_json::Value {
@@ -58,10 +86,21 @@ fn a_team_of_robot_processes_plays_in_the_world_over_loopback() {
     // this short).
     let referee = "[referee]\ninitial_s = 0.5\nready_s = 3.0\nset_s = 0.5\nrobot_out_penalty_s = 2.0\n";
     std::fs::write(&sim, referee).unwrap();
-    let (link_port, team_port, gc_port, return_port) = (free_port(), free_port(), free_port(), free_port());
+    let [link_port, team_port, gc_port] = free_ports::<3>();
+    // The GameController's return channel: the robots answer the address the packets came
+    // from (the world, on 127.0.0.1) on this port.
+    let returns = UdpSocket::bind("127.0.0.1:0").unwrap();
+    let return_port = returns.local_addr().unwrap().port();
+    let stop_returns = Arc::new(AtomicBool::new(false));
+    let return_counter = {
+        let stop = stop_returns.clone();
+        std::thread::spawn(move || count_returns(returns, stop))
+    };
+    let teams = [("wing_supporter", 12u8), ("two_wings", 11u8)];
 
     let mut world = Command::new(CSBP)
-        .args(["world", "--home", "configs/wing_supporter/team.toml", "--config"])
+        .args(["world", "--home", "configs/wing_supporter/team.toml", "--away", "configs/two_wings/team.toml"])
+        .arg("--config")
         .arg(&sim)
         .args(["--port", &link_port.to_string(), "--gc-port", &gc_port.to_string(), "--report"])
         .arg(dir.join("world.json"))
@@ -76,16 +115,18 @@ fn a_team_of_robot_processes_plays_in_the_world_over_loopback() {
     // Keep reading the world's stdout so it never blocks on a full pipe.
     let summary = std::thread::spawn(move || lines.map_while(Result::ok).collect::<Vec<_>>());
 
-    for number in 1..=3 {
-        let child = Command::new(CSBP)
-            .args(["robot", "--config", &format!("configs/wing_supporter/robot{number}.toml")])
-            .args(["--world", &format!("127.0.0.1:{link_port}"), "--group-interface", "127.0.0.1"])
-            .args(["--team-port", &team_port.to_string(), "--gc-port", &gc_port.to_string()])
-            .args(["--gc-return-port", &return_port.to_string(), "--report"])
-            .arg(dir.join(format!("robot{number}.json")))
-            .spawn()
-            .unwrap();
-        processes.0.push((format!("robot {number}"), child));
+    for (team, _) in teams {
+        for number in 1..=3 {
+            let child = Command::new(CSBP)
+                .args(["robot", "--config", &format!("configs/{team}/robot{number}.toml")])
+                .args(["--world", &format!("127.0.0.1:{link_port}"), "--group-interface", "127.0.0.1"])
+                .args(["--team-port", &team_port.to_string(), "--gc-port", &gc_port.to_string()])
+                .args(["--gc-return-port", &return_port.to_string(), "--report"])
+                .arg(dir.join(format!("{team}-robot{number}.json")))
+                .spawn()
+                .unwrap();
+            processes.0.push((format!("{team} robot {number}"), child));
+        }
     }
 
     let started = Instant::now();
@@ -98,11 +139,15 @@ fn a_team_of_robot_processes_plays_in_the_world_over_loopback() {
     // Robots first (their walks stop over the link), then the world.
     let mut children = std::mem::take(&mut processes.0);
     for (name, child) in children.iter_mut().rev() {
-        let status = terminate_and_wait(name, child);
-        assert!(status.success(), "{name} exited with {status} after SIGTERM");
+        let signal = if name.starts_with("two_wings") { libc::SIGINT } else { libc::SIGTERM };
+        let status = terminate_and_wait(name, child, signal);
+        assert!(status.success(), "{name} exited with {status} after signal {signal}");
     }
     drop(processes);
     let world_lines = summary.join().unwrap();
+    stop_returns.store(true, Ordering::Relaxed);
+    let returns = return_counter.join().unwrap();
+    eprintln!("return messages (team, player, kind) → count: {returns:?}");
 
     let world = read_json(&dir.join("world.json"));
     eprintln!("world: {world}");
@@ -112,21 +157,35 @@ fn a_team_of_robot_processes_plays_in_the_world_over_loopback() {
         assert_eq!(robot["connected"], true, "every robot connected: {world}");
         assert!(robot["bus_requests"].as_u64().unwrap() > 10_000, "every body was driven over the link: {world}");
     }
-    for number in 1..=3u64 {
-        let report = read_json(&dir.join(format!("robot{number}.json")));
-        eprintln!("robot {number}: {report}");
-        let heard: Vec<u64> = report["teammates_heard"].as_array().unwrap().iter().filter_map(|v| v.as_u64()).collect();
-        let others: Vec<u64> = (1..=3).filter(|&n| n != number).collect();
-        assert_eq!(heard, others, "robot {number} heard its teammates: {report}");
-        let playing = report["playing_seconds"].as_f64().unwrap();
-        assert!(playing > 20.0, "robot {number} played most of the time: {report}");
-        // Roles were assigned: some robot was striker nearly all the time. (Exactly one striker
-        // for most of PLAYING holds in process but not yet across processes: see issue 6.)
-        let no_striker = report["striker_count_seconds"]["0"].as_f64().unwrap_or(0.0);
-        let one_striker = report["striker_count_seconds"]["1"].as_f64().unwrap_or(0.0);
-        eprintln!("robot {number}: exactly one striker {one_striker:.1} s of {playing:.1} s");
-        assert!(no_striker < 0.1 * playing, "robot {number}: a striker for most of PLAYING: {report}");
-        assert!(report["body_cycles"].as_u64().unwrap() > 2000, "the real-time thread ran: {report}");
+    for (team, team_number) in teams {
+        for number in 1..=3u64 {
+            let name = format!("{team} robot {number}");
+            let report = read_json(&dir.join(format!("{team}-robot{number}.json")));
+            eprintln!("{name}: {report}");
+            let heard: Vec<u64> =
+                report["teammates_heard"].as_array().unwrap().iter().filter_map(|v| v.as_u64()).collect();
+            let others: Vec<u64> = (1..=3).filter(|&n| n != number).collect();
+            assert_eq!(heard, others, "{name} heard its teammates: {report}");
+            let packets = &report["team_packets"];
+            let accepted = packets["accepted"].as_u64().unwrap();
+            // Two teammates at 5 Hz for well over 25 s; the other team's packets on the same
+            // group are dropped and counted, none is taken for forged.
+            assert!(accepted > 200, "{name} heard its teammates' packets: {packets}");
+            assert!(packets["other_team"].as_u64().unwrap() > 200, "{name} dropped the other team's: {packets}");
+            assert_eq!(packets["forged"].as_u64(), Some(0), "{name}: {packets}");
+            let playing = report["playing_seconds"].as_f64().unwrap();
+            assert!(playing > 20.0, "{name} played most of the time: {report}");
+            // Exactly one striker on the team (its own role and its teammates' announced
+            // ones, as this robot sees them) for most of PLAYING.
+            let one_striker = report["striker_count_seconds"]["1"].as_f64().unwrap_or(0.0);
+            eprintln!("{name}: exactly one striker {one_striker:.1} s of {playing:.1} s, {accepted} packets heard");
+            assert!(one_striker > 0.5 * playing, "{name}: exactly one striker for most of PLAYING: {report}");
+            assert!(report["body_cycles"].as_u64().unwrap() > 2000, "the real-time thread ran: {report}");
+            // ALIVE (message 2) at 1 Hz to the controller, counted by the robot and heard here.
+            let alive = returns.get(&(team_number, number as u8, 2)).copied().unwrap_or(0);
+            let sent = report["game_controller"]["returns_sent"].as_u64().unwrap();
+            assert!(alive >= 20 && sent >= alive, "{name}: ALIVE heard {alive}, sent {sent}: {report}");
+        }
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }

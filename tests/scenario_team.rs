@@ -141,3 +141,58 @@ fn two_wings_never_announce_the_same_side() {
     assert!(sides_seen > 0, "two wings were on their sides at some time");
     assert!(longest <= 400, "a side conflict lasted {longest} ms");
 }
+
+#[test]
+fn a_returning_robot_gets_the_free_wing_side() {
+    // Seed 5: robot 1 strikes, robots 2 and 3 are wings; robot 1 falls at 35 s, robot 3 takes
+    // over and robot 1, up again at 44 s, becomes the wing on the right. Robot 2 (the left wing)
+    // is powered off at 45 s and on again at 50 s: it lies down, stands up and must join as
+    // the wing on the side robot 1 does not hold.
+    let (killed_at, revived_at) = (45_000u64, 50_000u64);
+    let outcome = play_scripted(
+        team("two_wings", &[1, 2, 3]),
+        team("naive", &[1, 2, 3]),
+        quick_sim(120.0),
+        5,
+        &["kill:home:2@45", "revive:home:2@50"],
+        Some(75.0),
+    );
+    let events = events(&outcome);
+    let end = (outcome.result.sim_seconds * 1000.0) as u64;
+    let up = match_events(events, TWO_WINGS, 2)
+        .into_iter()
+        .find(|(t, e)| *t > revived_at && *e == MatchEvent::StoodUp)
+        .map(|(t, _)| t)
+        .expect("the revived robot stands up");
+    let stretch = playing_stretches(events, end).into_iter().find(|&(a, b)| a <= killed_at && up + 15_000 < b);
+    assert!(stretch.is_some(), "the game stays in play from the power-off until 15 s after the stand-up");
+    // It joins as a wing: its first role after standing up is Wing, never Striker.
+    let roles_after: Vec<_> = timeline(events, TWO_WINGS, 2, Level::Role)
+        .into_iter()
+        .filter(|(t, id)| *t >= up && *t <= up + 15_000 && id.is_some())
+        .collect();
+    assert_eq!(roles_after.first().map(|(_, id)| *id), Some(Some(ScenarioId::Role(RoleId::Wing))), "{roles_after:?}");
+    assert!(roles_after.iter().all(|(_, id)| *id == Some(ScenarioId::Role(RoleId::Wing))), "{roles_after:?}");
+    // The side robot 2 takes and the one the other wing holds, every 100 ms for 15 s.
+    let side = |robot, t| match behavior_at(events, TWO_WINGS, robot, t) {
+        Some(b @ (BehaviorId::SupportLeft | BehaviorId::SupportRight)) => Some(b),
+        _ => None,
+    };
+    let other_wing = |t| (1..=3u8).find(|&r| r != 2 && role_at(events, TWO_WINGS, r, t) == Some(RoleId::Wing));
+    let mut sides_at = Vec::new();
+    let mut conflict_ms = 0u64;
+    for t in (up..up + 15_000).step_by(100) {
+        let Some(other) = other_wing(t) else { continue };
+        let (mine, theirs) = (side(2, t), side(other, t));
+        if let (Some(mine), Some(theirs)) = (mine, theirs) {
+            sides_at.push((t, mine, theirs));
+            conflict_ms = if mine == theirs { conflict_ms + 100 } else { 0 };
+            assert!(conflict_ms <= 400, "LEFT/LEFT or RIGHT/RIGHT for {conflict_ms} ms at {t} ms: {mine:?}");
+        }
+    }
+    let (first, mine, theirs) = *sides_at.first().expect("robot 2 takes a side beside the other wing within 15 s");
+    assert!(first <= up + 5_000, "it took a side only {} ms after standing up", first - up);
+    assert_ne!(mine, theirs, "robot 2 took the side the other wing holds");
+    let (_, mine_last, theirs_last) = *sides_at.last().expect("sides");
+    assert_ne!(mine_last, theirs_last, "the wings end on opposite sides");
+}

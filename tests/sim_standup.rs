@@ -83,3 +83,27 @@ fn a_supine_robot_raises_its_arms_and_the_wrong_motion_leaves_it_down() {
     world.run_for(10.0);
     assert!(world.robots[0].body.standing());
 }
+
+/// StandUp (R-BEH-3) repeats the arm test after a failed stand-up without playing the idle
+/// position again (`src/actors/behavior/stand_up.rs`): every shipped stand-up motion must end in
+/// the idle posture, so the servos already hold it when the attempt has failed.
+#[test]
+fn every_stand_up_motion_ends_in_the_idle_position() {
+    use csbp::hw::motion::file::MotionFile;
+    use csbp::hw::motion::library::MotionLibrary;
+    use std::collections::BTreeMap;
+    let directory = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/motions");
+    let last_keyframe = |profile: u16, motion: StaticMotion| -> BTreeMap<String, String> {
+        let path = MotionLibrary::path_of(&directory, profile, motion);
+        let file = MotionFile::load(&path).unwrap_or_else(|e| panic!("{e}"));
+        let last = file.steps.last().unwrap_or_else(|| panic!("{}: no steps", path.display()));
+        last.positions_deg.iter().map(|(servo, angle)| (servo.clone(), angle.to_string())).collect()
+    };
+    for profile in [2008, 2009] {
+        let idle = last_keyframe(profile, StaticMotion::Idle);
+        assert!(!idle.is_empty());
+        for motion in [StaticMotion::StandUpFromProne, StaticMotion::StandUpFromSupine] {
+            assert_eq!(last_keyframe(profile, motion), idle, "{profile}: {motion:?} does not end in the idle position");
+        }
+    }
+}

@@ -43,14 +43,15 @@ async fn kick_off(team: &Team) {
 #[test]
 fn all_start_as_strikers_and_the_first_at_the_ball_keeps_it() {
     run_paused(|| async {
-        let team = race(1, 6.0);
+        // Robot 2 gets behind the ball 1.5 s into its approach: before the collapse time.
+        let team = race(1, 1.5);
         start(&team, StrategyChoice::StrikerTwoWings);
         team.run(1.0).await;
         assert_eq!(team.roles(), [Some(RoleId::Inactive); 3]);
         team.phase(GamePhase::Playing);
-        team.run(3.0).await;
+        team.run(1.0).await;
         assert_eq!(team.roles(), [Some(Striker); 3]);
-        team.run(5.0).await;
+        team.run(4.0).await;
         assert_eq!(team.roles(), [Some(Wing), Some(Striker), Some(Wing)]);
         // R-STR-1: re-evaluated every period and packet, but nobody is switched again.
         team.run(30.0).await;
@@ -63,10 +64,28 @@ fn all_start_as_strikers_and_the_first_at_the_ball_keeps_it() {
 }
 
 #[test]
+fn a_race_nobody_wins_collapses_to_the_higher_number_after_the_collapse_time() {
+    run_paused(|| async {
+        // Everybody goes to the ball (GoToBall) and nobody gets behind it.
+        let team = race(3, 0.0);
+        let collapse = csbp::actors::params::PlanningParams::default().strategy.striker_collapse_s;
+        start(&team, StrategyChoice::StrikerTwoWings);
+        kick_off(&team).await;
+        team.run(collapse - 0.5).await;
+        assert_eq!(team.roles(), [Some(Striker); 3], "still racing");
+        team.run(2.0).await;
+        assert_eq!(team.roles(), [Some(Wing), Some(Wing), Some(Striker)]);
+        team.run(10.0).await;
+        assert_eq!(team.role_starts(3), [RoleId::Inactive, Striker]);
+    });
+}
+
+#[test]
 fn a_tie_at_the_ball_goes_to_the_higher_robot_number() {
     run_paused(|| async {
-        let team = race(0, 3.0);
-        team.libraries[2].then("ApproachBall", &[(3.0, Step::Show(BehaviorId::GoBehindBall))]);
+        // Robots 1 and 3 get behind the ball at the same instant, before the collapse time.
+        let team = race(0, 1.0);
+        team.libraries[2].then("ApproachBall", &[(1.0, Step::Show(BehaviorId::GoBehindBall))]);
         start(&team, StrategyChoice::StrikerTwoWings);
         kick_off(&team).await;
         team.run(10.0).await;
@@ -105,7 +124,7 @@ fn a_fallen_striker_is_replaced_within_two_seconds_and_keeps_its_role_while_stan
 }
 
 #[test]
-fn nobody_near_the_ball_for_the_race_timeout_makes_the_wings_race_again() {
+fn nobody_near_the_ball_for_the_race_timeout_makes_one_wing_race_again() {
     run_paused(|| async {
         let team = race(3, 0.0); // no robot scripted to arrive: robot 2 below
                                  // Robot 2 pushes the ball away (its approach drops back to "go to ball") after 6 s.
@@ -120,8 +139,17 @@ fn nobody_near_the_ball_for_the_race_timeout_makes_the_wings_race_again() {
         assert_eq!(team.roles(), [Some(Wing), Some(Striker), Some(Wing)]);
         team.run(timeout - 2.0).await;
         assert_eq!(team.roles(), [Some(Wing), Some(Striker), Some(Wing)], "not yet");
-        team.run(4.0).await;
-        assert_eq!(team.roles(), [Some(Striker); 3], "race again");
+        let strikers = |t: &Team| t.roles().iter().filter(|r| **r == Some(Striker)).count();
+        team.run_until(4.0, |t| strikers(t) == 2).await.expect("race again");
+        // One wing races the striker, not both.
+        assert_eq!(team.role(1), Some(Striker));
+        let racers = [0, 2].iter().filter(|&&i| team.role(i) == Some(Striker)).count();
+        assert_eq!(racers, 1, "{:?}", team.roles());
+        // Nobody reaches the ball: after the collapse time one striker is left, and the race
+        // is not run again at once.
+        team.run_until(4.0, |t| strikers(t) == 1).await.expect("the race collapses");
+        team.run(timeout - 4.0).await;
+        assert_eq!(strikers(&team), 1, "{:?}", team.roles());
     });
 }
 

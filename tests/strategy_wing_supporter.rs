@@ -42,7 +42,7 @@ fn roles_go_out_once_each_in_order_of_arrival() {
 }
 
 #[test]
-fn when_the_striker_falls_all_others_become_strikers() {
+fn when_the_striker_falls_the_best_placed_takes_over_and_one_striker_remains() {
     run_paused(|| async {
         let team = Team::of(3);
         for library in &team.libraries {
@@ -57,11 +57,20 @@ fn when_the_striker_falls_all_others_become_strikers() {
         assert_eq!(team.roles(), [Some(Supporter), Some(Striker), Some(Wing)]);
         team.robots[1].body_event(BodyEvent::Fallen(LyingPose::Side));
         let took_over = team
-            .run_until(5.0, |t| t.role(0) == Some(Striker) && t.role(2) == Some(Striker))
+            .run_until(5.0, |t| t.role(0) == Some(Striker) || t.role(2) == Some(Striker))
             .await
-            .expect("both take over");
+            .expect("one takes over");
         assert!(took_over <= 2.0, "after {took_over} s");
+        // R-STR-4: the fallen striker keeps its role; only one of the others took over.
+        team.run(3.0).await;
         assert_eq!(team.role(1), Some(Striker));
+        let stand_ins = [0, 2].iter().filter(|&&i| team.role(i) == Some(Striker)).count();
+        assert_eq!(stand_ins, 1, "{:?}", team.roles());
+        // Up again (its StandUp took 6 s), the team ends with one striker and both lesser roles.
+        team.run(8.0).await;
+        let mut roles = team.roles();
+        roles.sort();
+        assert_eq!(roles, [Some(Striker), Some(Wing), Some(Supporter)], "{:?}", team.roles());
     });
 }
 

@@ -132,6 +132,38 @@ fn the_page_streams_frames_and_switches_strategy() -> anyhow::Result<()> {
     let moved = before.iter().zip(&after).map(|(a, b)| (a.0 - b.0).hypot(a.1 - b.1)).fold(0.0, f64::max);
     assert!(moved > 0.05, "no robot moved more than 5 cm between the screenshots ({moved} m)");
 
+    // Frames carry each robot's ball belief (drawn when the toggle is on), the head pan the
+    // field of view follows, and the team packets delivered since the previous frame.
+    browser.click("#show-beliefs")?;
+    assert_eq!(browser.eval("return document.getElementById('show-beliefs').checked;")?, true);
+    wait_until(Duration::from_secs(10), || {
+        Ok(browser.eval(
+            "const v = window.csbpViewer, f = v.frame; return f.robots.some(r => r.belief) && \
+             f.robots.some(r => Math.abs(r.pan) > 0.01) && v.packets.some(p => p.receivers > 0);",
+        )? == true)
+    })
+    .context("no ball beliefs, head pan or delivered packets in the frames")?;
+    std::fs::write(artifacts.join("viewer_browser_beliefs.png"), browser.screenshot()?)?;
+
+    // Dragging from a robot pushes it that way: the simulation takes the push with the
+    // direction of the drag (its fault comes back to the page as an alarm line).
+    let pushed = browser.eval(&format!(
+        "const v = window.csbpViewer, r = v.frame.robots.find(r => r.team === {HOME} && r.id === 2);
+         const from = v.clientOf(r.x, r.y), to = v.clientOf(r.x, r.y + 0.5);
+         const canvas = document.getElementById('field');
+         canvas.dispatchEvent(new MouseEvent('mousedown', {{clientX: from.x, clientY: from.y, bubbles: true}}));
+         canvas.dispatchEvent(new MouseEvent('mousemove', {{clientX: to.x, clientY: to.y, bubbles: true}}));
+         window.dispatchEvent(new MouseEvent('mouseup', {{clientX: to.x, clientY: to.y, bubbles: true}}));
+         return v.pushesSent;"
+    ))?;
+    assert_eq!(pushed, 1, "the drag sent one push");
+    wait_until(Duration::from_secs(5), || {
+        Ok(browser
+            .eval("return window.csbpViewer.alarms.some(a => /push 11:2 towards (8[7-9]|9[0-3])°/.test(a.text));")?
+            == true)
+    })
+    .context("the simulation did not take the push towards 90° (+y)")?;
+
     // Pressing the strategy-switch control changes the strategy the simulation reports.
     let was = team_strategy(&reported_frame(served.port)?, HOME);
     assert_eq!(was, serde_json::json!({"StrikerTwoWings": {"goalkeeper": false}}));

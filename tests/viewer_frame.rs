@@ -6,7 +6,7 @@ use csbp::replay::snapshot;
 use csbp::sim::field::{AbsolutePose, AbsolutePosition};
 use csbp::viewer::demo::DemoMatch;
 use csbp::viewer::encoding::{FrameDecoder, FrameEncoder};
-use csbp::viewer::frame::{Alarm, CameraView, Captain, Frame, PacketLine, RobotFrame, RobotState, TeamFrame};
+use csbp::viewer::frame::{Alarm, CameraView, Captain, Frame, PacketLine, RobotFrame, RobotState, TeamFrame, ViewOf};
 use csbp::viewer::SimSpeed;
 use csbp::world::percepts::GoalColour;
 use csbp::world::GamePhase;
@@ -32,7 +32,9 @@ fn six_robot_frame() -> Frame {
             robots.push(robot);
         }
     }
-    robots[4].state = RobotState { fallen: true, benched: true, penalised: false, stopped: true, dead: true };
+    robots[4].state =
+        RobotState { fallen: true, benched: true, penalised: false, stopped: true, dead: true, lost: false };
+    robots[5].state.lost = true;
     robots[4].ids.role = Some(RoleId::Benched);
     Frame {
         time_ms: 123_456,
@@ -52,8 +54,9 @@ fn six_robot_frame() -> Frame {
         ],
         robots,
         ball: Some(AbsolutePosition::new(1.234, -0.5)),
-        packets: vec![PacketLine { team: 5, from: 1, to: None }, PacketLine { team: 9, from: 3, to: Some(2) }],
+        packets: vec![PacketLine::to_all(5, 1), PacketLine::delivered(9, 3, &[1, 2])],
         alarms: vec![Alarm { team: 9, robot: 2, text: "cannot stand up: benched".into() }],
+        view: None,
     }
 }
 
@@ -80,8 +83,8 @@ fn a_frame_round_trips_through_the_wire_format() {
         assert!((got.heading - sent.pose.heading).abs() <= 0.0001, "{} vs {}", got.heading, sent.pose.heading);
         assert!(
             (got.camera.pan + 0.4).abs() < 1e-4
-                && (got.camera.fov - 1.2).abs() < 1e-4
-                && (got.camera.range - 3.5).abs() < 1e-3
+                && (got.camera.fov - 1.2).abs() <= 0.5f64.to_radians()
+                && (got.camera.range - 3.5).abs() < 1e-9
         );
         assert_eq!(got.ball_belief.is_some(), sent.ball_belief.is_some());
     }
@@ -94,7 +97,25 @@ fn a_frame_round_trips_through_the_wire_format() {
     assert_eq!(wire.robots[4].role.as_deref(), Some("Benched"));
     assert_eq!(wire.robots[0].ball_belief, Some((0.512, -0.25)));
     assert_eq!(wire.packets, frame.packets);
+    assert_eq!(wire.packets[1].receiver_list(), vec![1, 2], "delivered to robots 1 and 2");
+    assert!(wire.robots[5].state.lost && !wire.robots[4].state.lost);
+    assert_eq!(wire.view, None);
     assert_eq!(wire.alarms, frame.alarms);
+}
+
+#[test]
+fn a_robot_view_names_its_robot_and_costs_two_bytes() {
+    let mut frame = six_robot_frame();
+    let truth = FrameEncoder::new().encode(&frame).len();
+    frame.view = Some(ViewOf { team: 9, robot: 3 });
+    frame.robots[2].state.lost = true;
+    let bytes = FrameEncoder::new().encode(&frame);
+    assert_eq!(bytes.len(), truth + 2);
+    let wire = FrameDecoder::new().decode(&bytes).ok().flatten().unwrap_or_else(|| panic!("no frame"));
+    assert_eq!(wire.view, Some(ViewOf { team: 9, robot: 3 }));
+    assert!(wire.robots[2].state.lost);
+    assert_eq!(wire.robots.len(), 6);
+    assert!((wire.robots[1].x - frame.robots[1].pose.position.x).abs() <= 0.0005);
 }
 
 #[test]
@@ -105,7 +126,7 @@ fn frames_are_compact_once_the_names_are_known() {
     let steady = encoder.encode(&frame).len();
     assert!(first > steady + 50, "the first frame carries the names ({first} vs {steady} bytes)");
     // 6 robots at 30 frames/s: well under 10 kB/s, against ~3 kB per frame as JSON.
-    assert!(steady <= 230, "{steady} bytes per frame");
+    assert_eq!(steady, 192, "version 2: 192 bytes for this 6-robot frame (version 1: 202)");
     let json = serde_json::to_vec(&frame).map(|j| j.len()).unwrap_or(0);
     assert!(json > 8 * steady, "JSON {json} bytes vs binary {steady}");
 }

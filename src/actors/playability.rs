@@ -7,7 +7,7 @@
 //! | observation | counter | unplayable when | clears when |
 //! |---|---|---|---|
 //! | FindBall failed | failures in a row | ≥ `find_ball_failures` | FindBall succeeds, or the ball is seen |
-//! | StandUp started (again) | attempts without standing | ≥ `stand_up_attempts` | StandUp succeeded / robot standing |
+//! | a stand-up attempt failed (StandUp's [`Detail::StandUpFailed`]) | failed attempts in a row | ≥ `stand_up_failures` | StandUp succeeded |
 //! | servo error | errors within `servo_window_s` | ≥ `servo_errors` | no servo error for `servo_window_s` |
 //!
 //! The robot is unplayable while any reason holds; the first reason is reported when it starts,
@@ -28,7 +28,7 @@ use crate::config::{Layers, Validation};
 #[serde(deny_unknown_fields)]
 pub struct PlayabilityParams {
     pub find_ball_failures: u8,
-    pub stand_up_attempts: u8,
+    pub stand_up_failures: u8,
     pub servo_errors: u8,
     pub servo_window_s: f64,
 }
@@ -36,7 +36,7 @@ pub struct PlayabilityParams {
 impl PlayabilityParams {
     pub fn validate(&self, v: &mut Validation) {
         v.range("find_ball_failures", self.find_ball_failures, 1, 100);
-        v.range("stand_up_attempts", self.stand_up_attempts, 1, 100);
+        v.range("stand_up_failures", self.stand_up_failures, 1, 100);
         v.range("servo_errors", self.servo_errors, 1, 200);
         v.range("servo_window_s", self.servo_window_s, 0.1, 600.0);
     }
@@ -69,10 +69,9 @@ pub enum Observation {
     FindBallSucceeded,
     /// The ball is in view (any behavior): the camera works.
     BallSeen,
-    /// StandUp started, or started once more.
-    StandUpStarted,
+    /// One stand-up attempt failed; the robot is still down and StandUp carries on.
     StandUpFailed,
-    /// StandUp succeeded (or the robot is standing again).
+    /// StandUp succeeded: the robot stands again.
     StoodUp,
     ServoError,
 }
@@ -81,7 +80,8 @@ pub enum Observation {
 pub struct PlayabilityJudge {
     params: PlayabilityParams,
     find_ball_failures: u8,
-    stand_up_attempts: u8,
+    /// Failed stand-up attempts since the robot last stood.
+    stand_up_failures: u8,
     servo_errors: VecDeque<Timestamp>,
     /// The reasons holding now, in the order they started.
     active: Vec<Unplayability>,
@@ -96,7 +96,7 @@ impl PlayabilityJudge {
         PlayabilityJudge {
             params,
             find_ball_failures: 0,
-            stand_up_attempts: 0,
+            stand_up_failures: 0,
             servo_errors: VecDeque::new(),
             active: Vec::new(),
         }
@@ -121,16 +121,14 @@ impl PlayabilityJudge {
                 self.find_ball_failures = 0;
                 self.clear(Unplayability::BallNeverFound(0));
             }
-            Observation::StandUpStarted | Observation::StandUpFailed => {
-                if observation == Observation::StandUpStarted {
-                    self.stand_up_attempts = self.stand_up_attempts.saturating_add(1);
-                }
-                if self.stand_up_attempts >= self.params.stand_up_attempts {
-                    self.raise(Unplayability::CannotStandUp(self.stand_up_attempts));
+            Observation::StandUpFailed => {
+                self.stand_up_failures = self.stand_up_failures.saturating_add(1);
+                if self.stand_up_failures >= self.params.stand_up_failures {
+                    self.raise(Unplayability::CannotStandUp(self.stand_up_failures));
                 }
             }
             Observation::StoodUp => {
-                self.stand_up_attempts = 0;
+                self.stand_up_failures = 0;
                 self.clear(Unplayability::CannotStandUp(0));
             }
             Observation::ServoError => {

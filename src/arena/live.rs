@@ -4,7 +4,9 @@
 //!
 //! * holds virtual time to the page's speed (real time, ×N, paused, single steps),
 //! * drains the page's operator commands and applies them through the operator's paths,
-//! * sends a frame about 30 times a second of wall time, and
+//! * sends a frame about 30 times a second of wall time — ground truth, each robot's belief of
+//!   the ball (from its world model), the head pan, and the team packets delivered since the
+//!   previous frame (noted by the simulated network) — and
 //! * writes a replay snapshot into the event log every 2 s of match time.
 
 use std::cell::RefCell;
@@ -13,21 +15,23 @@ use std::io::Write;
 use std::rc::Rc;
 use std::time::{Duration, Instant};
 
-use super::play::{play_live, MatchOutcome, MatchSetup, Observer};
+use super::play::{play_watched, MatchOutcome, MatchSetup, Observer};
 use crate::actors::paths::control::OperatorHandle;
 use crate::actors::paths::identification::StrategyId;
 use crate::actors::robot::Robot;
-use crate::actors::strategy::strategy_for;
-use crate::config::{StrategyChoice, TeamColour, TeamConfig};
-use crate::log::{EventKind, EventLog, MatchEvent};
+use crate::actors::strategy::{bring_back_order, strategy_for};
+use crate::config::{StrategyChoice, TeamConfig};
+use crate::log::EventLog;
 use crate::replay::SnapshotWriter;
-use crate::sim::faults::{FaultKind, RobotRef, TeamRef};
 use crate::sim::run::Flow;
 use crate::sim::world::World;
-use crate::viewer::frame::{Alarm, CameraView, Captain, RobotFrame, TeamFrame};
-use crate::viewer::hello::{FieldGeometry, Hello, Mode, TeamInfo};
+use crate::viewer::frame::PacketLine;
+use crate::viewer::hello::{Hello, Mode};
+use crate::viewer::labels::choice_of;
 use crate::viewer::tracker::EventTracker;
+use crate::viewer::world_frame::{self, body_fault, fill, initial_frame};
 use crate::viewer::{serve, Frame, Pacer, SimSpeed, ViewerCommand, ViewerHandle};
+use crate::world::WorldView;
 
 /// Frames per second of wall time sent to the page.
 const FRAMES_PER_SECOND: u64 = 30;
@@ -44,28 +48,25 @@ const MAX_SLEEP: Duration = Duration::from_millis(4);
 pub fn play_with_viewer(setup: &MatchSetup, port: u16) -> anyhow::Result<MatchOutcome> {
     let teams = [&setup.home, &setup.away]
         .iter()
-        .map(|t| TeamInfo { team: t.team().number, name: t.team().name.clone(), colour: css_colour(t).into() })
+        .map(|t| world_frame::team_info(t.team().number, &t.team().name, t.team().colour))
         .collect();
-    let field = FieldGeometry::new(&setup.sim.field, setup.sim.ball.radius, setup.sim.physics.robot_radius);
+    let field = crate::viewer::hello::FieldGeometry::new(
+        &setup.sim.field,
+        setup.sim.ball.radius,
+        setup.sim.physics.robot_radius,
+    );
     let viewer = serve(port, Hello::new(Mode::Live, field, teams))?;
     println!("viewer: {}", viewer.url());
     std::io::stdout().flush()?;
     let strategies: BTreeMap<u8, StrategyId> =
         [&setup.home, &setup.away].iter().map(|t| (t.team().number, configured_strategy(t))).collect();
-    play_live(
+    play_watched(
         setup,
-        Box::new(move |world: &World, robots: &[Robot]| -> anyhow::Result<Observer> {
-            let mut live = Live::new(viewer, world, robots, strategies);
+        Box::new(move |world: &World, robots: &[Robot], views: &[WorldView]| -> anyhow::Result<Observer> {
+            let mut live = Live::new(viewer, world, robots, views, strategies);
             Ok(Box::new(move |world: &mut World| live.observe(world)))
         }),
     )
-}
-
-fn css_colour(team: &TeamConfig) -> &'static str {
-    match team.team().colour {
-        TeamColour::Blue => "#1e88e5",
-        TeamColour::Red => "#e53935",
-    }
 }
 
 /// The strategy id a team's configuration starts with.
@@ -76,17 +77,6 @@ fn configured_strategy(team: &TeamConfig) -> StrategyId {
         StrategyChoice::StrikerWingSupporter => StrategyId::StrikerWingSupporter { goalkeeper },
         StrategyChoice::Naive => StrategyId::Naive,
         StrategyChoice::Static => StrategyId::Static,
-    }
-}
-
-/// The configuration choice behind a strategy id (None: `Stopped`, which is not a strategy).
-fn choice_of(strategy: StrategyId) -> Option<(StrategyChoice, bool)> {
-    match strategy {
-        StrategyId::Stopped => None,
-        StrategyId::StrikerTwoWings { goalkeeper } => Some((StrategyChoice::StrikerTwoWings, goalkeeper)),
-        StrategyId::StrikerWingSupporter { goalkeeper } => Some((StrategyChoice::StrikerWingSupporter, goalkeeper)),
-        StrategyId::Naive => Some((StrategyChoice::Naive, false)),
-        StrategyId::Static => Some((StrategyChoice::Static, false)),
     }
 }
 
@@ -103,6 +93,8 @@ struct Live {
     pacer: Pacer,
     tracker: Rc<RefCell<EventTracker>>,
     controls: Vec<Control>,
+    /// Each robot's world model, in world order (its ball belief is drawn).
+    views: Vec<WorldView>,
     /// The strategy each team runs (StartRobot switches it back on).
     strategies: BTreeMap<u8, StrategyId>,
     /// Team number of the home (index 0) and away (index 1) side.
@@ -117,31 +109,18 @@ struct Live {
 }
 
 impl Live {
-    fn new(viewer: ViewerHandle, world: &World, robots: &[Robot], strategies: BTreeMap<u8, StrategyId>) -> Live {
+    fn new(
+        viewer: ViewerHandle,
+        world: &World,
+        robots: &[Robot],
+        views: &[WorldView],
+        strategies: BTreeMap<u8, StrategyId>,
+    ) -> Live {
         let period = Duration::from_millis(1000 / FRAMES_PER_SECOND);
-        let sides = [0, 1]
-            .map(|side| world.robots.iter().find(|r| r.team == side).map_or(side as u8, |r| r.identity.team_number));
-        let tracker = Rc::new(RefCell::new(EventTracker::new(initial_frame(world, sides))));
-        let tap = tracker.clone();
-        world.log.tap(Box::new(move |event| {
-            let mut tracker = tap.borrow_mut();
-            tracker.apply(event);
-            // What the tracker does not follow: the captain election and the benched robots' alarms.
-            match &event.kind {
-                EventKind::Match(MatchEvent::Captain { term, captain, issuing }) => {
-                    let captain = if *issuing { Some(event.robot) } else { *captain };
-                    if let (Some(robot), Some(team)) = (captain, tracker.frame.team_mut(event.team)) {
-                        if team.captain.map_or(true, |c| c.term <= *term) {
-                            team.captain = Some(Captain { robot, term: *term });
-                        }
-                    }
-                }
-                EventKind::Match(MatchEvent::Alarm { reason }) => {
-                    tracker.frame.alarms.push(Alarm { team: event.team, robot: event.robot, text: reason.clone() });
-                }
-                _ => {}
-            }
-        }));
+        let sides = world_frame::sides(world);
+        let tracker: Rc<RefCell<EventTracker>> = world_frame::track_log(&world.log, initial_frame(world, sides));
+        // Noting deliveries changes nothing in the match (no draw, no order).
+        world.network.borrow_mut().note_deliveries();
         // Robots come in world order.
         let controls = world
             .robots
@@ -159,6 +138,7 @@ impl Live {
             pacer: Pacer::new(SimSpeed::RealTime, period.as_millis() as u64),
             tracker,
             controls,
+            views: views.to_vec(),
             strategies,
             sides,
             snapshots: SnapshotWriter::new(SNAPSHOT_PERIOD_MS),
@@ -226,11 +206,21 @@ impl Live {
                     control.operator.switch_strategy(strategy_for(choice, goalkeeper));
                 }
             }
-            ViewerCommand::KillRobot { team, robot } => self.inject(world, team, robot, "kill", FaultKind::Kill),
-            ViewerCommand::ReviveRobot { team, robot } => self.inject(world, team, robot, "revive", FaultKind::Revive),
-            // The world's push fault: whether the robot falls is the simulator's draw, so the
-            // page's direction and speed are not used.
-            ViewerCommand::PushRobot { team, robot, .. } => self.inject(world, team, robot, "push", FaultKind::Push),
+            // R-EXT-2: the running strategy adopts the same-id order and clears the bench.
+            ViewerCommand::BringBack { team, robot } => {
+                let choice = self.strategies.get(&team).copied().and_then(choice_of);
+                if let (Some(control), Some((choice, goalkeeper))) = (self.control(team, robot), choice) {
+                    control.operator.switch_strategy(bring_back_order(choice, goalkeeper));
+                }
+            }
+            // The world's faults: whether a pushed robot falls is the simulator's draw; the
+            // page's direction decides which way it falls and slides.
+            ViewerCommand::KillRobot { .. } | ViewerCommand::ReviveRobot { .. } | ViewerCommand::PushRobot { .. } => {
+                match body_fault(self.sides, &command) {
+                    Some((kind, text)) => world.inject(kind, text),
+                    None => tracing::warn!("viewer: no such robot in this match: {command:?}"),
+                }
+            }
             // Speed and steps went to the pacer; seeking is for replays.
             ViewerCommand::SetSpeed(_) | ViewerCommand::Step | ViewerCommand::Seek { .. } => {}
         }
@@ -238,18 +228,6 @@ impl Live {
 
     fn control(&self, team: u8, robot: u8) -> Option<&Control> {
         self.controls.iter().find(|c| c.team == team && c.number == robot)
-    }
-
-    fn inject(&self, world: &mut World, team: u8, number: u8, name: &str, kind: fn(RobotRef) -> FaultKind) {
-        let side = match self.sides.iter().position(|&t| t == team) {
-            Some(0) => TeamRef::Home,
-            Some(_) => TeamRef::Away,
-            None => {
-                tracing::warn!("viewer: no team {team} in this match");
-                return;
-            }
-        };
-        world.inject(kind(RobotRef { team: side, number }), format!("viewer: {name} {team}:{number}"));
     }
 
     /// The tracker's picture with everything the world knows better filled in.
@@ -266,53 +244,16 @@ impl Live {
         let mut frame = self.tracker.borrow_mut().take_frame();
         fill(&mut frame, world, self.sides);
         frame.speed = self.pacer.speed;
+        // Each robot's own filtered ball, in its team's field frame.
+        for ((robot, sim), view) in frame.robots.iter_mut().zip(&world.robots).zip(&self.views) {
+            robot.ball_belief = view.read().own_ball.field.map(|b| world.end_of(sim.team).to_absolute(b));
+        }
+        // One line per sender, to every teammate that got its packet since the last frame.
+        let mut lines: BTreeMap<(u8, u8), PacketLine> = BTreeMap::new();
+        for (team, from, to) in world.network.borrow_mut().take_noted() {
+            lines.entry((team, from)).or_insert_with(|| PacketLine::to_all(team, from)).add_receiver(to);
+        }
+        frame.packets.extend(lines.into_values());
         frame
     }
-}
-
-/// Teams (home, away) and robots in world order, standing where the world put them.
-fn initial_frame(world: &World, sides: [u8; 2]) -> Frame {
-    let teams = (0..2)
-        .map(|side| TeamFrame {
-            team: sides[side],
-            attacks: world.end_of(side).attacks,
-            score: 0,
-            strategy: None,
-            captain: None,
-        })
-        .collect();
-    let robots = world
-        .robots
-        .iter()
-        .map(|r| {
-            let camera = world.config.perception.camera(r.identity.generation);
-            let view = CameraView { pan: 0.0, fov: camera.fov_horizontal, range: camera.ball_max_range };
-            RobotFrame::new(r.identity.team_number, r.identity.number, r.body.pose, view)
-        })
-        .collect();
-    let mut frame = Frame { teams, robots, first_half: true, ..Frame::default() };
-    fill(&mut frame, world, sides);
-    frame
-}
-
-/// Ground truth, game state and score from the world (exact, every frame).
-fn fill(frame: &mut Frame, world: &World, sides: [u8; 2]) {
-    let state = &world.referee.state;
-    frame.time_ms = world.now_ms();
-    frame.phase = state.phase;
-    frame.first_half = state.first_half;
-    frame.seconds_remaining = state.seconds_remaining;
-    for (side, &number) in sides.iter().enumerate() {
-        if let Some(team) = frame.team_mut(number) {
-            team.score = state.teams[side].score;
-            team.attacks = world.end_of(side).attacks;
-        }
-    }
-    for (robot, sim) in frame.robots.iter_mut().zip(&world.robots) {
-        robot.pose = sim.body.pose;
-        robot.state.fallen = sim.body.down() || !sim.powered;
-        robot.state.dead = !sim.powered;
-        robot.state.penalised = sim.removed;
-    }
-    frame.ball = world.ball_in_play.then_some(world.ball.position);
 }

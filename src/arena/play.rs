@@ -9,25 +9,24 @@ use std::path::PathBuf;
 use std::rc::Rc;
 use std::time::Duration;
 
-use actix::Actor;
 use anyhow::Context as _;
 use serde::Serialize;
 
 use super::metrics::{self, Metrics};
-use crate::actors::captain::{to_team_comm, Captain, CaptainSetup, Formation, PlanHandle};
 use crate::actors::robot::{Robot, RobotSetup, WorldChange};
 use crate::actors::strategy::strategy_for_robot;
 use crate::clock::Clock;
-use crate::config::{RobotConfig, StrategyChoice, TeamConfig};
+use crate::config::{RobotConfig, TeamConfig};
 use crate::log::{Event, EventLog};
-use crate::net::gamecontroller::receiver::{GameControllerReceiver, GcOutcome, ReceiverSettings};
-use crate::net::team::comm::{TeamComm, TeamCommSetup};
+use crate::net::gamecontroller::receiver::GcOutcome;
+use crate::process::assembly;
 use crate::sim::attachment::StackAttachment;
 use crate::sim::config::SimConfig;
 use crate::sim::engine_body::EngineBody;
 use crate::sim::faults::FaultSpec;
 use crate::sim::metrics::MatchResult;
 use crate::sim::world::{default_start_pose, TeamInfo, World};
+use crate::world::WorldView;
 
 /// Everything a match is a function of.
 #[derive(Clone)]
@@ -72,12 +71,21 @@ pub type Observer = Box<dyn FnMut(&mut World) -> crate::sim::run::Flow>;
 /// Builds the observer once the world and the robots (in world order) are assembled.
 pub type MakeObserver<'a> = Box<dyn FnOnce(&World, &[Robot]) -> anyhow::Result<Observer> + 'a>;
 
-/// [`play`] with an observer of every body cycle (the live viewer, `crate::arena::live`).
+/// Like [`MakeObserver`], also given each robot's world model (in world order) to read.
+pub type MakeWatcher<'a> = Box<dyn FnOnce(&World, &[Robot], &[WorldView]) -> anyhow::Result<Observer> + 'a>;
+
+/// [`play`] with an observer of every body cycle.
 pub fn play_live(setup: &MatchSetup, make: MakeObserver<'_>) -> anyhow::Result<MatchOutcome> {
+    play_with(setup, Some(Box::new(move |world: &World, robots: &[Robot], _: &[WorldView]| make(world, robots))))
+}
+
+/// [`play_live`] for an observer that reads the robots' beliefs (the live viewer,
+/// `crate::arena::live`).
+pub fn play_watched(setup: &MatchSetup, make: MakeWatcher<'_>) -> anyhow::Result<MatchOutcome> {
     play_with(setup, Some(make))
 }
 
-fn play_with(setup: &MatchSetup, make: Option<MakeObserver<'_>>) -> anyhow::Result<MatchOutcome> {
+fn play_with(setup: &MatchSetup, make: Option<MakeWatcher<'_>>) -> anyhow::Result<MatchOutcome> {
     let started = std::time::Instant::now();
     let system = crate::sim_runtime::paused_system();
     let outcome = system.block_on(play_on_arbiter(setup, make));
@@ -94,7 +102,7 @@ fn play_with(setup: &MatchSetup, make: Option<MakeObserver<'_>>) -> anyhow::Resu
 
 async fn play_on_arbiter(
     setup: &MatchSetup,
-    make: Option<MakeObserver<'_>>,
+    make: Option<MakeWatcher<'_>>,
 ) -> anyhow::Result<(MatchResult, Metrics, Vec<Event>)> {
     let clock = Clock::start();
     let log = EventLog::in_memory();
@@ -114,18 +122,20 @@ async fn play_on_arbiter(
     )
     .map_err(|e| anyhow::anyhow!("the simulation cannot start: {e}"))?;
 
-    let mut robots = Vec::new();
+    let (mut robots, mut views) = (Vec::new(), Vec::new());
     for (side, team) in [&setup.home, &setup.away].into_iter().enumerate() {
         let keeper = team.robots.iter().find(|r| r.robot.goal_keeper).map(|r| r.robot.number);
         for config in &team.robots {
-            robots.push(add_robot(&mut world, side, config, keeper, clock, &log, setup.seed)?);
+            let (robot, view) = add_robot(&mut world, side, config, keeper, clock, &log, setup.seed)?;
+            robots.push(robot);
+            views.push(view);
         }
     }
     let world = Rc::new(RefCell::new(world));
     let result = match make {
         None => crate::sim::run::run(world.clone(), setup.limit).await,
         Some(make) => {
-            let mut observe = make(&world.borrow(), &robots)?;
+            let mut observe = make(&world.borrow(), &robots, &views)?;
             crate::sim::run::run_observed(world.clone(), setup.limit, &mut *observe).await
         }
     };
@@ -145,6 +155,7 @@ async fn play_on_arbiter(
 /// Builds one robot: its simulated body through the real hardware layer, its planning stack,
 /// its team communication (with the captain actor in captain mode, R-EXT-1) and its
 /// game-state side, and attaches them to the world. `keeper`: the team's robot marked goalkeeper.
+/// Returns the stack and a view of its world model.
 fn add_robot(
     world: &mut World,
     side: usize,
@@ -153,7 +164,7 @@ fn add_robot(
     clock: Clock,
     log: &EventLog,
     seed: u64,
-) -> anyhow::Result<Robot> {
+) -> anyhow::Result<(Robot, WorldView)> {
     let identity = config.identity();
     let hardware = EngineBody::shipped(identity.generation)
         .map_err(|e| anyhow::anyhow!("robot {} of team {}: body: {e}", identity.number, config.team.name))?;
@@ -167,62 +178,30 @@ fn add_robot(
         world: model.view.clone(),
         body: Box::new(handles.body_port),
         log: log.clone(),
-        seed: seed ^ (u64::from(identity.team_number) << 40) ^ (u64::from(identity.number) << 32),
+        seed: assembly::robot_seed(seed, identity.team_number, identity.number),
     });
 
-    // Team communication: the baseline `naive` plays without it.
-    let mut captain_plan = None;
-    let team_inbox = if config.team.strategy == StrategyChoice::Naive {
-        None
-    } else {
-        let comm_setup = TeamCommSetup::from_config(
-            config,
-            clock,
-            model.view.clone(),
-            model.network,
-            Rc::new(robot.clone()),
-            Box::new(handles.packet_sink),
-            0,
-        )
-        .map_err(|e| anyhow::anyhow!("robot {} of team {}: network: {e}", identity.number, config.team.name))?;
-        let comm = TeamComm::new(comm_setup).start();
-        robot.tap_ids(comm.clone().recipient());
-        // Captain mode (R-EXT-1), for the role-exchange strategies.
-        let formation = match config.team.strategy {
-            StrategyChoice::StrikerTwoWings => Some(Formation::StrikerTwoWings),
-            StrategyChoice::StrikerWingSupporter => Some(Formation::StrikerWingSupporter),
-            StrategyChoice::Naive | StrategyChoice::Static => None,
-        };
-        if let (true, Some(formation)) = (config.team.captain, formation) {
-            let plan = PlanHandle::new(config.captain.plan_freshness());
-            let captain = Captain::new(CaptainSetup {
-                identity,
-                team: config.team.robots.clone(),
-                keeper,
-                goalkeeper_subtree: config.team.goalkeeper_subtree,
-                formation,
-                params: config.captain.clone(),
-                clock,
-                world: model.view.clone(),
-                outgoing: to_team_comm(comm.clone().recipient()),
-                reports: Some(comm.clone().recipient()),
-                plan: plan.clone(),
-                log: Some(log.clone()),
-            })
-            .start();
-            robot.tap_ids(captain.recipient());
-            captain_plan = Some(plan);
-        }
-        Some(comm.recipient())
+    // Team communication (the baseline `naive` plays without it), with the captain actor in
+    // captain mode (R-EXT-1): the same wiring as a robot process (`process::assembly`).
+    let team_side = assembly::start_team_side(assembly::TeamSideSetup {
+        config,
+        clock,
+        world: model.view.clone(),
+        network: model.network,
+        robot: &robot,
+        sink: Box::new(handles.packet_sink),
+        first_sequence: 0,
+        keeper,
+        log,
+    })
+    .map_err(|e| anyhow::anyhow!("robot {} of team {}: network: {e}", identity.number, config.team.name))?;
+    let (team_inbox, captain_plan) = match team_side {
+        Some(side) => (Some(side.comm.recipient()), side.captain_plan),
+        None => (None, None),
     };
 
     // The game-state side: GameController packets → world model → the levels.
-    let mut receiver = GameControllerReceiver::new(ReceiverSettings::new(
-        identity.team_number,
-        identity.number,
-        config.team.colour,
-        &config.network.gamecontroller,
-    ));
+    let mut receiver = assembly::game_controller_receiver(config);
     let game_state = model.game_state;
     let notify = robot.clone();
     let game_controller = Box::new(move |bytes: &[u8]| {
@@ -245,5 +224,5 @@ fn add_robot(
         }),
     );
     robot.operator().switch_strategy(strategy_for_robot(config, captain_plan));
-    Ok(robot)
+    Ok((robot, model.view))
 }

@@ -4,6 +4,7 @@
 use clap::{Parser, Subcommand};
 
 pub mod bench;
+pub mod match_args;
 pub mod motion;
 pub mod replay;
 pub mod report;

@@ -47,6 +47,13 @@ pub struct Args {
     /// Write a JSON summary here on exit (teammates heard, seconds per role and striker count).
     #[arg(long)]
     pub report: Option<PathBuf>,
+    /// Watch this robot's own view in the live viewer (a web page on 127.0.0.1; prints
+    /// `viewer: <url>`): its beliefs, its teammates as heard, its ids and alarms; strategy switch.
+    #[arg(long)]
+    pub viewer: bool,
+    /// The viewer's port on 127.0.0.1 (0: any free port).
+    #[arg(long, default_value_t = 8701, requires = "viewer")]
+    pub viewer_port: u16,
 }
 
 /// The `[network]` overrides the flags ask for, as a TOML layer.
@@ -92,5 +99,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             anyhow::bail!("give --world ADDRESS (a body simulated by `csbp world`) or --serial PATH (a real servo bus)")
         }
     };
-    robot::run(RobotOptions { config, body, process, log: args.log, report: args.report })
+    let viewer = args.viewer.then_some(args.viewer_port);
+    // The team's keeper, as the in-process match knows it: from the robot files beside team.toml
+    // (a robot without its teammates' files learns it from their packets).
+    let keeper = crate::config::load_team(&team_file)
+        .ok()
+        .and_then(|team| team.robots.iter().find(|r| r.robot.goal_keeper).map(|r| r.robot.number));
+    robot::run(RobotOptions { config, keeper, body, process, log: args.log, report: args.report, viewer })
 }

@@ -3,30 +3,20 @@
 use std::io::Write;
 use std::path::PathBuf;
 
-use crate::arena::setup::{self, MatchOptions};
+use super::match_args::MatchArgs;
 use crate::arena::tournament;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    #[arg(long, default_value = setup::DEFAULT_HOME)]
-    pub home: PathBuf,
-    #[arg(long, default_value = setup::DEFAULT_AWAY)]
-    pub away: PathBuf,
+    #[command(flatten)]
+    pub game: MatchArgs,
+    /// How many games.
     #[arg(long, default_value_t = 20)]
     pub games: usize,
-    /// Seed of the first game; game k plays with seed + k.
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
-    /// Total match length in seconds (default: the configured two halves).
-    #[arg(long)]
-    pub duration: Option<f64>,
-    #[arg(long = "fault")]
-    pub faults: Vec<String>,
-    #[arg(long = "sim-config")]
-    pub sim_configs: Vec<PathBuf>,
     /// Worker threads (default: the machine's cores).
     #[arg(long)]
     pub threads: Option<usize>,
+    /// Print one JSON object instead of the table.
     #[arg(long)]
     pub json: bool,
     /// Also draw the goal differences and metrics across the games into this directory
@@ -36,14 +26,7 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let options = MatchOptions {
-        seed: args.seed,
-        duration_s: args.duration,
-        faults: args.faults.clone(),
-        sim_files: args.sim_configs.clone(),
-        log_file: None,
-    };
-    let match_setup = setup::build(&args.home, &args.away, &options)?;
+    let match_setup = args.game.build(None)?;
     let threads = args.threads.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let progress = |done: usize, total: usize| {
         let width = 30;
@@ -54,7 +37,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         }
         let _ = std::io::stderr().flush();
     };
-    let summary = tournament::run(&match_setup, args.games, args.seed, threads, &progress)?;
+    let summary = tournament::run(&match_setup, args.games, args.game.seed, threads, &progress)?;
     if let Some(dir) = &args.report {
         for file in crate::report::tournament(&summary.reports, dir)? {
             eprintln!("report: {}", file.display());

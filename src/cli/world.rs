@@ -9,6 +9,7 @@ use crate::config::load_team;
 use crate::process::config::ProcessConfig;
 use crate::process::world_server::{self, WorldOptions};
 use crate::sim::config::SimConfig;
+use crate::viewer::world_source::TeamListen;
 
 #[derive(Debug, Clone, clap::Args)]
 pub struct Args {
@@ -38,6 +39,20 @@ pub struct Args {
     /// Write the JSON summary here on exit (it is printed on stdout too).
     #[arg(long)]
     pub report: Option<PathBuf>,
+    /// Watch the match in the live viewer (a web page on 127.0.0.1; prints `viewer: <url>`):
+    /// ground truth and what the robots announce in their team packets; kill, revive and push.
+    #[arg(long)]
+    pub viewer: bool,
+    /// The viewer's port on 127.0.0.1 (0: any free port).
+    #[arg(long, default_value_t = 8700, requires = "viewer")]
+    pub viewer_port: u16,
+    /// Where the viewer hears the team packets: the robots' `--team-port` (default: the team's
+    /// `network.port`).
+    #[arg(long, requires = "viewer")]
+    pub team_port: Option<u16>,
+    /// The robots' `--group-interface` (default: the team's `network.interface`).
+    #[arg(long, requires = "viewer")]
+    pub group_interface: Option<std::net::Ipv4Addr>,
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -63,5 +78,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         process,
         log: args.log,
         report: args.report,
+        viewer: args
+            .viewer
+            .then_some((args.viewer_port, TeamListen { port: args.team_port, interface: args.group_interface })),
     })
 }

@@ -8,8 +8,10 @@
 //! * [`remote_body`] — the world's side of a remote robot's body;
 //! * [`report`] — the robot's JSON exit report;
 //! * [`shutdown`] — SIGINT/SIGTERM;
-//! * [`config`] — `[process]` (`configs/defaults/process.toml`).
+//! * [`config`] — `[process]` (`configs/defaults/process.toml`);
+//! * [`assembly`] — the wiring the robot process shares with the in-process match.
 
+pub mod assembly;
 pub mod config;
 pub mod link;
 pub mod remote_body;

@@ -2,6 +2,8 @@
 //! heard, how long it played each role in PLAYING, and for how long its team had how many
 //! strikers as far as it knew (its own role and the roles its teammates announced).
 //!
+//! It also carries the team-packet and GameController counters (filled in at shutdown).
+//!
 //! An actor samples the world model at a fixed period on the [`Clock`]; it taps the robot's
 //! ids for its own role.
 
@@ -13,6 +15,8 @@ use serde::Serialize;
 
 use crate::actors::paths::identification::{IdSet, IdUpdate, RoleId};
 use crate::clock::{Clock, Timestamp};
+use crate::net::auth::PacketCounters;
+use crate::net::gamecontroller::GameControllerCounters;
 use crate::world::{GamePhase, WorldView};
 
 /// The summary, as JSON.
@@ -32,6 +36,11 @@ pub struct RobotReport {
     /// Body cycles the real-time thread ran, and the ones it was more than a period late.
     pub body_cycles: u64,
     pub body_overruns: u64,
+    /// What happened to the team packets (received by reason, sent); None without team
+    /// communication (the baseline `naive`).
+    pub team_packets: Option<PacketCounters>,
+    /// What happened to the GameController packets, and the return messages sent.
+    pub game_controller: GameControllerCounters,
 }
 
 /// Returns the report so far.

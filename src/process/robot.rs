@@ -9,7 +9,8 @@
 //!   ([`EngineStatus`]) for the world's physics;
 //! * on a real robot ([`BodyLink::Serial`]) the bus is the serial line.
 //!
-//! The same assembly as the in-process match (`arena::play::add_robot`), over real sockets.
+//! The same assembly as the in-process match (`arena::play::add_robot`), over real sockets:
+//! the team side and the GameController receiver come from [`super::assembly`], shared by both.
 //! SIGINT/SIGTERM: the walk stops (the real-time thread settles it), the report is written,
 //! the log flushed, and `run` returns `Ok`.
 
@@ -22,11 +23,11 @@ use std::time::Duration;
 use actix::{Actor, AsyncContext, Context};
 use anyhow::Context as _;
 
+use super::assembly;
 use super::config::ProcessConfig;
 use super::link::{EngineStatus, Message, RemoteServoBus, RobotKey, WorldLine, MAX_DATAGRAM};
 use super::report::{GetReport, ReportRecorder};
 use super::shutdown::ShutdownSignals;
-use crate::actors::captain::{to_team_comm, Captain, CaptainSetup, Formation, PlanHandle};
 use crate::actors::robot::{Robot, RobotSetup, WorldChange};
 use crate::actors::strategy::strategy_for_robot;
 use crate::clock::Clock;
@@ -41,9 +42,8 @@ use crate::hw::servo::profile::BodyProfile;
 use crate::hw::walk::fall::BodyInputs;
 use crate::log::EventLog;
 use crate::net::auth::production_first_sequence;
-use crate::net::gamecontroller::link::{bind_configured, GameControllerLink};
-use crate::net::gamecontroller::receiver::{GameControllerReceiver, ReceiverSettings};
-use crate::net::team::comm::{TeamComm, TeamCommSetup};
+use crate::net::gamecontroller::link::{bind_configured, GameControllerLink, GetGameControllerCounters};
+use crate::net::team::GetCounters;
 use crate::net::transport::{MulticastEndpoint, MulticastSettings};
 use crate::world::PerceptionWriter;
 
@@ -59,12 +59,17 @@ pub enum BodyLink {
 /// What a robot process is started with.
 pub struct RobotOptions {
     pub config: RobotConfig,
+    /// The team's robot marked goalkeeper (from its robot files; the captain needs it before the
+    /// keeper's first packet shows its Goalkeeper role id). None: no keeper, or not known.
+    pub keeper: Option<u8>,
     pub body: BodyLink,
     pub process: ProcessConfig,
     /// Write the event log here.
     pub log: Option<PathBuf>,
     /// Write the JSON exit report here.
     pub report: Option<PathBuf>,
+    /// Serve this robot's own view in the live viewer on this port of 127.0.0.1 (0: any free port).
+    pub viewer: Option<u16>,
 }
 
 /// Runs the robot until SIGINT or SIGTERM.
@@ -136,7 +141,7 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
         world: model.view.clone(),
         body: Box::new(SharedPort { body: body.clone(), kick: kick.clone() }),
         log: log.clone(),
-        seed: (u64::from(identity.team_number) << 40) ^ (u64::from(identity.number) << 32),
+        seed: assembly::robot_seed(0, identity.team_number, identity.number),
     });
 
     // The world's side: sensors and frames in, the engine's intentions out.
@@ -161,8 +166,10 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
     }
     .start();
 
-    // Team communication over real multicast (the baseline `naive` plays without it).
+    // Team communication over real multicast (the baseline `naive` plays without it), with the
+    // captain in captain mode (R-EXT-1): the same wiring as the in-process match (`assembly`).
     let mut _team_task = None;
+    let mut team_comm = None;
     let mut captain_plan = None;
     if config.team.strategy != StrategyChoice::Naive {
         let settings = MulticastSettings::from_config(&config.network).map_err(|e| anyhow::anyhow!("{who}: {e}"))?;
@@ -172,59 +179,31 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
                 settings.group, settings.port, settings.interface
             )
         })?;
-        let comm_setup = TeamCommSetup::from_config(
+        let side = assembly::start_team_side(assembly::TeamSideSetup {
             config,
             clock,
-            model.view.clone(),
-            model.network,
-            Rc::new(robot.clone()),
-            Box::new(sink),
-            production_first_sequence(),
-        )
+            world: model.view.clone(),
+            network: model.network,
+            robot: &robot,
+            sink: Box::new(sink),
+            first_sequence: production_first_sequence(),
+            keeper: options.keeper.or(config.robot.goal_keeper.then_some(identity.number)),
+            log: &log,
+        })
         .map_err(|e| anyhow::anyhow!("{who}: network: {e}"))?;
-        let comm = TeamComm::new(comm_setup).start();
-        _team_task = Some(receiver.deliver_to(comm.clone().recipient())?);
-        robot.tap_ids(comm.clone().recipient());
-        // Captain mode (R-EXT-1), for the role-exchange strategies. The teammates' keeper is
-        // known from its Goalkeeper role id in its packets.
-        let formation = match config.team.strategy {
-            StrategyChoice::StrikerTwoWings => Some(Formation::StrikerTwoWings),
-            StrategyChoice::StrikerWingSupporter => Some(Formation::StrikerWingSupporter),
-            StrategyChoice::Naive | StrategyChoice::Static => None,
-        };
-        if let (true, Some(formation)) = (config.team.captain, formation) {
-            let plan = PlanHandle::new(config.captain.plan_freshness());
-            let captain = Captain::new(CaptainSetup {
-                identity,
-                team: config.team.robots.clone(),
-                keeper: config.robot.goal_keeper.then_some(identity.number),
-                goalkeeper_subtree: config.team.goalkeeper_subtree,
-                formation,
-                params: config.captain.clone(),
-                clock,
-                world: model.view.clone(),
-                outgoing: to_team_comm(comm.clone().recipient()),
-                reports: Some(comm.clone().recipient()),
-                plan: plan.clone(),
-                log: Some(log.clone()),
-            })
-            .start();
-            robot.tap_ids(captain.recipient());
-            captain_plan = Some(plan);
+        if let Some(side) = side {
+            _team_task = Some(receiver.deliver_to(side.comm.clone().recipient())?);
+            team_comm = Some(side.comm);
+            captain_plan = side.captain_plan;
         }
     }
 
     // The GameController link on UDP.
     let gc = &config.network.gamecontroller;
-    let receiver = GameControllerReceiver::new(ReceiverSettings::new(
-        identity.team_number,
-        identity.number,
-        config.team.colour,
-        gc,
-    ));
+    let receiver = assembly::game_controller_receiver(config);
     let gc_socket = bind_configured(&config.network)
         .with_context(|| format!("{who}: cannot open the GameController socket on port {}", gc.port))?;
-    let _gc_link = GameControllerLink::new(
+    let gc_link = GameControllerLink::new(
         receiver,
         model.game_state,
         Rc::new(robot.clone()),
@@ -232,11 +211,27 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
         identity.team_number,
         identity.number,
     )
+    .with_world(model.view.clone())
     .start_udp(gc_socket, gc.return_port, Duration::from_secs_f64(1.0 / gc.return_rate_hz))?;
 
     let recorder =
         ReportRecorder::new(clock, model.view.clone(), options.process.report_period(), key.team, key.robot).start();
     robot.tap_ids(recorder.clone().recipient());
+    let _viewer = match options.viewer {
+        Some(port) => Some(crate::viewer::robot_source::start(
+            crate::viewer::robot_source::RobotViewerSetup {
+                port,
+                config: config.clone(),
+                clock,
+                world: model.view.clone(),
+                operator: robot.operator(),
+                log: log.clone(),
+                captain_plan: captain_plan.clone(),
+            },
+            &robot,
+        )?),
+        None => None,
+    };
     robot.operator().switch_strategy(strategy_for_robot(config, captain_plan));
     tracing::info!(robot = identity.number, team = identity.team_number, "running");
 
@@ -248,6 +243,10 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
     let mut report = recorder.send(GetReport).await.unwrap_or_default();
     report.body_cycles = stats.cycles;
     report.body_overruns = stats.overruns;
+    if let Some(comm) = &team_comm {
+        report.team_packets = comm.send(GetCounters).await.ok();
+    }
+    report.game_controller = gc_link.send(GetGameControllerCounters).await.unwrap_or_default();
     if let Some((control, world)) = &control {
         if let Ok(bytes) = Message::Bye(key).encode() {
             let _ = control.send_to(&bytes, *world).await;

@@ -53,6 +53,9 @@ pub struct WorldOptions {
     pub process: ProcessConfig,
     pub log: Option<PathBuf>,
     pub report: Option<PathBuf>,
+    /// Serve the live viewer on this port of 127.0.0.1 (0: any free port), hearing the teams'
+    /// packets where the robots send them.
+    pub viewer: Option<(u16, crate::viewer::world_source::TeamListen)>,
 }
 
 /// One robot in the summary.
@@ -197,6 +200,10 @@ async fn serve(options: WorldOptions) -> anyhow::Result<()> {
     // The line the test harness and operators wait for.
     println!("world listening on {address}, GameController to {gc_destination}, {} robots", slots.len());
     tracing::info!(%address, robots = slots.len(), "world listening");
+    let mut viewer = match options.viewer {
+        Some((port, listen)) => Some(crate::viewer::world_source::WorldViewer::start(port, &world, &teams, listen)?),
+        None => None,
+    };
 
     let world = Rc::new(RefCell::new(world));
     let tick = Duration::from_millis(world.borrow().tick_ms().max(1));
@@ -228,6 +235,9 @@ async fn serve(options: WorldOptions) -> anyhow::Result<()> {
                     continue;
                 }
                 w.tick();
+                if let Some(viewer) = viewer.as_mut() {
+                    viewer.after_tick(&mut w);
+                }
                 drop(w);
                 if let Some(bytes) = outbox.borrow_mut().take() {
                     if let Err(error) = gc_socket.send_to(&bytes, gc_destination) {

@@ -175,6 +175,28 @@ impl SimBody {
         true
     }
 
+    /// A fall just started by a push towards absolute heading `direction` at `speed` (m/s):
+    /// the robot falls the way it is pushed — prone when pushed from behind (along its heading),
+    /// supine from the front, on its side from either side — and is moved that way by the
+    /// distance it slides while falling, slowing evenly to rest as it lands (speed × remaining
+    /// fall time / 2, applied at once). No effect unless falling.
+    pub fn pushed_towards(&mut self, direction: f64, speed: f64) {
+        let Posture::Falling { remaining, .. } = self.posture else { return };
+        let relative = crate::world::geometry::normalize_angle(direction - self.pose.heading);
+        // match table: where the push comes from (relative to the heading) → the lying pose.
+        let pose = match relative.abs() {
+            a if a <= std::f64::consts::FRAC_PI_4 => LyingPose::Prone,
+            a if a >= 3.0 * std::f64::consts::FRAC_PI_4 => LyingPose::Supine,
+            _ => LyingPose::Side,
+        };
+        self.posture = Posture::Falling { pose, remaining };
+        if speed.is_finite() && direction.is_finite() {
+            let slide = speed.max(0.0) * remaining / 2.0;
+            self.pose.position.x += slide * direction.cos();
+            self.pose.position.y += slide * direction.sin();
+        }
+    }
+
     pub fn power(&mut self, on: bool) {
         self.hardware.set_powered(on);
         match (on, self.posture) {

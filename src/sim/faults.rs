@@ -8,6 +8,7 @@
 //! | `kill:blue:2@120` | robot blue 2 is powered off at 120 s (lies still, sends nothing) |
 //! | `revive:blue:2@150` | it is powered on again, standing where it lies |
 //! | `push:red:1@30` | a push: it falls (with `physics.push_fall_probability`) |
+//! | `push:red:1:90:1.5@30` | a push towards 90° (absolute) at 1.5 m/s: if it falls, it falls that way |
 //! | `blind:blue:3@200` or `blind:blue:3@200-260` | its camera sees nothing from 200 s (to 260 s) |
 //! | `loss:0.3@60` | packet-loss rate 0.3 for every packet from 60 s on |
 //! | `partition:1,2\|3@100-160` | no packets between robots {1,2} and {3} of each team (prefix `blue:` for one team) |
@@ -48,6 +49,15 @@ pub enum FaultKind {
     Kill(RobotRef),
     Revive(RobotRef),
     Push(RobotRef),
+    /// A push towards absolute heading `direction` (radians) with a shove of `speed` (m/s): it
+    /// falls with the same chance as [`FaultKind::Push`], and then the way it was pushed (prone
+    /// when pushed from behind, supine from the front, on its side from the side), moved that
+    /// way by the distance it slides while falling (the operator's push from the viewer).
+    PushToward {
+        robot: RobotRef,
+        direction: f64,
+        speed: f64,
+    },
     /// Camera blind from the fault's time to `until_s` (None: for the rest of the match).
     Blind {
         robot: RobotRef,
@@ -68,6 +78,9 @@ pub enum FaultKind {
         servo_id: u8,
     },
 }
+
+/// The hardest push a fault may give (m/s).
+pub const MAX_PUSH_SPEED: f64 = 3.0;
 
 /// One scheduled fault.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -94,6 +107,21 @@ impl FaultSpec {
             None => Ok(()),
         };
         let kind = match kind_word {
+            "push" if args.len() == 4 => {
+                no_range("push")?;
+                let robot = parse_robot(text, &args[..2], 2)?;
+                let degrees: f64 = args[2]
+                    .parse()
+                    .map_err(|_| format!("fault `{text}`: push direction `{}` is not a number of degrees", args[2]))?;
+                let speed: f64 =
+                    args[3].parse().map_err(|_| format!("fault `{text}`: push speed `{}` is not a number", args[3]))?;
+                if !(degrees.is_finite() && speed.is_finite() && (0.0..=MAX_PUSH_SPEED).contains(&speed)) {
+                    return Err(format!(
+                        "fault `{text}`: push direction must be finite and speed within 0..={MAX_PUSH_SPEED} m/s"
+                    ));
+                }
+                FaultKind::PushToward { robot, direction: degrees.to_radians(), speed }
+            }
             "kill" | "revive" | "push" => {
                 no_range(kind_word)?;
                 let robot = parse_robot(text, &args, 2)?;
@@ -224,6 +252,10 @@ mod tests {
         assert_eq!(FaultSpec::parse("revive:blue:2@150").map(|f| f.kind), Ok(FaultKind::Revive(blue2)));
         assert_eq!(FaultSpec::parse("loss:0.3@10").map(|f| f.kind), Ok(FaultKind::Loss(0.3)));
         assert_eq!(
+            FaultSpec::parse("push:blue:2:180:1.5@4").map(|f| f.kind),
+            Ok(FaultKind::PushToward { robot: blue2, direction: std::f64::consts::PI, speed: 1.5 })
+        );
+        assert_eq!(
             FaultSpec::parse("partition:1,2|3@100-160").map(|f| f.kind),
             Ok(FaultKind::Partition { team: None, left: vec![1, 2], right: vec![3], until_s: 160.0 })
         );
@@ -252,6 +284,8 @@ mod tests {
         assert!(err("partition:1,2|2@5-6").contains("both sides"));
         assert!(err("explode:blue:1@3").contains("unknown kind `explode`"));
         assert!(err("push:blue:1@abc").contains("time `abc`"));
+        assert!(err("push:blue:1:90:9@1").contains("speed within"));
+        assert!(err("push:blue:1:east:1@1").contains("direction `east`"));
         assert!(err("blind:blue:1@5-4").contains("must end after"));
     }
 }

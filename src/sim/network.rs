@@ -89,7 +89,13 @@ pub struct SimNetwork {
     stats: NetworkStats,
     /// Length of the largest packet sent.
     largest: usize,
+    /// Deliveries noted for a viewer as (team, sender, receiver) numbers, once asked for
+    /// ([`SimNetwork::note_deliveries`]); at most [`MAX_NOTED`] wait to be taken.
+    noted: Option<Vec<(u8, u8, u8)>>,
 }
+
+/// How many noted deliveries wait at most (older ones are kept, newer dropped).
+pub const MAX_NOTED: usize = 4096;
 
 impl SimNetwork {
     pub fn new(config: &SimNetworkConfig, seed: u64) -> SimNetwork {
@@ -103,7 +109,18 @@ impl SimNetwork {
             sequence: 0,
             stats: NetworkStats::default(),
             largest: 0,
+            noted: None,
         }
+    }
+
+    /// From now on, note every delivery (the live viewer draws them); it changes nothing else.
+    pub fn note_deliveries(&mut self) {
+        self.noted.get_or_insert_with(Vec::new);
+    }
+
+    /// The deliveries noted since the last call, as (team, sender, receiver) numbers.
+    pub fn take_noted(&mut self) -> Vec<(u8, u8, u8)> {
+        self.noted.as_mut().map(std::mem::take).unwrap_or_default()
     }
 
     /// Adds a robot (team number, robot number) to the network.
@@ -207,6 +224,13 @@ impl SimNetwork {
                 continue;
             }
             self.stats.delivered += 1;
+            if let (Some(noted), Some(from), Some(to)) =
+                (self.noted.as_mut(), self.endpoints.get(packet.from.0), self.endpoints.get(packet.to.0))
+            {
+                if noted.len() < MAX_NOTED {
+                    noted.push((from.team, from.number, to.number));
+                }
+            }
             out.push(Delivery {
                 to: packet.to,
                 from: packet.from,

@@ -22,6 +22,9 @@ use crate::world::{BodyPosition, BodySensors, Percepts};
 
 /// Robots this close (m) beyond touching still count as one continuing contact.
 const CONTACT_MARGIN: f64 = 0.03;
+/// Extra passes that push overlapping robots apart after the contact pass: in a cluster of three
+/// or more, separating one pair can push a robot into a third one.
+const SEPARATION_PASSES: usize = 4;
 
 impl World {
     /// Match time of the next tick.
@@ -96,6 +99,16 @@ impl World {
                         let p = self.rng.gen::<f64>();
                         if p < self.config.physics.push_fall_probability {
                             self.start_fall(i, FallCause::Push);
+                        }
+                    }
+                }
+                // The same draw as an undirected push; the direction decides how it falls.
+                FaultKind::PushToward { robot, direction, speed } => {
+                    if let Some(i) = find(self, robot) {
+                        let p = self.rng.gen::<f64>();
+                        if p < self.config.physics.push_fall_probability {
+                            self.start_fall(i, FallCause::Push);
+                            self.robots[i].body.pushed_towards(direction, speed);
                         }
                     }
                 }
@@ -300,11 +313,7 @@ impl World {
                 let new_contact = !self.contacts.contains(&(a, b));
                 contacts.insert((a, b));
                 let (nx, ny) = if distance > 1e-9 { (dx / distance, dy / distance) } else { (1.0, 0.0) };
-                if distance < 2.0 * radius {
-                    let push = (2.0 * radius - distance) / 2.0;
-                    self.robots[a].body.pose.position = AbsolutePosition::new(pa.x - nx * push, pa.y - ny * push);
-                    self.robots[b].body.pose.position = AbsolutePosition::new(pb.x + nx * push, pb.y + ny * push);
-                }
+                self.separate(a, b, radius);
                 let (va, vb) = (self.robots[a].body.velocity, self.robots[b].body.velocity);
                 let closing = (va.0 - vb.0) * nx + (va.1 - vb.1) * ny;
                 let draws = (self.rng.gen::<f64>(), self.rng.gen::<f64>());
@@ -320,6 +329,32 @@ impl World {
             }
         }
         self.contacts = contacts;
+        for _ in 0..SEPARATION_PASSES {
+            let mut moved = false;
+            for (n, &a) in on_field.iter().enumerate() {
+                for &b in &on_field[n + 1..] {
+                    moved |= self.separate(a, b, radius);
+                }
+            }
+            if !moved {
+                break;
+            }
+        }
+    }
+
+    /// Pushes robots `a` and `b` apart, half each, if their footprints overlap; whether they did.
+    fn separate(&mut self, a: usize, b: usize, radius: f64) -> bool {
+        let (pa, pb) = (self.robots[a].body.pose.position, self.robots[b].body.pose.position);
+        let (dx, dy) = (pb.x - pa.x, pb.y - pa.y);
+        let distance = dx.hypot(dy);
+        if distance >= 2.0 * radius {
+            return false;
+        }
+        let (nx, ny) = if distance > 1e-9 { (dx / distance, dy / distance) } else { (1.0, 0.0) };
+        let push = (2.0 * radius - distance) / 2.0;
+        self.robots[a].body.pose.position = AbsolutePosition::new(pa.x - nx * push, pa.y - ny * push);
+        self.robots[b].body.pose.position = AbsolutePosition::new(pb.x + nx * push, pb.y + ny * push);
+        true
     }
 
     fn step_ball(&mut self, dt: f64) {

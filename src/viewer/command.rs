@@ -40,6 +40,9 @@ pub enum ViewerCommand {
     StartRobot { team: u8, robot: u8 },
     /// Stop a robot (strategy `Stopped`: it stands still).
     StopRobot { team: u8, robot: u8 },
+    /// R-EXT-2: bring a benched robot back into play (its strategy clears the bench; a condition
+    /// that persists benches it again after the normal judgement).
+    BringBack { team: u8, robot: u8 },
     /// Power a robot off, as if broken: it drops and its teammates lose it.
     KillRobot { team: u8, robot: u8 },
     /// Power a killed robot on again.
@@ -101,6 +104,10 @@ mod tests {
         );
         assert_eq!(ViewerCommand::parse(r#"{"SetSpeed":"Paused"}"#), Ok(ViewerCommand::SetSpeed(SimSpeed::Paused)));
         assert_eq!(ViewerCommand::parse(r#""Step""#), Ok(ViewerCommand::Step));
+        assert_eq!(
+            ViewerCommand::parse(r#"{"BringBack":{"team":14,"robot":2}}"#),
+            Ok(ViewerCommand::BringBack { team: 14, robot: 2 })
+        );
         assert_eq!(ViewerCommand::parse(r#"{"Seek":{"time_ms":1500}}"#), Ok(ViewerCommand::Seek { time_ms: 1500 }));
     }
 

@@ -165,7 +165,8 @@ impl DemoMatch {
                 }
             }
             ViewerCommand::SetSpeed(speed) => self.speed = speed,
-            ViewerCommand::Step | ViewerCommand::Seek { .. } => {}
+            // The demo benches nobody it could bring back.
+            ViewerCommand::Step | ViewerCommand::Seek { .. } | ViewerCommand::BringBack { .. } => {}
         }
     }
 
@@ -187,10 +188,14 @@ impl DemoMatch {
         }
         self.move_ball(dt);
         for r in self.robots.iter().filter(|r| !r.dead) {
-            // Staggered: each robot sends every PACKET_PERIOD_MS.
+            // Staggered: each robot sends every PACKET_PERIOD_MS; its live teammates get it.
             let phase = u64::from(r.id) * 90 + r.team as u64 * 40;
             if (self.time_ms + phase) % PACKET_PERIOD_MS == 0 {
-                self.packets.push(PacketLine { team: self.teams[r.team].team, from: r.id, to: None });
+                let mut line = PacketLine::to_all(self.teams[r.team].team, r.id);
+                for mate in self.robots.iter().filter(|m| m.team == r.team && m.id != r.id && !m.dead) {
+                    line.add_receiver(mate.id);
+                }
+                self.packets.push(line);
             }
         }
     }
@@ -378,6 +383,7 @@ impl DemoMatch {
             ball: Some(self.ball),
             packets: std::mem::take(&mut self.packets),
             alarms: std::mem::take(&mut self.alarms),
+            view: None,
         }
     }
 }

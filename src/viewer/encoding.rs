@@ -1,32 +1,36 @@
-//! The wire format of frames: compact little-endian binary, about 25 bytes per robot, instead
+//! The wire format of frames: compact little-endian binary, about 21 bytes per robot, instead
 //! of the whole world as JSON every tick. Scenario names are interned: a frame carries a name's
 //! text only the first time it appears, later frames its 16-bit index; a page that connects
 //! late first gets the whole name table. The page's decoder (`static/viewer.js`) mirrors
 //! [`FrameDecoder`].
 //!
-//! Frame message (kind 1): kind u8, version u8, time_ms u32, phase u8, flags u8 (1 first half,
-//! 2 ball on field), speed u8 (0 paused, 1 real time, 2 faster) + factor u16,
-//! seconds_remaining i16, ball x/y i16 mm; new names: count u8, each index u16, length u8,
-//! UTF-8; teams: count u8, each team u8, attacks u8 (0 yellow, 1 blue), score u8,
-//! strategy name u16, captain robot u8 (0 none), term u16; robots: count u8, each team u8,
-//! id u8, x/y i16 mm, heading i16 (1e-4 rad), flags u8 (1 fallen, 2 benched, 4 penalised,
-//! 8 stopped, 16 dead, 32 has ball belief), role/behavior/motion/strategy names u16, pan i16
-//! (1e-4 rad), fov u16 (1e-4 rad), range u16 mm, [belief x/y i16 mm]; packets: count u8, each
-//! team, from, to (0 = all) u8; alarms: count u8, each team u8, robot u8, text name u16.
-//! Name index 0 means "none". Name table message (kind 2): kind u8, count u16, then each name
-//! as index u16, length u8, UTF-8.
+//! Frame message (kind 1), version 2: kind u8, version u8, time_ms u32, phase u8, flags u8
+//! (1 first half, 2 ball on field, 4 one robot's view), speed u8 (0 paused, 1 real time,
+//! 2 faster) + factor u16, seconds_remaining i16, ball x/y i16 mm, [view: team u8, robot u8];
+//! new names: count u8, each index u16, length u8, UTF-8; teams: count u8, each team u8,
+//! attacks u8 (0 yellow, 1 blue), score u8, strategy name u16, captain robot u8 (0 none),
+//! term u16; robots: count u8, each team u8, id u8, x/y i16 mm, heading i16 (1e-4 rad), flags
+//! u8 (1 fallen, 2 benched, 4 penalised, 8 stopped, 16 dead, 32 has ball belief, 64 lost),
+//! role/behavior/motion/strategy names u16, pan i16 (1e-4 rad), fov u8 (degrees), range u8
+//! (decimetres), [belief x/y i16 mm]; packets: count u8, each team u8, from u8, receivers u16
+//! (bit n-1: robot n; 0 = every teammate); alarms: count u8, each team u8, robot u8, text name
+//! u16. Name index 0 means "none". Name table message (kind 2): kind u8, count u16, then each
+//! name as index u16, length u8, UTF-8.
+//!
+//! Version 1 (before the robot view and delivered packets): fov u16 (1e-4 rad), range u16 mm,
+//! packets with one receiver byte, no view; 2 bytes more per robot, 1 less per packet.
 
 use std::collections::BTreeMap;
 
 use super::command::SimSpeed;
-use super::frame::{Alarm, CameraView, Captain, Frame, PacketLine, RobotState};
+use super::frame::{Alarm, CameraView, Captain, Frame, PacketLine, RobotState, ViewOf};
 use super::labels;
 use crate::world::percepts::GoalColour;
 use crate::world::GamePhase;
 
 pub const KIND_FRAME: u8 = 1;
 pub const KIND_NAMES: u8 = 2;
-pub const VERSION: u8 = 1;
+pub const VERSION: u8 = 2;
 
 /// Encodes frames, remembering which names the pages already know.
 #[derive(Debug, Default)]
@@ -92,7 +96,8 @@ impl FrameEncoder {
                 | u8::from(s.penalised) << 2
                 | u8::from(s.stopped) << 3
                 | u8::from(s.dead) << 4
-                | u8::from(robot.ball_belief.is_some()) << 5;
+                | u8::from(robot.ball_belief.is_some()) << 5
+                | u8::from(s.lost) << 6;
             body.push(flags);
             let ids = robot.ids;
             for name in [
@@ -105,8 +110,8 @@ impl FrameEncoder {
                 put_u16(&mut body, i);
             }
             put_i16(&mut body, angle_code(crate::world::geometry::normalize_angle(robot.camera.pan)));
-            put_u16(&mut body, (robot.camera.fov.clamp(0.0, 6.5) * 1e4).round() as u16);
-            put_u16(&mut body, (robot.camera.range.clamp(0.0, 65.0) * 1e3).round() as u16);
+            body.push(unit_byte(robot.camera.fov.to_degrees()));
+            body.push(unit_byte(robot.camera.range * 10.0));
             if let Some(belief) = robot.ball_belief {
                 put_i16(&mut body, millimetres(belief.x));
                 put_i16(&mut body, millimetres(belief.y));
@@ -115,7 +120,8 @@ impl FrameEncoder {
         let packets: Vec<&_> = frame.packets.iter().take(255).collect();
         body.push(packets.len() as u8);
         for p in packets {
-            body.extend([p.team, p.from, p.to.unwrap_or(0)]);
+            body.extend([p.team, p.from]);
+            put_u16(&mut body, p.receivers);
         }
         let alarms: Vec<&_> = frame.alarms.iter().take(255).collect();
         body.push(alarms.len() as u8);
@@ -129,7 +135,9 @@ impl FrameEncoder {
         out.extend([KIND_FRAME, VERSION]);
         put_u32(&mut out, frame.time_ms.min(u64::from(u32::MAX)) as u32);
         out.push(phase_code(frame.phase));
-        out.push(u8::from(frame.first_half) | u8::from(frame.ball.is_some()) << 1);
+        out.push(
+            u8::from(frame.first_half) | u8::from(frame.ball.is_some()) << 1 | u8::from(frame.view.is_some()) << 2,
+        );
         let (speed, factor) = match frame.speed {
             SimSpeed::Paused => (0, 0),
             SimSpeed::RealTime => (1, 1),
@@ -141,6 +149,9 @@ impl FrameEncoder {
         let ball = frame.ball.unwrap_or_default();
         put_i16(&mut out, millimetres(ball.x));
         put_i16(&mut out, millimetres(ball.y));
+        if let Some(view) = frame.view {
+            out.extend([view.team, view.robot]);
+        }
         let fresh: Vec<_> = fresh.into_iter().take(255).collect();
         out.push(fresh.len() as u8);
         for (i, name) in &fresh {
@@ -164,6 +175,7 @@ pub struct WireFrame {
     pub robots: Vec<WireRobot>,
     pub packets: Vec<PacketLine>,
     pub alarms: Vec<Alarm>,
+    pub view: Option<ViewOf>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -268,6 +280,8 @@ impl FrameDecoder {
         };
         let seconds_remaining = i32::from(r.i16("game clock")?);
         let ball = (metres(r.i16("ball x")?), metres(r.i16("ball y")?));
+        let view =
+            if flags & 4 != 0 { Some(ViewOf { team: r.u8("view team")?, robot: r.u8("view robot")? }) } else { None };
         for _ in 0..r.u8("new name count")? {
             self.read_name(r)?;
         }
@@ -292,6 +306,7 @@ impl FrameDecoder {
                 penalised: f & 4 != 0,
                 stopped: f & 8 != 0,
                 dead: f & 16 != 0,
+                lost: f & 64 != 0,
             };
             let role = self.name(r, "role")?;
             let behavior = self.name(r, "behavior")?;
@@ -299,8 +314,8 @@ impl FrameDecoder {
             let strategy = self.name(r, "strategy")?;
             let camera = CameraView {
                 pan: f64::from(r.i16("pan")?) * 1e-4,
-                fov: f64::from(r.u16("fov")?) * 1e-4,
-                range: f64::from(r.u16("range")?) * 1e-3,
+                fov: f64::from(r.u8("fov")?).to_radians(),
+                range: f64::from(r.u8("range")?) * 0.1,
             };
             let ball_belief =
                 if f & 32 != 0 { Some((metres(r.i16("belief x")?), metres(r.i16("belief y")?))) } else { None };
@@ -321,8 +336,8 @@ impl FrameDecoder {
         }
         let mut packets = Vec::new();
         for _ in 0..r.u8("packet count")? {
-            let (team, from, to) = (r.u8("packet team")?, r.u8("packet from")?, r.u8("packet to")?);
-            packets.push(PacketLine { team, from, to: (to != 0).then_some(to) });
+            let (team, from, receivers) = (r.u8("packet team")?, r.u8("packet from")?, r.u16("packet receivers")?);
+            packets.push(PacketLine { team, from, receivers });
         }
         let mut alarms = Vec::new();
         for _ in 0..r.u8("alarm count")? {
@@ -342,6 +357,7 @@ impl FrameDecoder {
             robots,
             packets,
             alarms,
+            view,
         })
     }
 }
@@ -402,6 +418,15 @@ fn put_name(out: &mut Vec<u8>, index: u16, name: &str) {
     put_u16(out, index);
     out.push(end as u8);
     out.extend(&name.as_bytes()[..end]);
+}
+/// A non-negative quantity in whole units, 0..=255 (degrees of the camera opening, decimetres of
+/// its range).
+fn unit_byte(units: f64) -> u8 {
+    if units.is_finite() {
+        units.round().clamp(0.0, 255.0) as u8
+    } else {
+        0
+    }
 }
 fn millimetres(metres: f64) -> i16 {
     if metres.is_finite() {

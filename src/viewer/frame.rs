@@ -30,6 +30,17 @@ pub struct Frame {
     pub packets: Vec<PacketLine>,
     /// Alarms raised since the previous frame (the page keeps them on screen).
     pub alarms: Vec<Alarm>,
+    /// Whose picture this is: None for ground truth (simulator, world server, replay); a robot
+    /// for `csbp robot --viewer`, where poses and the ball are that robot's beliefs and its
+    /// teammates are drawn as it heard them.
+    pub view: Option<ViewOf>,
+}
+
+/// The robot whose beliefs a frame shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct ViewOf {
+    pub team: u8,
+    pub robot: u8,
 }
 
 /// Per team.
@@ -80,6 +91,8 @@ pub struct RobotState {
     pub stopped: bool,
     /// Killed by the operator (powered off, as if broken).
     pub dead: bool,
+    /// A teammate not heard for longer than the teammate timeout (robot view only).
+    pub lost: bool,
 }
 
 /// The camera's field of view on the ground: a sector around `heading + pan`.
@@ -93,12 +106,40 @@ pub struct CameraView {
     pub range: f64,
 }
 
-/// A team packet from `from` to `to` (None: to every teammate).
+/// A team packet from `from`, delivered to the robots in `receivers`: bit `n - 1` stands for
+/// robot `n` (robots 1..=16); 0 means every teammate (sent, receivers not known).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub struct PacketLine {
     pub team: u8,
     pub from: u8,
-    pub to: Option<u8>,
+    pub receivers: u16,
+}
+
+impl PacketLine {
+    /// Sent to the whole team (who got it is not known).
+    pub fn to_all(team: u8, from: u8) -> PacketLine {
+        PacketLine { team, from, receivers: 0 }
+    }
+
+    /// Delivered to these robots (numbers outside 1..=16 are left out).
+    pub fn delivered(team: u8, from: u8, receivers: &[u8]) -> PacketLine {
+        let mut line = PacketLine::to_all(team, from);
+        for &robot in receivers {
+            line.add_receiver(robot);
+        }
+        line
+    }
+
+    pub fn add_receiver(&mut self, robot: u8) {
+        if (1..=16).contains(&robot) {
+            self.receivers |= 1 << (robot - 1);
+        }
+    }
+
+    /// The receivers' numbers, ascending (empty: every teammate).
+    pub fn receiver_list(&self) -> Vec<u8> {
+        (1..=16u8).filter(|&n| self.receivers & (1 << (n - 1)) != 0).collect()
+    }
 }
 
 /// An alarm of a robot (benched robots raise them: broken, cannot stand up, ...).

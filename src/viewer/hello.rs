@@ -16,6 +16,8 @@ pub struct Hello {
     pub field: FieldGeometry,
     pub teams: Vec<TeamInfo>,
     pub strategies: Vec<StrategyChoice>,
+    /// The operator controls this source obeys (the page hides the others).
+    pub controls: Controls,
     /// Replay only.
     pub timeline: Option<Timeline>,
 }
@@ -23,8 +25,43 @@ pub struct Hello {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Mode {
+    /// The in-process simulation (`csbp sim --viewer`, the demo): virtual time, every control.
     Live,
     Replay,
+    /// `csbp world --viewer`: the real-time simulator serving robot processes (ground truth).
+    World,
+    /// `csbp robot --viewer`: one robot's own view (its beliefs, its teammates as heard).
+    Robot,
+}
+
+/// Which operator controls a source obeys.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct Controls {
+    /// Pause, single steps, faster (virtual time only).
+    pub speed: bool,
+    /// The operator's switchStrategy for a team.
+    pub strategy: bool,
+    /// Start and stop a robot (its strategy level).
+    pub start_stop: bool,
+    /// Power a robot off and on.
+    pub kill_revive: bool,
+    /// Push a robot (with a direction).
+    pub push: bool,
+}
+
+impl Controls {
+    /// What each mode can do: virtual time can be paused, the world server runs in real time and
+    /// only reaches the bodies, a robot process only reaches its own strategy level.
+    pub fn of(mode: Mode) -> Controls {
+        // match table: mode → speed, strategy, start/stop, kill/revive, push.
+        let (speed, strategy, start_stop, kill_revive, push) = match mode {
+            Mode::Live => (true, true, true, true, true),
+            Mode::Replay => (true, false, false, false, false),
+            Mode::World => (false, false, false, true, true),
+            Mode::Robot => (false, true, true, false, false),
+        };
+        Controls { speed, strategy, start_stop, kill_revive, push }
+    }
 }
 
 /// The field lines to draw, metres.
@@ -103,7 +140,7 @@ impl Hello {
             .iter()
             .map(|&value| StrategyChoice { label: labels::strategy(value), value })
             .collect();
-        Hello { kind: "hello", mode, field, teams, strategies, timeline: None }
+        Hello { kind: "hello", mode, field, teams, strategies, controls: Controls::of(mode), timeline: None }
     }
 
     pub fn to_json(&self) -> String {

@@ -46,3 +46,16 @@ pub const STRATEGY_CHOICES: [StrategyId; 6] = [
     StrategyId::Naive,
     StrategyId::Static,
 ];
+
+/// The configuration choice behind a strategy id, with its goalkeeper subtree (None: `Stopped`,
+/// which is not a strategy).
+pub fn choice_of(strategy: StrategyId) -> Option<(crate::config::StrategyChoice, bool)> {
+    use crate::config::StrategyChoice;
+    match strategy {
+        StrategyId::Stopped => None,
+        StrategyId::StrikerTwoWings { goalkeeper } => Some((StrategyChoice::StrikerTwoWings, goalkeeper)),
+        StrategyId::StrikerWingSupporter { goalkeeper } => Some((StrategyChoice::StrikerWingSupporter, goalkeeper)),
+        StrategyId::Naive => Some((StrategyChoice::Naive, false)),
+        StrategyId::Static => Some((StrategyChoice::Static, false)),
+    }
+}

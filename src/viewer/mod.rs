@@ -6,7 +6,10 @@
 //! * [`command`]: what the page sends back ([`ViewerCommand`], [`SimSpeed`]);
 //! * [`server`]: [`serve`] → [`ViewerHandle`] (actix-web on its own thread, real time);
 //! * [`pace`]: virtual time to run per real time under the speed control;
-//! * [`demo`]: a small kinematic match that feeds the viewer without the simulator.
+//! * [`demo`]: a small kinematic match that feeds the viewer without the simulator;
+//! * [`world_frame`]: frames from the simulator's ground truth (sim and world server);
+//! * [`world_source`]: the viewer of `csbp world --viewer`;
+//! * [`robot_source`]: the viewer of `csbp robot --viewer` (one robot's own view).
 pub mod command;
 pub mod demo;
 pub mod encoding;
@@ -14,8 +17,11 @@ pub mod frame;
 pub mod hello;
 pub mod labels;
 pub mod pace;
+pub mod robot_source;
 pub mod server;
 pub mod tracker;
+pub mod world_frame;
+pub mod world_source;
 
 pub use command::{SimSpeed, ViewerCommand};
 pub use frame::Frame;

@@ -4,3 +4,4 @@ pub mod http;
 pub mod png;
 pub mod synthetic;
 pub mod webdriver;
+pub mod websocket;

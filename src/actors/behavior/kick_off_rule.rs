@@ -5,7 +5,8 @@
 //!
 //! The robot knows the rule holds from the game state (PLAYING, the opponent's kick-off) and
 //! the ball still lying on the centre spot (not touched yet); the guard counts `free_s` from
-//! the first frame it saw the rule hold.
+//! the first frame it saw the opponent's kick-off in PLAYING. A ball estimate that jitters off
+//! the spot for a frame does not restart the count.
 //!
 //! | situation | rule holds |
 //! |---|---|
@@ -36,12 +37,12 @@ impl KickOffGuard {
     ) -> bool {
         let on_spot = ball.is_some_and(|b| b.distance(CENTRE) <= params.ball_on_spot_distance);
         let defending = game.phase == GamePhase::Playing && game.our_kick_off == Some(false);
-        if !(defending && on_spot) {
+        if !defending {
             self.since = None;
             return false;
         }
         let since = *self.since.get_or_insert(now);
-        now.since(since).as_secs_f64() < params.free_s
+        on_spot && now.since(since).as_secs_f64() < params.free_s
     }
 }
 
@@ -99,6 +100,23 @@ mod tests {
         // Touched: the ball left the spot.
         let mut guard = KickOffGuard::default();
         assert!(!guard.holds(&game(Some(false)), Some(FieldPosition::new(0.5, 0.0)), t0, &p));
+    }
+
+    #[test]
+    fn a_ball_estimate_jittering_off_the_spot_does_not_restart_the_count() {
+        let p = params();
+        let spot = Some(FieldPosition::new(0.02, -0.03));
+        let jitter = Some(FieldPosition::new(0.2, 0.0));
+        let at = |s: u64| Timestamp::from_millis(s * 1000);
+        let mut guard = KickOffGuard::default();
+        assert!(guard.holds(&game(Some(false)), spot, at(30), &p));
+        assert!(!guard.holds(&game(Some(false)), jitter, at(35), &p));
+        assert!(guard.holds(&game(Some(false)), spot, at(36), &p));
+        // Still counted from 30 s: free after 10 s, not 10 s after the jitter.
+        assert!(!guard.holds(&game(Some(false)), spot, at(40), &p));
+        // A new kick-off (the phase left PLAYING) starts a new count.
+        assert!(!guard.holds(&GameState::default(), spot, at(50), &p));
+        assert!(guard.holds(&game(Some(false)), spot, at(60), &p));
     }
 
     #[test]

@@ -4,6 +4,10 @@
 //! repeat until standing. It ends ONLY with Success: the software cannot abort it, and a fall
 //! reported by the motion level just restarts it.
 //!
+//! Every failed attempt (a stand-up motion that left the robot down) is reported upward at once
+//! as [`Detail::StandUpFailed`] with status Active (R-EXT-2), while StandUp carries on: the role
+//! counts the failures in a row and may judge the robot unable to play.
+//!
 //! | step | motion result | next step |
 //! |---|---|---|
 //! | start | not fallen and both feet loaded | Done(Success) |
@@ -13,8 +17,14 @@
 //! | arm test | both arms blocked (Success, ObstacleAhead) | stand up from prone |
 //! | arm test | one arm only / no result / fell | arm test again |
 //! | stand up | feet report standing (Success) | Done(Success) |
-//! | stand up | not standing (Failure, Fallen) | idle position again |
+//! | stand up | not standing (Failure, Fallen) | report StandUpFailed, arm test again |
 //! | idle position / arm test about to start | not fallen and both feet loaded | Done(Success) |
+//!
+//! After a failed stand-up the robot is tested again, since a failed attempt may have left it
+//! lying otherwise; the idle position is not played again: every stand-up motion ends in the
+//! idle posture (its last keyframe is the idle position, checked for the shipped motions by
+//! `tests/sim_standup.rs`), so the servos already hold it. This saves one idle motion (1.5 s on
+//! the 2009 robot) per failed attempt of the about 10 s an attempt takes.
 
 use super::drive::motion_status;
 use crate::actors::levels::{Behavior, Motion};
@@ -60,24 +70,30 @@ impl Step {
             }
             (Step::ArmTest, _, _) => Some(Step::ArmTest),
             (Step::GetUp(_), Status::Success, _) => None,
-            (Step::GetUp(_), _, _) => Some(Step::Idle),
+            (Step::GetUp(_), _, _) => Some(Step::ArmTest),
         }
     }
 }
 
 pub struct StandUp {
     step: Step,
-    /// Stand-up motions played so far (for the log and the role's judgement, R-EXT-2).
+    /// Stand-up motions played so far.
     attempts: u32,
+    /// Stand-up motions that left the robot down (each reported as StandUpFailed, R-EXT-2).
+    failures: u32,
 }
 
 impl StandUp {
     pub fn new() -> Self {
-        StandUp { step: Step::Idle, attempts: 0 }
+        StandUp { step: Step::Idle, attempts: 0, failures: 0 }
     }
 
     pub fn attempts(&self) -> u32 {
         self.attempts
+    }
+
+    pub fn failures(&self) -> u32 {
+        self.failures
     }
 
     fn enter(&mut self, step: Step, ctx: &Ctx<Behavior>) {
@@ -126,6 +142,11 @@ impl Scenario<Behavior> for StandUp {
                             Progress::Done(Report::new(Status::Success))
                         }
                         Some(step) => {
+                            if matches!(self.step, Step::GetUp(_)) {
+                                // The attempt failed: the role hears of it now (R-EXT-2).
+                                self.failures += 1;
+                                ctx.report(Detail::StandUpFailed);
+                            }
                             self.enter(step, ctx);
                             Progress::Running
                         }

@@ -6,7 +6,8 @@
 //!    team communication with [`AllReports`] when `reports` is set);
 //! 2. runs the [`Election`] timers (its own eligibility: not penalised);
 //! 3. as captain, at every heartbeat, computes the whole team's roles from the world model
-//!    ([`assign`]) and issues them;
+//!    ([`assign`], holding on to the roles of the team's plans so far: [`PlanMemory`]) and
+//!    issues them;
 //! 4. hands the robot's [`CaptainData`] to the team communication when it changed
 //!    ([`Outgoing`], e.g. [`to_team_comm`] → `TeamComm`'s `SetCaptainData`);
 //! 5. publishes the newest plan to the strategy through the [`PlanHandle`].
@@ -20,6 +21,7 @@ use actix::{Actor, ActorFutureExt, AsyncContext, Context, Handler, Message, Mess
 
 use super::assignment::{assign, Formation, Member, Snapshot};
 use super::election::{Election, ElectionStatus, ElectionTiming};
+use super::memory::PlanMemory;
 use super::params::CaptainParams;
 use super::plan::{CaptainPlan, PlanHandle};
 use crate::actors::paths::identification::{IdSet, IdUpdate, RoleId};
@@ -81,6 +83,8 @@ pub struct Captain {
     last_sent: Option<CaptainData>,
     last_heard: BTreeMap<u8, Timestamp>,
     last_status: Option<(u32, Option<u8>, bool)>,
+    /// The roles of the newest plans this robot held (issued or followed).
+    memory: PlanMemory,
 }
 
 impl Captain {
@@ -92,6 +96,7 @@ impl Captain {
             last_sent: None,
             last_heard: BTreeMap::new(),
             last_status: None,
+            memory: PlanMemory::new(),
         }
     }
 
@@ -129,6 +134,9 @@ impl Captain {
         let outgoing = election.outgoing(now);
         let status = election.status(now);
         let plan = election.plan().map(|p| CaptainPlan::from_data(&p.data, p.received_at));
+        if let Some(plan) = &plan {
+            self.memory.record(plan);
+        }
         if self.last_sent != Some(outgoing) {
             (self.setup.outgoing)(outgoing);
             self.last_sent = Some(outgoing);
@@ -163,10 +171,18 @@ impl Captain {
             pose: world.own_pose(),
             ball_body: world.own_ball.body,
             ball_age: own_age,
+            planned: self.memory.planned(me.number, now),
         }];
         // The freshest ball sighting of the team (own first on equal age).
         let mut team_ball: Option<(Duration, FieldPosition)> = own_age.zip(world.own_ball.field);
-        for mate in world.alive_teammates().filter(|m| m.robot != me.number && self.setup.team.contains(&m.robot)) {
+        // A teammate the election has not heard for the followers' timeout is taken for dead
+        // (the team communication marks it lost only after `teammate_timeout_s`): a dead
+        // striker must not keep the role in the plan.
+        let heard = |robot: u8| self.election.as_ref().map_or(true, |election| election.hears(robot, now));
+        for mate in world
+            .alive_teammates()
+            .filter(|m| m.robot != me.number && self.setup.team.contains(&m.robot) && heard(m.robot))
+        {
             let age = Duration::from_millis(u64::from(mate.ball_age_ms)) + now.since(mate.heard_at);
             if let Some(ball) = mate.ball {
                 if team_ball.map_or(true, |(best, _)| age < best) {
@@ -184,6 +200,7 @@ impl Captain {
                 pose: mate.pose,
                 ball_body: mate.pose.zip(mate.ball).map(|(pose, ball)| pose.to_body(ball)),
                 ball_age: mate.ball.map(|_| age),
+                planned: self.memory.planned(mate.robot, now),
             });
         }
         Snapshot { members, ball: team_ball.map(|(_, b)| b), goalkeeper_subtree: self.setup.goalkeeper_subtree }

@@ -10,16 +10,26 @@
 //!
 //! where the path is measured from the robot's own fresh sighting (body frame, R-BEH-11: near
 //! objects by direct sight), else from its pose to the team ball, else it is unknown
-//! (`no_position_penalty_s`). Against oscillation (R-ARCH-9) the current striker's estimate gets
-//! `striker_bonus_s` off, a current wing `keep_bonus_s`.
+//! (`no_position_penalty_s`).
+//!
+//! Against oscillation (R-ARCH-9) the assignment holds on to the *current* roles: the roles the
+//! team's plans gave (`Member::planned`, from [`super::memory::PlanMemory`]; the robots' own ids
+//! lag a plan), else the roles the robots run. A current striker at the ball (a near-ball
+//! behavior id, R-STR-5) keeps the role; a robot given its role less than `min_hold_s` ago keeps
+//! it; otherwise the current striker's estimate gets `striker_bonus_s` off, a current wing or
+//! supporter `keep_bonus_s`.
 //!
 //! | # | robot | role |
 //! |---|---|---|
 //! | 1 | penalised or benched | no order (its own strategy: Inactive / Benched) |
 //! | 2 | marked goalkeeper, keeper subtree on | Goalkeeper |
 //! | 3 | down (lying or standing up) | unchanged (R-STR-4) |
-//! | 4 | able field player with the best estimate | Striker |
-//! | 5 | the other able field players | two wings: Wing; wing + supporter: the best Wing, the next Supporter, any more Wing |
+//! | 4a | able current striker at the ball (go-behind-ball, dribble, kick) | Striker |
+//! | 4b | else an able current striker given the role less than `min_hold_s` ago | Striker |
+//! | 4c | else the able field player with the best estimate (current striker: − `striker_bonus_s`) | Striker |
+//! | 5 | the other able field players | two wings: Wing; wing + supporter: Wing and Supporter once each — one holding it (< `min_hold_s`) keeps it, else the best estimate (current holder: − `keep_bonus_s`) — any more Wing |
+//!
+//! Ties (4a–5) go to the higher robot number.
 
 use std::time::Duration;
 
@@ -53,12 +63,33 @@ pub struct Member {
     /// Its own ball sighting in its body frame, and how old it is.
     pub ball_body: Option<BodyPosition>,
     pub ball_age: Option<Duration>,
+    /// The role the team's plans give it and for how long ([`super::memory::PlanMemory`]);
+    /// None: no plan named it (yet).
+    pub planned: Option<(RoleId, Duration)>,
 }
 
 impl Member {
     /// Lying, or standing up: R-STR-4.
     pub fn is_down(&self) -> bool {
         self.fallen || self.behavior == Some(BehaviorId::StandUp)
+    }
+
+    /// The role the hysteresis holds on to: the plans' role, else the one it runs.
+    pub fn current(&self) -> Option<RoleId> {
+        self.planned.map(|(role, _)| role).or(self.role)
+    }
+
+    /// It was given `role` less than `min_hold_s` ago.
+    fn holds(&self, role: RoleId, params: &AssignmentParams) -> bool {
+        self.planned.is_some_and(|(planned, held)| planned == role && held.as_secs_f64() < params.min_hold_s)
+    }
+
+    /// At the ball by its behavior id (R-STR-5: go-behind-ball, dribble, kick).
+    fn near_ball(&self) -> bool {
+        matches!(
+            self.behavior,
+            Some(BehaviorId::GoBehindBall | BehaviorId::Dribble | BehaviorId::OrthoDribble | BehaviorId::Kick)
+        )
     }
 
     fn sees_ball(&self, params: &AssignmentParams) -> bool {
@@ -124,11 +155,11 @@ pub fn assign(snapshot: &Snapshot, formation: Formation, params: &AssignmentPara
         }
     }
     let eta = |m: &Member| time_to_ball(m, snapshot.ball, params);
-    // 4. The striker: the best estimate, the current striker with its bonus (R-STR-3: there
-    //    is one whenever an able field player exists).
-    let striker = best(able.iter().copied(), |m| {
-        eta(m) - if m.role == Some(RoleId::Striker) { params.striker_bonus_s } else { 0.0 }
-    });
+    let is_striker = |m: &&Member| m.current() == Some(RoleId::Striker);
+    // 4. The striker (R-STR-3: there is one whenever an able field player exists).
+    let striker = best(able.iter().copied().filter(is_striker).filter(|m| m.near_ball()), eta)
+        .or_else(|| best(able.iter().copied().filter(|m| m.holds(RoleId::Striker, params)), eta))
+        .or_else(|| best(able.iter().copied(), |m| eta(m) - if is_striker(&m) { params.striker_bonus_s } else { 0.0 }));
     let Some(striker) = striker else { return roles };
     set(striker, Some(RoleId::Striker));
     let rest: Vec<&Member> = able.into_iter().filter(|m| m.robot != striker).collect();
@@ -136,12 +167,15 @@ pub fn assign(snapshot: &Snapshot, formation: Formation, params: &AssignmentPara
     match formation {
         Formation::StrikerTwoWings => rest.iter().for_each(|m| set(m.robot, Some(RoleId::Wing))),
         Formation::StrikerWingSupporter => {
-            let wing = best(rest.iter().copied(), |m| {
-                eta(m) - if m.role == Some(RoleId::Wing) { params.keep_bonus_s } else { 0.0 }
-            });
-            let supporter = best(rest.iter().copied().filter(|m| Some(m.robot) != wing), |m| {
-                eta(m) - if m.role == Some(RoleId::Supporter) { params.keep_bonus_s } else { 0.0 }
-            });
+            // Held first, else the best estimate with the bonus of the current holder.
+            let once = |role: RoleId, taken: Option<u8>| {
+                let free = || rest.iter().copied().filter(move |m| Some(m.robot) != taken);
+                best(free().filter(|m| m.holds(role, params)), eta).or_else(|| {
+                    best(free(), |m| eta(m) - if m.current() == Some(role) { params.keep_bonus_s } else { 0.0 })
+                })
+            };
+            let wing = once(RoleId::Wing, None);
+            let supporter = once(RoleId::Supporter, wing);
             for m in &rest {
                 let role = if Some(m.robot) == supporter { RoleId::Supporter } else { RoleId::Wing };
                 set(m.robot, Some(role));

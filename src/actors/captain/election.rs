@@ -210,6 +210,11 @@ impl Election {
         me.into_iter().chain(others).min()
     }
 
+    /// Whether `robot` (a teammate) was heard within the followers' timeout: taken for alive.
+    pub fn hears(&self, robot: u8, now: Timestamp) -> bool {
+        self.peers.get(&robot).is_some_and(|peer| self.alive(peer, now))
+    }
+
     fn promised_to_other(&self, robot: u8, now: Timestamp) -> bool {
         self.promise.is_some_and(|(to, until)| to != robot && now < until)
     }

@@ -45,6 +45,7 @@ pub struct AssignmentParams {
     pub no_position_penalty_s: f64,
     pub striker_bonus_s: f64,
     pub keep_bonus_s: f64,
+    pub min_hold_s: f64,
 }
 
 fn seconds(s: f64) -> Duration {
@@ -122,6 +123,7 @@ impl AssignmentParams {
         v.range("assignment.no_position_penalty_s", self.no_position_penalty_s, 0.0, 600.0);
         v.range("assignment.striker_bonus_s", self.striker_bonus_s, 0.0, 60.0);
         v.range("assignment.keep_bonus_s", self.keep_bonus_s, 0.0, 60.0);
+        v.range("assignment.min_hold_s", self.min_hold_s, 0.0, 60.0);
     }
 }
 

@@ -7,23 +7,21 @@
 //! | body `Fallen` (lying) | Done(Fallen) |
 //! | tick after `controlled_fall_timeout_s` | Done(Failure) — the body never reported lying |
 
-use std::time::Duration;
-
-use super::timeout::{tick, Deadline};
-use crate::actors::levels::Motion;
+use super::one_shot::{OneShot, OneShotMotion};
+use super::params::MotionParams;
 use crate::actors::paths::identification::MotionId;
 use crate::actors::paths::status::{Report, Status};
-use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use crate::hw::body::{BodyCommand, BodyEvent};
 
-pub struct ControlledFall {
-    deadline: Deadline,
-    tick_s: f64,
-}
+/// The ControlledFall scenario.
+pub type ControlledFall = OneShot<FallSafely>;
+
+/// ControlledFall's descriptor.
+pub struct FallSafely;
 
 impl ControlledFall {
     pub fn new() -> Self {
-        ControlledFall { deadline: Deadline::NONE, tick_s: 0.25 }
+        OneShot::of(FallSafely)
     }
 }
 
@@ -33,27 +31,17 @@ impl Default for ControlledFall {
     }
 }
 
-impl Scenario<Motion> for ControlledFall {
+impl OneShotMotion for FallSafely {
     fn id(&self) -> MotionId {
         MotionId::ControlledFall
     }
-
-    fn tick_period(&self) -> Option<Duration> {
-        tick(self.tick_s)
+    fn command(&self) -> BodyCommand {
+        BodyCommand::ControlledFall
     }
-
-    fn react(&mut self, trigger: Trigger, ctx: &mut Ctx<Motion>) -> Progress {
-        match trigger {
-            Trigger::Started => {
-                let params = &ctx.params().motion;
-                self.tick_s = params.timeout_tick_s;
-                self.deadline = Deadline::after(ctx.now(), params.controlled_fall_timeout_s);
-                ctx.body().port().command(BodyCommand::ControlledFall);
-                Progress::Running
-            }
-            Trigger::Body(BodyEvent::Fallen(_)) => Progress::Done(Report::new(Status::Fallen)),
-            Trigger::Tick if self.deadline.expired(ctx.now()) => Progress::Done(Report::new(Status::Failure)),
-            _ => Progress::Running,
-        }
+    fn timeout_s(&self, params: &MotionParams) -> f64 {
+        params.controlled_fall_timeout_s
+    }
+    fn ending(&self, event: &BodyEvent) -> Option<Report> {
+        matches!(event, BodyEvent::Fallen(_)).then(|| Report::new(Status::Fallen))
     }
 }

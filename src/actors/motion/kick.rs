@@ -1,7 +1,14 @@
 //! Kicks (R-MOT-8): the static kick (a static motion, up to 6 m, preferred in games) and the
 //! dynamic kick (a walk modification using the swing phase: faster, but short).
 //!
-//! StaticKick is PlayStatic(KickLeft / KickRight): it cannot be interrupted.
+//! StaticKick plays KickLeft / KickRight like PlayStatic (it cannot be interrupted):
+//!
+//! | trigger | reaction |
+//! |---|---|
+//! | started | send `PlayStatic(KickLeft / KickRight)` |
+//! | body `MotionFinished` of that kick | Done(Success, Kicked) |
+//! | body `Fallen` | Done(Fallen) |
+//! | tick after `static_motion_timeout_s` | Done(Failure) |
 //!
 //! DynamicKick:
 //!
@@ -12,22 +19,25 @@
 //! | body `Fallen` | Done(Fallen) |
 //! | tick after `dynamic_kick_timeout_s` | Done(Failure) |
 
-use std::time::Duration;
-
-use super::play_static::PlayStatic;
-use super::timeout::{tick, Deadline};
-use crate::actors::levels::Motion;
+use super::one_shot::{OneShot, OneShotMotion};
+use super::params::MotionParams;
 use crate::actors::paths::identification::MotionId;
 use crate::actors::paths::status::{Detail, Report, Status};
-use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use crate::hw::body::{BodyCommand, BodyEvent, Side, StaticMotion};
 
 /// The static kick with one foot.
-pub struct StaticKick(PlayStatic);
+pub type StaticKick = OneShot<KickMotion>;
+/// The dynamic kick with one foot.
+pub type DynamicKick = OneShot<WalkKick>;
+
+/// StaticKick's descriptor: the kicking foot.
+pub struct KickMotion(pub Side);
+/// DynamicKick's descriptor: the kicking foot.
+pub struct WalkKick(pub Side);
 
 impl StaticKick {
     pub fn new(side: Side) -> Self {
-        StaticKick(PlayStatic::new(Self::motion(side)))
+        OneShot::of(KickMotion(side))
     }
     /// The static motion of a kick with `side`'s foot.
     pub fn motion(side: Side) -> StaticMotion {
@@ -38,60 +48,50 @@ impl StaticKick {
     }
 }
 
-impl Scenario<Motion> for StaticKick {
+impl DynamicKick {
+    pub fn new(side: Side) -> Self {
+        OneShot::of(WalkKick(side))
+    }
+}
+
+impl OneShotMotion for KickMotion {
     fn id(&self) -> MotionId {
-        self.0.id()
+        MotionId::PlayStatic(StaticKick::motion(self.0))
     }
-    fn tick_period(&self) -> Option<Duration> {
-        self.0.tick_period()
+    fn command(&self) -> BodyCommand {
+        BodyCommand::PlayStatic(StaticKick::motion(self.0))
     }
-    fn react(&mut self, trigger: Trigger, ctx: &mut Ctx<Motion>) -> Progress {
-        match self.0.react(trigger, ctx) {
-            Progress::Done(Report { status: Status::Success, .. }) => {
-                Progress::Done(Report::with(Status::Success, Detail::Kicked))
+    fn timeout_s(&self, params: &MotionParams) -> f64 {
+        params.static_motion_timeout_s
+    }
+    fn ending(&self, event: &BodyEvent) -> Option<Report> {
+        match event {
+            BodyEvent::MotionFinished(motion) if *motion == StaticKick::motion(self.0) => {
+                Some(Report::with(Status::Success, Detail::Kicked))
             }
-            other => other,
+            BodyEvent::Fallen(_) => Some(Report::new(Status::Fallen)),
+            _ => None,
         }
     }
 }
 
-/// The dynamic kick with one foot.
-pub struct DynamicKick {
-    side: Side,
-    deadline: Deadline,
-    tick_s: f64,
-}
-
-impl DynamicKick {
-    pub fn new(side: Side) -> Self {
-        DynamicKick { side, deadline: Deadline::NONE, tick_s: 0.25 }
-    }
-}
-
-impl Scenario<Motion> for DynamicKick {
+impl OneShotMotion for WalkKick {
     fn id(&self) -> MotionId {
-        MotionId::DynamicKick(self.side)
+        MotionId::DynamicKick(self.0)
     }
-
-    fn tick_period(&self) -> Option<Duration> {
-        tick(self.tick_s)
+    fn command(&self) -> BodyCommand {
+        BodyCommand::DynamicKick(self.0)
     }
-
-    fn react(&mut self, trigger: Trigger, ctx: &mut Ctx<Motion>) -> Progress {
-        match trigger {
-            Trigger::Started => {
-                let params = &ctx.params().motion;
-                self.tick_s = params.timeout_tick_s;
-                self.deadline = Deadline::after(ctx.now(), params.dynamic_kick_timeout_s);
-                ctx.body().port().command(BodyCommand::DynamicKick(self.side));
-                Progress::Running
+    fn timeout_s(&self, params: &MotionParams) -> f64 {
+        params.dynamic_kick_timeout_s
+    }
+    fn ending(&self, event: &BodyEvent) -> Option<Report> {
+        match event {
+            BodyEvent::DynamicKickFinished(side) if *side == self.0 => {
+                Some(Report::with(Status::Success, Detail::Kicked))
             }
-            Trigger::Body(BodyEvent::DynamicKickFinished(side)) if side == self.side => {
-                Progress::Done(Report::with(Status::Success, Detail::Kicked))
-            }
-            Trigger::Body(BodyEvent::Fallen(_)) => Progress::Done(Report::new(Status::Fallen)),
-            Trigger::Tick if self.deadline.expired(ctx.now()) => Progress::Done(Report::new(Status::Failure)),
-            _ => Progress::Running,
+            BodyEvent::Fallen(_) => Some(Report::new(Status::Fallen)),
+            _ => None,
         }
     }
 }

@@ -4,6 +4,7 @@
 //! * [`Walk`] (start: speed changes, never a restart), [`Stand`] (stop the walk);
 //! * [`PlayStatic`] (a static motion, not interruptible), [`StaticKick`], [`DynamicKick`];
 //! * [`Head`] (head alone), [`OrthoDribble`], [`ControlledFall`];
+//! * [`OneShot`]: the shape of the one-command scenarios above;
 //! * [`ArmTest`] and [`GetUp`]: the motion parts of the StandUp behavior (R-BEH-3).
 
 pub mod arm_test;
@@ -11,6 +12,7 @@ pub mod controlled_fall;
 pub mod get_up;
 pub mod head;
 pub mod kick;
+pub mod one_shot;
 pub mod ortho_dribble;
 pub mod params;
 pub mod play_static;
@@ -23,6 +25,7 @@ pub use controlled_fall::ControlledFall;
 pub use get_up::GetUp;
 pub use head::Head;
 pub use kick::{DynamicKick, StaticKick};
+pub use one_shot::{OneShot, OneShotMotion};
 pub use ortho_dribble::OrthoDribble;
 pub use params::MotionParams;
 pub use play_static::PlayStatic;

@@ -10,51 +10,39 @@
 //! | body `Fallen` | Done(Fallen) |
 //! | tick after `static_motion_timeout_s` | Done(Failure) — the body never finished it |
 
-use std::time::Duration;
-
-use super::timeout::{tick, Deadline};
-use crate::actors::levels::Motion;
+use super::one_shot::{OneShot, OneShotMotion};
+use super::params::MotionParams;
 use crate::actors::paths::identification::MotionId;
 use crate::actors::paths::status::{Report, Status};
-use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use crate::hw::body::{BodyCommand, BodyEvent, StaticMotion};
 
-pub struct PlayStatic {
-    motion: StaticMotion,
-    deadline: Deadline,
-    tick_s: f64,
-}
+/// The PlayStatic scenario.
+pub type PlayStatic = OneShot<Static>;
+
+/// PlayStatic's descriptor: which static motion.
+pub struct Static(pub StaticMotion);
 
 impl PlayStatic {
     pub fn new(motion: StaticMotion) -> Self {
-        PlayStatic { motion, deadline: Deadline::NONE, tick_s: 0.25 }
+        OneShot::of(Static(motion))
     }
 }
 
-impl Scenario<Motion> for PlayStatic {
+impl OneShotMotion for Static {
     fn id(&self) -> MotionId {
-        MotionId::PlayStatic(self.motion)
+        MotionId::PlayStatic(self.0)
     }
-
-    fn tick_period(&self) -> Option<Duration> {
-        tick(self.tick_s)
+    fn command(&self) -> BodyCommand {
+        BodyCommand::PlayStatic(self.0)
     }
-
-    fn react(&mut self, trigger: Trigger, ctx: &mut Ctx<Motion>) -> Progress {
-        match trigger {
-            Trigger::Started => {
-                let params = &ctx.params().motion;
-                self.tick_s = params.timeout_tick_s;
-                self.deadline = Deadline::after(ctx.now(), params.static_motion_timeout_s);
-                ctx.body().port().command(BodyCommand::PlayStatic(self.motion));
-                Progress::Running
-            }
-            Trigger::Body(BodyEvent::MotionFinished(m)) if m == self.motion => {
-                Progress::Done(Report::new(Status::Success))
-            }
-            Trigger::Body(BodyEvent::Fallen(_)) => Progress::Done(Report::new(Status::Fallen)),
-            Trigger::Tick if self.deadline.expired(ctx.now()) => Progress::Done(Report::new(Status::Failure)),
-            _ => Progress::Running,
+    fn timeout_s(&self, params: &MotionParams) -> f64 {
+        params.static_motion_timeout_s
+    }
+    fn ending(&self, event: &BodyEvent) -> Option<Report> {
+        match event {
+            BodyEvent::MotionFinished(motion) if *motion == self.0 => Some(Report::new(Status::Success)),
+            BodyEvent::Fallen(_) => Some(Report::new(Status::Fallen)),
+            _ => None,
         }
     }
 }

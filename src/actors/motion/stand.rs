@@ -8,23 +8,21 @@
 //! | body `Fallen` | Done(Fallen) |
 //! | tick after `stop_walk_timeout_s` (a body that was not walking may stay silent) | Done(Success) |
 
-use std::time::Duration;
-
-use super::timeout::{tick, Deadline};
-use crate::actors::levels::Motion;
+use super::one_shot::{OneShot, OneShotMotion};
+use super::params::MotionParams;
 use crate::actors::paths::identification::MotionId;
 use crate::actors::paths::status::{Report, Status};
-use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use crate::hw::body::{BodyCommand, BodyEvent};
 
-pub struct Stand {
-    deadline: Deadline,
-    tick_s: f64,
-}
+/// The Stand scenario.
+pub type Stand = OneShot<StopWalk>;
+
+/// Stand's descriptor: stop the walk.
+pub struct StopWalk;
 
 impl Stand {
     pub fn new() -> Self {
-        Stand { deadline: Deadline::NONE, tick_s: 0.25 }
+        OneShot::of(StopWalk)
     }
 }
 
@@ -34,28 +32,24 @@ impl Default for Stand {
     }
 }
 
-impl Scenario<Motion> for Stand {
+impl OneShotMotion for StopWalk {
     fn id(&self) -> MotionId {
         MotionId::Stand
     }
-
-    fn tick_period(&self) -> Option<Duration> {
-        tick(self.tick_s)
+    fn command(&self) -> BodyCommand {
+        BodyCommand::StopWalk
     }
-
-    fn react(&mut self, trigger: Trigger, ctx: &mut Ctx<Motion>) -> Progress {
-        match trigger {
-            Trigger::Started => {
-                let params = &ctx.params().motion;
-                self.tick_s = params.timeout_tick_s;
-                self.deadline = Deadline::after(ctx.now(), params.stop_walk_timeout_s);
-                ctx.body().port().command(BodyCommand::StopWalk);
-                Progress::Running
-            }
-            Trigger::Body(BodyEvent::WalkStopped) => Progress::Done(Report::new(Status::Success)),
-            Trigger::Body(BodyEvent::Fallen(_)) => Progress::Done(Report::new(Status::Fallen)),
-            Trigger::Tick if self.deadline.expired(ctx.now()) => Progress::Done(Report::new(Status::Success)),
-            _ => Progress::Running,
+    fn timeout_s(&self, params: &MotionParams) -> f64 {
+        params.stop_walk_timeout_s
+    }
+    fn ending(&self, event: &BodyEvent) -> Option<Report> {
+        match event {
+            BodyEvent::WalkStopped => Some(Report::new(Status::Success)),
+            BodyEvent::Fallen(_) => Some(Report::new(Status::Fallen)),
+            _ => None,
         }
+    }
+    fn on_timeout(&self) -> Status {
+        Status::Success
     }
 }

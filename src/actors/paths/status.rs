@@ -37,6 +37,10 @@ pub enum Detail {
     Unplayable(Unplayability),
     /// R-EXT-2: the condition that made the robot unplayable has cleared.
     PlayableAgain,
+    /// R-EXT-2: one stand-up attempt failed and the robot is still down. StandUp reports it
+    /// with status Active and carries on (it ends only with Success, R-BEH-3); the role counts
+    /// the failed attempts in a row.
+    StandUpFailed,
 }
 
 /// Why a role judges its robot unable to play (R-EXT-2).
@@ -44,7 +48,7 @@ pub enum Detail {
 pub enum Unplayability {
     /// FindBall failed this many times in a row (camera broken?).
     BallNeverFound(u8),
-    /// StandUp needed this many attempts.
+    /// This many stand-up attempts in a row failed.
     CannotStandUp(u8),
     /// Repeated servo errors.
     ServoErrors(u8),

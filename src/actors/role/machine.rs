@@ -17,7 +17,8 @@
 //! | behaviors ending again and again with no time passing | loop guard: Stand until the next tick, then start over (R-ARCH-9) |
 //!
 //! With a [`JudgeHandle`] (R-EXT-2) the machine also tells the judge what it sees — FindBall
-//! failed / succeeded, StandUp started / succeeded, the own camera saw the ball, a servo fault
+//! failed / succeeded, a stand-up attempt failed (StandUp's `StandUpFailed` detail, status
+//! Active) / StandUp succeeded, the own camera saw the ball, a servo fault
 //! (`Trigger::Body`) — and reports the judge's changed verdict upward (`Ctx::report`:
 //! [`crate::actors::paths::status::Detail::Unplayable`] / `PlayableAgain`).
 //!
@@ -29,7 +30,7 @@ use super::params::RoleParams;
 use super::plan::{BehaviorPlan, Library};
 use crate::actors::levels::Role;
 use crate::actors::paths::identification::{BehaviorId, Level, RoleId, ScenarioId};
-use crate::actors::paths::status::{Report, Status};
+use crate::actors::paths::status::{Detail, Report, Status};
 use crate::actors::playability::{JudgeHandle, Observation};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use crate::clock::Timestamp;
@@ -144,7 +145,6 @@ impl<T: RoleTable> RoleMachine<T> {
 
     /// StandUp starts (again).
     fn stand_up(&mut self, ctx: &mut Ctx<Role>) {
-        self.tell(Observation::StandUpStarted, ctx);
         self.switch(BehaviorPlan::StandUp, ctx);
     }
 
@@ -244,6 +244,9 @@ impl<T: RoleTable> Scenario<Role> for RoleMachine<T> {
                     return Progress::Running; // a behavior already switched away from
                 };
                 match update.report.status {
+                    Status::Active if update.report.detail == Detail::StandUpFailed => {
+                        self.tell(Observation::StandUpFailed, ctx)
+                    }
                     Status::Active => {}
                     Status::Fallen => {
                         self.paused = false;

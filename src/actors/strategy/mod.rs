@@ -45,6 +45,13 @@ pub fn strategy_for(choice: StrategyChoice, goalkeeper_subtree: bool) -> Box<dyn
     strategy_with(choice, goalkeeper_subtree, StandardBehaviors::library())
 }
 
+/// The operator's order to bring a benched robot back (R-EXT-2) for a robot running `choice`:
+/// switched to it (`operator.switch_strategy`), the running strategy of that id adopts it and
+/// clears the bench (R-ARCH-5, R-ARCH-7); nothing else of the running strategy changes.
+pub fn bring_back_order(choice: StrategyChoice, goalkeeper_subtree: bool) -> Box<dyn Scenario<Strategy>> {
+    Box::new(TeamStrategy::new(tree_of(choice), goalkeeper_subtree, StandardBehaviors::library()).bringing_back())
+}
+
 /// The strategy for `choice` whose roles build their behaviors with `library`.
 pub fn strategy_with(
     choice: StrategyChoice,

@@ -9,20 +9,24 @@ use crate::config::Validation;
 #[serde(deny_unknown_fields)]
 pub struct StrategyParams {
     /// R-STR-6/7: when no field player has shown a near-ball behavior id for this long (ball
-    /// far from the striker, striker unable to continue), the others become strikers and race
-    /// to the ball again, seconds.
+    /// far from the striker, striker unable to continue), the best-placed wing (or supporter)
+    /// races the striker to the ball, one racer at a time, seconds.
     pub race_timeout_s: f64,
     /// Hysteresis (R-ARCH-9): a robot keeps a role at least this long before it gives it up
     /// for a lesser one (striker → wing, wing ↔ supporter). Taking over as striker when no
     /// able striker is left (R-STR-3) is never delayed, seconds.
     pub min_role_hold_s: f64,
-    /// R-STR-6: when the striker is down or gone, only the best-placed wing takes over (one
-    /// striker, not a race of all); if after this long there is still no able striker (the
-    /// robots' views disagree on the successor), every wing takes over, seconds.
+    /// R-STR-6/7: when the striker is down or gone, only the best-placed wing or supporter
+    /// takes over (one striker, not a race of all); if after this long there is still no able
+    /// striker (the robots' views disagree on the successor), all of them take over, seconds.
     pub successor_grace_s: f64,
     /// At a kick-off, the field player placed nearest the ball is striker at once and the others
     /// start as wings (no race). Off: all start as striker and race (R-STR-6 as the thesis has it).
     pub kick_off_striker_from_table: bool,
+    /// Two or more able strikers, as one of them sees it, for this long: all but the one
+    /// furthest on its way to the ball (by behavior id, R-STR-5; equal: the higher robot
+    /// number) give way, so a race nobody wins at once still ends with one striker, seconds.
+    pub striker_collapse_s: f64,
 }
 
 impl StrategyParams {
@@ -30,6 +34,7 @@ impl StrategyParams {
         v.range("strategy.race_timeout_s", self.race_timeout_s, 1.0, 120.0);
         v.range("strategy.min_role_hold_s", self.min_role_hold_s, 0.0, 60.0);
         v.range("strategy.successor_grace_s", self.successor_grace_s, 0.0, 1.8);
+        v.range("strategy.striker_collapse_s", self.striker_collapse_s, 0.5, 30.0);
     }
 
     /// The values of `configs/defaults/planning.toml`, for when that file cannot be read
@@ -40,6 +45,7 @@ impl StrategyParams {
             min_role_hold_s: 1.0,
             successor_grace_s: 1.0,
             kick_off_striker_from_table: false,
+            striker_collapse_s: 2.0,
         }
     }
 }

@@ -20,6 +20,9 @@ pub struct Memory {
     pub role_since: Timestamp,
     /// When a field player last showed a near-ball id (or play started).
     pub last_near_ball: Timestamp,
+    /// When this robot last saw two or more able strikers (a race): the next race is due only
+    /// a race timeout after it, not as soon as the last one has collapsed.
+    pub last_race: Timestamp,
     /// This robot comes back into a game in progress (after a penalty, or its strategy was
     /// started during play) rather than starting with everybody at the kick-off.
     pub returning: bool,
@@ -29,8 +32,13 @@ pub struct Memory {
     /// Since when no able striker is on the field (as this robot sees it).
     pub striker_missing_since: Option<Timestamp>,
     /// At this kick-off, the field player placed nearest the ball ([`kick_off_striker`]): it is
-    /// the striker at once and the others start as wings, instead of a race of all.
+    /// the striker at once and the others start as wings, instead of a race of all. Kept until
+    /// the team view shows that robot in a playing role (its first packets of the half still
+    /// show Inactive), so nobody takes it for a missing striker meanwhile.
     pub kick_off_striker: Option<u8>,
+    /// Since when this robot, an able striker, has seen another able striker (as this robot
+    /// sees it): after `striker_collapse_s` the one further behind gives way ([`striker_ahead`]).
+    pub crowded_since: Option<Timestamp>,
 }
 
 impl Memory {
@@ -40,10 +48,16 @@ impl Memory {
     }
 
     /// Nobody has been near the ball for the race timeout (counted from this robot's own last
-    /// role change too, so a robot that just became wing does not race at once).
+    /// role change and from the last race too, so a robot that just became wing does not race
+    /// at once, and the wings do not race one after the other).
     pub fn race_due(&self, now: Timestamp, params: &StrategyParams) -> bool {
-        let since = self.last_near_ball.max(self.role_since);
+        let since = self.last_near_ball.max(self.role_since).max(self.last_race);
         now.since(since) >= Duration::from_secs_f64(params.race_timeout_s)
+    }
+
+    /// This striker has shared the field with another able striker for the collapse time.
+    pub fn collapse_due(&self, now: Timestamp, params: &StrategyParams) -> bool {
+        self.crowded_since.is_some_and(|since| now.since(since) >= Duration::from_secs_f64(params.striker_collapse_s))
     }
 
     /// No able striker for the successor grace time: every wing takes over, not only the
@@ -73,8 +87,9 @@ pub fn beaten_at_ball(view: &TeamView) -> bool {
 }
 
 /// Another able field striker is further on its way to the ball than this robot (by
-/// behavior id; equal: the higher number). A striker that was replaced while down gives way
-/// only to such a one, so two strikers can never both give way to each other.
+/// behavior id; equal: the higher number). A striker that was replaced while down, or that has
+/// shared the field with other strikers for the collapse time, gives way only to such a one,
+/// so two strikers can never both give way to each other.
 pub fn striker_ahead(view: &TeamView) -> bool {
     let me = view.own();
     let mine = (progress_to_ball(me.behavior), me.robot);
@@ -86,6 +101,29 @@ pub fn striker_ahead(view: &TeamView) -> bool {
 /// Some other field player can carry the attack: a striker that is not down (R-STR-3).
 pub fn able_striker_among_others(view: &TeamView) -> bool {
     view.others().any(|p| able_field(p) && p.has_role(RoleId::Striker))
+}
+
+/// How many other field players are strikers and not down.
+pub fn able_strikers_among_others(view: &TeamView) -> usize {
+    view.others().filter(|p| able_field(p) && p.has_role(RoleId::Striker)).count()
+}
+
+/// Some other field player carries the attack or is about to: an able striker, or the kick-off
+/// striker of this half that has not yet announced its role ([`kick_off_taken_by_other`]).
+pub fn striker_present_among_others(view: &TeamView, memory: &Memory) -> bool {
+    able_striker_among_others(view) || kick_off_taken_by_other(view, memory)
+}
+
+/// The kick-off striker remembered in `memory` has shown up in the view with a role the
+/// strategy chose (or is gone from it): the memory has served its purpose.
+pub fn kick_off_striker_settled(view: &TeamView, memory: &Memory) -> bool {
+    memory.kick_off_striker.is_some_and(|striker| {
+        !view.players.iter().any(|p| {
+            p.robot == striker
+                && able_field(p)
+                && matches!(p.role, None | Some(RoleId::Inactive | RoleId::KickOffPosition))
+        })
+    })
 }
 
 /// Another field player holds `role` (down or not: a fallen player keeps its role, R-STR-4).
@@ -122,19 +160,20 @@ pub fn kick_off_taken_by_other(view: &TeamView, memory: &Memory) -> bool {
     })
 }
 
-/// The wing that takes over when the striker is down or gone: the one best placed by its
-/// behavior id (beside the ball, looking for it, anything else), ties to the higher number.
+/// The wing (or supporter) that takes over when the striker is down or gone: the one best
+/// placed by its behavior id (beside the ball, looking for it, anything else), ties to the
+/// higher number.
 pub fn successor(view: &TeamView) -> Option<u8> {
     let placed = |behavior: Option<BehaviorId>| match behavior {
         Some(id) if id.is_near_ball() => 4,
-        Some(BehaviorId::SupportLeft | BehaviorId::SupportRight) => 3,
-        Some(BehaviorId::SupportLr | BehaviorId::GoToBall) => 2,
+        Some(BehaviorId::SupportLeft | BehaviorId::SupportRight | BehaviorId::SupportFront) => 3,
+        Some(BehaviorId::SupportLr | BehaviorId::GoToBall | BehaviorId::GoToPosition) => 2,
         Some(BehaviorId::FindBall | BehaviorId::SearchBall) => 1,
         _ => 0,
     };
     view.players
         .iter()
-        .filter(|p| able_field(p) && p.has_role(RoleId::Wing))
+        .filter(|p| able_field(p) && (p.has_role(RoleId::Wing) || p.has_role(RoleId::Supporter)))
         .max_by_key(|p| (placed(p.behavior), p.robot))
         .map(|p| p.robot)
 }
@@ -178,6 +217,7 @@ mod tests {
             min_role_hold_s: 4.0,
             successor_grace_s: 1.0,
             kick_off_striker_from_table: false,
+            striker_collapse_s: 2.0,
         };
         let at = |s: u64| Timestamp::from_millis(s * 1000);
         let memory = Memory { role_since: at(5), last_near_ball: at(2), ..Memory::default() };
@@ -189,6 +229,10 @@ mod tests {
         assert!(!missing.successor_overdue(at(20), &params));
         assert!(missing.successor_overdue(at(21), &params));
         assert!(!memory.successor_overdue(at(100), &params));
+        let crowded = Memory { crowded_since: Some(at(30)), ..memory };
+        assert!(!crowded.collapse_due(at(31), &params));
+        assert!(crowded.collapse_due(at(32), &params));
+        assert!(!memory.collapse_due(at(100), &params));
     }
 
     #[test]

@@ -1,11 +1,14 @@
 //! Striker + two wings (R-STR-6, seed §4.4.1, fig. 4.20): everybody starts as striker; the
 //! first at the ball keeps Striker, the others become wings, left and right; if nobody shows a
-//! near-ball id for `race_timeout_s` the wings become strikers and race again; a robot
-//! returning to play joins as a wing — SupportSide's id negotiation gives it the free side.
+//! near-ball id for `race_timeout_s` the wings race again — one at a time: the best-placed wing
+//! joins the striker and the collapse rule keeps whichever of the two is further on its way to
+//! the ball; a robot returning to play joins as a wing — SupportSide's id negotiation gives it
+//! the free side.
 
 use super::params::StrategyParams;
 use super::rules::{
-    able_striker_among_others, beaten_at_ball, current_role, kick_off_taken_by_other, striker_ahead, successor, Memory,
+    able_striker_among_others, able_strikers_among_others, beaten_at_ball, current_role, kick_off_taken_by_other,
+    striker_ahead, striker_present_among_others, successor, Memory,
 };
 use super::team_view::TeamView;
 use crate::actors::paths::identification::RoleId;
@@ -19,25 +22,35 @@ pub fn decide(view: &TeamView, memory: &Memory, now: Timestamp, params: &Strateg
     if me.is_down() {
         return current;
     }
-    let striker_left = able_striker_among_others(view);
+    // An able striker, or the kick-off striker whose first packet of the half is still due.
+    let striker_left = striker_present_among_others(view, memory);
+    let successor_is_me = successor(view) == Some(me.robot);
     match current {
         // 2. Back on its feet after a teammate replaced it, the striker gives way.
         RoleId::Striker if memory.replaced_while_down && striker_ahead(view) => RoleId::Wing,
         // 3. The striker gives way to a striker at the ball before it (ties: higher number),
         //    once it has held the role for the minimum hold time.
         RoleId::Striker if beaten_at_ball(view) && memory.held(now, params) => RoleId::Wing,
+        // 4. Two strikers for the collapse time and this one is not the furthest on its way
+        //    to the ball (behavior ids, R-STR-5; equal: the higher number keeps it).
+        RoleId::Striker if memory.collapse_due(now, params) && striker_ahead(view) => RoleId::Wing,
         RoleId::Striker => RoleId::Striker,
-        // 4. No able striker left (R-STR-3): the best-placed wing takes over at once (within
+        // 5. No able striker left (R-STR-3): the best-placed wing takes over at once (within
         //    the next packet), every wing if the successor has not after the grace time.
-        RoleId::Wing if !striker_left && successor(view) == Some(me.robot) => RoleId::Striker,
+        RoleId::Wing if !striker_left && successor_is_me => RoleId::Striker,
         RoleId::Wing if !striker_left && memory.successor_overdue(now, params) => RoleId::Striker,
-        // 5. Nobody near the ball for the race timeout: the wings race again.
-        RoleId::Wing if memory.race_due(now, params) => RoleId::Striker,
+        // 6. Nobody near the ball for the race timeout: the best-placed wing races the striker
+        //    (rule 4 then keeps the one that gets further; both wings at once would mean three
+        //    strikers for the whole race). One racer at a time: once it runs as striker, the
+        //    other wing — now the only one, so the "best placed" — stays.
+        RoleId::Wing if memory.race_due(now, params) && successor_is_me && able_strikers_among_others(view) <= 1 => {
+            RoleId::Striker
+        }
         RoleId::Wing => RoleId::Wing,
-        // 6. Coming into play: at the kick-off everybody is a striker; a robot returning to
+        // 7. Coming into play: at the kick-off everybody is a striker; a robot returning to
         //    a game that has a striker joins as a wing.
         _ if memory.returning && able_striker_among_others(view) => RoleId::Wing,
-        // 7. At the kick-off the robot placed nearest the ball is the striker at once and the
+        // 8. At the kick-off the robot placed nearest the ball is the striker at once and the
         //    others start as wings: no race, no kick-off with three strikers.
         _ if kick_off_taken_by_other(view, memory) => RoleId::Wing,
         _ => RoleId::Striker,
@@ -56,6 +69,7 @@ pub(crate) mod tests {
         min_role_hold_s: 4.0,
         successor_grace_s: 1.0,
         kick_off_striker_from_table: false,
+        striker_collapse_s: 2.0,
     };
 
     fn at(seconds: u64) -> Timestamp {
@@ -112,14 +126,63 @@ pub(crate) mod tests {
     }
 
     #[test]
-    fn nobody_near_the_ball_for_the_race_timeout_makes_the_wings_race_again() {
-        let view = TeamView::new(
+    fn nobody_near_the_ball_for_the_race_timeout_makes_the_best_placed_wing_race_again() {
+        let team = [
             player(1, RoleId::Wing, BehaviorId::SupportLeft),
-            [player(2, RoleId::Striker, BehaviorId::GoToBall), player(3, RoleId::Wing, BehaviorId::SupportRight)],
-        );
+            player(2, RoleId::Striker, BehaviorId::GoToBall),
+            player(3, RoleId::Wing, BehaviorId::SupportRight),
+        ];
         let memory = Memory { role_since: at(0), last_near_ball: at(20), returning: false, ..Memory::default() };
-        assert_eq!(decide(&view, &memory, at(29), &PARAMS), RoleId::Wing);
-        assert_eq!(decide(&view, &memory, at(30), &PARAMS), RoleId::Striker);
+        let roles = |now| -> Vec<RoleId> {
+            team.iter().map(|me| decide(&TeamView::new(*me, team), &memory, at(now), &PARAMS)).collect()
+        };
+        assert_eq!(roles(29), vec![RoleId::Wing, RoleId::Striker, RoleId::Wing]);
+        // Both wings beside the ball: the higher number races; the other stays on its side.
+        assert_eq!(roles(30), vec![RoleId::Wing, RoleId::Striker, RoleId::Striker]);
+        // A wing that sees the ball (SupportSide) is better placed than one looking for it.
+        let team = [team[0], team[1], player(3, RoleId::Wing, BehaviorId::SearchBall)];
+        let racer: Vec<RoleId> =
+            team.iter().map(|me| decide(&TeamView::new(*me, team), &memory, at(30), &PARAMS)).collect();
+        assert_eq!(racer, vec![RoleId::Striker, RoleId::Striker, RoleId::Wing]);
+    }
+
+    #[test]
+    fn two_strikers_neither_at_the_ball_collapse_to_the_one_further_on_its_way() {
+        let team = [
+            player(1, RoleId::Wing, BehaviorId::SupportLeft),
+            player(2, RoleId::Striker, BehaviorId::GoToBall),
+            player(3, RoleId::Striker, BehaviorId::SearchBall),
+        ];
+        let crowded = |since| Memory { crowded_since: Some(at(since)), ..settled() };
+        let roles = |memory: Memory| -> Vec<RoleId> {
+            team.iter().map(|me| decide(&TeamView::new(*me, team), &memory, at(100), &PARAMS)).collect()
+        };
+        // Not yet for the collapse time: both stay strikers.
+        assert_eq!(roles(crowded(99)), vec![RoleId::Wing, RoleId::Striker, RoleId::Striker]);
+        // Then the one going to the ball keeps it, though the other has the higher number.
+        assert_eq!(roles(crowded(98)), vec![RoleId::Wing, RoleId::Striker, RoleId::Wing]);
+        // Equally far: the higher number keeps it.
+        let team = [team[0], team[1], player(3, RoleId::Striker, BehaviorId::GoToBall)];
+        let roles: Vec<RoleId> =
+            team.iter().map(|me| decide(&TeamView::new(*me, team), &crowded(90), at(100), &PARAMS)).collect();
+        assert_eq!(roles, vec![RoleId::Wing, RoleId::Wing, RoleId::Striker]);
+    }
+
+    #[test]
+    fn at_the_kick_off_a_wing_waits_for_the_kick_off_strikers_first_packet() {
+        // Play has started; robot 2 (the kick-off striker) still announces Inactive.
+        let team = [
+            player(1, RoleId::Wing, BehaviorId::FindBall),
+            player(2, RoleId::Inactive, BehaviorId::Stand),
+            player(3, RoleId::Wing, BehaviorId::FindBall),
+        ];
+        let memory = Memory { kick_off_striker: Some(2), striker_missing_since: Some(at(90)), ..settled() };
+        let roles: Vec<RoleId> =
+            team.iter().map(|me| decide(&TeamView::new(*me, team), &memory, at(100), &PARAMS)).collect();
+        assert_eq!(roles, vec![RoleId::Wing, RoleId::Striker, RoleId::Wing]);
+        // Without that memory robot 3, the successor, would take it for a missing striker.
+        let memory = Memory { kick_off_striker: None, ..settled() };
+        assert_eq!(decide(&TeamView::new(team[2], team), &memory, at(100), &PARAMS), RoleId::Striker);
     }
 
     #[test]
@@ -256,16 +319,23 @@ pub(crate) mod tests {
     }
 
     fn arbitrary_memory() -> impl Strategy<Value = Memory> {
-        (0u64..30, 0u64..30, any::<bool>(), any::<bool>(), prop::option::of(0u64..40)).prop_map(
-            |(since, near, returning, replaced_while_down, missing)| Memory {
+        (
+            (0u64..30, 0u64..30, 0u64..30),
+            any::<bool>(),
+            any::<bool>(),
+            prop::option::of(0u64..40),
+            prop::option::of(0u64..40),
+        )
+            .prop_map(|((since, near, race), returning, replaced_while_down, missing, crowded)| Memory {
                 role_since: at(since),
                 last_near_ball: at(near),
+                last_race: at(race),
                 returning,
                 replaced_while_down,
                 striker_missing_since: missing.map(at),
                 kick_off_striker: None,
-            },
-        )
+                crowded_since: crowded.map(at),
+            })
     }
 
     /// Every robot decides from the same team state (its own memory each).
@@ -279,8 +349,12 @@ pub(crate) mod tests {
     proptest! {
         #[test]
         fn for_any_team_state_some_able_robot_is_striker(
-            team in arbitrary_team(), memories in prop::collection::vec(arbitrary_memory(), 1..5), now in 0u64..40
+            team in arbitrary_team(), memories in prop::collection::vec(arbitrary_memory(), 1..5), now in 0u64..40,
+            kick_off in prop::option::of(1u8..=4)
         ) {
+            // Every robot computes the same kick-off striker from the same table.
+            let memories: Vec<Memory> =
+                memories.into_iter().map(|m| Memory { kick_off_striker: kick_off, ..m }).collect();
             let decided = decisions(&team, &memories, at(now));
             if team.iter().any(|p| !p.is_down()) {
                 prop_assert!(decided.iter().any(|(p, role)| !p.is_down() && *role == RoleId::Striker), "{decided:?}");
@@ -296,6 +370,31 @@ pub(crate) mod tests {
                     prop_assert_eq!(role, player.role.unwrap_or(RoleId::Inactive));
                 }
             }
+        }
+
+        #[test]
+        fn after_the_collapse_time_exactly_the_striker_furthest_on_its_way_remains(
+            team in arbitrary_team(), first in 0usize..4
+        ) {
+            // All able, strikers or wings (one striker at least), nobody at the ball, every
+            // striker has seen the others for the collapse time; no race due.
+            let mut team: Vec<Player> = team.into_iter().map(|p| Player {
+                fallen: false,
+                role: Some(if p.role == Some(RoleId::Wing) { RoleId::Wing } else { RoleId::Striker }),
+                behavior: match p.behavior {
+                    Some(b) if b.is_near_ball() || b == BehaviorId::StandUp => Some(BehaviorId::GoToBall),
+                    other => other,
+                },
+                ..p
+            }).collect();
+            let index = first % team.len();
+            team[index].role = Some(RoleId::Striker);
+            let crowded = Memory { crowded_since: Some(at(90)), ..settled() };
+            let decided = decisions(&team, &[crowded], at(100));
+            let strikers: Vec<u8> = decided.iter().filter(|(_, r)| *r == RoleId::Striker).map(|(p, _)| p.robot).collect();
+            let best = team.iter().filter(|p| p.has_role(RoleId::Striker))
+                .max_by_key(|p| (super::super::rules::progress_to_ball(p.behavior), p.robot)).map(|p| p.robot);
+            prop_assert_eq!(strikers, best.into_iter().collect::<Vec<_>>(), "{:?}", decided);
         }
 
         #[test]

@@ -18,8 +18,10 @@
 //!
 //! Benching (R-EXT-2) raises an operator alarm: an error-level log and a
 //! [`MatchEvent::Alarm`]; the packets carry the benched flag (role id Benched), so teammates
-//! leave the robot out. The operator brings it back by switching the strategy anew (one call,
-//! R-STR-1: a new strategy and a new judge).
+//! leave the robot out. The operator brings it back with its switchStrategy (R-ARCH-5): a
+//! strategy of the running id marked [`TeamStrategy::bringing_back`] is adopted by the running
+//! one (R-ARCH-7), which clears the bench and the judge's counters; a condition that persists
+//! benches the robot again after the normal judgement.
 //!
 //! It re-evaluates on every teammate update, every id change of its own robot, every game
 //! state change and every `strategy_period_s` (R-STR-1). A decision equal to the running role
@@ -67,6 +69,8 @@ pub struct TeamStrategy {
     /// R-EXT-2: the judge all its roles feed, and why the robot is benched (if it is).
     judge: Option<JudgeHandle>,
     benched: Option<Unplayability>,
+    /// The operator's bring-back order (R-EXT-2), carried by a switch to the running strategy.
+    bring_back: bool,
 }
 
 impl TeamStrategy {
@@ -85,6 +89,7 @@ impl TeamStrategy {
             captain: None,
             judge: None,
             benched: None,
+            bring_back: false,
         }
     }
 
@@ -98,6 +103,28 @@ impl TeamStrategy {
     pub fn with_playability(mut self, params: Option<PlayabilityParams>) -> Self {
         self.judge = params.map(JudgeHandle::new);
         self
+    }
+
+    /// The operator's bring-back order: switched to a robot running a strategy of this id, the
+    /// running strategy reinstates the robot if it is benched (R-EXT-2).
+    pub fn bringing_back(mut self) -> Self {
+        self.bring_back = true;
+        self
+    }
+
+    /// The operator brought the robot back: the bench and the judge's counters are cleared.
+    fn brought_back(&mut self, ctx: &Ctx<Strategy>) {
+        // The judgement starts afresh (its own PlayableAgain is this very clearing).
+        if let Some(judge) = &self.judge {
+            judge.reset();
+        }
+        let Some(reason) = self.benched.take() else { return };
+        self.memory.returning = true;
+        let me = ctx.me();
+        let reason =
+            format!("robot {} of team {} brought back by the operator after {reason:?}", me.number, me.team_number);
+        tracing::warn!(robot = me.number, team = me.team_number, "{reason}");
+        ctx.log().record_match(ctx.now(), me.team_number, me.number, MatchEvent::AlarmCleared { reason });
     }
 
     /// Why the robot is benched (None: it plays).
@@ -156,7 +183,7 @@ impl TeamStrategy {
         if view.anyone_near_ball() {
             self.memory.last_near_ball = now;
         }
-        self.track_striker(&view, now);
+        self.track_striker(&view, now, gate == Gate::Play);
         let wanted = match self.assigned {
             // 0. R-EXT-2.
             _ if self.benched.is_some() => RoleId::Benched,
@@ -175,6 +202,7 @@ impl TeamStrategy {
             },
         };
         if self.assigned != Some(wanted) {
+            tracing::debug!(robot = me.number, team = me.team_number, from = ?self.assigned, to = ?wanted, memory = ?self.memory, players = ?view.players, "role decision");
             ctx.roles().switch(role_judged(wanted, &self.library, self.judge.clone()));
             self.assigned = Some(wanted);
             self.memory.role_since = now;
@@ -184,6 +212,8 @@ impl TeamStrategy {
         }
         if gate == Gate::Play && matches!(wanted, RoleId::Striker | RoleId::Wing | RoleId::Supporter) {
             self.memory.returning = false;
+        }
+        if gate != Gate::Play || rules::kick_off_striker_settled(&view, &self.memory) {
             self.memory.kick_off_striker = None;
         }
         self.last_game = Some((game.phase, game.penalised));
@@ -199,18 +229,28 @@ impl TeamStrategy {
         }
     }
 
-    /// Whether an able striker is on the field, and whether one took over from this robot
-    /// while it was down.
-    fn track_striker(&mut self, view: &TeamView, now: crate::clock::Timestamp) {
+    /// Whether an able striker is on the field, whether one took over from this robot while it
+    /// was down, and since when this striker shares the field with another one. The timers run
+    /// only in play: in SET nobody is a striker, and that is no missing striker.
+    fn track_striker(&mut self, view: &TeamView, now: crate::clock::Timestamp, playing: bool) {
         let own = view.own();
         let other_striker = rules::able_striker_among_others(view);
         if own.is_down() && own.has_role(RoleId::Striker) && other_striker {
             self.memory.replaced_while_down = true;
         }
-        let able_striker = other_striker || (own.has_role(RoleId::Striker) && !own.is_down());
-        self.memory.striker_missing_since = match able_striker {
-            true => None,
-            false => Some(self.memory.striker_missing_since.unwrap_or(now)),
+        let own_striker = own.has_role(RoleId::Striker) && !own.is_down();
+        let able_striker = other_striker || own_striker || rules::kick_off_taken_by_other(view, &self.memory);
+        self.memory.striker_missing_since = match (playing, able_striker) {
+            (true, false) => Some(self.memory.striker_missing_since.unwrap_or(now)),
+            _ => None,
+        };
+        let strikers = rules::able_strikers_among_others(view) + usize::from(own_striker);
+        if playing && strikers >= 2 {
+            self.memory.last_race = now;
+        }
+        self.memory.crowded_since = match (playing, own_striker && other_striker) {
+            (true, true) => Some(self.memory.crowded_since.unwrap_or(now)),
+            _ => None,
         };
     }
 
@@ -246,6 +286,14 @@ impl Scenario<Strategy> for TeamStrategy {
 
     fn tick_period(&self) -> Option<Duration> {
         Some(self.period)
+    }
+
+    fn adopt(&mut self, newer: Box<dyn Scenario<Strategy>>, ctx: &mut Ctx<Strategy>) -> Progress {
+        if newer.into_any().downcast::<TeamStrategy>().is_ok_and(|newer| newer.bring_back) {
+            self.brought_back(ctx);
+            self.evaluate(ctx);
+        }
+        Progress::Running
     }
 
     fn react(&mut self, trigger: Trigger, ctx: &mut Ctx<Strategy>) -> Progress {

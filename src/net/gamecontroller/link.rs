@@ -2,7 +2,9 @@
 //! UDP port 3838 (broadcast, and optionally a multicast group), keeps the robot's
 //! [`GameState`](crate::world::GameState) up to date through the [`GameStateWriter`] and
 //! tells the levels (`WorldChange::Game`) when something that matters changed, and sends the
-//! version 2 return message (ALIVE, at `return_rate_hz`) to the controller on port 3939.
+//! return message at `return_rate_hz` to the controller it follows, on port 3939: the
+//! Humanoid League's version 2 (ALIVE) to an HL controller, the SPL's version 4 (fallen, pose,
+//! ball: [`super::spl_return`], from the robot's world model) to an SPL controller.
 
 use std::net::{Ipv4Addr, SocketAddr, SocketAddrV4};
 use std::rc::Rc;
@@ -15,13 +17,15 @@ use tokio::net::UdpSocket;
 
 use super::receiver::{GameControllerCounters, GameControllerReceiver, GcOutcome};
 use super::return_message::{ReturnKind, ReturnMessage};
+use super::spl_return::SplReturnMessage;
+use super::view::League;
 use crate::actors::robot::WorldChange;
 use crate::clock::Clock;
 use crate::net::config::NetworkConfig;
 use crate::net::team::WorldChanged;
 use crate::net::transport::udp::{spawn_receiver, ReceiveTask};
 use crate::net::transport::IncomingPacket;
-use crate::world::GameStateWriter;
+use crate::world::{GameStateWriter, WorldView};
 
 /// Sends one return message now (e.g. MAN_PENALISE from an operator button).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, actix::Message)]
@@ -49,6 +53,11 @@ pub struct GameControllerLink {
     team: u8,
     player: u8,
     returns: Option<ReturnChannel>,
+    /// Return messages sent.
+    returns_sent: u64,
+    /// The robot's world model, for the SPL return message (without it an SPL controller
+    /// gets no return messages).
+    world: Option<WorldView>,
     task: Option<ReceiveTask>,
 }
 
@@ -94,7 +103,24 @@ impl GameControllerLink {
         team: u8,
         player: u8,
     ) -> Self {
-        GameControllerLink { receiver, writer, notify, clock, team, player, returns: None, task: None }
+        GameControllerLink {
+            receiver,
+            writer,
+            notify,
+            clock,
+            team,
+            player,
+            returns: None,
+            returns_sent: 0,
+            world: None,
+            task: None,
+        }
+    }
+
+    /// Reads the robot's state from `world` for the SPL return message.
+    pub fn with_world(mut self, world: WorldView) -> Self {
+        self.world = Some(world);
+        self
     }
 
     /// Starts the link on a UDP socket (see [`bind_socket`]): it reads the socket and sends
@@ -116,11 +142,31 @@ impl GameControllerLink {
         }))
     }
 
-    fn send_return(&self, kind: ReturnKind) {
-        let (Some(returns), Some(controller)) = (&self.returns, self.receiver.controller()) else { return };
-        let message = ReturnMessage { team: self.team, player: self.player, message: kind }.encode();
-        if let Err(error) = returns.socket.send_to(&message, SocketAddr::new(controller, returns.port)) {
-            tracing::debug!(%error, "GameController return message not sent");
+    /// The return message for the controller followed now; None before the first packet, and
+    /// for an SPL controller without a world model or for a kind other than ALIVE (SPL version
+    /// 4 has no message kinds: sending it is being alive).
+    fn return_bytes(&self, kind: ReturnKind) -> Option<Vec<u8>> {
+        match self.receiver.league()? {
+            League::Humanoid => {
+                Some(ReturnMessage { team: self.team, player: self.player, message: kind }.encode().to_vec())
+            }
+            League::StandardPlatform if kind == ReturnKind::Alive => {
+                let world = self.world.as_ref()?.read();
+                Some(SplReturnMessage::from_world(self.team, self.player, &world, self.clock.now()).encode().to_vec())
+            }
+            League::StandardPlatform => None,
+        }
+    }
+
+    fn send_return(&mut self, kind: ReturnKind) {
+        let (Some(port), Some(controller)) = (self.returns.as_ref().map(|r| r.port), self.receiver.controller()) else {
+            return;
+        };
+        let Some(message) = self.return_bytes(kind) else { return };
+        let Some(returns) = &self.returns else { return };
+        match returns.socket.send_to(&message, SocketAddr::new(controller, port)) {
+            Ok(_) => self.returns_sent += 1,
+            Err(error) => tracing::debug!(%error, "GameController return message not sent"),
         }
     }
 }
@@ -161,6 +207,6 @@ impl Handler<SendReturn> for GameControllerLink {
 impl Handler<GetGameControllerCounters> for GameControllerLink {
     type Result = MessageResult<GetGameControllerCounters>;
     fn handle(&mut self, _: GetGameControllerCounters, _: &mut Context<Self>) -> Self::Result {
-        MessageResult(*self.receiver.counters())
+        MessageResult(GameControllerCounters { returns_sent: self.returns_sent, ..*self.receiver.counters() })
     }
 }

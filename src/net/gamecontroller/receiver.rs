@@ -20,7 +20,7 @@ use std::time::Duration;
 
 use serde::{Deserialize, Serialize};
 
-use super::view::parse_any;
+use super::view::{parse_any, League};
 use crate::clock::Timestamp;
 use crate::config::TeamColour;
 use crate::net::config::GameControllerConfig;
@@ -39,6 +39,8 @@ pub struct GameControllerCounters {
     pub held: u64,
     pub resynced: u64,
     pub controller_changes: u64,
+    /// Return messages sent to the controller (counted by the UDP [`super::link`]).
+    pub returns_sent: u64,
 }
 
 /// What one packet did.
@@ -54,6 +56,7 @@ pub enum GcOutcome {
 struct Source {
     ip: IpAddr,
     heard_at: Timestamp,
+    league: League,
 }
 
 /// Settings of a [`GameControllerReceiver`].
@@ -130,6 +133,11 @@ impl GameControllerReceiver {
         self.source.map(|s| s.ip)
     }
 
+    /// The league of the controller followed now (which return message it expects).
+    pub fn league(&self) -> Option<League> {
+        self.source.map(|s| s.league)
+    }
+
     /// Handles one datagram from `from` that arrived at `now`.
     pub fn receive(&mut self, bytes: &[u8], from: SocketAddr, now: Timestamp) -> GcOutcome {
         let s = self.settings;
@@ -159,7 +167,7 @@ impl GameControllerReceiver {
             Some(source) if now.since(source.heard_at) >= s.source_timeout => self.last_number = None,
             _ => {}
         }
-        self.source = Some(Source { ip: from.ip(), heard_at: now });
+        self.source = Some(Source { ip: from.ip(), heard_at: now, league: League::of_packet(bytes) });
         // Packet numbers: only newer packets count.
         if let Some(last) = self.last_number {
             match view.packet_number.wrapping_sub(last) {

@@ -1,5 +1,6 @@
 //! The SPL variant, `RoboCupGameControlData` data version 18 (118 bytes), parsed and encoded.
-//! (The SPL return message, version 4, is not sent: csbp plays in the Humanoid League.)
+//! The robot answers an SPL controller with the SPL return message, version 4
+//! ([`super::spl_return`]).
 
 use super::bytes::{Reader, Writer};
 use super::codes::State;

@@ -67,6 +67,25 @@ impl From<&SplGameControlData> for RefereeView {
     }
 }
 
+/// Which league's GameController sent a packet (and so which return message it expects).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum League {
+    /// Humanoid League, data version 12; return version 2.
+    Humanoid,
+    /// Standard Platform League, data version 18; return version 4.
+    StandardPlatform,
+}
+
+impl League {
+    /// The league of a packet [`parse_any`] accepts, by its length (as `parse_any` decides).
+    pub fn of_packet(bytes: &[u8]) -> League {
+        match bytes.len() {
+            spl::DATA_LEN => League::StandardPlatform,
+            _ => League::Humanoid,
+        }
+    }
+}
+
 /// Parses an HL version 12 packet (688 bytes) or an SPL version 18 packet (118 bytes).
 pub fn parse_any(bytes: &[u8]) -> Result<RefereeView, ParseError> {
     match bytes.len() {

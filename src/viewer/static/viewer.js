@@ -13,6 +13,8 @@ const viewer = {
   errors: [],
   socket: null,
   draggingTimeline: false,
+  drag: null,       // a push being aimed: {team, id, x, y} (field metres of the pointer)
+  pushesSent: 0,
 };
 window.csbpViewer = viewer;
 
@@ -54,7 +56,7 @@ function decode(buffer) {
   }
   if (kind !== 1) throw new Error("unknown message kind " + kind);
   const version = r.u8();
-  if (version !== 1) throw new Error("frame version " + version);
+  if (version !== 2) throw new Error("frame version " + version);
   const f = { time_ms: r.u32(), phase: PHASES[r.u8()] || "?" };
   const flags = r.u8();
   f.first_half = (flags & 1) !== 0;
@@ -63,6 +65,7 @@ function decode(buffer) {
   f.seconds_remaining = r.i16();
   const bx = r.i16() / 1000, by = r.i16() / 1000;
   f.ball = (flags & 2) ? { x: bx, y: by } : null;
+  f.view = (flags & 4) ? { team: r.u8(), robot: r.u8() } : null;
   const fresh = r.u8();
   for (let i = 0; i < fresh; i++) readName(r);
   f.teams = [];
@@ -77,14 +80,15 @@ function decode(buffer) {
     const o = { team: r.u8(), id: r.u8(), x: r.i16() / 1000, y: r.i16() / 1000, heading: r.i16() / 1e4 };
     const s = r.u8();
     o.fallen = !!(s & 1); o.benched = !!(s & 2); o.penalised = !!(s & 4); o.stopped = !!(s & 8); o.dead = !!(s & 16);
+    o.lost = !!(s & 64);
     o.role = name(r); o.behavior = name(r); o.motion = name(r); o.strategy = name(r);
-    o.pan = r.i16() / 1e4; o.fov = r.u16() / 1e4; o.range = r.u16() / 1000;
+    o.pan = r.i16() / 1e4; o.fov = r.u8() * Math.PI / 180; o.range = r.u8() / 10;
     o.belief = (s & 32) ? { x: r.i16() / 1000, y: r.i16() / 1000 } : null;
     f.robots.push(o);
   }
   f.packets = [];
   for (let n = r.u8(), i = 0; i < n; i++) {
-    const p = { team: r.u8(), from: r.u8(), to: r.u8() };
+    const p = { team: r.u8(), from: r.u8(), receivers: r.u16() };
     f.packets.push(p);
   }
   f.alarms = [];
@@ -138,6 +142,7 @@ function onText(text) {
     setConnection(message.mode === "replay" ? "replay" : "live", true);
     buildTeams();
     buildTimeline();
+    applyControls();
   } else if (message.type === "error") {
     viewer.errors.push(message.message);
     status("server: " + message.message);
@@ -153,7 +158,9 @@ function onFrame(f, size) {
     viewer.alarms = viewer.alarms.filter((a) => a.time_ms <= f.time_ms);
   }
   viewer.frame = f;
-  for (const p of f.packets) viewer.packets.push({ team: p.team, from: p.from, to: p.to, until: f.time_ms + PACKET_LINE_MS });
+  for (const p of f.packets) {
+    viewer.packets.push({ team: p.team, from: p.from, receivers: p.receivers, until: f.time_ms + PACKET_LINE_MS });
+  }
   viewer.packets = viewer.packets.filter((p) => p.until >= f.time_ms && p.until - PACKET_LINE_MS <= f.time_ms);
   for (const a of f.alarms) viewer.alarms.push({ team: a.team, robot: a.robot, text: a.text, time_ms: f.time_ms });
   if (viewer.alarms.length > 20) viewer.alarms.splice(0, viewer.alarms.length - 20);
@@ -179,7 +186,7 @@ function buildTeams() {
     div.innerHTML =
       `<h2 style="color:${t.colour}">${t.name} <span class="strategy" id="strategy-${t.team}"></span>` +
       ` <span class="captain" id="captain-${t.team}"></span></h2>` +
-      `<div class="controls" ${viewer.hello.mode === "replay" ? "hidden" : ""}>` +
+      `<div class="controls" ${controls().strategy ? "" : "hidden"}>` +
       `<select id="strategy-select-${t.team}">${options}</select> ` +
       `<button id="switch-${t.team}">switch strategy</button></div>` +
       `<table id="robots-${t.team}"></table>`;
@@ -197,13 +204,27 @@ function buildTeams() {
 }
 
 function robotButtons(r) {
-  if (viewer.hello && viewer.hello.mode === "replay") return "";
+  const c = controls();
   const b = (label, command) =>
     `<button data-command='${JSON.stringify(command)}' id="${label}-${r.team}-${r.id}">${label}</button>`;
   const who = { team: r.team, robot: r.id };
-  return (r.stopped ? b("start", { StartRobot: who }) : b("stop", { StopRobot: who })) +
-    (r.dead ? b("revive", { ReviveRobot: who }) : b("kill", { KillRobot: who })) +
-    b("push", { PushRobot: { team: r.team, robot: r.id, direction: r.heading + Math.PI, speed: 1.2 } });
+  // In a robot's own view it only controls itself.
+  const own = !viewer.frame || !viewer.frame.view ||
+    (viewer.frame.view.team === r.team && viewer.frame.view.robot === r.id);
+  let html = "";
+  if (c.start_stop && own) html += r.stopped ? b("start", { StartRobot: who }) : b("stop", { StopRobot: who });
+  // R-EXT-2: the operator brings a benched robot back into play.
+  if (c.start_stop && own && r.benched && !r.dead) html += b("reinstate", { BringBack: who });
+  if (c.kill_revive) html += r.dead ? b("revive", { ReviveRobot: who }) : b("kill", { KillRobot: who });
+  // The button pushes from behind (along the heading); drag on the field for any direction.
+  if (c.push) html += b("push", pushCommand(r.team, r.id, r.heading, PUSH_SPEED));
+  return html;
+}
+
+const PUSH_SPEED = 1.2;
+const MAX_PUSH_SPEED = 3.0;
+function pushCommand(team, robot, direction, speed) {
+  return { PushRobot: { team: team, robot: robot, direction: direction, speed: speed } };
 }
 
 function updatePanels(f) {
@@ -217,6 +238,8 @@ function updatePanels(f) {
   document.getElementById("phase").textContent = f.phase;
   document.getElementById("speed").textContent = f.speed;
   document.getElementById("framecount").textContent = `${viewer.framesReceived} frames`;
+  document.getElementById("viewof").textContent = f.view ?
+    `beliefs of ${teamInfo(f.view.team).name} robot ${f.view.robot}` : "";
   for (const t of f.teams) {
     const strategy = document.getElementById("strategy-" + t.team);
     if (!strategy) continue;
@@ -225,8 +248,9 @@ function updatePanels(f) {
       t.captain ? `· captain ${t.captain.robot} (term ${t.captain.term})` : "";
     const rows = f.robots.filter((r) => r.team === t.team).map((r) => {
       const state = [r.dead ? "DEAD" : "", r.benched ? "BENCHED" : "", r.fallen ? "fallen" : "",
-        r.penalised ? "penalised" : "", r.stopped ? "stopped" : ""].filter((x) => x).join(" ") || "ok";
-      const cls = (r.benched ? "robot-benched " : "") + (r.fallen ? "robot-fallen" : "");
+        r.penalised ? "penalised" : "", r.stopped ? "stopped" : "", r.lost ? "LOST" : ""]
+        .filter((x) => x).join(" ") || "ok";
+      const cls = (r.benched ? "robot-benched " : "") + (r.fallen ? "robot-fallen " : "") + (r.lost ? "robot-lost" : "");
       return `<tr class="${cls}" id="robot-${r.team}-${r.id}"><td>#${r.id}</td>` +
         `<td class="ids">${r.role || "–"} / ${r.behavior || "–"} / ${r.motion || "–"}</td>` +
         `<td class="state">${state}</td><td>${robotButtons(r)}</td></tr>`;
@@ -265,6 +289,22 @@ function updateAlarms(f) {
   box.hidden = lines.length === 0;
 }
 
+// The controls the source obeys (hello.controls); the others are hidden.
+function controls() {
+  return (viewer.hello && viewer.hello.controls) ||
+    { speed: false, strategy: false, start_stop: false, kill_revive: false, push: false };
+}
+
+function applyControls() {
+  const c = controls();
+  for (const button of document.querySelectorAll("#speedbar button")) button.hidden = !c.speed;
+  const mode = document.getElementById("mode");
+  const notes = { live: "simulation", replay: "replay", world: "world (real time, ground truth)",
+    robot: "robot's own view (beliefs)" };
+  mode.textContent = notes[viewer.hello.mode] || viewer.hello.mode;
+  document.getElementById("pushhint").hidden = !c.push;
+}
+
 function buildTimeline() {
   const t = viewer.hello.timeline;
   const box = document.getElementById("timelinebox");
@@ -296,8 +336,7 @@ function draw() {
   const hello = viewer.hello;
   if (!hello) return;
   const fd = hello.field;
-  const margin = fd.border + fd.goal_depth * 0.5;
-  const scale = Math.min(canvas.width / (fd.length + 2 * margin), canvas.height / (fd.width + 2 * margin));
+  const scale = fieldScale(canvas, fd);
   const X = (x) => canvas.width / 2 + x * scale;
   const Y = (y) => canvas.height / 2 - y * scale;
   g.fillStyle = "#2e7d32";
@@ -311,7 +350,9 @@ function draw() {
   for (const p of viewer.packets) {
     const from = byKey.get(p.team + "/" + p.from);
     if (!from) continue;
-    const targets = p.to ? [byKey.get(p.team + "/" + p.to)] : f.robots.filter((r) => r.team === p.team && r.id !== p.from);
+    const targets = p.receivers
+      ? f.robots.filter((r) => r.team === p.team && (p.receivers & (1 << (r.id - 1))) !== 0)
+      : f.robots.filter((r) => r.team === p.team && r.id !== p.from);
     g.strokeStyle = teamInfo(p.team).colour + "99";
     for (const to of targets) {
       if (!to) continue;
@@ -338,6 +379,7 @@ function draw() {
       g.beginPath(); g.arc(X(r.belief.x), Y(r.belief.y), fd.ball_radius * scale, 0, 2 * Math.PI); g.stroke();
     }
     const radius = fd.robot_radius * scale;
+    g.globalAlpha = r.lost ? 0.35 : 1;
     g.fillStyle = r.dead ? "#212121" : r.fallen ? "#757575" : colour;
     g.beginPath(); g.arc(X(r.x), Y(r.y), radius, 0, 2 * Math.PI); g.fill();
     g.lineWidth = 2; g.strokeStyle = r.benched ? "#ff1744" : "#000";
@@ -362,8 +404,17 @@ function draw() {
     g.fillText(r.role || "", X(r.x), Y(r.y) + radius + 11);
     g.fillStyle = "#e0e0e0";
     g.fillText((r.behavior || "") + " · " + (r.motion || ""), X(r.x), Y(r.y) + radius + 22);
+    g.globalAlpha = 1;
+  }
+  if (viewer.drag) {
+    const from = byKey.get(viewer.drag.team + "/" + viewer.drag.id);
+    if (from) {
+      g.strokeStyle = "#ffeb3b"; g.lineWidth = 3;
+      g.beginPath(); g.moveTo(X(from.x), Y(from.y)); g.lineTo(X(viewer.drag.x), Y(viewer.drag.y)); g.stroke();
+    }
   }
   if (f.ball) {
+    // In a robot's view this is its own belief of the ball, drawn the same way.
     g.fillStyle = "#ff9800"; g.strokeStyle = "#000"; g.lineWidth = 1;
     g.beginPath(); g.arc(X(f.ball.x), Y(f.ball.y), Math.max(3, fd.ball_radius * scale), 0, 2 * Math.PI);
     g.fill(); g.stroke();
@@ -389,5 +440,67 @@ function drawField(g, fd, X, Y, scale) {
   }
 }
 
+// ---- pushing by drag: press on a robot, release where it should be pushed to ---------------
+// Pixels per metre of the drawing, as draw() computes it.
+function fieldScale(canvas, fd) {
+  const margin = fd.border + fd.goal_depth * 0.5;
+  return Math.min(canvas.width / (fd.length + 2 * margin), canvas.height / (fd.width + 2 * margin));
+}
+
+// The field point (metres) under a mouse event.
+function fieldPoint(event) {
+  const canvas = document.getElementById("field");
+  const fd = viewer.hello && viewer.hello.field;
+  if (!fd) return null;
+  const rect = canvas.getBoundingClientRect();
+  const px = (event.clientX - rect.left) * canvas.width / rect.width;
+  const py = (event.clientY - rect.top) * canvas.height / rect.height;
+  const scale = fieldScale(canvas, fd);
+  return { x: (px - canvas.width / 2) / scale, y: (canvas.height / 2 - py) / scale };
+}
+
+// Where a field point (metres) is in the window (for tests that drag on the field).
+viewer.clientOf = function (x, y) {
+  const canvas = document.getElementById("field");
+  const rect = canvas.getBoundingClientRect();
+  const scale = fieldScale(canvas, viewer.hello.field);
+  return {
+    x: rect.left + (canvas.width / 2 + x * scale) * rect.width / canvas.width,
+    y: rect.top + (canvas.height / 2 - y * scale) * rect.height / canvas.height,
+  };
+};
+
+function setUpPushDrag() {
+  const canvas = document.getElementById("field");
+  canvas.addEventListener("mousedown", (event) => {
+    const p = fieldPoint(event);
+    if (!p || !controls().push || !viewer.frame) return;
+    const reach = viewer.hello.field.robot_radius * 1.5;
+    const hit = viewer.frame.robots.find((r) => Math.hypot(r.x - p.x, r.y - p.y) <= reach);
+    if (hit) viewer.drag = { team: hit.team, id: hit.id, x: p.x, y: p.y };
+  });
+  canvas.addEventListener("mousemove", (event) => {
+    const p = viewer.drag && fieldPoint(event);
+    if (p) { viewer.drag.x = p.x; viewer.drag.y = p.y; }
+  });
+  window.addEventListener("mouseup", (event) => {
+    const drag = viewer.drag;
+    viewer.drag = null;
+    const p = drag && fieldPoint(event);
+    const robot = drag && viewer.frame && viewer.frame.robots.find((r) => r.team === drag.team && r.id === drag.id);
+    if (!p || !robot) return;
+    const dx = p.x - robot.x, dy = p.y - robot.y;
+    const length = Math.hypot(dx, dy);
+    if (length < 0.05) return;
+    // One metre of drag is a 2 m/s push.
+    const speed = Math.min(MAX_PUSH_SPEED, Math.max(0.3, 2 * length));
+    send(pushCommand(robot.team, robot.id, Math.atan2(dy, dx), Math.round(speed * 100) / 100));
+    viewer.pushesSent += 1;
+    status(`push ${teamInfo(robot.team).name} robot ${robot.id} towards ` +
+      `${Math.round(Math.atan2(dy, dx) * 180 / Math.PI)}° at ${speed.toFixed(2)} m/s`);
+  });
+}
+
+setUpPushDrag();
 connect();
 requestAnimationFrame(draw);

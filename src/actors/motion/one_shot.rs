@@ -1,0 +1,78 @@
+//! The shape shared by the Motion-level scenarios that send one body command and wait for the
+//! body event that ends it, with a deadline (Stand, PlayStatic, DynamicKick, ControlledFall).
+//!
+//! | trigger | reaction |
+//! |---|---|
+//! | started | arm the deadline (`timeout_s`), send `command` |
+//! | a body event the motion names in `ending` | Done(that report) |
+//! | tick after the deadline | Done(`on_timeout`) |
+//! | anything else | keep running |
+//!
+//! Each motion is a small descriptor implementing [`OneShotMotion`]; [`OneShot`] is the
+//! scenario that runs it.
+
+use std::time::Duration;
+
+use super::params::MotionParams;
+use super::timeout::{tick, Deadline};
+use crate::actors::levels::Motion;
+use crate::actors::paths::identification::MotionId;
+use crate::actors::paths::status::{Report, Status};
+use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
+use crate::hw::body::{BodyCommand, BodyEvent};
+
+/// What one one-command motion sends, how long it may take and which body events end it.
+pub trait OneShotMotion: Send + 'static {
+    fn id(&self) -> MotionId;
+    /// The command sent when the scenario starts.
+    fn command(&self) -> BodyCommand;
+    /// The deadline after the start, from the motion parameters, seconds.
+    fn timeout_s(&self, params: &MotionParams) -> f64;
+    /// The report a body event ends the motion with; None: not an ending event.
+    fn ending(&self, event: &BodyEvent) -> Option<Report>;
+    /// The status when the deadline passes without an ending event.
+    fn on_timeout(&self) -> Status {
+        Status::Failure
+    }
+}
+
+/// The scenario running a [`OneShotMotion`].
+pub struct OneShot<M> {
+    motion: M,
+    deadline: Deadline,
+    tick_s: f64,
+}
+
+impl<M: OneShotMotion> OneShot<M> {
+    pub fn of(motion: M) -> Self {
+        OneShot { motion, deadline: Deadline::NONE, tick_s: 0.25 }
+    }
+}
+
+impl<M: OneShotMotion> Scenario<Motion> for OneShot<M> {
+    fn id(&self) -> MotionId {
+        self.motion.id()
+    }
+
+    fn tick_period(&self) -> Option<Duration> {
+        tick(self.tick_s)
+    }
+
+    fn react(&mut self, trigger: Trigger, ctx: &mut Ctx<Motion>) -> Progress {
+        match trigger {
+            Trigger::Started => {
+                let params = &ctx.params().motion;
+                self.tick_s = params.timeout_tick_s;
+                self.deadline = Deadline::after(ctx.now(), self.motion.timeout_s(params));
+                ctx.body().port().command(self.motion.command());
+                Progress::Running
+            }
+            Trigger::Body(event) => match self.motion.ending(&event) {
+                Some(report) => Progress::Done(report),
+                None => Progress::Running,
+            },
+            Trigger::Tick if self.deadline.expired(ctx.now()) => Progress::Done(Report::new(self.motion.on_timeout())),
+            _ => Progress::Running,
+        }
+    }
+}
