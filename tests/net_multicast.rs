@@ -50,57 +50,74 @@ fn two_endpoints_on_one_port_hear_each_other() {
     });
 }
 
-#[test]
-fn the_gamecontroller_link_hears_the_referee_and_answers_alive_on_the_return_port() {
+/// Robot 2 of team 5 with its GameController link listening on `group`:`data_port` (answering
+/// SPL controllers from its world model when `with_world`), and a referee socket on
+/// `return_port`. The referee sends `packet(n)` for n = 1, 2, … until the first answer; returns
+/// the answer's bytes and the robot's world view. Call inside an actix System.
+async fn referee_and_robot(
+    data_port: u16,
+    return_port: u16,
+    group: Ipv4Addr,
+    with_world: bool,
+    packet: impl Fn(u8) -> Vec<u8>,
+) -> (Option<Vec<u8>>, csbp::world::WorldView, actix::Addr<csbp::net::gamecontroller::GameControllerLink>) {
     use csbp::clock::Clock;
     use csbp::config::{Generation, RobotIdentity, TeamColour};
-    use csbp::net::gamecontroller::{
-        bind_socket, GameControlData, GameControllerLink, GameControllerReceiver, ReceiverSettings, ReturnKind,
-        ReturnMessage, State,
-    };
+    use csbp::net::gamecontroller::{bind_socket, GameControllerLink, GameControllerReceiver, ReceiverSettings};
     use csbp::net::team::WorldChanged;
     use csbp::world::percepts::GoalColour;
-    use csbp::world::{GamePhase, World};
+    use csbp::world::World;
     use std::rc::Rc;
+
+    let me = RobotIdentity { number: 2, team_number: 5, generation: Generation::Gen2009, goal_keeper: false };
+    let world = World::new(me);
+    let view = world.view.clone();
+    let notify: Rc<dyn WorldChanged> = Rc::new(|_| {});
+    let receiver = GameControllerReceiver::new(ReceiverSettings {
+        team: 5,
+        robot: 2,
+        fallback_colour: TeamColour::Blue,
+        blue_first_half: GoalColour::Yellow,
+        source_timeout: Duration::from_secs(2),
+        confirm_packets: 2,
+        resync_after_packets: 4,
+    });
+    let socket = bind_socket(data_port, Some((group, Ipv4Addr::LOCALHOST))).expect("binds");
+    let mut link = GameControllerLink::new(receiver, world.game_state, notify, Clock::start(), 5, 2);
+    if with_world {
+        link = link.with_world(view.clone());
+    }
+    let link = link.start_udp(socket, return_port, Duration::from_millis(100)).expect("starts");
+
+    let referee = tokio::net::UdpSocket::bind((Ipv4Addr::LOCALHOST, return_port)).await.expect("referee");
+    referee.set_multicast_ttl_v4(0).expect("ttl");
+    let mut buffer = [0u8; 64];
+    for number in 1..=30u8 {
+        referee.send_to(&packet(number), (group, data_port)).await.expect("sends");
+        if let Ok(Ok((n, _))) = tokio::time::timeout(Duration::from_millis(200), referee.recv_from(&mut buffer)).await {
+            return (Some(buffer[..n].to_vec()), view, link);
+        }
+    }
+    (None, view, link)
+}
+
+#[test]
+fn the_gamecontroller_link_hears_the_referee_and_answers_alive_on_the_return_port() {
+    use csbp::net::gamecontroller::{GameControlData, ReturnKind, ReturnMessage, State};
+    use csbp::world::GamePhase;
 
     actix_rt::System::new().block_on(async {
         let data_port = 40_000 + (std::process::id() % 10_000) as u16;
-        let return_port = data_port + 10_000;
-        let group = Ipv4Addr::new(239, 255, 38, 78);
-        let me = RobotIdentity { number: 2, team_number: 5, generation: Generation::Gen2009, goal_keeper: false };
-        let world = World::new(me);
-        let view = world.view.clone();
-        let notify: Rc<dyn WorldChanged> = Rc::new(|_| {});
-        let receiver = GameControllerReceiver::new(ReceiverSettings {
-            team: 5,
-            robot: 2,
-            fallback_colour: TeamColour::Blue,
-            blue_first_half: GoalColour::Yellow,
-            source_timeout: Duration::from_secs(2),
-            confirm_packets: 2,
-            resync_after_packets: 4,
-        });
-        let socket = bind_socket(data_port, Some((group, Ipv4Addr::LOCALHOST))).expect("binds");
-        let _link = GameControllerLink::new(receiver, world.game_state, notify, Clock::start(), 5, 2)
-            .start_udp(socket, return_port, Duration::from_millis(100))
-            .expect("starts");
-
-        let referee = tokio::net::UdpSocket::bind((Ipv4Addr::LOCALHOST, return_port)).await.expect("referee");
-        referee.set_multicast_ttl_v4(0).expect("ttl");
         let mut data = GameControlData::new_game(5, 6, 3);
         data.state = State::Ready;
-        let mut buffer = [0u8; 64];
-        let mut answer = None;
-        for number in 1..=30u8 {
+        let packet = |number| {
+            let mut data = data.clone();
             data.packet_number = number;
-            referee.send_to(&data.encode(), (group, data_port)).await.expect("sends");
-            if let Ok(Ok((n, _))) =
-                tokio::time::timeout(Duration::from_millis(200), referee.recv_from(&mut buffer)).await
-            {
-                answer = ReturnMessage::parse(&buffer[..n]);
-                break;
-            }
-        }
+            data.encode().to_vec()
+        };
+        let (answer, view, _link) =
+            referee_and_robot(data_port, data_port + 10_000, Ipv4Addr::new(239, 255, 38, 78), false, packet).await;
+        let answer = answer.and_then(|bytes| ReturnMessage::parse(&bytes));
         assert_eq!(answer, Some(ReturnMessage { team: 5, player: 2, message: ReturnKind::Alive }));
         assert_eq!(view.read().game.phase, GamePhase::Ready);
     });
@@ -108,62 +125,26 @@ fn the_gamecontroller_link_hears_the_referee_and_answers_alive_on_the_return_por
 
 #[test]
 fn an_spl_controller_gets_the_spl_return_message_version_4() {
-    use csbp::clock::Clock;
-    use csbp::config::{Generation, RobotIdentity, TeamColour};
-    use csbp::net::gamecontroller::{
-        bind_socket, GameControllerLink, GameControllerReceiver, ReceiverSettings, SplReturnMessage,
-    };
-    use csbp::net::team::WorldChanged;
-    use csbp::world::percepts::GoalColour;
-    use csbp::world::{GamePhase, World};
-    use std::rc::Rc;
+    use csbp::net::gamecontroller::SplReturnMessage;
+    use csbp::world::GamePhase;
 
     actix_rt::System::new().block_on(async {
         let data_port = 31_000 + (std::process::id() % 5_000) as u16;
-        let return_port = data_port + 5_000;
-        let group = Ipv4Addr::new(239, 255, 38, 80);
-        let me = RobotIdentity { number: 2, team_number: 5, generation: Generation::Gen2009, goal_keeper: false };
-        let world = World::new(me);
-        let view = world.view.clone();
-        let notify: Rc<dyn WorldChanged> = Rc::new(|_| {});
-        let receiver = GameControllerReceiver::new(ReceiverSettings {
-            team: 5,
-            robot: 2,
-            fallback_colour: TeamColour::Blue,
-            blue_first_half: GoalColour::Yellow,
-            source_timeout: Duration::from_secs(2),
-            confirm_packets: 2,
-            resync_after_packets: 4,
-        });
-        let socket = bind_socket(data_port, Some((group, Ipv4Addr::LOCALHOST))).expect("binds");
-        let _link = GameControllerLink::new(receiver, world.game_state, notify, Clock::start(), 5, 2)
-            .with_world(view.clone())
-            .start_udp(socket, return_port, Duration::from_millis(100))
-            .expect("starts");
-
-        let referee = tokio::net::UdpSocket::bind((Ipv4Addr::LOCALHOST, return_port)).await.expect("referee");
-        referee.set_multicast_ttl_v4(0).expect("ttl");
         // An SPL data version 18 packet (118 bytes): PLAYING, team 5 against team 9.
-        let mut data = vec![0u8; 118];
-        data[..4].copy_from_slice(b"RGme");
-        data[4] = 18;
-        data[10] = 3;
-        data[12] = 1;
-        data[13] = 5;
-        data[18] = 5;
-        data[68] = 9;
-        let mut buffer = [0u8; 64];
-        let mut answer = None;
-        for number in 1..=30u8 {
+        let packet = |number| {
+            let mut data = vec![0u8; 118];
+            data[..4].copy_from_slice(b"RGme");
+            data[4] = 18;
             data[6] = number;
-            referee.send_to(&data, (group, data_port)).await.expect("sends");
-            if let Ok(Ok((n, _))) =
-                tokio::time::timeout(Duration::from_millis(200), referee.recv_from(&mut buffer)).await
-            {
-                answer = Some(buffer[..n].to_vec());
-                break;
-            }
-        }
+            data[10] = 3;
+            data[12] = 1;
+            data[13] = 5;
+            data[18] = 5;
+            data[68] = 9;
+            data
+        };
+        let (answer, view, _link) =
+            referee_and_robot(data_port, data_port + 5_000, Ipv4Addr::new(239, 255, 38, 80), true, packet).await;
         let answer = answer.expect("a return message");
         assert_eq!(answer.len(), 32, "the SPL return, not the HL one: {answer:?}");
         // Not localised, never saw the ball, standing.
