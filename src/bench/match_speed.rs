@@ -1,23 +1,18 @@
 //! `csbp bench match`: a full 20-minute 3v3 match on the full stack for both teams.
 //! Baseline: real time (1 virtual second per wall second); requirement ≥ 300×.
 
-use std::path::PathBuf;
-
 use serde::Serialize;
 
 use crate::arena::play;
-use crate::arena::setup::{self, MatchOptions};
+use crate::cli::match_args::MatchArgs;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
     #[arg(long)]
     pub json: bool,
-    #[arg(long, default_value = setup::DEFAULT_HOME)]
-    pub home: PathBuf,
-    #[arg(long, default_value = setup::DEFAULT_AWAY)]
-    pub away: PathBuf,
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
+    /// The match played (default: the main job's teams, seed 1, the configured halves).
+    #[command(flatten)]
+    pub game: MatchArgs,
 }
 
 #[derive(Debug, Serialize)]
@@ -46,8 +41,7 @@ pub fn peak_memory_mib() -> f64 {
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let options = MatchOptions { seed: args.seed, ..MatchOptions::default() };
-    let match_setup = setup::build(&args.home, &args.away, &options)?;
+    let match_setup = args.game.build(None)?;
     let outcome = play::play(&match_setup)?;
     let result = MatchBench {
         sim_seconds: outcome.result.sim_seconds,

@@ -12,7 +12,7 @@
 
 use std::time::Duration;
 
-use super::timeout::{tick, Deadline};
+use super::timeout::Waiting;
 use crate::actors::levels::Motion;
 use crate::actors::paths::identification::MotionId;
 use crate::actors::paths::status::{Detail, Report, Status};
@@ -23,13 +23,12 @@ pub struct ArmTest {
     result: Option<ArmResult>,
     finished: bool,
     /// Overall deadline, then (after the motion) the deadline for the result.
-    deadline: Deadline,
-    tick_s: f64,
+    waiting: Waiting,
 }
 
 impl ArmTest {
     pub fn new() -> Self {
-        ArmTest { result: None, finished: false, deadline: Deadline::NONE, tick_s: 0.25 }
+        ArmTest { result: None, finished: false, waiting: Waiting::NEW }
     }
 
     /// The report of a test result.
@@ -49,7 +48,7 @@ impl ArmTest {
     fn progress(&mut self, ctx: &mut Ctx<Motion>) -> Progress {
         match (self.finished, self.result) {
             (true, Some(result)) => self.end(Self::report(result), ctx),
-            _ if self.deadline.expired(ctx.now()) => self.end(Report::new(Status::Failure), ctx),
+            _ if self.waiting.expired(ctx.now()) => self.end(Report::new(Status::Failure), ctx),
             _ => Progress::Running,
         }
     }
@@ -67,15 +66,14 @@ impl Scenario<Motion> for ArmTest {
     }
 
     fn tick_period(&self) -> Option<Duration> {
-        tick(self.tick_s)
+        self.waiting.tick_period()
     }
 
     fn react(&mut self, trigger: Trigger, ctx: &mut Ctx<Motion>) -> Progress {
         match trigger {
             Trigger::Started => {
                 let params = &ctx.params().motion;
-                self.tick_s = params.timeout_tick_s;
-                self.deadline = Deadline::after(ctx.now(), params.static_motion_timeout_s);
+                self.waiting.start(ctx.now(), params.static_motion_timeout_s, params);
                 let stiffness = params.arm_test_shoulder_stiffness;
                 ctx.body().port().command(BodyCommand::ShoulderStiffness(stiffness));
                 ctx.body().port().command(BodyCommand::PlayStatic(StaticMotion::RaiseArms));
@@ -88,7 +86,7 @@ impl Scenario<Motion> for ArmTest {
             Trigger::Body(BodyEvent::MotionFinished(StaticMotion::RaiseArms)) => {
                 self.finished = true;
                 if self.result.is_none() {
-                    self.deadline = Deadline::after(ctx.now(), ctx.params().motion.arm_test_result_timeout_s);
+                    self.waiting.extend(ctx.now(), ctx.params().motion.arm_test_result_timeout_s);
                 }
                 self.progress(ctx)
             }

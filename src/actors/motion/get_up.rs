@@ -13,7 +13,7 @@
 
 use std::time::Duration;
 
-use super::timeout::{tick, Deadline};
+use super::timeout::Waiting;
 use crate::actors::levels::Motion;
 use crate::actors::paths::identification::MotionId;
 use crate::actors::paths::status::{Detail, Report, Status};
@@ -24,20 +24,19 @@ pub struct GetUp {
     motion: StaticMotion,
     standing: bool,
     finished: bool,
-    deadline: Deadline,
-    tick_s: f64,
+    waiting: Waiting,
 }
 
 impl GetUp {
     /// `motion`: StandUpFromProne or StandUpFromSupine.
     pub fn new(motion: StaticMotion) -> Self {
-        GetUp { motion, standing: false, finished: false, deadline: Deadline::NONE, tick_s: 0.25 }
+        GetUp { motion, standing: false, finished: false, waiting: Waiting::NEW }
     }
 
     fn progress(&self, ctx: &Ctx<Motion>) -> Progress {
         match (self.finished, self.standing) {
             (true, true) => Progress::Done(Report::with(Status::Success, Detail::TargetReached)),
-            _ if self.deadline.expired(ctx.now()) => Progress::Done(Report::new(Status::Failure)),
+            _ if self.waiting.expired(ctx.now()) => Progress::Done(Report::new(Status::Failure)),
             _ => Progress::Running,
         }
     }
@@ -49,15 +48,14 @@ impl Scenario<Motion> for GetUp {
     }
 
     fn tick_period(&self) -> Option<Duration> {
-        tick(self.tick_s)
+        self.waiting.tick_period()
     }
 
     fn react(&mut self, trigger: Trigger, ctx: &mut Ctx<Motion>) -> Progress {
         match trigger {
             Trigger::Started => {
                 let params = &ctx.params().motion;
-                self.tick_s = params.timeout_tick_s;
-                self.deadline = Deadline::after(ctx.now(), params.static_motion_timeout_s);
+                self.waiting.start(ctx.now(), params.static_motion_timeout_s, params);
                 ctx.body().port().command(BodyCommand::PlayStatic(self.motion));
                 Progress::Running
             }
@@ -73,7 +71,7 @@ impl Scenario<Motion> for GetUp {
             Trigger::Body(BodyEvent::MotionFinished(m)) if m == self.motion => {
                 self.finished = true;
                 if !self.standing {
-                    self.deadline = Deadline::after(ctx.now(), ctx.params().motion.standing_check_timeout_s);
+                    self.waiting.extend(ctx.now(), ctx.params().motion.standing_check_timeout_s);
                 }
                 self.progress(ctx)
             }

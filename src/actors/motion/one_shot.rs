@@ -14,7 +14,7 @@
 use std::time::Duration;
 
 use super::params::MotionParams;
-use super::timeout::{tick, Deadline};
+use super::timeout::Waiting;
 use crate::actors::levels::Motion;
 use crate::actors::paths::identification::MotionId;
 use crate::actors::paths::status::{Report, Status};
@@ -39,13 +39,12 @@ pub trait OneShotMotion: Send + 'static {
 /// The scenario running a [`OneShotMotion`].
 pub struct OneShot<M> {
     motion: M,
-    deadline: Deadline,
-    tick_s: f64,
+    waiting: Waiting,
 }
 
 impl<M: OneShotMotion> OneShot<M> {
     pub fn of(motion: M) -> Self {
-        OneShot { motion, deadline: Deadline::NONE, tick_s: 0.25 }
+        OneShot { motion, waiting: Waiting::NEW }
     }
 }
 
@@ -55,15 +54,14 @@ impl<M: OneShotMotion> Scenario<Motion> for OneShot<M> {
     }
 
     fn tick_period(&self) -> Option<Duration> {
-        tick(self.tick_s)
+        self.waiting.tick_period()
     }
 
     fn react(&mut self, trigger: Trigger, ctx: &mut Ctx<Motion>) -> Progress {
         match trigger {
             Trigger::Started => {
                 let params = &ctx.params().motion;
-                self.tick_s = params.timeout_tick_s;
-                self.deadline = Deadline::after(ctx.now(), self.motion.timeout_s(params));
+                self.waiting.start(ctx.now(), self.motion.timeout_s(params), params);
                 ctx.body().port().command(self.motion.command());
                 Progress::Running
             }
@@ -71,7 +69,7 @@ impl<M: OneShotMotion> Scenario<Motion> for OneShot<M> {
                 Some(report) => Progress::Done(report),
                 None => Progress::Running,
             },
-            Trigger::Tick if self.deadline.expired(ctx.now()) => Progress::Done(Report::new(self.motion.on_timeout())),
+            Trigger::Tick if self.waiting.expired(ctx.now()) => Progress::Done(Report::new(self.motion.on_timeout())),
             _ => Progress::Running,
         }
     }
