@@ -7,8 +7,9 @@
 //! * [`world`]: the per-robot world model every level reads;
 //! * [`config`], [`clock`], [`log`]: configuration, the one clock, the event log.
 
+pub mod actor_system;
 pub mod actors;
-pub mod arena;
+pub mod assembly;
 pub mod bench;
 pub mod cli;
 pub mod clock;
@@ -16,11 +17,11 @@ pub mod config;
 pub mod hw;
 pub mod log;
 pub mod net;
-pub mod process;
+pub mod process_per_robot;
 pub mod replay;
 pub mod report;
 pub mod sim;
-pub mod sim_runtime;
-pub mod telemetry;
+pub mod simulated_match;
 pub mod viewer;
+pub mod vocabulary;
 pub mod world;

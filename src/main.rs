@@ -1,7 +1,7 @@
 use clap::Parser;
 
 fn main() -> std::process::ExitCode {
-    csbp::telemetry::init();
+    csbp::cli::tracing_setup::init();
     match csbp::cli::run(csbp::cli::Cli::parse()) {
         Ok(()) => std::process::ExitCode::SUCCESS,
         Err(error) => {

@@ -8,11 +8,11 @@ mod common;
 use behavior_harness::{behavior_ids, motions_started, reports, set_game, start_behavior, Kinematics, FRAME_S};
 use common::{advance, identity, run_paused, TestRobot};
 use csbp::actors::behavior::{ApproachBall, Kick, SupportFront, SupportSide};
-use csbp::actors::paths::identification::{BehaviorId, IdSet, Level, MotionId, ScenarioId};
-use csbp::actors::paths::status::{Detail, Report, Status};
-use csbp::actors::robot::WorldChange;
-use csbp::hw::body::{BodyCommand, StaticMotion};
 use csbp::log::EventKind;
+use csbp::vocabulary::body::{BodyCommand, StaticMotion};
+use csbp::vocabulary::ids::{BehaviorId, IdSet, Level, MotionId, ScenarioId};
+use csbp::vocabulary::status::{Detail, Report, Status};
+use csbp::world::WorldChange;
 use csbp::world::{FieldPosition, GamePhase, Pose, TeammateState};
 
 fn last_report(robot: &TestRobot) -> Option<(ScenarioId, Report)> {

@@ -8,10 +8,10 @@ use behavior_harness::{frame, reports, set_game, start_behavior};
 use common::{advance, identity, run_paused, TestRobot};
 use csbp::actors::behavior::find_ball::scan_pattern;
 use csbp::actors::behavior::{ApproachBall, BehaviorParams, FindBall, StandUp};
-use csbp::actors::paths::identification::{BehaviorId, Level};
-use csbp::actors::paths::status::{Detail, Report, Status};
-use csbp::config::Generation;
-use csbp::hw::body::{ArmTest, BodyCommand, BodyEvent, LyingPose, StaticMotion};
+use csbp::vocabulary::body::{ArmTestResult, BodyCommand, BodyEvent, LyingPose, StaticMotion};
+use csbp::vocabulary::ids::{BehaviorId, Level};
+use csbp::vocabulary::robot::Generation;
+use csbp::vocabulary::status::{Detail, Report, Status};
 use csbp::world::percepts::ImagePoint;
 use csbp::world::{BodyPosition, BodySensors, GamePhase, Percepts, Sighting};
 
@@ -103,7 +103,7 @@ fn find_ball_centres_a_ball_that_appears_during_the_scan_and_succeeds() {
 /// one after another) and the stand-up motions (standing only after the right one).
 async fn stand_up_with(
     robot: &TestRobot,
-    arm_results: &[ArmTest],
+    arm_results: &[ArmTestResult],
     right_motion: StaticMotion,
     fail_first_stand_up: bool,
 ) {
@@ -163,7 +163,7 @@ fn stand_up_plays_the_prone_motion_when_both_arms_are_blocked() {
         let robot = TestRobot::new(identity(1));
         lying(&robot);
         start_behavior(&robot, Box::new(StandUp::new()));
-        let blocked = ArmTest { left_reached: false, right_reached: false };
+        let blocked = ArmTestResult { left_reached: false, right_reached: false };
         stand_up_with(&robot, &[blocked], StaticMotion::StandUpFromProne, false).await;
         assert_eq!(stand_up_motions(&robot), vec![StaticMotion::StandUpFromProne]);
         assert_eq!(behavior_reports(&robot), vec![Report::new(Status::Success)]);
@@ -180,8 +180,8 @@ fn stand_up_repeats_an_inconclusive_arm_test_then_plays_the_supine_motion() {
         let robot = TestRobot::new(identity(1));
         lying(&robot);
         start_behavior(&robot, Box::new(StandUp::new()));
-        let one = ArmTest { left_reached: true, right_reached: false };
-        let both = ArmTest { left_reached: true, right_reached: true };
+        let one = ArmTestResult { left_reached: true, right_reached: false };
+        let both = ArmTestResult { left_reached: true, right_reached: true };
         stand_up_with(&robot, &[one, one, both], StaticMotion::StandUpFromSupine, false).await;
         let raises =
             robot.body_commands().iter().filter(|c| **c == BodyCommand::PlayStatic(StaticMotion::RaiseArms)).count();
@@ -197,7 +197,7 @@ fn stand_up_repeats_a_failed_stand_up_and_ends_only_with_success() {
         let robot = TestRobot::new(identity(1));
         lying(&robot);
         start_behavior(&robot, Box::new(StandUp::new()));
-        let blocked = ArmTest { left_reached: false, right_reached: false };
+        let blocked = ArmTestResult { left_reached: false, right_reached: false };
         stand_up_with(&robot, &[blocked], StaticMotion::StandUpFromProne, true).await;
         assert_eq!(stand_up_motions(&robot), vec![StaticMotion::StandUpFromProne, StaticMotion::StandUpFromProne]);
         assert_eq!(behavior_reports(&robot), vec![Report::new(Status::Success)], "no Fallen, no Failure, ever");

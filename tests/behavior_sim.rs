@@ -9,13 +9,9 @@ use std::time::Duration;
 use csbp::actors::behavior::{ApproachBall, FindBall, Kick, StandUp};
 use csbp::actors::levels::{Behavior, Role, Strategy};
 use csbp::actors::params::PlanningParams;
-use csbp::actors::paths::identification::{Level, RoleId, ScenarioId, StrategyId};
-use csbp::actors::paths::status::{Report, Status};
-use csbp::actors::robot::{Robot, RobotSetup, WorldChange};
+use csbp::actors::robot::{Robot, RobotSetup};
 use csbp::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use csbp::clock::Clock;
-use csbp::config::{Generation, RobotIdentity, TeamColour};
-use csbp::hw::body::BodyEvent;
 use csbp::log::{EventKind, EventLog};
 use csbp::net::transport::IncomingPacket;
 use csbp::sim::attachment::RobotAttachment;
@@ -23,12 +19,17 @@ use csbp::sim::config::SimConfig;
 use csbp::sim::engine_body::EngineBody;
 use csbp::sim::faults::FaultSpec;
 use csbp::sim::world::{TeamInfo, World};
+use csbp::vocabulary::body::BodyEvent;
+use csbp::vocabulary::ids::{Level, RoleId, ScenarioId, StrategyId};
+use csbp::vocabulary::robot::{Generation, RobotIdentity, TeamColour};
+use csbp::vocabulary::status::{Report, Status};
+use csbp::world::WorldChange;
 use csbp::world::{BodySensors, GamePhase, GameState, Percepts, Pose};
 
 /// Feeds one robot's stack what the simulator gives it; the game is PLAYING from the start.
 struct Stack {
     robot: Robot,
-    world: csbp::world::World,
+    world: csbp::world::WorldModelHandles,
 }
 
 impl RobotAttachment for Stack {
@@ -101,9 +102,8 @@ impl Scenario<Strategy> for Run {
 
 /// One home robot at `start` (team frame), ball at the centre; returns the world.
 fn match_with(steps: Vec<Make>, start: Pose, faults: &[&str], seconds: f64) -> Rc<RefCell<World>> {
-    let search_after_find =
-        steps.len() > 1 && (steps[1])().id() == csbp::actors::paths::identification::BehaviorId::SearchBall;
-    csbp::sim_runtime::paused_system().block_on(async move {
+    let search_after_find = steps.len() > 1 && (steps[1])().id() == csbp::vocabulary::ids::BehaviorId::SearchBall;
+    csbp::actor_system::paused_system().block_on(async move {
         let overrides = "[referee]\ninitial_s = 0.05\nready_s = 0.05\nset_s = 0.05\n\
                          [physics]\nstand_up_success_probability = 1.0\n";
         let config = SimConfig::with_overrides(overrides).unwrap_or_else(|e| panic!("{e}"));
@@ -118,7 +118,7 @@ fn match_with(steps: Vec<Make>, start: Pose, faults: &[&str], seconds: f64) -> R
         let identity = RobotIdentity { number: 1, team_number: 5, generation: Generation::Gen2009, goal_keeper: false };
         let body = EngineBody::shipped(Generation::Gen2009).unwrap_or_else(|e| panic!("{e}"));
         let handles = world.add_robot(0, identity, Box::new(body), start);
-        let beliefs = csbp::world::World::new(identity);
+        let beliefs = csbp::world::WorldModelHandles::new(identity);
         beliefs.game_state.set(GameState { phase: GamePhase::Playing, ..GameState::default() });
         let robot = Robot::spawn(RobotSetup {
             identity,
@@ -157,9 +157,9 @@ fn a_lone_robot_finds_approaches_and_kicks_the_ball_into_the_opponent_goal() {
     let world = match_with(steps, Pose::new(-1.2, 0.8, -0.3), &[], 60.0);
     let world = world.borrow();
     let reports = behavior_reports(&world);
-    let kick = ScenarioId::Behavior(csbp::actors::paths::identification::BehaviorId::Kick);
+    let kick = ScenarioId::Behavior(csbp::vocabulary::ids::BehaviorId::Kick);
     assert!(
-        reports.contains(&(kick, Report::with(Status::Success, csbp::actors::paths::status::Detail::Kicked))),
+        reports.contains(&(kick, Report::with(Status::Success, csbp::vocabulary::status::Detail::Kicked))),
         "{reports:?}"
     );
     // A lone robot on an empty field scores from the kick-off position within a minute.
@@ -181,7 +181,7 @@ fn a_pushed_robot_stands_up_with_the_matching_motion() {
     assert_eq!(result.robots[0].wrong_standups, 0, "never the wrong stand-up motion");
     let stand_ups: Vec<Report> = behavior_reports(&world)
         .into_iter()
-        .filter(|(id, _)| *id == ScenarioId::Behavior(csbp::actors::paths::identification::BehaviorId::StandUp))
+        .filter(|(id, _)| *id == ScenarioId::Behavior(csbp::vocabulary::ids::BehaviorId::StandUp))
         .map(|(_, r)| r)
         .collect();
     assert!(!stand_ups.is_empty() && stand_ups.iter().all(|r| r.status == Status::Success), "{stand_ups:?}");
@@ -211,7 +211,7 @@ fn a_robot_that_cannot_find_the_ball_searches_it_at_the_field_centre_and_then_sc
     let world = world.borrow();
     let reports = behavior_reports(&world);
     let id = |b| ScenarioId::Behavior(b);
-    use csbp::actors::paths::identification::BehaviorId;
+    use csbp::vocabulary::ids::BehaviorId;
     assert_eq!(
         reports.first().map(|(i, r)| (*i, r.status)),
         Some((id(BehaviorId::FindBall), Status::Failure)),
@@ -235,7 +235,7 @@ fn the_robot_dribbles_to_the_shot_distance_then_kicks_and_scores() {
     let world = match_with(steps, Pose::new(-0.8, 0.0, 0.0), &[], 90.0);
     let world = world.borrow();
     let reports = behavior_reports(&world);
-    use csbp::actors::paths::identification::BehaviorId;
+    use csbp::vocabulary::ids::BehaviorId;
     assert!(
         reports.iter().any(|(i, r)| *i == ScenarioId::Behavior(BehaviorId::Dribble) && r.status == Status::Success),
         "{reports:?}"

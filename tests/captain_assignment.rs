@@ -4,7 +4,7 @@
 use std::time::Duration;
 
 use csbp::actors::captain::{assign, time_to_ball, AssignmentParams, CaptainParams, Formation, Member, Snapshot};
-use csbp::actors::paths::identification::{BehaviorId, RoleId};
+use csbp::vocabulary::ids::{BehaviorId, RoleId};
 use csbp::world::{BodyPosition, FieldPosition, Pose};
 use proptest::prelude::*;
 

@@ -13,9 +13,9 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::time::Duration;
 
 use csbp::actors::captain::{CaptainParams, Election, ElectionTiming, Mode};
-use csbp::actors::paths::identification::RoleId;
 use csbp::clock::Timestamp;
 use csbp::net::packet::{CaptainData, MAX_ROBOTS};
+use csbp::vocabulary::ids::RoleId;
 use proptest::prelude::*;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;

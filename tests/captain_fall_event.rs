@@ -16,8 +16,8 @@ mod role_scripted;
 
 use common::{advance, identity, run_paused};
 use csbp::actors::params::PlanningParams;
-use csbp::actors::paths::identification::{BehaviorId, RoleId};
-use csbp::hw::body::{BodyEvent, LyingPose};
+use csbp::vocabulary::body::{BodyEvent, LyingPose};
+use csbp::vocabulary::ids::{BehaviorId, RoleId};
 use role_scripted::{fall, succeed, Assign, Team};
 
 /// A striker in the middle of a kick that never ends by itself (the scripted Kick does not

@@ -11,11 +11,11 @@ use actix::{Actor, Addr};
 use csbp::actors::captain::{
     Captain, CaptainParams, CaptainPlan, CaptainSetup, Decision, Formation, GetCaptainStatus, Mode, Observe, PlanHandle,
 };
-use csbp::actors::paths::identification::{IdSet, RoleId};
 use csbp::clock::{Clock, Timestamp};
-use csbp::config::{Generation, RobotIdentity};
 use csbp::net::packet::{CaptainData, MAX_ROBOTS};
-use csbp::world::{FieldPosition, Pose, TeammateState, World};
+use csbp::vocabulary::ids::{IdSet, RoleId};
+use csbp::vocabulary::robot::{Generation, RobotIdentity};
+use csbp::world::{FieldPosition, Pose, TeammateState, WorldModelHandles};
 
 fn plan_for(roles: &[(u8, RoleId)], received_ms: u64) -> CaptainPlan {
     let mut all = [None; MAX_ROBOTS];
@@ -56,10 +56,10 @@ fn identity(number: u8) -> RobotIdentity {
 
 /// Robot `number`'s world: itself at `position(number)`, its teammates where they stand, the
 /// ball at (1, 0) seen by everybody.
-fn world_of(number: u8, clock: Clock) -> World {
+fn world_of(number: u8, clock: Clock) -> WorldModelHandles {
     let position = |n: u8| FieldPosition { x: -0.5 * f64::from(n), y: 0.0 };
     let ball = FieldPosition { x: 1.0, y: 0.0 };
-    let world = World::new(identity(number));
+    let world = WorldModelHandles::new(identity(number));
     let pose = Pose { position: position(number), heading: 0.0 };
     let percepts = csbp::world::Percepts {
         localisation: Some(pose),
@@ -86,7 +86,7 @@ fn world_of(number: u8, clock: Clock) -> World {
 }
 
 /// Three captain actors and a network between them; `alive` cuts a robot off both ways.
-fn team(clock: Clock, worlds: &mut Vec<World>) -> Vec<Node> {
+fn team(clock: Clock, worlds: &mut Vec<WorldModelHandles>) -> Vec<Node> {
     let params = CaptainParams::defaults().expect("captain defaults");
     let latest: Vec<Rc<RefCell<Option<CaptainData>>>> = (0..3).map(|_| Rc::new(RefCell::new(None))).collect();
     let nodes: Vec<Node> = (1..=3u8)
@@ -145,7 +145,7 @@ async fn issuing(node: &Node) -> bool {
 
 #[test]
 fn captain_actors_elect_plan_fail_over_and_followers_fall_back_without_a_captain() {
-    let system = csbp::sim_runtime::paused_system();
+    let system = csbp::actor_system::paused_system();
     system.block_on(async {
         let clock = Clock::start();
         let mut worlds = Vec::new();

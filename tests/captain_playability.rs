@@ -1,9 +1,9 @@
 //! R-EXT-2: the role's judgement of whether its robot can still play, as scripted sequences of
 //! observations with the details the role must report upward.
 
-use csbp::actors::paths::status::{Detail, Unplayability};
 use csbp::actors::playability::{Observation, PlayabilityJudge, PlayabilityParams};
 use csbp::clock::Timestamp;
+use csbp::vocabulary::status::{Detail, Unplayability};
 
 fn params() -> PlayabilityParams {
     PlayabilityParams { find_ball_failures: 3, stand_up_failures: 2, servo_errors: 3, servo_window_s: 10.0 }
@@ -108,12 +108,12 @@ use std::sync::Arc;
 use common::{identity, run_paused};
 use csbp::actors::behavior::stand_up::StandUp;
 use csbp::actors::levels::Behavior;
-use csbp::actors::paths::identification::{BehaviorId, RoleId};
 use csbp::actors::role::{BehaviorLibrary, BehaviorPlan, Library};
 use csbp::actors::scenario::Scenario;
 use csbp::actors::strategy::{TeamStrategy, Tree};
-use csbp::hw::body::{ArmTest, BodyCommand, BodyEvent, LyingPose, StaticMotion};
 use csbp::log::{EventKind, MatchEvent};
+use csbp::vocabulary::body::{ArmTestResult, BodyCommand, BodyEvent, LyingPose, StaticMotion};
+use csbp::vocabulary::ids::{BehaviorId, RoleId};
 use csbp::world::{BodySensors, GamePhase};
 use role_scripted::{fail, ScriptedLibrary, Team};
 
@@ -167,7 +167,8 @@ impl ProneBody {
             let BodyCommand::PlayStatic(motion) = command else { continue };
             match motion {
                 StaticMotion::RaiseArms => {
-                    robot.body_event(BodyEvent::ArmsTested(ArmTest { left_reached: false, right_reached: false }));
+                    robot
+                        .body_event(BodyEvent::ArmsTested(ArmTestResult { left_reached: false, right_reached: false }));
                     robot.body_event(BodyEvent::MotionFinished(motion));
                 }
                 StaticMotion::StandUpFromProne if self.failures > 0 => {

@@ -2,7 +2,8 @@
 
 use std::path::{Path, PathBuf};
 
-use csbp::config::{load_robot, load_team, ConfigError};
+use csbp::assembly::robot_config::{load_robot, load_team};
+use csbp::config::ConfigError;
 
 /// A team directory in a fresh temporary folder.
 struct TeamDir(PathBuf);

@@ -17,15 +17,12 @@ fn ten_virtual_minutes_of_six_robots_tick_every_level_at_its_rate() {
     for team in [1u8, 2] {
         for robot in 1u8..=3 {
             let mine: Vec<_> = events.iter().filter(|e| e.team == team && e.robot == robot).collect();
-            assert!(mine.iter().any(|e| matches!(
-                e.kind,
-                EventKind::Started(csbp::actors::paths::identification::ScenarioId::Role(_))
-            )));
+            assert!(mine
+                .iter()
+                .any(|e| matches!(e.kind, EventKind::Started(csbp::vocabulary::ids::ScenarioId::Role(_)))));
             let behavior_starts = mine
                 .iter()
-                .filter(|e| {
-                    matches!(e.kind, EventKind::Started(csbp::actors::paths::identification::ScenarioId::Behavior(_)))
-                })
+                .filter(|e| matches!(e.kind, EventKind::Started(csbp::vocabulary::ids::ScenarioId::Behavior(_))))
                 .count();
             // Behaviors end with probability 0.02 per 83 ms tick and roles re-pick: over 600 s
             // that is hundreds of behavior runs.

@@ -7,12 +7,12 @@ use std::sync::{Arc, Mutex};
 use common::{advance, identity, run_paused, TestRobot};
 use csbp::actors::levels::{Behavior, Motion, Role, Strategy};
 use csbp::actors::params::PlanningParams;
-use csbp::actors::paths::identification::{BehaviorId, IdSet, MotionId, RoleId, StrategyId};
-use csbp::actors::paths::status::{Report, Status};
 use csbp::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use csbp::clock::Clock;
-use csbp::hw::body::{BodyEvent, LyingPose, WalkRequest};
 use csbp::log::{EventKind, EventLog};
+use csbp::vocabulary::body::{BodyEvent, LyingPose, WalkRequest};
+use csbp::vocabulary::ids::{BehaviorId, IdSet, MotionId, RoleId, StrategyId};
+use csbp::vocabulary::status::{Report, Status};
 
 type Journal = Arc<Mutex<Vec<String>>>;
 
@@ -188,7 +188,7 @@ fn switching_stops_the_old_scenario_before_the_new_one_starts() {
             .log
             .events()
             .into_iter()
-            .filter(|e| e.level == Some(csbp::actors::paths::identification::Level::Behavior))
+            .filter(|e| e.level == Some(csbp::vocabulary::ids::Level::Behavior))
             .filter_map(|e| match e.kind {
                 EventKind::Started(id) => Some(format!("started {id}")),
                 EventKind::Stopped(id) => Some(format!("stopped {id}")),

@@ -6,9 +6,9 @@
 mod common;
 
 use common::matches::*;
-use csbp::actors::paths::identification::{Level, RoleId, ScenarioId};
-use csbp::arena::play::MatchOutcome;
 use csbp::log::{Event, EventKind, MatchEvent};
+use csbp::simulated_match::play::MatchOutcome;
+use csbp::vocabulary::ids::{Level, RoleId, ScenarioId};
 
 /// The shipped `configs/captain` team (StrikerTwoWings in captain mode).
 const CAPTAIN_TEAM: u8 = 14;

@@ -1,4 +1,4 @@
-//! Dynamixel protocol 1.0 codec and the emulated servo chain (issue 3, R-MOT-9).
+//! Dynamixel protocol 1.0 codec and the emulated servo chain (R-MOT-9).
 //!
 //! * the byte examples of `shared/protocols/README.md` §2, byte-exact, on both sides;
 //! * the emulated servos as the motion layer sees them through `ServoBus`: moving at the
@@ -10,8 +10,6 @@
 use std::cell::Cell;
 use std::time::Duration;
 
-use csbp::config::Generation;
-use csbp::hw::body::ServoFaultKind;
 use csbp::hw::bus::emulated::EmulatedChain;
 use csbp::hw::bus::emulated_servo::FaultMode;
 use csbp::hw::bus::{BusError, GoalCommand, ServoBus};
@@ -21,6 +19,8 @@ use csbp::hw::dynamixel::status::encode_status;
 use csbp::hw::dynamixel::{Decoder, ErrorBits, Instruction, PacketBuffer};
 use csbp::hw::servo::control_table::address;
 use csbp::hw::servo::{BodyProfile, ServoModel};
+use csbp::vocabulary::body::ServoFaultKind;
+use csbp::vocabulary::robot::Generation;
 use proptest::prelude::*;
 
 // ---------------------------------------------------------------------------------------------

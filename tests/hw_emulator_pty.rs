@@ -7,12 +7,12 @@ mod emulator_process;
 
 use std::time::{Duration, Instant};
 
-use csbp::config::Generation;
 use csbp::hw::bus::serial::SerialBus;
 use csbp::hw::bus::{BusError, GoalCommand, ServoBus, ServoBusConfig};
 use csbp::hw::config::HardwareConfig;
 use csbp::hw::servo::control_table::address;
 use csbp::hw::servo::BodyProfile;
+use csbp::vocabulary::robot::Generation;
 
 fn hardware() -> HardwareConfig {
     let layers = csbp::config::default_layers().unwrap_or_else(|e| panic!("defaults: {e}"));

@@ -10,8 +10,7 @@ use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::Duration;
 
-use csbp::config::{default_layers, Generation};
-use csbp::hw::body::{BodyCommand, BodyEvent, StaticMotion, WalkRequest};
+use csbp::config::default_layers;
 use csbp::hw::bus::emulated::EmulatedChain;
 use csbp::hw::bus::ServoBus;
 use csbp::hw::config::HardwareConfig;
@@ -21,6 +20,8 @@ use csbp::hw::motion::{
 };
 use csbp::hw::servo::profile::BodyProfile;
 use csbp::hw::walk::BodyInputs;
+use csbp::vocabulary::body::{BodyCommand, BodyEvent, StaticMotion, WalkRequest};
+use csbp::vocabulary::robot::Generation;
 
 fn hardware() -> HardwareConfig {
     let layers = default_layers().map_err(|e| e.to_string());

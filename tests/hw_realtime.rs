@@ -3,8 +3,7 @@
 
 use std::time::{Duration, Instant};
 
-use csbp::config::{default_layers, Generation};
-use csbp::hw::body::{BodyCommand, BodyEvent, BodyPort, StaticMotion, WalkRequest};
+use csbp::config::default_layers;
 use csbp::hw::bus::emulated::EmulatedChain;
 use csbp::hw::config::HardwareConfig;
 use csbp::hw::engine::{EngineMode, MotionEngine};
@@ -12,6 +11,8 @@ use csbp::hw::motion::{BodyLayout, MotionLibrary};
 use csbp::hw::realtime::{EmulatedHardware, RealtimeBody, RealtimeOptions};
 use csbp::hw::servo::profile::BodyProfile;
 use csbp::hw::walk::{BodyInputs, FeetPressure, FootPressure};
+use csbp::vocabulary::body::{BodyCommand, BodyEvent, BodyPort, StaticMotion, WalkRequest};
+use csbp::vocabulary::robot::Generation;
 
 fn wait_for_event(body: &mut RealtimeBody, wanted: BodyEvent, seen: &mut Vec<BodyEvent>) -> bool {
     let start = Instant::now();

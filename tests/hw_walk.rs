@@ -3,8 +3,7 @@
 
 use std::time::Duration;
 
-use csbp::config::{default_layers, Generation};
-use csbp::hw::body::{BodyCommand, BodyEvent, LyingPose, ServoFaultKind, Side, StaticMotion, WalkRequest};
+use csbp::config::default_layers;
 use csbp::hw::bus::emulated::EmulatedChain;
 use csbp::hw::bus::emulated_servo::FaultMode;
 use csbp::hw::config::HardwareConfig;
@@ -14,6 +13,8 @@ use csbp::hw::servo::profile::BodyProfile;
 use csbp::hw::walk::{
     forward, inverse, BodyInputs, FeetPressure, FootPressure, FootTarget, LegAngles, Tilt, WalkFilter,
 };
+use csbp::vocabulary::body::{BodyCommand, BodyEvent, LyingPose, ServoFaultKind, Side, StaticMotion, WalkRequest};
+use csbp::vocabulary::robot::Generation;
 use nalgebra::Vector3;
 
 fn hardware() -> HardwareConfig {

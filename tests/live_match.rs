@@ -5,12 +5,12 @@
 use std::path::Path;
 use std::time::Duration;
 
-use csbp::arena::play::{play, play_live, MatchSetup, Observer};
-use csbp::arena::setup::{self, MatchOptions};
 use csbp::log::{EventKind, MatchEvent};
 use csbp::sim::faults::{FaultKind, RobotRef, TeamRef};
 use csbp::sim::run::Flow;
 use csbp::sim::world::World;
+use csbp::simulated_match::play::{play, play_live, MatchSetup, Observer};
+use csbp::simulated_match::setup::{self, MatchOptions};
 
 fn short_match() -> anyhow::Result<MatchSetup> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));

@@ -7,10 +7,10 @@ mod common;
 use behavior_harness::{reports, start_motion};
 use common::{advance, identity, run_paused, TestRobot};
 use csbp::actors::motion::{ArmTest, PlayStatic, Stand, Walk};
-use csbp::actors::paths::identification::{Level, MotionId, ScenarioId};
-use csbp::actors::paths::status::{Detail, Report, Status};
-use csbp::hw::body::{ArmTest as Arms, BodyCommand, BodyEvent, LyingPose, StaticMotion, WalkRequest};
 use csbp::log::EventKind;
+use csbp::vocabulary::body::{ArmTestResult as Arms, BodyCommand, BodyEvent, LyingPose, StaticMotion, WalkRequest};
+use csbp::vocabulary::ids::{Level, MotionId, ScenarioId};
+use csbp::vocabulary::status::{Detail, Report, Status};
 
 fn walk(forward: f64) -> WalkRequest {
     WalkRequest { forward, sideways: 0.0, rotation: 0.1, inertia: 0.2 }

@@ -7,19 +7,20 @@ use std::rc::Rc;
 use std::time::Duration;
 
 use actix::Actor;
-use csbp::actors::paths::identification::{BehaviorId, IdSet, IdUpdate, Level, RoleId, ScenarioId};
-use csbp::actors::robot::WorldChange;
 use csbp::clock::Clock;
-use csbp::config::{Generation, RobotIdentity, TeamColour};
 use csbp::net::auth::{Authenticator, Opener, Sealer};
-use csbp::net::gamecontroller::{
+use csbp::net::game_controller::{
     GameControlData, GameControllerLink, GameControllerReceiver, GetGameControllerCounters, ReceiverSettings, State,
 };
 use csbp::net::packet::PacketBody;
-use csbp::net::team::{AllReports, GetCounters, TeamComm, TeamCommSetup, WhoHasBehavior, WhoHasRole, WorldChanged};
+use csbp::net::team::{AllReports, GetCounters, TeamComm, TeamCommSetup, WhoHasBehavior, WhoHasRole};
 use csbp::net::transport::{IncomingPacket, PacketSink, SendPacer};
+use csbp::vocabulary::ids::{BehaviorId, IdSet, IdUpdate, Level, RoleId, ScenarioId};
+use csbp::vocabulary::robot::{Generation, RobotIdentity, TeamColour};
 use csbp::world::percepts::GoalColour;
-use csbp::world::{GamePhase, World, WorldView};
+use csbp::world::WorldChange;
+use csbp::world::WorldChanged;
+use csbp::world::{GamePhase, WorldModelHandles, WorldView};
 
 const TEAM: u8 = 7;
 const KEY: &[u8] = b"a team key of thirty-two bytes!!";
@@ -53,7 +54,7 @@ struct Fixture {
 
 fn team_comm(pacer: SendPacer) -> Fixture {
     let clock = Clock::start();
-    let world = World::new(identity(1));
+    let world = WorldModelHandles::new(identity(1));
     let view = world.view.clone();
     let sent = Rc::new(RefCell::new(Vec::new()));
     let changes = Rc::new(RefCell::new(Vec::new()));
@@ -200,7 +201,7 @@ fn a_message_budget_slows_and_then_stops_sending() {
 fn the_gamecontroller_link_writes_the_game_state_and_tells_the_levels() {
     paused_system().block_on(async {
         let clock = Clock::start();
-        let world = World::new(identity(2));
+        let world = WorldModelHandles::new(identity(2));
         let view = world.view.clone();
         let changes = Rc::new(RefCell::new(Vec::new()));
         let recorded = changes.clone();

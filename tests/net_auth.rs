@@ -2,10 +2,12 @@
 //! and garbage are dropped and counted; no input panics the decoder; a missing key stops
 //! start-up.
 
-use csbp::actors::paths::identification::{BehaviorId, IdSet};
-use csbp::config::{default_layers, from_layers, ConfigError, TeamColour};
+use csbp::assembly::robot_config::from_layers;
+use csbp::config::{default_layers, ConfigError};
 use csbp::net::auth::{Authenticator, Opener, Rejection, Sealer};
 use csbp::net::packet::{PacketBody, TeamPacket};
+use csbp::vocabulary::ids::{BehaviorId, IdSet};
+use csbp::vocabulary::robot::TeamColour;
 use csbp::world::percepts::GoalColour;
 use proptest::prelude::*;
 
@@ -179,7 +181,7 @@ const ROBOT: &str = "[robot]\nnumber = 1\ngeneration = 2009\ngoal_keeper = false
 const TEAM_FILE: &str = "[team]\nname = \"t\"\nnumber = 7\ncolour = \"red\"\nstrategy = \"striker_two_wings\"\n\
                          goalkeeper_subtree = false\ncaptain = false\nrobots = [1]\n";
 
-fn load(network: &str) -> Result<csbp::config::RobotConfig, ConfigError> {
+fn load(network: &str) -> Result<csbp::assembly::robot_config::RobotConfig, ConfigError> {
     let mut layers = default_layers()?;
     layers.add_text(std::path::Path::new("configs/test/team.toml"), &format!("{TEAM_FILE}[network]\n{network}"))?;
     layers.add_text(std::path::Path::new("configs/test/robot1.toml"), ROBOT)?;

@@ -6,12 +6,12 @@ use std::net::SocketAddr;
 use std::time::Duration;
 
 use csbp::clock::Timestamp;
-use csbp::config::TeamColour;
-use csbp::net::gamecontroller::codes::penalty;
-use csbp::net::gamecontroller::{
+use csbp::net::game_controller::codes::penalty;
+use csbp::net::game_controller::{
     parse_any, GameControlData, GameControllerReceiver, GcOutcome, ParseError, ReceiverSettings, ReturnKind,
     ReturnMessage, SecondaryState, SplGameControlData, SplReturnMessage, State,
 };
+use csbp::vocabulary::robot::TeamColour;
 use csbp::world::percepts::GoalColour;
 use csbp::world::GamePhase;
 

@@ -60,17 +60,17 @@ async fn referee_and_robot(
     group: Ipv4Addr,
     with_world: bool,
     packet: impl Fn(u8) -> Vec<u8>,
-) -> (Option<Vec<u8>>, csbp::world::WorldView, actix::Addr<csbp::net::gamecontroller::GameControllerLink>) {
+) -> (Option<Vec<u8>>, csbp::world::WorldView, actix::Addr<csbp::net::game_controller::GameControllerLink>) {
     use csbp::clock::Clock;
-    use csbp::config::{Generation, RobotIdentity, TeamColour};
-    use csbp::net::gamecontroller::{bind_socket, GameControllerLink, GameControllerReceiver, ReceiverSettings};
-    use csbp::net::team::WorldChanged;
+    use csbp::net::game_controller::{bind_socket, GameControllerLink, GameControllerReceiver, ReceiverSettings};
+    use csbp::vocabulary::robot::{Generation, RobotIdentity, TeamColour};
     use csbp::world::percepts::GoalColour;
-    use csbp::world::World;
+    use csbp::world::WorldChanged;
+    use csbp::world::WorldModelHandles;
     use std::rc::Rc;
 
     let me = RobotIdentity { number: 2, team_number: 5, generation: Generation::Gen2009, goal_keeper: false };
-    let world = World::new(me);
+    let world = WorldModelHandles::new(me);
     let view = world.view.clone();
     let notify: Rc<dyn WorldChanged> = Rc::new(|_| {});
     let receiver = GameControllerReceiver::new(ReceiverSettings {
@@ -103,7 +103,7 @@ async fn referee_and_robot(
 
 #[test]
 fn the_gamecontroller_link_hears_the_referee_and_answers_alive_on_the_return_port() {
-    use csbp::net::gamecontroller::{GameControlData, ReturnKind, ReturnMessage, State};
+    use csbp::net::game_controller::{GameControlData, ReturnKind, ReturnMessage, State};
     use csbp::world::GamePhase;
 
     actix_rt::System::new().block_on(async {
@@ -125,7 +125,7 @@ fn the_gamecontroller_link_hears_the_referee_and_answers_alive_on_the_return_por
 
 #[test]
 fn an_spl_controller_gets_the_spl_return_message_version_4() {
-    use csbp::net::gamecontroller::SplReturnMessage;
+    use csbp::net::game_controller::SplReturnMessage;
     use csbp::world::GamePhase;
 
     actix_rt::System::new().block_on(async {
@@ -159,16 +159,17 @@ fn an_spl_controller_gets_the_spl_return_message_version_4() {
 /// robot numbers it heard and its counters.
 fn robot_on_multicast(number: u8, port: u16, run_for: Duration) -> (Vec<u8>, csbp::net::auth::PacketCounters) {
     use csbp::clock::Clock;
-    use csbp::config::{Generation, RobotIdentity, TeamColour};
     use csbp::net::auth::{Authenticator, Opener, Sealer};
-    use csbp::net::team::{GetCounters, TeamComm, TeamCommSetup, WorldChanged};
+    use csbp::net::team::{GetCounters, TeamComm, TeamCommSetup};
     use csbp::net::transport::SendPacer;
-    use csbp::world::World;
+    use csbp::vocabulary::robot::{Generation, RobotIdentity, TeamColour};
+    use csbp::world::WorldChanged;
+    use csbp::world::WorldModelHandles;
     use std::rc::Rc;
 
     actix_rt::System::new().block_on(async move {
         let identity = RobotIdentity { number, team_number: 3, generation: Generation::Gen2009, goal_keeper: false };
-        let world = World::new(identity);
+        let world = WorldModelHandles::new(identity);
         let view = world.view.clone();
         let settings = MulticastSettings::loopback(Ipv4Addr::new(239, 255, 38, 79), port);
         let (sink, receiver) = MulticastEndpoint::open(&settings).expect("opens");

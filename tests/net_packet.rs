@@ -1,12 +1,12 @@
 //! Team packets: round trips, the 128-byte bound over the largest possible packet, and
 //! quantisation.
 
-use csbp::actors::paths::identification::{BehaviorId, IdSet, MotionId, RoleId, StrategyId};
-use csbp::config::TeamColour;
-use csbp::hw::body::{Side, StaticMotion};
 use csbp::net::auth::{Authenticator, Opener, Sealer};
 use csbp::net::packet::frame::{self, HEADER_LEN, TAG_LEN};
 use csbp::net::packet::{BodyCm, CaptainData, FieldCm, PacketBody, PoseCm, MAX_PACKET_LEN, MAX_ROBOTS};
+use csbp::vocabulary::body::{Side, StaticMotion};
+use csbp::vocabulary::ids::{BehaviorId, IdSet, MotionId, RoleId, StrategyId};
+use csbp::vocabulary::robot::TeamColour;
 use csbp::world::percepts::GoalColour;
 use csbp::world::{FieldPosition, Pose};
 use proptest::prelude::*;

@@ -1,10 +1,10 @@
 //! The strategy's synchronous team queries: the robot itself counts, lost and penalised
 //! teammates do not, ties go to the higher robot number.
 
-use csbp::actors::paths::identification::{BehaviorId, IdSet, RoleId};
 use csbp::clock::Timestamp;
-use csbp::config::{Generation, RobotIdentity};
 use csbp::net::team::queries::{count_role, who_has_behavior, who_has_role};
+use csbp::vocabulary::ids::{BehaviorId, IdSet, RoleId};
+use csbp::vocabulary::robot::{Generation, RobotIdentity};
 use csbp::world::{TeammateState, WorldModel};
 
 fn mate(robot: u8, role: RoleId, behavior: BehaviorId, lost: bool, penalised: bool) -> TeammateState {

@@ -14,8 +14,6 @@
 use std::rc::Rc;
 
 use csbp::clock::Clock;
-use csbp::config::{Generation, RobotIdentity, TeamColour};
-use csbp::hw::body::{ArmTest, BodyCommand, BodyEvent, LyingPose, StaticMotion};
 use csbp::hw::bus::transaction::{Link, Transactor};
 use csbp::hw::bus::BusError;
 use csbp::hw::config::HardwareConfig;
@@ -24,11 +22,13 @@ use csbp::hw::engine::{EngineMode, MotionEngine};
 use csbp::hw::motion::{BodyLayout, MotionLibrary};
 use csbp::hw::servo::profile::BodyProfile;
 use csbp::log::EventLog;
-use csbp::process::link::{EngineStatus, Message, RobotKey};
-use csbp::process::remote_body::{RemoteBody, SharedSlot};
+use csbp::process_per_robot::link::{EngineStatus, Message, RobotKey};
+use csbp::process_per_robot::remote_body::{RemoteBody, SharedSlot};
 use csbp::sim::config::SimConfig;
 use csbp::sim::faults::FaultSpec;
 use csbp::sim::world::{TeamInfo, World};
+use csbp::vocabulary::body::{ArmTestResult, BodyCommand, BodyEvent, LyingPose, StaticMotion};
+use csbp::vocabulary::robot::{Generation, RobotIdentity, TeamColour};
 use csbp::world::Pose;
 
 const KEY: RobotKey = RobotKey { team: 5, robot: 1 };
@@ -170,8 +170,8 @@ impl RobotProcess {
             (Step::ArmTest, BodyEvent::ArmsTested(test)) => {
                 self.engine.command(BodyCommand::ShoulderStiffness(1.0));
                 let motion = match test {
-                    ArmTest { left_reached: true, right_reached: true } => Some(StaticMotion::StandUpFromSupine),
-                    ArmTest { left_reached: false, right_reached: false } => Some(StaticMotion::StandUpFromProne),
+                    ArmTestResult { left_reached: true, right_reached: true } => Some(StaticMotion::StandUpFromSupine),
+                    ArmTestResult { left_reached: false, right_reached: false } => Some(StaticMotion::StandUpFromProne),
                     _ => None,
                 };
                 match motion {
@@ -233,7 +233,7 @@ fn a_remote_robot_pushed_onto_its_front_stands_up_with_the_prone_motion() {
     assert!(world.robots[0].body.down(), "the push must floor the robot");
     assert!(robot.events.contains(&BodyEvent::Fallen(LyingPose::Prone)), "events: {:?}", robot.events);
     run(&mut world, &mut robot, 16.0);
-    assert!(robot.events.contains(&BodyEvent::ArmsTested(ArmTest { left_reached: false, right_reached: false })));
+    assert!(robot.events.contains(&BodyEvent::ArmsTested(ArmTestResult { left_reached: false, right_reached: false })));
     let metrics = &world.result().robots[0];
     assert!(
         world.robots[0].body.standing(),
@@ -250,7 +250,7 @@ fn a_remote_robot_pushed_onto_its_front_stands_up_with_the_prone_motion() {
 fn a_remote_robot_pushed_onto_its_back_stands_up_with_the_supine_motion() {
     let (mut world, mut robot) = remote_robot(&landing(false, 1.0), &["push:blue:1@1"]);
     run(&mut world, &mut robot, 20.0);
-    assert!(robot.events.contains(&BodyEvent::ArmsTested(ArmTest { left_reached: true, right_reached: true })));
+    assert!(robot.events.contains(&BodyEvent::ArmsTested(ArmTestResult { left_reached: true, right_reached: true })));
     assert!(robot.events.contains(&BodyEvent::MotionFinished(StaticMotion::StandUpFromSupine)));
     let metrics = &world.result().robots[0];
     assert!(world.robots[0].body.standing(), "events: {:?}", robot.events);

@@ -8,9 +8,9 @@ use std::process::Command;
 
 use browser::png::png_size;
 use browser::synthetic::{self, synthetic_match};
-use csbp::actors::paths::identification::RoleId;
 use csbp::report::{self, GameSummary, MatchData, TeamSummary};
 use csbp::viewer::hello::FieldGeometry;
+use csbp::vocabulary::ids::RoleId;
 
 fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("csbp-report-{name}-{}", std::process::id()));

@@ -5,8 +5,8 @@ mod common;
 mod role_scripted;
 
 use common::{advance, run_paused};
-use csbp::actors::paths::identification::{BehaviorId, RoleId};
 use csbp::actors::role::BehaviorPlan;
+use csbp::vocabulary::ids::{BehaviorId, RoleId};
 use csbp::world::{GamePhase, GameState};
 use role_scripted::{fail, succeed, Assign, Team};
 
@@ -79,7 +79,7 @@ fn a_role_switch_does_not_interrupt_stand_up() {
         team.libraries[0].then("StandUp", &[(4.0, succeed())]);
         team.robots[0].robot.operator().switch_strategy(Box::new(Assign(RoleId::Striker, team.library(0))));
         advance(0.5).await;
-        team.robots[0].body_event(csbp::hw::body::BodyEvent::Fallen(csbp::hw::body::LyingPose::Supine));
+        team.robots[0].body_event(csbp::vocabulary::body::BodyEvent::Fallen(csbp::vocabulary::body::LyingPose::Supine));
         advance(1.0).await;
         assert_eq!(team.behavior(0), Some(BehaviorId::StandUp));
         // The game stops (SET): Inactive takes over the running StandUp instead of restarting it.

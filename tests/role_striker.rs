@@ -5,9 +5,9 @@ mod common;
 mod role_scripted;
 
 use common::{advance, run_paused};
-use csbp::actors::paths::identification::{BehaviorId, RoleId};
-use csbp::actors::paths::status::{Detail, Report, Status};
-use csbp::hw::body::{BodyEvent, LyingPose};
+use csbp::vocabulary::body::{BodyEvent, LyingPose};
+use csbp::vocabulary::ids::{BehaviorId, RoleId};
+use csbp::vocabulary::status::{Detail, Report, Status};
 use role_scripted::{fail, fall, succeed, Assign, Step, Team};
 
 #[test]

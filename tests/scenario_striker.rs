@@ -3,7 +3,7 @@
 mod common;
 
 use common::matches::*;
-use csbp::actors::paths::identification::RoleId;
+use csbp::vocabulary::ids::RoleId;
 
 /// Team numbers of the shipped configurations.
 const TWO_WINGS: u8 = 11;

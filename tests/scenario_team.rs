@@ -3,8 +3,8 @@
 mod common;
 
 use common::matches::*;
-use csbp::actors::paths::identification::{BehaviorId, Level, RoleId, ScenarioId};
 use csbp::log::MatchEvent;
+use csbp::vocabulary::ids::{BehaviorId, Level, RoleId, ScenarioId};
 
 const TWO_WINGS: u8 = 11;
 const KEEPER_TEAM: u8 = 13;

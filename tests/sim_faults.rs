@@ -1,16 +1,16 @@
 //! Fault injection and invariants: kill / revive, a failing servo, packet loss from a time,
 //! robots inside each other, a behavior stuck without progress.
 
-use csbp::actors::paths::identification::{BehaviorId, Level, ScenarioId};
 use csbp::clock::{Clock, Timestamp};
-use csbp::config::{Generation, RobotIdentity, TeamColour};
-use csbp::hw::body::BodyEvent;
 use csbp::log::{EventKind, EventLog};
 use csbp::sim::attachment::SharedRecorder;
 use csbp::sim::config::SimConfig;
 use csbp::sim::engine_body::EngineBody;
 use csbp::sim::faults::FaultSpec;
 use csbp::sim::world::{TeamInfo, World};
+use csbp::vocabulary::body::BodyEvent;
+use csbp::vocabulary::ids::{BehaviorId, Level, ScenarioId};
+use csbp::vocabulary::robot::{Generation, RobotIdentity, TeamColour};
 use csbp::world::Pose;
 
 fn world(faults: &[&str], log: EventLog) -> (World, Vec<SharedRecorder>) {
@@ -97,7 +97,7 @@ fn a_behavior_stuck_without_progress_is_counted_once() {
         Level::Behavior,
         EventKind::Id(Some(ScenarioId::Behavior(BehaviorId::SearchBall))),
     );
-    world.robots[0].body.hardware.command(csbp::hw::body::BodyCommand::StopWalk);
+    world.robots[0].body.hardware.command(csbp::vocabulary::body::BodyCommand::StopWalk);
     world.run_for(59.0);
     assert_eq!(world.result().invariant_violations.get("behavior_stuck"), None);
     world.run_for(5.0);

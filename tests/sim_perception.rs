@@ -2,10 +2,10 @@
 //! robot; the 2008 and 2009 profiles differ as specified (rate, lens, localisation).
 
 use csbp::clock::Timestamp;
-use csbp::config::Generation;
 use csbp::sim::config::SimConfig;
 use csbp::sim::field::{AbsolutePose, AbsolutePosition, Field};
 use csbp::sim::perception::{Camera, HeadAngles, Scene, Viewer};
+use csbp::vocabulary::robot::Generation;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 

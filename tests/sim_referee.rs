@@ -6,15 +6,15 @@ use std::rc::Rc;
 use std::time::Duration;
 
 use csbp::clock::Clock;
-use csbp::config::{Generation, RobotIdentity, TeamColour};
 use csbp::log::EventLog;
-use csbp::net::gamecontroller::codes::State;
-use csbp::net::gamecontroller::hl::GameControlData;
+use csbp::net::game_controller::codes::State;
+use csbp::net::game_controller::hl::GameControlData;
 use csbp::sim::attachment::SharedRecorder;
 use csbp::sim::config::SimConfig;
 use csbp::sim::engine_body::EngineBody;
 use csbp::sim::field::AbsolutePosition;
 use csbp::sim::world::{TeamInfo, World};
+use csbp::vocabulary::robot::{Generation, RobotIdentity, TeamColour};
 use csbp::world::percepts::GoalColour;
 use csbp::world::{GamePhase, Pose};
 
@@ -48,7 +48,7 @@ fn last_packet(recorder: &SharedRecorder) -> GameControlData {
 
 #[test]
 fn game_controller_packets_follow_the_game_on_the_paused_clock() {
-    let system = csbp::sim_runtime::paused_system();
+    let system = csbp::actor_system::paused_system();
     let states = system.block_on(async {
         let (world, recorder) = world(Clock::start());
         let world = Rc::new(RefCell::new(world));
@@ -122,7 +122,7 @@ fn a_robot_leaving_the_field_is_penalised_for_a_while() {
     world.run_for(1.0);
     assert!(world.robots[0].removed);
     let packet = last_packet(&recorder);
-    assert_eq!(packet.teams[0].players[0].penalty, csbp::net::gamecontroller::codes::penalty::PICKUP_OR_INCAPABLE);
+    assert_eq!(packet.teams[0].players[0].penalty, csbp::net::game_controller::codes::penalty::PICKUP_OR_INCAPABLE);
     world.run_for(30.0);
     assert!(!world.robots[0].removed, "back after the penalty");
     assert!(world.field.inside(world.robots[0].body.pose.position));
@@ -160,7 +160,7 @@ fn a_ball_outside_the_field_without_a_referee_decision_is_a_violation() {
 
 #[test]
 fn defenders_keep_out_of_the_centre_circle_until_the_kick_off_is_taken() {
-    use csbp::net::gamecontroller::codes::penalty;
+    use csbp::net::game_controller::codes::penalty;
     use csbp::sim::field::AbsolutePose;
     let (mut world, recorder) = world(Clock::start());
     // PLAYING from 4 s; home (index 0, team 5) kicks off.

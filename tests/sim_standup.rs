@@ -2,8 +2,6 @@
 //! one can; the matching stand-up motion brings it up, the wrong one does not (hazard).
 
 use csbp::clock::Clock;
-use csbp::config::{Generation, RobotIdentity, TeamColour};
-use csbp::hw::body::{ArmTest, BodyCommand, BodyEvent, BodyPort, LyingPose, StaticMotion};
 use csbp::log::EventLog;
 use csbp::sim::attachment::SharedRecorder;
 use csbp::sim::body::SimBodyPort;
@@ -11,6 +9,8 @@ use csbp::sim::config::SimConfig;
 use csbp::sim::engine_body::EngineBody;
 use csbp::sim::faults::FaultSpec;
 use csbp::sim::world::{TeamInfo, World};
+use csbp::vocabulary::body::{ArmTestResult, BodyCommand, BodyEvent, BodyPort, LyingPose, StaticMotion};
+use csbp::vocabulary::robot::{Generation, RobotIdentity, TeamColour};
 use csbp::world::Pose;
 
 /// One 2009 robot pushed at 1 s, landing in `pose`; stand-ups always succeed when right.
@@ -42,7 +42,7 @@ fn events(recorder: &SharedRecorder) -> Vec<BodyEvent> {
     std::mem::take(&mut recorder.0.borrow_mut().body_events)
 }
 
-fn arm_test(world: &mut World, port: &mut SimBodyPort, recorder: &SharedRecorder) -> Option<ArmTest> {
+fn arm_test(world: &mut World, port: &mut SimBodyPort, recorder: &SharedRecorder) -> Option<ArmTestResult> {
     port.command(BodyCommand::ShoulderStiffness(0.0));
     port.command(BodyCommand::PlayStatic(StaticMotion::RaiseArms));
     world.run_for(6.0);
@@ -58,7 +58,7 @@ fn a_prone_robot_cannot_raise_its_arms_and_stands_up_with_the_prone_motion() {
     assert!(events(&recorder).contains(&BodyEvent::Fallen(LyingPose::Prone)));
     assert!(world.robots[0].body.down());
     let test = arm_test(&mut world, &mut port, &recorder);
-    assert_eq!(test, Some(ArmTest { left_reached: false, right_reached: false }));
+    assert_eq!(test, Some(ArmTestResult { left_reached: false, right_reached: false }));
     port.command(BodyCommand::PlayStatic(StaticMotion::StandUpFromProne));
     world.run_for(10.0);
     assert!(events(&recorder).contains(&BodyEvent::Standing));
@@ -71,7 +71,7 @@ fn a_prone_robot_cannot_raise_its_arms_and_stands_up_with_the_prone_motion() {
 fn a_supine_robot_raises_its_arms_and_the_wrong_motion_leaves_it_down() {
     let (mut world, mut port, recorder) = fallen_robot("supine");
     let test = arm_test(&mut world, &mut port, &recorder);
-    assert_eq!(test, Some(ArmTest { left_reached: true, right_reached: true }));
+    assert_eq!(test, Some(ArmTestResult { left_reached: true, right_reached: true }));
     port.command(BodyCommand::PlayStatic(StaticMotion::StandUpFromProne));
     world.run_for(10.0);
     assert!(!events(&recorder).contains(&BodyEvent::Standing));

@@ -3,8 +3,6 @@
 //! that goes the normal way (body port → motion engine → filter → gait) out of that corner.
 
 use csbp::clock::Clock;
-use csbp::config::{Generation, RobotIdentity, TeamColour};
-use csbp::hw::body::{BodyCommand, BodyEvent, BodyPort, WalkRequest};
 use csbp::hw::walk::BodyInputs;
 use csbp::log::EventLog;
 use csbp::sim::attachment::SharedRecorder;
@@ -12,6 +10,8 @@ use csbp::sim::config::SimConfig;
 use csbp::sim::engine_body::EngineBody;
 use csbp::sim::hardware::{BodyHardware, HardwareState, IntendedOdometry};
 use csbp::sim::world::{TeamInfo, World};
+use csbp::vocabulary::body::{BodyCommand, BodyEvent, BodyPort, WalkRequest};
+use csbp::vocabulary::robot::{Generation, RobotIdentity, TeamColour};
 use csbp::world::Pose;
 
 /// Hardware without the walk engine: it reports that it walks exactly at the given sideways

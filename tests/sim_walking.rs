@@ -2,9 +2,9 @@
 //! by the forward kinematics of their servos, the run is deterministic per seed.
 
 use csbp::clock::Clock;
-use csbp::config::Generation;
 use csbp::sim::config::SimConfig;
 use csbp::sim::headless::Headless;
+use csbp::vocabulary::robot::Generation;
 
 fn world(seed: u64) -> Headless {
     let config = SimConfig::defaults().unwrap_or_else(|e| panic!("{e}"));

@@ -4,9 +4,9 @@ mod common;
 mod role_scripted;
 
 use common::run_paused;
-use csbp::actors::paths::identification::{RoleId, StrategyId};
 use csbp::actors::strategy::strategy_with;
-use csbp::config::StrategyChoice;
+use csbp::vocabulary::ids::{RoleId, StrategyId};
+use csbp::vocabulary::robot::StrategyChoice;
 use csbp::world::GamePhase;
 use role_scripted::Team;
 
@@ -36,7 +36,7 @@ fn nothing_moves_before_ready_kick_off_position_in_ready_roles_only_in_playing()
             [Some(Inactive), Some(KickOffPosition), Some(Inactive), Some(Striker), Some(Inactive), Some(Inactive)]
         );
         // Standing still means the Stand behavior: no walking before READY.
-        assert_eq!(team.behavior_starts(1)[0], csbp::actors::paths::identification::BehaviorId::Stand);
+        assert_eq!(team.behavior_starts(1)[0], csbp::vocabulary::ids::BehaviorId::Stand);
     });
 }
 

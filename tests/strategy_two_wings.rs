@@ -5,10 +5,10 @@ mod common;
 mod role_scripted;
 
 use common::run_paused;
-use csbp::actors::paths::identification::{BehaviorId, RoleId};
 use csbp::actors::strategy::strategy_with;
-use csbp::config::StrategyChoice;
-use csbp::hw::body::{BodyEvent, LyingPose};
+use csbp::vocabulary::body::{BodyEvent, LyingPose};
+use csbp::vocabulary::ids::{BehaviorId, RoleId};
+use csbp::vocabulary::robot::StrategyChoice;
 use csbp::world::GamePhase;
 use role_scripted::{succeed, Step, Team};
 

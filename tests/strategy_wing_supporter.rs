@@ -5,10 +5,10 @@ mod common;
 mod role_scripted;
 
 use common::{identity, run_paused};
-use csbp::actors::paths::identification::{BehaviorId, RoleId, StrategyId};
 use csbp::actors::strategy::strategy_with;
-use csbp::config::{RobotIdentity, StrategyChoice};
-use csbp::hw::body::{BodyEvent, LyingPose};
+use csbp::vocabulary::body::{BodyEvent, LyingPose};
+use csbp::vocabulary::ids::{BehaviorId, RoleId, StrategyId};
+use csbp::vocabulary::robot::{RobotIdentity, StrategyChoice};
 use csbp::world::{GamePhase, GameState};
 use role_scripted::{succeed, Step, Team};
 
@@ -83,10 +83,7 @@ fn the_keeper_never_leaves_its_role_and_the_field_players_play_the_unchanged_tre
             library.always("FindBall", &[(0.2, succeed())]);
             library.always(
                 "DefendGoal",
-                &[(
-                    1.0,
-                    Step::End(csbp::actors::paths::status::Report::new(csbp::actors::paths::status::Status::Failure)),
-                )],
+                &[(1.0, Step::End(csbp::vocabulary::status::Report::new(csbp::vocabulary::status::Status::Failure)))],
             );
         }
         team.libraries[1].then("ApproachBall", &[(2.0, Step::Show(BehaviorId::Kick))]);

@@ -1,13 +1,13 @@
 //! The viewer's wire format: round trips, size, late joiners, and bad input.
 
-use csbp::actors::paths::identification::{BehaviorId, IdSet, MotionId, RoleId, StrategyId};
-use csbp::hw::body::StaticMotion;
 use csbp::replay::snapshot;
 use csbp::sim::field::{AbsolutePose, AbsolutePosition};
 use csbp::viewer::demo::DemoMatch;
 use csbp::viewer::encoding::{FrameDecoder, FrameEncoder};
 use csbp::viewer::frame::{Alarm, CameraView, Captain, Frame, PacketLine, RobotFrame, RobotState, TeamFrame, ViewOf};
 use csbp::viewer::SimSpeed;
+use csbp::vocabulary::body::StaticMotion;
+use csbp::vocabulary::ids::{BehaviorId, IdSet, MotionId, RoleId, StrategyId};
 use csbp::world::percepts::GoalColour;
 use csbp::world::GamePhase;
 

@@ -3,14 +3,14 @@
 //! slides the way it was pushed; the page's command becomes that fault.
 
 use csbp::clock::Clock;
-use csbp::config::{Generation, RobotIdentity, TeamColour};
-use csbp::hw::body::LyingPose;
 use csbp::log::{EventKind, EventLog, MatchEvent};
 use csbp::sim::config::SimConfig;
 use csbp::sim::engine_body::EngineBody;
 use csbp::sim::world::{TeamInfo, World};
 use csbp::viewer::world_frame::body_fault;
 use csbp::viewer::ViewerCommand;
+use csbp::vocabulary::body::LyingPose;
+use csbp::vocabulary::robot::{Generation, RobotIdentity, TeamColour};
 use csbp::world::Pose;
 
 const TEAM: u8 = 5;

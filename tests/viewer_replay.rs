@@ -4,11 +4,11 @@
 mod browser;
 
 use browser::synthetic::{self, synthetic_match, truth_ball, truth_pose};
-use csbp::actors::paths::identification::RoleId;
 use csbp::log::{EventKind, MatchEvent};
 use csbp::replay::player::ReplayClock;
 use csbp::replay::Timeline;
 use csbp::viewer::{SimSpeed, ViewerCommand};
+use csbp::vocabulary::ids::RoleId;
 use csbp::world::GamePhase;
 
 fn timeline() -> Timeline {

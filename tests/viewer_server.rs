@@ -8,12 +8,12 @@ use std::net::TcpStream;
 use std::time::Duration;
 
 use browser::http::request;
-use csbp::actors::paths::identification::StrategyId;
 use csbp::viewer::demo::DemoMatch;
 use csbp::viewer::encoding::FrameDecoder;
 use csbp::viewer::frame::CameraView;
 use csbp::viewer::hello::{FieldGeometry, Hello, Mode, TeamInfo};
 use csbp::viewer::{serve, ViewerCommand, ViewerHandle};
+use csbp::vocabulary::ids::StrategyId;
 
 fn start() -> ViewerHandle {
     let field = FieldGeometry::from_defaults().unwrap_or_else(|e| panic!("{e}"));

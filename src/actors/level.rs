@@ -17,11 +17,11 @@ use actix::{Actor, ActorFutureExt, Addr, AsyncContext, Context, Handler, Message
 
 use super::levels::{LevelKind, Motion};
 use super::paths::control::Switch;
-use super::paths::identification::{IdSet, IdUpdate, ScenarioId};
-use super::paths::status::{Detail, Report, Status, StatusUpdate};
 use super::scenario::{Adopt, Ctx, Deliver, RobotShared, Scenario, ScenarioActor, StopScenario, Trigger};
-use crate::hw::body::{BodyCommand, BodyEvent};
 use crate::log::EventKind;
+use crate::vocabulary::body::{BodyCommand, BodyEvent};
+use crate::vocabulary::ids::{IdSet, IdUpdate, ScenarioId};
+use crate::vocabulary::status::{Detail, Report, Status, StatusUpdate};
 
 struct Running<L: LevelKind> {
     id: L::Id,

@@ -19,9 +19,9 @@ use std::time::Duration;
 
 use serde::{Deserialize, Serialize};
 
-use crate::actors::paths::status::{Detail, Unplayability};
 use crate::clock::Timestamp;
 use crate::config::{Layers, Validation};
+use crate::vocabulary::status::{Detail, Unplayability};
 
 /// `[playability]` (documented in `configs/defaults/captain.toml`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

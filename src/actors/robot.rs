@@ -15,14 +15,14 @@ use super::levels::strategy::RoleControl;
 use super::levels::{Behavior, Motion, Role, Strategy};
 use super::params::PlanningParams;
 use super::paths::control::{OperatorHandle, SwitchHandle};
-use super::paths::identification::IdUpdate;
-use super::paths::status::StatusUpdate;
 use super::scenario::{RobotShared, Trigger};
 use crate::clock::Clock;
-use crate::config::RobotIdentity;
-use crate::hw::body::{BodyEvent, BodyPort};
 use crate::log::EventLog;
-use crate::world::WorldView;
+use crate::vocabulary::body::{BodyEvent, BodyPort};
+use crate::vocabulary::ids::IdUpdate;
+use crate::vocabulary::robot::RobotIdentity;
+use crate::vocabulary::status::StatusUpdate;
+use crate::world::{WorldChange, WorldChanged, WorldView};
 
 /// What a robot's stack is built from.
 pub struct RobotSetup {
@@ -34,14 +34,6 @@ pub struct RobotSetup {
     pub log: EventLog,
     /// Seed of the robot's own RNG.
     pub seed: u64,
-}
-
-/// Which world-model change happened (who is told is decided here, not by the writers).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum WorldChange {
-    Percepts,
-    Teammates,
-    Game,
 }
 
 /// A running robot stack (cheap to clone: the handles of its four levels).
@@ -161,5 +153,11 @@ impl Robot {
                 self.strategy.do_send(Notify(Trigger::Game));
             }
         }
+    }
+}
+
+impl WorldChanged for Robot {
+    fn world_changed(&self, change: WorldChange) {
+        Robot::world_changed(self, change)
     }
 }

@@ -17,12 +17,12 @@ use rand_chacha::ChaCha8Rng;
 use super::level::{Finished, IdChanged, Interim, LevelActor};
 use super::levels::{Behavior, LevelKind, Motion, Role, Strategy};
 use super::params::PlanningParams;
-use super::paths::identification::IdSet;
-use super::paths::status::{Detail, Report, StatusUpdate};
 use crate::clock::{Clock, Timestamp};
-use crate::config::RobotIdentity;
-use crate::hw::body::{BodyEvent, LyingPose};
 use crate::log::EventLog;
+use crate::vocabulary::body::{BodyEvent, LyingPose};
+use crate::vocabulary::ids::IdSet;
+use crate::vocabulary::robot::RobotIdentity;
+use crate::vocabulary::status::{Detail, Report, StatusUpdate};
 use crate::world::{WorldModel, WorldView};
 
 /// What a scenario reacts to.

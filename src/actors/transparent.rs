@@ -10,8 +10,8 @@ use std::collections::VecDeque;
 use std::time::Duration;
 
 use super::levels::LevelKind;
-use super::paths::status::{Report, Status};
 use super::scenario::{Ctx, Progress, Scenario, Trigger};
+use crate::vocabulary::status::{Report, Status};
 
 pub struct Sequence<L: LevelKind> {
     current: Box<dyn Scenario<L>>,

@@ -19,11 +19,12 @@ use actix::{Actor, Context, Handler, Message};
 use serde::Serialize;
 
 use crate::actors::levels::{Behavior, Role, Strategy};
-use crate::actors::paths::identification::{BehaviorId, RoleId, StrategyId};
-use crate::actors::paths::status::{Detail, Status};
-use crate::actors::robot::{Robot, WorldChange};
+use crate::actors::robot::Robot;
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use crate::log::EventLog;
+use crate::vocabulary::ids::{BehaviorId, RoleId, StrategyId};
+use crate::vocabulary::status::{Detail, Status};
+use crate::world::WorldChange;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -128,7 +129,7 @@ async fn wait_for(counter: &AtomicU64, target: u64) {
 }
 
 fn measure_switch(iterations: u64) -> f64 {
-    let system = crate::sim_runtime::real_time_system();
+    let system = crate::actor_system::real_time_system();
     system.block_on(async move {
         let log = EventLog::hash_only();
         let robot = robot(&log);
@@ -245,7 +246,7 @@ fn measure_chain(iterations: u64, hop: Hop) -> f64 {
 }
 
 fn measure_chain_once(iterations: u64, hop: Hop) -> f64 {
-    let system = crate::sim_runtime::real_time_system();
+    let system = crate::actor_system::real_time_system();
     system.block_on(async move {
         let log = EventLog::hash_only();
         let robot = robot(&log);
@@ -292,7 +293,7 @@ impl Handler<Ping> for Sink {
 }
 
 fn measure_baseline(iterations: u64) -> f64 {
-    let system = crate::sim_runtime::real_time_system();
+    let system = crate::actor_system::real_time_system();
     system.block_on(async move {
         let sink = Sink(0).start();
         let started = Instant::now();

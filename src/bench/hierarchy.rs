@@ -7,15 +7,15 @@ use std::time::Duration;
 use rand::Rng;
 
 use crate::actors::levels::{Behavior, Motion, Role, Strategy};
-use crate::actors::paths::identification::{BehaviorId, MotionId, RoleId, StrategyId};
-use crate::actors::paths::status::{Report, Status};
 use crate::actors::robot::{Robot, RobotSetup};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use crate::clock::Clock;
-use crate::config::{Generation, RobotIdentity};
-use crate::hw::body::{BodyCommand, NullBody, WalkRequest};
 use crate::log::EventLog;
-use crate::world::World;
+use crate::vocabulary::body::{BodyCommand, NullBody, WalkRequest};
+use crate::vocabulary::ids::{BehaviorId, MotionId, RoleId, StrategyId};
+use crate::vocabulary::robot::{Generation, RobotIdentity};
+use crate::vocabulary::status::{Report, Status};
+use crate::world::WorldModelHandles;
 
 /// Tick periods of the synthetic scenarios per level (motion, behavior, role, strategy).
 pub const PERIODS_MS: [u64; 4] = [10, 83, 200, 500];
@@ -160,7 +160,7 @@ fn spawn_seeded(robots: u8, seed: u64, log: &EventLog, clock: Clock) -> Vec<Robo
                 generation: Generation::Gen2009,
                 goal_keeper: false,
             };
-            let world = World::new(identity);
+            let world = WorldModelHandles::new(identity);
             Robot::spawn(RobotSetup {
                 identity,
                 params: crate::actors::params::PlanningParams::default(),
@@ -177,7 +177,7 @@ fn spawn_seeded(robots: u8, seed: u64, log: &EventLog, clock: Clock) -> Vec<Robo
 /// Runs `spawn(robots, …)` for `virtual_seconds` of virtual time in a fresh actix system on a
 /// paused clock, recording into `log`.
 pub fn run(robots: u8, seed: u64, virtual_seconds: f64, log: &EventLog) {
-    let system = crate::sim_runtime::paused_system();
+    let system = crate::actor_system::paused_system();
     let log_in = log.clone();
     system.block_on(async move {
         let clock = Clock::start();

@@ -3,8 +3,8 @@
 
 use serde::Serialize;
 
-use crate::arena::play;
-use crate::cli::match_args::MatchArgs;
+use crate::simulated_match::match_args::MatchArgs;
+use crate::simulated_match::play;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {

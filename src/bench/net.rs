@@ -18,12 +18,12 @@ use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context};
 
-use crate::actors::paths::identification::{BehaviorId, IdSet, MotionId, RoleId, StrategyId};
-use crate::config::TeamColour;
 use crate::net::auth::{Authenticator, Opener, Sealer};
 use crate::net::packet::frame::{self, decode_body, encode_unsigned, split};
 use crate::net::packet::{BodyCm, CaptainData, FieldCm, PacketBody, PacketHeader, PoseCm, MAX_PACKET_LEN};
 use crate::net::transport::multicast::{open_socket, MulticastSettings};
+use crate::vocabulary::ids::{BehaviorId, IdSet, MotionId, RoleId, StrategyId};
+use crate::vocabulary::robot::TeamColour;
 use crate::world::percepts::GoalColour;
 
 #[derive(Debug, clap::Args)]
@@ -71,7 +71,7 @@ fn typical_body() -> PacketBody {
 fn largest_body() -> PacketBody {
     let far = i16::MIN;
     let mut body = typical_body();
-    body.ids.motion = Some(MotionId::DynamicKick(crate::hw::body::Side::Right));
+    body.ids.motion = Some(MotionId::DynamicKick(crate::vocabulary::body::Side::Right));
     body.ids.strategy = Some(StrategyId::StrikerWingSupporter { goalkeeper: true });
     body.ball = Some(FieldCm { x: far, y: far });
     body.ball_relative = Some(BodyCm { x: far, y: far });

@@ -26,15 +26,15 @@ use serde::Serialize;
 
 use crate::actors::levels::{Behavior, Motion, Role, Strategy};
 use crate::actors::params::PlanningParams;
-use crate::actors::paths::identification::{BehaviorId, Level, MotionId, RoleId, ScenarioId, StrategyId};
-use crate::actors::paths::status::{Report, Status};
 use crate::actors::robot::{Robot, RobotSetup};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use crate::clock::Clock;
-use crate::config::{Generation, RobotIdentity};
-use crate::hw::body::{BodyCommand, BodyEvent, BodyPort, LyingPose, StaticMotion, WalkRequest};
 use crate::log::EventLog;
-use crate::world::World;
+use crate::vocabulary::body::{BodyCommand, BodyEvent, BodyPort, LyingPose, StaticMotion, WalkRequest};
+use crate::vocabulary::ids::{BehaviorId, Level, MotionId, RoleId, ScenarioId, StrategyId};
+use crate::vocabulary::robot::{Generation, RobotIdentity};
+use crate::vocabulary::status::{Report, Status};
+use crate::world::WorldModelHandles;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -143,10 +143,10 @@ impl BodyPort for BenchBody {
 
 /// µs per fall of one path.
 fn measure_path(fall_event: bool, falls: u32, seed: u64) -> anyhow::Result<Vec<f64>> {
-    let system = crate::sim_runtime::real_time_system();
+    let system = crate::actor_system::real_time_system();
     system.block_on(async move {
         let identity = RobotIdentity { number: 1, team_number: 1, generation: Generation::Gen2009, goal_keeper: false };
-        let world = World::new(identity);
+        let world = WorldModelHandles::new(identity);
         let (to_loop, from_body) = mpsc::channel();
         let params = PlanningParams { fall_event, ..PlanningParams::default() };
         let robot = Robot::spawn(RobotSetup {

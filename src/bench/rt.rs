@@ -11,8 +11,7 @@ use std::time::Duration;
 
 use serde::Serialize;
 
-use crate::config::{default_layers, Generation};
-use crate::hw::body::{BodyCommand, BodyPort, StaticMotion, WalkRequest};
+use crate::config::default_layers;
 use crate::hw::bus::emulated::EmulatedChain;
 use crate::hw::config::HardwareConfig;
 use crate::hw::engine::MotionEngine;
@@ -21,6 +20,8 @@ use crate::hw::realtime::timing::LatenessRecord;
 use crate::hw::realtime::{EmulatedHardware, RealtimeBody, RealtimeOptions};
 use crate::hw::servo::profile::BodyProfile;
 use crate::hw::walk::{BodyInputs, FeetPressure, FootPressure};
+use crate::vocabulary::body::{BodyCommand, BodyPort, StaticMotion, WalkRequest};
+use crate::vocabulary::robot::Generation;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {

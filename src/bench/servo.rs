@@ -13,7 +13,6 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use crate::config::Generation;
 use crate::hw::bus::emulated::EmulatedChain;
 use crate::hw::bus::{GoalCommand, ServoBus, ServoState};
 use crate::hw::config::HardwareConfig;
@@ -23,6 +22,7 @@ use crate::hw::dynamixel::status::encode_status;
 use crate::hw::dynamixel::{checksum, Decoder, ErrorBits, Instruction, PacketBuffer};
 use crate::hw::servo::control_table::address;
 use crate::hw::servo::BodyProfile;
+use crate::vocabulary::robot::Generation;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {

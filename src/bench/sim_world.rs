@@ -5,9 +5,9 @@
 use std::time::Instant;
 
 use crate::clock::Clock;
-use crate::config::Generation;
 use crate::sim::config::SimConfig;
 use crate::sim::headless::Headless;
+use crate::vocabulary::robot::Generation;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {

@@ -4,7 +4,6 @@
 use clap::{Parser, Subcommand};
 
 pub mod bench;
-pub mod match_args;
 pub mod motion;
 pub mod replay;
 pub mod report;
@@ -69,3 +68,4 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
 fn default_job() -> anyhow::Result<()> {
     sim::run(sim::Args::default())
 }
+pub mod tracing_setup;

@@ -15,7 +15,7 @@ use std::time::{Duration, Instant};
 use anyhow::Context;
 use clap::Subcommand;
 
-use crate::config::{default_layers, Generation};
+use crate::config::default_layers;
 use crate::hw::bus::emulated::EmulatedChain;
 use crate::hw::bus::serial::SerialBus;
 use crate::hw::bus::{GoalCommand, ServoBus};
@@ -25,6 +25,7 @@ use crate::hw::motion::file::RawStep;
 use crate::hw::motion::{edit, BodyLayout, Motion, MotionFile, MotionPlayer, Offsets, PlayerProgress};
 use crate::hw::servo::control_table::address;
 use crate::hw::servo::profile::BodyProfile;
+use crate::vocabulary::robot::Generation;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {

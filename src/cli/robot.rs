@@ -5,10 +5,11 @@
 use std::net::{Ipv4Addr, SocketAddr};
 use std::path::{Path, PathBuf};
 
-use crate::arena::setup::resolve;
-use crate::config::{default_layers, from_layers};
-use crate::process::config::ProcessConfig;
-use crate::process::robot::{self, BodyLink, RobotOptions};
+use crate::assembly::robot_config::from_layers;
+use crate::config::default_layers;
+use crate::process_per_robot::config::ProcessConfig;
+use crate::process_per_robot::robot::{self, BodyLink, RobotOptions};
+use crate::simulated_match::setup::resolve;
 
 #[derive(Debug, Clone, clap::Args)]
 pub struct Args {
@@ -102,7 +103,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let viewer = args.viewer.then_some(args.viewer_port);
     // The team's keeper, as the in-process match knows it: from the robot files beside team.toml
     // (a robot without its teammates' files learns it from their packets).
-    let keeper = crate::config::load_team(&team_file)
+    let keeper = crate::assembly::robot_config::load_team(&team_file)
         .ok()
         .and_then(|team| team.robots.iter().find(|r| r.robot.goal_keeper).map(|r| r.robot.number));
     robot::run(RobotOptions { config, keeper, body, process, log: args.log, report: args.report, viewer })

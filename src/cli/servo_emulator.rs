@@ -9,11 +9,11 @@ use std::time::{Duration, Instant};
 
 use anyhow::Context;
 
-use crate::config::Generation;
 use crate::hw::bus::emulated::EmulatedChain;
 use crate::hw::bus::pty::Pty;
 use crate::hw::config::HardwareConfig;
 use crate::hw::servo::BodyProfile;
+use crate::vocabulary::robot::Generation;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {

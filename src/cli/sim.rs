@@ -2,8 +2,8 @@
 
 use std::path::PathBuf;
 
-use super::match_args::MatchArgs;
-use crate::arena::{play, summary};
+use crate::simulated_match::match_args::MatchArgs;
+use crate::simulated_match::{play, summary};
 
 #[derive(Debug, Clone, clap::Args)]
 pub struct Args {
@@ -34,7 +34,7 @@ impl Default for Args {
 pub fn run(args: Args) -> anyhow::Result<()> {
     let match_setup = args.game.build(args.log.clone())?;
     let outcome = if args.viewer {
-        crate::arena::live::play_with_viewer(&match_setup, args.port)?
+        crate::simulated_match::live::play_with_viewer(&match_setup, args.port)?
     } else {
         play::play(&match_setup)?
     };

@@ -3,8 +3,8 @@
 use std::io::Write;
 use std::path::PathBuf;
 
-use super::match_args::MatchArgs;
-use crate::arena::tournament;
+use crate::simulated_match::match_args::MatchArgs;
+use crate::simulated_match::tournament;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -39,7 +39,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     };
     let summary = tournament::run(&match_setup, args.games, args.game.seed, threads, &progress)?;
     if let Some(dir) = &args.report {
-        for file in crate::report::tournament(&summary.reports, dir)? {
+        let games: Vec<crate::report::GameSummary> =
+            summary.records.iter().map(crate::report::GameSummary::from_record).collect();
+        for file in crate::report::tournament(&games, dir)? {
             eprintln!("report: {}", file.display());
         }
     }

@@ -4,11 +4,11 @@
 
 use std::path::PathBuf;
 
-use crate::arena::setup::{self, resolve};
-use crate::config::load_team;
-use crate::process::config::ProcessConfig;
-use crate::process::world_server::{self, WorldOptions};
+use crate::assembly::robot_config::load_team;
+use crate::process_per_robot::config::ProcessConfig;
+use crate::process_per_robot::world_server::{self, WorldOptions};
 use crate::sim::config::SimConfig;
+use crate::simulated_match::setup::{self, resolve};
 use crate::viewer::world_source::TeamListen;
 
 #[derive(Debug, Clone, clap::Args)]

@@ -22,10 +22,6 @@
 //! `ShoulderStiffness` applies at once in every mode; `ControlledFall` starts a controlled fall
 //! unless one is running or the robot lies.
 
-use crate::config::Generation;
-use crate::hw::body::{
-    ArmTest, BodyCommand, BodyEvent, LyingPose, ServoFaultKind, ServoFaultReport, Side, StaticMotion, WalkRequest,
-};
 use crate::hw::bus::{BusError, GoalCommand, ServoBus, ServoState, MAX_GOALS_PER_PACKET};
 use crate::hw::config::HardwareConfig;
 use crate::hw::dynamixel::BROADCAST_ID;
@@ -37,9 +33,13 @@ use crate::hw::servo::model::{
 use crate::hw::servo::profile::BodyProfile;
 use crate::hw::walk::fall::pose_of_tilt;
 use crate::hw::walk::{
-    forward, inverse, FallDetector, FootPose, FootTarget, Gait, GaitParameters, GaitPhase, Head, LegAngles, Odometry,
-    WalkFilter, WalkSpeed,
+    forward, inverse, FallDetector, FootPose, FootTarget, Gait, GaitParameters, GaitPhase, HeadTarget, LegAngles,
+    Odometry, WalkFilter, WalkSpeed,
 };
+use crate::vocabulary::body::{
+    ArmTestResult, BodyCommand, BodyEvent, LyingPose, ServoFaultKind, ServoFaultReport, Side, StaticMotion, WalkRequest,
+};
+use crate::vocabulary::robot::Generation;
 
 /// The sensor inputs of a cycle, re-exported where the engine's callers look for them.
 pub use crate::hw::walk::{BodyInputs, FeetPressure, FootPressure, Tilt};
@@ -211,7 +211,7 @@ pub struct MotionEngine {
     torque_sent: Vec<u16>,
     filter: WalkFilter,
     gait: Gait,
-    head: Head,
+    head: HeadTarget,
     fall: FallDetector,
     player: MotionPlayer,
     mode: EngineMode,
@@ -304,7 +304,7 @@ impl MotionEngine {
             torque_sent: vec![TORQUE_MAX; count],
             filter: WalkFilter::new(),
             gait: Gait::new(),
-            head: Head::default(),
+            head: HeadTarget::default(),
             fall: FallDetector::new(),
             player: MotionPlayer::new(),
             mode: EngineMode::Ready,
@@ -622,7 +622,7 @@ impl MotionEngine {
         }
     }
 
-    fn arm_test(&self) -> ArmTest {
+    fn arm_test(&self) -> ArmTestResult {
         let tolerance = self.config.motion.arm_reached_tolerance_deg.to_radians();
         let reached = |servo: usize| {
             let Some(motion) = self.motions.get(StaticMotion::RaiseArms) else { return false };
@@ -635,7 +635,7 @@ impl MotionEngine {
             );
             self.faults.get(servo).copied().flatten().is_none() && (present - target).abs() <= tolerance
         };
-        ArmTest { left_reached: reached(self.arm_test_servos.0), right_reached: reached(self.arm_test_servos.1) }
+        ArmTestResult { left_reached: reached(self.arm_test_servos.0), right_reached: reached(self.arm_test_servos.1) }
     }
 
     fn standing_check(&mut self, dt: f64, inputs: &BodyInputs) {

@@ -1,4 +1,3 @@
-pub mod body;
 pub mod bus;
 pub mod config;
 pub mod dynamixel;

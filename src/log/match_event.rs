@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::hw::body::LyingPose;
+use crate::vocabulary::body::LyingPose;
 use crate::world::GamePhase;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

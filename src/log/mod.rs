@@ -15,10 +15,10 @@ use sha2::{Digest, Sha256};
 
 pub use match_event::MatchEvent;
 
-use crate::actors::paths::identification::{Level, ScenarioId};
-use crate::actors::paths::status::Report;
 use crate::clock::Timestamp;
-use crate::config::RobotIdentity;
+use crate::vocabulary::ids::{Level, ScenarioId};
+use crate::vocabulary::robot::RobotIdentity;
+use crate::vocabulary::status::Report;
 
 /// What happened.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

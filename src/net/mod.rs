@@ -1,7 +1,7 @@
 //! Network: team packets, transport, teammate proxies, GameController.
 pub mod auth;
 pub mod config;
-pub mod gamecontroller;
+pub mod game_controller;
 pub mod packet;
 pub mod team;
 pub mod transport;

@@ -4,10 +4,10 @@
 
 use std::collections::BTreeMap;
 
-use crate::actors::paths::identification::{Level, RoleId, ScenarioId};
-use crate::arena::metrics::{self, Metrics};
 use crate::log::{Event, EventKind, MatchEvent};
 use crate::replay::Timeline;
+use crate::simulated_match::metrics::{self, Metrics};
+use crate::vocabulary::ids::{Level, RoleId, ScenarioId};
 
 /// Positions at one instant; `robots` in roster order (None: robot not in the sample).
 #[derive(Debug, Clone, PartialEq)]

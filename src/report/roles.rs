@@ -6,7 +6,7 @@ use plotters::prelude::*;
 
 use super::data::MatchData;
 use super::picture::{DrawResult, Picture};
-use crate::actors::paths::identification::RoleId;
+use crate::vocabulary::ids::RoleId;
 
 pub struct RoleTimeline<'a> {
     pub data: &'a MatchData,

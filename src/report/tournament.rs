@@ -7,7 +7,8 @@ use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use super::picture::{team_colour, write_both, DrawResult, Picture};
-use crate::arena::metrics::Metrics;
+use crate::simulated_match::metrics::Metrics;
+use crate::simulated_match::tournament::GameRecord;
 
 /// One team in one game.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -55,6 +56,16 @@ impl GameSummary {
             playing_seconds: metrics.playing_seconds,
             invariant_violations: metrics.invariant_violations,
         }
+    }
+
+    /// From a tournament's record of one game.
+    pub fn from_record(record: &GameRecord) -> GameSummary {
+        let [(home, home_label, home_goals), (away, away_label, away_goals)] = &record.teams;
+        GameSummary::from_metrics(
+            &format!("seed {}", record.seed),
+            [(*home, home_label, *home_goals), (*away, away_label, *away_goals)],
+            &record.metrics,
+        )
     }
 
     /// Home goals minus away goals.

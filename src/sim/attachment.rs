@@ -3,12 +3,9 @@
 //! camera frames, body sensors, GameController packets, team packets. Robots see nothing else
 //! of the world (ground truth stays in the simulator).
 
-use actix::Recipient;
-
-use crate::actors::robot::{Robot, WorldChange};
-use crate::hw::body::BodyEvent;
 use crate::net::transport::IncomingPacket;
-use crate::world::{BodySensors, PerceptionWriter, Percepts};
+use crate::vocabulary::body::BodyEvent;
+use crate::world::{BodySensors, Percepts};
 
 /// What the world delivers to one robot.
 pub trait RobotAttachment {
@@ -22,47 +19,6 @@ pub trait RobotAttachment {
     fn game_controller(&mut self, bytes: &[u8]);
     /// A team packet from a teammate, through the simulated network.
     fn team_packet(&mut self, packet: IncomingPacket);
-}
-
-/// The network side's GameController receiver: parses the packet bytes, writes the game state
-/// and tells the robot.
-pub type GameControllerReceiver = Box<dyn FnMut(&[u8])>;
-
-/// The attachment of a full planning stack: the [`Robot`], its perception writer, the
-/// recipient of its team-communication actor and a GameController receiver (the network
-/// side's packet parser that writes the game state and tells the robot).
-pub struct StackAttachment {
-    pub robot: Robot,
-    pub perception: PerceptionWriter,
-    /// `planning.position_filter_old_weight` (R-BEH-11).
-    pub old_weight: f64,
-    pub team_inbox: Option<Recipient<IncomingPacket>>,
-    pub game_controller: GameControllerReceiver,
-}
-
-impl RobotAttachment for StackAttachment {
-    fn body_event(&mut self, event: BodyEvent) {
-        self.robot.body_event(event);
-    }
-
-    fn camera_frame(&mut self, percepts: Percepts) {
-        self.perception.frame(percepts, self.old_weight);
-        self.robot.world_changed(WorldChange::Percepts);
-    }
-
-    fn body_sensors(&mut self, sensors: BodySensors) {
-        self.perception.sensors(sensors);
-    }
-
-    fn game_controller(&mut self, bytes: &[u8]) {
-        (self.game_controller)(bytes);
-    }
-
-    fn team_packet(&mut self, packet: IncomingPacket) {
-        if let Some(inbox) = &self.team_inbox {
-            inbox.do_send(packet);
-        }
-    }
 }
 
 /// Records what a robot received (tests and the headless benchmark: bodies without planning).

@@ -20,8 +20,8 @@ use rand_chacha::ChaCha8Rng;
 use super::config::PhysicsConfig;
 use super::field::AbsolutePose;
 use super::hardware::{BodyHardware, FootPoint, HardwareState};
-use crate::hw::body::{BodyCommand, BodyEvent, BodyPort, LyingPose, StaticMotion};
 use crate::hw::walk::fall::{BodyInputs, FeetPressure, FootPressure, Tilt};
+use crate::vocabulary::body::{BodyCommand, BodyEvent, BodyPort, LyingPose, StaticMotion};
 
 /// How the body is on the floor.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -143,10 +143,10 @@ impl SimBody {
     }
 
     /// How far the foot moved forwards (body frame) in the last cycle.
-    pub fn foot_advance(&self, side: crate::hw::body::Side) -> f64 {
+    pub fn foot_advance(&self, side: crate::vocabulary::body::Side) -> f64 {
         match side {
-            crate::hw::body::Side::Left => self.foot_advance.0,
-            crate::hw::body::Side::Right => self.foot_advance.1,
+            crate::vocabulary::body::Side::Left => self.foot_advance.0,
+            crate::vocabulary::body::Side::Right => self.foot_advance.1,
         }
     }
 

@@ -7,7 +7,8 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
-use crate::config::{ConfigError, Generation, Layers, Validation};
+use crate::config::{ConfigError, Layers, Validation};
+use crate::vocabulary::robot::Generation;
 
 /// `[field]`: the KidSize 2009 field (spec §1), metres.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

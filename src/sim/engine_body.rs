@@ -7,8 +7,6 @@ use std::time::Duration;
 
 use super::hardware::{BodyHardware, HardwareState, IntendedOdometry};
 use super::servo_readback::ServoReadback;
-use crate::config::Generation;
-use crate::hw::body::{BodyCommand, BodyEvent, Side};
 use crate::hw::bus::emulated::EmulatedChain;
 use crate::hw::bus::emulated_servo::FaultMode;
 use crate::hw::config::HardwareConfig;
@@ -16,6 +14,8 @@ use crate::hw::engine::{EngineMode, MotionEngine};
 use crate::hw::motion::{BodyLayout, MotionLibrary};
 use crate::hw::servo::profile::BodyProfile;
 use crate::hw::walk::fall::BodyInputs;
+use crate::vocabulary::body::{BodyCommand, BodyEvent, Side};
+use crate::vocabulary::robot::Generation;
 
 /// The engine and its emulated servos.
 pub struct EngineBody {

@@ -3,9 +3,9 @@
 //! from the same bytes in simulation and on a real field.
 
 use super::referee::Referee;
-use crate::config::TeamColour;
-use crate::net::gamecontroller::codes::{State, COLOUR_BLUE, COLOUR_RED};
-use crate::net::gamecontroller::hl::GameControlData;
+use crate::net::game_controller::codes::{State, COLOUR_BLUE, COLOUR_RED};
+use crate::net::game_controller::hl::GameControlData;
+use crate::vocabulary::robot::TeamColour;
 use crate::world::GamePhase;
 
 /// The packet for the referee's current state.

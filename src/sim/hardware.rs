@@ -5,8 +5,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::hw::body::{BodyCommand, BodyEvent, Side, StaticMotion};
 use crate::hw::walk::fall::BodyInputs;
+use crate::vocabulary::body::{BodyCommand, BodyEvent, Side, StaticMotion};
 
 /// A sole centre in the body frame (metres: x forwards, y left, z up from the hips) and the
 /// foot's yaw (radians), from the forward kinematics of the leg servos' present positions.

@@ -12,9 +12,9 @@ use super::engine_body::EngineBody;
 use super::transport::SimPacketSink;
 use super::world::{default_start_pose, TeamInfo, World};
 use crate::clock::Clock;
-use crate::config::{Generation, RobotIdentity, TeamColour};
-use crate::hw::body::{BodyCommand, BodyPort, WalkRequest};
 use crate::log::EventLog;
+use crate::vocabulary::body::{BodyCommand, BodyPort, WalkRequest};
+use crate::vocabulary::robot::{Generation, RobotIdentity, TeamColour};
 
 /// A headless world and the handles that drive its robots.
 pub struct Headless {

@@ -13,9 +13,9 @@ use std::collections::BTreeMap;
 
 use super::config::InvariantConfig;
 use super::field::AbsolutePosition;
-use crate::actors::paths::identification::BehaviorId;
 use crate::clock::Timestamp;
 use crate::log::{EventLog, MatchEvent};
+use crate::vocabulary::ids::BehaviorId;
 
 pub const ROBOT_INSIDE_ROBOT: &str = "robot_inside_robot";
 pub const BALL_OUTSIDE_FIELD: &str = "ball_outside_field";

@@ -2,7 +2,7 @@
 //! layer, perception per generation, referee, team network, faults and invariants — all on
 //! virtual time, a pure function of configs and seed.
 //!
-//! Playing a match with planning stacks (see `crate::arena::play`):
+//! Playing a match with planning stacks (see `crate::simulated_match::play`):
 //!
 //! 1. `World::new(SimConfig, seed, home: TeamInfo, away: TeamInfo, clock, log, &faults)`;
 //! 2. per robot `world.add_robot(team_index, identity, Box::new(EngineBody::shipped(gen)?),

@@ -19,8 +19,8 @@ use std::collections::BTreeMap;
 
 use super::config::{FieldConfig, RefereeConfig};
 use super::field::{AbsolutePosition, Exit, TeamEnd};
-use crate::config::TeamColour;
-use crate::net::gamecontroller::codes::penalty;
+use crate::net::game_controller::codes::penalty;
+use crate::vocabulary::robot::TeamColour;
 use crate::world::percepts::GoalColour;
 use crate::world::GamePhase;
 

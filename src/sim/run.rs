@@ -1,7 +1,7 @@
 //! Driving the world on virtual time.
 //!
 //! * [`run`]: the match loop for worlds with attached planning stacks. It runs on the actix
-//!   arbiter of a paused tokio clock (`crate::sim_runtime::paused_system()`): it sleeps until the
+//!   arbiter of a paused tokio clock (`crate::actor_system::paused_system()`): it sleeps until the
 //!   next body cycle or the next team-packet arrival, whichever is first, so the robots' actors
 //!   run in between at their exact virtual times and the whole match is deterministic.
 //! * [`World::run_ticks`]: the same ticks without tokio, for headless worlds (bodies only).

@@ -9,7 +9,6 @@
 //!   [`ARM_BLOCK_MARGIN`] from where it was when the floor caught it.
 
 use super::hardware::{FootPoint, HardwareState, IntendedOdometry};
-use crate::hw::body::{Side, StaticMotion};
 use crate::hw::bus::emulated::EmulatedChain;
 use crate::hw::config::HardwareConfig;
 use crate::hw::engine::{MotionEngine, ServoReport};
@@ -17,6 +16,7 @@ use crate::hw::motion::BodyLayout;
 use crate::hw::servo::control_table::address;
 use crate::hw::servo::model::decode_load;
 use crate::hw::walk::FootPose;
+use crate::vocabulary::body::{Side, StaticMotion};
 
 /// How far (radians) a blocked arm may still move forwards from where the floor stopped it.
 pub const ARM_BLOCK_MARGIN: f64 = 0.05;
@@ -176,9 +176,9 @@ impl ServoReadback {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::config::Generation;
     use crate::hw::bus::ServoBus;
     use crate::hw::servo::profile::BodyProfile;
+    use crate::vocabulary::robot::Generation;
 
     fn readback() -> (ServoReadback, EmulatedChain) {
         let profile = BodyProfile::shipped(Generation::Gen2009).unwrap_or_else(|e| panic!("{e}"));

@@ -15,9 +15,9 @@ use super::perception::{HeadAngles, Scene, Viewer};
 use super::referee::{Observation, RefereeAction};
 use super::world::World;
 use crate::clock::Timestamp;
-use crate::hw::body::{Side, StaticMotion};
 use crate::log::MatchEvent;
 use crate::net::transport::IncomingPacket;
+use crate::vocabulary::body::{Side, StaticMotion};
 use crate::world::{BodyPosition, BodySensors, Percepts};
 
 /// Robots this close (m) beyond touching still count as one continuing contact.
@@ -143,7 +143,7 @@ impl World {
         if !on {
             robot.metrics.falls += 1;
             robot.down_since_ms.get_or_insert(self.ticks * self.dt_ms);
-            self.log_robot(index, MatchEvent::Fall(crate::hw::body::LyingPose::Prone));
+            self.log_robot(index, MatchEvent::Fall(crate::vocabulary::body::LyingPose::Prone));
         }
     }
 

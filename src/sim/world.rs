@@ -29,10 +29,10 @@ use super::network::{EndpointId, SimNetwork};
 use super::perception::Camera;
 use super::referee::Referee;
 use super::transport::SimPacketSink;
-use crate::actors::paths::identification::{BehaviorId, Level, ScenarioId};
 use crate::clock::Clock;
-use crate::config::{Generation, RobotIdentity, TeamColour};
 use crate::log::{EventKind, EventLog};
+use crate::vocabulary::ids::{BehaviorId, Level, ScenarioId};
+use crate::vocabulary::robot::{Generation, RobotIdentity, TeamColour};
 use crate::world::Pose;
 
 /// A team in the match.

@@ -6,7 +6,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::actors::paths::identification::StrategyId;
+use crate::vocabulary::ids::StrategyId;
 
 /// How fast virtual time runs against the wall clock.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]

@@ -12,9 +12,9 @@ use rand_chacha::ChaCha8Rng;
 
 use super::command::{SimSpeed, ViewerCommand};
 use super::frame::{Alarm, CameraView, Frame, PacketLine, RobotFrame, TeamFrame};
-use crate::actors::paths::identification::{BehaviorId, MotionId, RoleId, StrategyId};
-use crate::hw::body::StaticMotion;
 use crate::sim::field::{AbsolutePose, AbsolutePosition, TeamEnd};
+use crate::vocabulary::body::StaticMotion;
+use crate::vocabulary::ids::{BehaviorId, MotionId, RoleId, StrategyId};
 use crate::world::geometry::normalize_angle;
 use crate::world::percepts::GoalColour;
 use crate::world::{FieldPosition, GamePhase};

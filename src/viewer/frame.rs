@@ -6,8 +6,8 @@
 use serde::{Deserialize, Serialize};
 
 use super::command::SimSpeed;
-use crate::actors::paths::identification::{IdSet, StrategyId};
 use crate::sim::field::{AbsolutePose, AbsolutePosition};
+use crate::vocabulary::ids::{IdSet, StrategyId};
 use crate::world::percepts::GoalColour;
 use crate::world::GamePhase;
 

@@ -4,8 +4,8 @@
 use serde::Serialize;
 
 use super::labels;
-use crate::actors::paths::identification::StrategyId;
 use crate::sim::config::FieldConfig;
+use crate::vocabulary::ids::StrategyId;
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Hello {

@@ -1,6 +1,6 @@
 //! Short names of scenario ids, as the page, the replay and the report show them.
 
-use crate::actors::paths::identification::{BehaviorId, MotionId, RoleId, StrategyId};
+use crate::vocabulary::ids::{BehaviorId, MotionId, RoleId, StrategyId};
 
 pub fn role(id: RoleId) -> String {
     format!("{id:?}")
@@ -49,8 +49,8 @@ pub const STRATEGY_CHOICES: [StrategyId; 6] = [
 
 /// The configuration choice behind a strategy id, with its goalkeeper subtree (None: `Stopped`,
 /// which is not a strategy).
-pub fn choice_of(strategy: StrategyId) -> Option<(crate::config::StrategyChoice, bool)> {
-    use crate::config::StrategyChoice;
+pub fn choice_of(strategy: StrategyId) -> Option<(crate::vocabulary::robot::StrategyChoice, bool)> {
+    use crate::vocabulary::robot::StrategyChoice;
     match strategy {
         StrategyId::Stopped => None,
         StrategyId::StrikerTwoWings { goalkeeper } => Some((StrategyChoice::StrikerTwoWings, goalkeeper)),

@@ -20,12 +20,13 @@ use super::world_frame::team_info;
 use super::{serve, ViewerCommand, ViewerHandle};
 use crate::actors::captain::PlanHandle;
 use crate::actors::paths::control::OperatorHandle;
-use crate::actors::paths::identification::{IdSet, IdUpdate, RoleId, StrategyId};
-use crate::actors::strategy::{bring_back_order, strategy_for, strategy_for_robot};
+use crate::actors::strategy::{bring_back_order, strategy_for};
+use crate::assembly::robot_config::RobotConfig;
+use crate::assembly::wiring::strategy_for_robot;
 use crate::clock::{Clock, Timestamp};
-use crate::config::RobotConfig;
 use crate::log::{EventKind, EventLog, MatchEvent};
 use crate::sim::field::{AbsolutePose, TeamEnd};
+use crate::vocabulary::ids::{IdSet, IdUpdate, RoleId, StrategyId};
 use crate::world::WorldView;
 
 /// Time between two frames (about 30 per second).

@@ -3,11 +3,11 @@
 //! through [`crate::log::EventLog::tap`] and only fill in what the log does not carry
 //! (camera, ball beliefs, packets, captain) before sending the frame.
 
-use crate::actors::paths::identification::{Level, RoleId, ScenarioId, StrategyId};
 use crate::log::{Event, EventKind, MatchEvent};
 use crate::sim::field::{AbsolutePose, AbsolutePosition};
 use crate::viewer::frame::{Alarm, RobotState};
 use crate::viewer::Frame;
+use crate::vocabulary::ids::{Level, RoleId, ScenarioId, StrategyId};
 use crate::world::GamePhase;
 
 /// A frame kept current by events.

@@ -10,11 +10,11 @@ use std::rc::Rc;
 use super::frame::{Alarm, CameraView, Captain, Frame, RobotFrame, TeamFrame};
 use super::hello::{FieldGeometry, TeamInfo};
 use super::tracker::EventTracker;
-use crate::config::TeamColour;
 use crate::log::{EventKind, EventLog, MatchEvent};
 use crate::sim::faults::{FaultKind, RobotRef, TeamRef};
 use crate::sim::world::World;
 use crate::viewer::ViewerCommand;
+use crate::vocabulary::robot::TeamColour;
 
 /// Team numbers of the home (index 0) and away (index 1) side.
 pub fn sides(world: &World) -> [u8; 2] {

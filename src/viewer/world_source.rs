@@ -18,12 +18,12 @@ use super::hello::{Hello, Mode, TeamInfo};
 use super::tracker::EventTracker;
 use super::world_frame::{self, body_fault};
 use super::{serve, ViewerHandle};
-use crate::actors::paths::identification::{IdSet, StrategyId};
-use crate::config::TeamConfig;
+use crate::assembly::robot_config::TeamConfig;
 use crate::net::auth::tag::Authenticator;
 use crate::net::auth::Opener;
 use crate::net::transport::multicast::{open_socket, MulticastSettings};
 use crate::sim::world::World;
+use crate::vocabulary::ids::{IdSet, StrategyId};
 use crate::world::FieldPosition;
 
 /// Match time between two frames (about 30 frames per second in real time).
@@ -133,9 +133,7 @@ impl WorldViewer {
                 .robots
                 .iter()
                 .filter(|((t, _), _)| *t == team.team)
-                .find_map(|(_, h)| {
-                    h.ids.strategy.filter(|s| *s != crate::actors::paths::identification::StrategyId::Stopped)
-                })
+                .find_map(|(_, h)| h.ids.strategy.filter(|s| *s != crate::vocabulary::ids::StrategyId::Stopped))
                 .or(team.strategy);
         }
         frame.packets.append(&mut heard.lines);
@@ -163,7 +161,7 @@ fn listen_to(
     heard: Rc<RefCell<Heard>>,
 ) -> anyhow::Result<Option<actix_rt::task::JoinHandle<()>>> {
     let Some(robot) = team.robots.first() else { return Ok(None) };
-    if team.team().strategy == crate::config::StrategyChoice::Naive {
+    if team.team().strategy == crate::vocabulary::robot::StrategyChoice::Naive {
         return Ok(None);
     }
     let mut settings = MulticastSettings::from_config(&robot.network).map_err(|e| anyhow::anyhow!("{e}"))?;

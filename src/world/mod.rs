@@ -12,6 +12,7 @@
 //! The world model lives on the robot's arbiter (one thread) and is shared by `Rc<RefCell<_>>`:
 //! reads are free, and there is no lock.
 
+pub mod change;
 pub mod game_state;
 pub mod geometry;
 pub mod percepts;
@@ -21,13 +22,14 @@ use std::cell::{Ref, RefCell};
 use std::collections::BTreeMap;
 use std::rc::Rc;
 
+pub use change::{WorldChange, WorldChanged};
 pub use game_state::{GamePhase, GameState};
 pub use geometry::{BodyPosition, FieldPosition, Pose};
 pub use percepts::{BodySensors, Percepts, Sighting};
 pub use teammates::TeammateState;
 
 use crate::clock::Timestamp;
-use crate::config::RobotIdentity;
+use crate::vocabulary::robot::RobotIdentity;
 
 /// The ball as this robot itself last saw it, filtered (R-BEH-11).
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
@@ -148,18 +150,19 @@ impl GameStateWriter {
     }
 }
 
-/// Creates a robot's world model and the handles to it.
-pub struct World {
+/// A robot's new world model and the handles to it: the view every level reads and the three
+/// writers.
+pub struct WorldModelHandles {
     pub view: WorldView,
     pub perception: PerceptionWriter,
     pub network: NetworkWriter,
     pub game_state: GameStateWriter,
 }
 
-impl World {
+impl WorldModelHandles {
     pub fn new(me: RobotIdentity) -> Self {
         let shared: Shared = Rc::new(RefCell::new(WorldModel::new(me)));
-        World {
+        WorldModelHandles {
             view: WorldView(shared.clone()),
             perception: PerceptionWriter(shared.clone()),
             network: NetworkWriter(shared.clone()),

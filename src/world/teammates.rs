@@ -3,8 +3,8 @@
 use serde::{Deserialize, Serialize};
 
 use super::geometry::{FieldPosition, Pose};
-use crate::actors::paths::identification::IdSet;
 use crate::clock::Timestamp;
+use crate::vocabulary::ids::IdSet;
 
 /// A teammate's latest state as its packets announced it (R-ARCH-8).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -6,13 +6,13 @@
 use std::f64::consts::PI;
 
 use csbp::actors::levels::{Behavior, Motion, Role, Strategy};
-use csbp::actors::paths::identification::{BehaviorId, Level, MotionId, RoleId, ScenarioId, StrategyId};
-use csbp::actors::paths::status::{Report, Status};
-use csbp::actors::robot::WorldChange;
 use csbp::actors::scenario::{Ctx, Progress, Scenario, Trigger};
-use csbp::hw::body::{BodyCommand, BodyEvent, WalkRequest};
 use csbp::log::EventKind;
+use csbp::vocabulary::body::{BodyCommand, BodyEvent, WalkRequest};
+use csbp::vocabulary::ids::{BehaviorId, Level, MotionId, RoleId, ScenarioId, StrategyId};
+use csbp::vocabulary::status::{Report, Status};
 use csbp::world::percepts::{ImagePoint, RobotSighting};
+use csbp::world::WorldChange;
 use csbp::world::{BodySensors, FieldPosition, GamePhase, GameState, Percepts, Pose, Sighting};
 
 use crate::common::{advance, TestRobot};
@@ -175,9 +175,9 @@ pub struct Kinematics {
     /// Commands already handled.
     seen: usize,
     /// Static motion being played and the frames it has left.
-    playing: Option<(csbp::hw::body::StaticMotion, u32)>,
+    playing: Option<(csbp::vocabulary::body::StaticMotion, u32)>,
     pub closest_to_ball: f64,
-    pub kicks: Vec<csbp::hw::body::StaticMotion>,
+    pub kicks: Vec<csbp::vocabulary::body::StaticMotion>,
 }
 
 impl Kinematics {
@@ -221,7 +221,8 @@ impl Kinematics {
                     self.playing = Some((motion, 6));
                     if matches!(
                         motion,
-                        csbp::hw::body::StaticMotion::KickLeft | csbp::hw::body::StaticMotion::KickRight
+                        csbp::vocabulary::body::StaticMotion::KickLeft
+                            | csbp::vocabulary::body::StaticMotion::KickRight
                     ) {
                         self.kicks.push(motion);
                     }

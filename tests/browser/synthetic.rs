@@ -4,15 +4,15 @@
 
 use std::path::Path;
 
-use csbp::actors::paths::identification::{BehaviorId, Level, RoleId, ScenarioId, StrategyId};
 use csbp::clock::Timestamp;
-use csbp::config::{Generation, RobotIdentity};
-use csbp::hw::body::LyingPose;
 use csbp::log::{Event, EventKind, EventLog, MatchEvent};
 use csbp::replay::SnapshotWriter;
 use csbp::sim::field::{AbsolutePose, AbsolutePosition};
 use csbp::viewer::frame::{CameraView, RobotFrame, TeamFrame};
 use csbp::viewer::Frame;
+use csbp::vocabulary::body::LyingPose;
+use csbp::vocabulary::ids::{BehaviorId, Level, RoleId, ScenarioId, StrategyId};
+use csbp::vocabulary::robot::{Generation, RobotIdentity};
 use csbp::world::percepts::GoalColour;
 use csbp::world::GamePhase;
 

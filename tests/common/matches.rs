@@ -4,12 +4,12 @@
 use std::path::Path;
 use std::time::Duration;
 
-use csbp::actors::paths::identification::{BehaviorId, Level, RoleId, ScenarioId};
-use csbp::arena::play::{play, MatchOutcome, MatchSetup};
-use csbp::config::{load_team, TeamConfig};
+use csbp::assembly::robot_config::{load_team, TeamConfig};
 use csbp::log::{Event, EventKind, MatchEvent};
 use csbp::sim::config::SimConfig;
 use csbp::sim::faults::FaultSpec;
+use csbp::simulated_match::play::{play, MatchOutcome, MatchSetup};
+use csbp::vocabulary::ids::{BehaviorId, Level, RoleId, ScenarioId};
 use csbp::world::GamePhase;
 
 /// A shipped team (`configs/<name>/team.toml`) with only the robots `numbers`.

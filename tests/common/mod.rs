@@ -10,12 +10,13 @@ use std::rc::Rc;
 use std::time::Duration;
 
 use csbp::actors::params::PlanningParams;
-use csbp::actors::robot::{Robot, RobotSetup, WorldChange};
+use csbp::actors::robot::{Robot, RobotSetup};
 use csbp::clock::Clock;
-use csbp::config::{Generation, RobotIdentity};
-use csbp::hw::body::{BodyCommand, BodyEvent, BodyPort};
 use csbp::log::EventLog;
-use csbp::world::World;
+use csbp::vocabulary::body::{BodyCommand, BodyEvent, BodyPort};
+use csbp::vocabulary::robot::{Generation, RobotIdentity};
+use csbp::world::WorldChange;
+use csbp::world::WorldModelHandles;
 
 /// Runs `make()` to completion inside an actix System whose tokio clock is paused (virtual
 /// time: sleeping advances the clock instantly when nothing else is ready).
@@ -52,7 +53,7 @@ impl BodyPort for RecordingBody {
 /// A robot stack with a recording body, its world writers and its event log.
 pub struct TestRobot {
     pub robot: Robot,
-    pub world: World,
+    pub world: WorldModelHandles,
     pub body: RecordingBody,
     pub log: EventLog,
     pub clock: Clock,
@@ -69,7 +70,7 @@ impl TestRobot {
     }
 
     pub fn with(identity: RobotIdentity, params: PlanningParams, log: EventLog, clock: Clock, seed: u64) -> Self {
-        let world = World::new(identity);
+        let world = WorldModelHandles::new(identity);
         let body = RecordingBody::default();
         let robot = Robot::spawn(RobotSetup {
             identity,

@@ -13,14 +13,14 @@ use std::time::Duration;
 use actix::{Actor, Context, Handler};
 use csbp::actors::levels::{Behavior, Strategy};
 use csbp::actors::params::PlanningParams;
-use csbp::actors::paths::identification::{BehaviorId, IdSet, IdUpdate, RoleId, StrategyId};
-use csbp::actors::paths::status::{Report, Status};
-use csbp::actors::robot::WorldChange;
 use csbp::actors::role::{role_for, BehaviorLibrary, BehaviorPlan, Library};
 use csbp::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use csbp::clock::{Clock, Timestamp};
-use csbp::config::RobotIdentity;
 use csbp::log::{EventKind, EventLog};
+use csbp::vocabulary::ids::{BehaviorId, IdSet, IdUpdate, RoleId, StrategyId};
+use csbp::vocabulary::robot::RobotIdentity;
+use csbp::vocabulary::status::{Report, Status};
+use csbp::world::WorldChange;
 use csbp::world::{BodySensors, GamePhase, GameState, TeammateState};
 
 use crate::common::{advance, identity, TestRobot};
@@ -332,7 +332,7 @@ impl Team {
             .into_iter()
             .filter(|e| e.robot == number)
             .filter_map(|e| match e.kind {
-                EventKind::Started(csbp::actors::paths::identification::ScenarioId::Role(role)) => Some(role),
+                EventKind::Started(csbp::vocabulary::ids::ScenarioId::Role(role)) => Some(role),
                 _ => None,
             })
             .collect()
@@ -345,7 +345,7 @@ impl Team {
             .into_iter()
             .filter(|e| e.robot == number)
             .filter_map(|e| match e.kind {
-                EventKind::Started(csbp::actors::paths::identification::ScenarioId::Behavior(b)) => Some(b),
+                EventKind::Started(csbp::vocabulary::ids::ScenarioId::Behavior(b)) => Some(b),
                 _ => None,
             })
             .collect()

@@ -5,7 +5,7 @@
 //! attack on the way and touches the ball only at the end.
 //!
 //! Each camera frame: the head keeps the ball centred (centerBall; positions of a panned
-//! camera are rotated into the body frame by eq. 4.1 in [`super::head_control`]);
+//! camera are rotated into the body frame by eq. 4.1 in [`super::helpers::head_control`]);
 //! getPositionError gives the error to the target point (the ball 20 cm straight ahead);
 //! f and s come from it, r from the sum of the angle to the goal and the angle to the ball;
 //! then the motor schema; the walk engine filters the triple.
@@ -19,26 +19,26 @@
 //! | Fallen from the motion level | Done(Fallen) |
 //! | ball not seen for `ball.lost_s` | Done(Failure, BallLost) |
 //! | the game does not allow walking | stand, wait |
-//! | the opponent's kick-off rule holds ([`super::kick_off_rule`]) | wait at the centre circle's edge, facing the ball |
+//! | the opponent's kick-off rule holds ([`super::helpers::kick_off_rule`]) | wait at the centre circle's edge, facing the ball |
 //! | go-to-ball, nearer than `enter_distance`, misaligned < `enter_angle` | go-behind-ball |
 //! | go-behind-ball, farther than `exit_distance` or misaligned > `exit_angle` | go-to-ball |
 //! | go-behind-ball, errors within tolerance `confirm_frames` frames in a row | Done(Success) |
 //! | ball beyond `turn_in_place_angle` to the side | turn towards it on the spot |
 //! | otherwise | walk the arc |
 
-use super::ball::{ball, seen_within};
-use super::drive::Hold;
-use super::drive::{attack_turn, fallen, request, Legs};
-use super::field::{obstacles, opponent_goal};
 use super::go_to_position::steer;
-use super::head_control::{center_ball, look_at};
-use super::kick_off_rule::{edge_point, KickOffGuard};
-use super::position_error::position_error;
+use super::helpers::ball::{ball, seen_within};
+use super::helpers::drive::Hold;
+use super::helpers::drive::{attack_turn, fallen, request, Legs};
+use super::helpers::field::{obstacles, opponent_goal};
+use super::helpers::head_control::{center_ball, look_at};
+use super::helpers::kick_off_rule::{edge_point, KickOffGuard};
+use super::helpers::position_error::position_error;
 use crate::actors::levels::Behavior;
-use crate::actors::paths::identification::BehaviorId;
-use crate::actors::paths::status::{Detail, Report, Status};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
-use crate::hw::body::WalkRequest;
+use crate::vocabulary::body::WalkRequest;
+use crate::vocabulary::ids::BehaviorId;
+use crate::vocabulary::status::{Detail, Report, Status};
 use crate::world::geometry::normalize_angle;
 use crate::world::BodyPosition;
 

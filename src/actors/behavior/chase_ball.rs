@@ -12,17 +12,17 @@
 //! | stopping | the walk stopped | static kick |
 //! | kicking | the kick ended | chasing |
 
-use super::ball::own_ball;
-use super::drive::{attack_turn, fallen, motion_status, request, Legs};
-use super::field::{obstacles, opponent_goal};
-use super::head_control::{center_ball, look_at};
-use super::position_error::position_error;
+use super::helpers::ball::own_ball;
+use super::helpers::drive::{attack_turn, fallen, motion_status, request, Legs};
+use super::helpers::field::{obstacles, opponent_goal};
+use super::helpers::head_control::{center_ball, look_at};
+use super::helpers::position_error::position_error;
 use crate::actors::levels::Behavior;
 use crate::actors::motion::StaticKick;
-use crate::actors::paths::identification::{BehaviorId, MotionId, ScenarioId};
-use crate::actors::paths::status::{Report, Status};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
-use crate::hw::body::Side;
+use crate::vocabulary::body::Side;
+use crate::vocabulary::ids::{BehaviorId, MotionId, ScenarioId};
+use crate::vocabulary::status::{Report, Status};
 use crate::world::BodyPosition;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -14,18 +14,18 @@
 //! | near the spot (hysteresis) | stand |
 //! | otherwise | walk to the spot, facing the opponent goal |
 
-use super::ball::ball;
-use super::drive::{fallen, motion_status, Hold, Legs};
-use super::field::{obstacles, HALF_LENGTH};
 use super::go_to_position::steer;
-use super::head_control::{center_ball, look_at};
+use super::helpers::ball::ball;
+use super::helpers::drive::{fallen, motion_status, Hold, Legs};
+use super::helpers::field::{obstacles, HALF_LENGTH};
+use super::helpers::head_control::{center_ball, look_at};
 use crate::actors::levels::Behavior;
 use crate::actors::motion::PlayStatic;
-use crate::actors::paths::identification::{BehaviorId, MotionId, ScenarioId};
-use crate::actors::paths::status::{Report, Status};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use crate::clock::Timestamp;
-use crate::hw::body::StaticMotion;
+use crate::vocabulary::body::StaticMotion;
+use crate::vocabulary::ids::{BehaviorId, MotionId, ScenarioId};
+use crate::vocabulary::status::{Report, Status};
 use crate::world::FieldPosition;
 
 pub struct DefendGoal {

@@ -16,19 +16,19 @@
 //! | ortho, no obstacle for `obstacle_clear_frames` frames | frontal |
 //! | frontal | walk: f, s from the error to the feet target plus the push, r = ball + goal angle |
 
-use super::ball::{ball, seen_within};
-use super::drive::{attack_turn, fallen, request, Legs};
-use super::feet::Feet;
-use super::field::{obstacles, opponent_goal, OPPONENT_GOAL};
-use super::head_control::center_ball;
-use super::position_error::position_error;
+use super::helpers::ball::{ball, seen_within};
+use super::helpers::drive::{attack_turn, fallen, request, Legs};
+use super::helpers::feet::Feet;
+use super::helpers::field::{obstacles, opponent_goal, OPPONENT_GOAL};
+use super::helpers::head_control::center_ball;
+use super::helpers::position_error::position_error;
 use crate::actors::levels::Behavior;
 use crate::actors::motion::OrthoDribble;
-use crate::actors::paths::identification::BehaviorId;
-use crate::actors::paths::status::{Detail, Report, Status};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
-use crate::config::Generation;
-use crate::hw::body::Side;
+use crate::vocabulary::body::Side;
+use crate::vocabulary::ids::BehaviorId;
+use crate::vocabulary::robot::Generation;
+use crate::vocabulary::status::{Detail, Report, Status};
 use crate::world::BodyPosition;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -18,14 +18,14 @@
 //! | scanning | no ball, this step's image taken, steps left | next step |
 //! | scanning | no ball, last step's image taken | Done(Failure, BallLost) |
 
-use super::drive::{fallen, Legs};
-use super::head_control::{at_limit, center_ball, centred};
+use super::helpers::drive::{fallen, Legs};
+use super::helpers::head_control::{at_limit, center_ball, centred};
 use super::params::{BehaviorParams, HeadParams, Lens};
 use crate::actors::levels::Behavior;
-use crate::actors::paths::identification::BehaviorId;
-use crate::actors::paths::status::{Detail, Report, Status};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
-use crate::config::Generation;
+use crate::vocabulary::ids::BehaviorId;
+use crate::vocabulary::robot::Generation;
+use crate::vocabulary::status::{Detail, Report, Status};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum State {

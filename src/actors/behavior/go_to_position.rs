@@ -10,15 +10,15 @@
 //! | within `position_tolerance` and `heading_tolerance` | stand, Done(Success, TargetReached) |
 //! | otherwise | walk: far away facing the way, near turning to the heading |
 
-use super::drive::{fallen, request, Legs};
-use super::field::obstacles;
+use super::helpers::drive::{fallen, request, Legs};
+use super::helpers::field::obstacles;
 use super::params::{BehaviorParams, WalkGains};
 use crate::actors::levels::Behavior;
-use crate::actors::paths::identification::BehaviorId;
-use crate::actors::paths::status::{Detail, Report, Status};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use crate::clock::Timestamp;
-use crate::hw::body::WalkRequest;
+use crate::vocabulary::body::WalkRequest;
+use crate::vocabulary::ids::BehaviorId;
+use crate::vocabulary::status::{Detail, Report, Status};
 use crate::world::geometry::normalize_angle;
 use crate::world::{BodyPosition, FieldPosition, Pose};
 

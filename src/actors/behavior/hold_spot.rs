@@ -12,15 +12,15 @@
 //! | engaging | no own ball, or ball farther than `release_distance` from the spot | hold |
 //! | engaging | otherwise | chase and kick |
 
-use super::ball::own_ball;
 use super::chase_ball::ChaseBall;
-use super::drive::{fallen, Hold, Legs};
-use super::field::{obstacles, OPPONENT_GOAL};
 use super::go_to_position::steer;
+use super::helpers::ball::own_ball;
+use super::helpers::drive::{fallen, Hold, Legs};
+use super::helpers::field::{obstacles, OPPONENT_GOAL};
 use crate::actors::levels::Behavior;
-use crate::actors::paths::identification::BehaviorId;
-use crate::actors::paths::status::{Report, Status};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
+use crate::vocabulary::ids::BehaviorId;
+use crate::vocabulary::status::{Report, Status};
 use crate::world::FieldPosition;
 
 pub struct HoldSpot {

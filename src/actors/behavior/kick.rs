@@ -24,18 +24,18 @@
 //! | kicking | kick motion ended with Success | Done(Success, Kicked) |
 //! | kicking | kick motion failed | Done(Failure) |
 
-use super::ball::{seen_within, PositionFilter};
-use super::drive::{fallen, motion_status, request, Legs};
-use super::feet::Feet;
-use super::field::{obstacles, opponent_goal};
-use super::position_error::position_error;
+use super::helpers::ball::{seen_within, PositionFilter};
+use super::helpers::drive::{fallen, motion_status, request, Legs};
+use super::helpers::feet::Feet;
+use super::helpers::field::{obstacles, opponent_goal};
+use super::helpers::position_error::position_error;
 use crate::actors::levels::Behavior;
 use crate::actors::motion::{DynamicKick, StaticKick};
-use crate::actors::paths::identification::{BehaviorId, MotionId, ScenarioId};
-use crate::actors::paths::status::{Detail, Report, Status};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use crate::clock::Timestamp;
-use crate::hw::body::{Side, WalkRequest};
+use crate::vocabulary::body::{Side, WalkRequest};
+use crate::vocabulary::ids::{BehaviorId, MotionId, ScenarioId};
+use crate::vocabulary::status::{Detail, Report, Status};
 use crate::world::BodyPosition;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

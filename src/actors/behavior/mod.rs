@@ -4,27 +4,18 @@
 //! frames (Trigger::Percepts), the motion level's statuses and the teammates' ids — no fast
 //! polling.
 //!
-//! Shared parts: [`ball`] (R-BEH-11), [`position_error`] (getPositionError), [`motor_schema`]
-//! (R-BEH-10), [`head_control`] (centerBall, eq. 4.1), [`drive`] (walk requests, legs),
-//! [`feet`], [`field`], [`params`].
+//! What the scenarios share is in [`helpers`]; their parameters in [`params`].
 
 pub mod approach_ball;
-pub mod ball;
 pub mod chase_ball;
 pub mod defend_goal;
 pub mod dribble;
-pub mod drive;
-pub mod feet;
-pub mod field;
 pub mod find_ball;
 pub mod go_to_position;
-pub mod head_control;
+pub mod helpers;
 pub mod hold_spot;
 pub mod kick;
-pub mod kick_off_rule;
-pub mod motor_schema;
 pub mod params;
-pub mod position_error;
 pub mod search_ball;
 pub mod stand;
 pub mod stand_up;

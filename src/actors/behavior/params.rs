@@ -3,7 +3,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::config::{Generation, Validation};
+use crate::config::Validation;
+use crate::vocabulary::robot::Generation;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -200,7 +201,7 @@ pub struct SupportSideParams {
     pub walk: WalkGains,
 }
 
-/// The kick-off rule (see [`super::kick_off_rule`]).
+/// The kick-off rule (see [`super::helpers::kick_off_rule`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct KickOffRuleParams {

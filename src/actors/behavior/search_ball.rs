@@ -20,17 +20,17 @@
 //! | 2008: no goal | turn on the spot |
 //! | looked around for `look_around_s` | Done(Failure, BallLost) |
 
-use super::ball::team_ball;
-use super::drive::{fallen, request, Legs};
-use super::field::{goal_sighting, obstacles, CENTRE, HALF_LENGTH};
 use super::go_to_position::GoToPosition;
+use super::helpers::ball::team_ball;
+use super::helpers::drive::{fallen, request, Legs};
+use super::helpers::field::{goal_sighting, obstacles, CENTRE, HALF_LENGTH};
 use super::params::BehaviorParams;
 use crate::actors::levels::Behavior;
-use crate::actors::paths::identification::BehaviorId;
-use crate::actors::paths::status::{Detail, Report, Status};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use crate::clock::Timestamp;
-use crate::config::Generation;
+use crate::vocabulary::ids::BehaviorId;
+use crate::vocabulary::robot::Generation;
+use crate::vocabulary::status::{Detail, Report, Status};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Phase {

@@ -9,12 +9,12 @@
 //! | percept frame, ball seen | centre it |
 //! | percept frame, no ball | head to the front at the walk tilt |
 
-use super::drive::{fallen, Legs};
-use super::head_control::center_ball;
+use super::helpers::drive::{fallen, Legs};
+use super::helpers::head_control::center_ball;
 use crate::actors::levels::Behavior;
-use crate::actors::paths::identification::BehaviorId;
-use crate::actors::paths::status::{Report, Status};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
+use crate::vocabulary::ids::BehaviorId;
+use crate::vocabulary::status::{Report, Status};
 
 pub struct Stand {
     legs: Legs,

@@ -26,13 +26,13 @@
 //! `tests/sim_standup.rs`), so the servos already hold it. This saves one idle motion (1.5 s on
 //! the 2009 robot) per failed attempt of the about 10 s an attempt takes.
 
-use super::drive::motion_status;
+use super::helpers::drive::motion_status;
 use crate::actors::levels::{Behavior, Motion};
 use crate::actors::motion::{ArmTest, GetUp, PlayStatic};
-use crate::actors::paths::identification::{BehaviorId, MotionId, ScenarioId};
-use crate::actors::paths::status::{Detail, Report, Status};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
-use crate::hw::body::StaticMotion;
+use crate::vocabulary::body::StaticMotion;
+use crate::vocabulary::ids::{BehaviorId, MotionId, ScenarioId};
+use crate::vocabulary::status::{Detail, Report, Status};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Step {

@@ -16,15 +16,15 @@
 
 use nalgebra::Vector2;
 
-use super::ball::ball;
-use super::drive::{fallen, request, Hold, Legs};
-use super::field::{opponent_goal, own_goal};
-use super::head_control::{center_ball, look_at};
+use super::helpers::ball::ball;
+use super::helpers::drive::{fallen, request, Hold, Legs};
+use super::helpers::field::{opponent_goal, own_goal};
+use super::helpers::head_control::{center_ball, look_at};
 use crate::actors::levels::Behavior;
-use crate::actors::paths::identification::BehaviorId;
-use crate::actors::paths::status::{Detail, Report, Status};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use crate::clock::Timestamp;
+use crate::vocabulary::ids::BehaviorId;
+use crate::vocabulary::status::{Detail, Report, Status};
 use crate::world::geometry::normalize_angle;
 use crate::world::{BodyPosition, WorldModel};
 

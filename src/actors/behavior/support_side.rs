@@ -20,21 +20,21 @@
 //! | committed | stay: no re-deciding, no oscillation |
 //!
 //! Positioning: walk to the point (moved out of the centre circle while the opponent's kick-off
-//! rule holds, [`super::kick_off_rule`]), stand within `stop_tolerance`, walk again beyond
+//! rule holds, [`super::helpers::kick_off_rule`]), stand within `stop_tolerance`, walk again beyond
 //! `restart_tolerance`. Lost teammates are left out of every decision.
 
-use super::ball::ball;
-use super::drive::{fallen, Hold, Legs};
-use super::field::{obstacles, OPPONENT_GOAL};
 use super::go_to_position::steer;
-use super::head_control::{center_ball, look_at};
-use super::kick_off_rule::{outside_circle, KickOffGuard};
+use super::helpers::ball::ball;
+use super::helpers::drive::{fallen, Hold, Legs};
+use super::helpers::field::{obstacles, OPPONENT_GOAL};
+use super::helpers::head_control::{center_ball, look_at};
+use super::helpers::kick_off_rule::{outside_circle, KickOffGuard};
 use crate::actors::levels::Behavior;
-use crate::actors::paths::identification::BehaviorId;
-use crate::actors::paths::status::{Detail, Report, Status};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use crate::clock::Timestamp;
-use crate::hw::body::Side;
+use crate::vocabulary::body::Side;
+use crate::vocabulary::ids::BehaviorId;
+use crate::vocabulary::status::{Detail, Report, Status};
 use crate::world::{FieldPosition, WorldModel};
 
 fn other(side: Side) -> Side {

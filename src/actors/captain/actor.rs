@@ -24,12 +24,12 @@ use super::election::{Election, ElectionStatus, ElectionTiming};
 use super::memory::PlanMemory;
 use super::params::CaptainParams;
 use super::plan::{CaptainPlan, PlanHandle};
-use crate::actors::paths::identification::{IdSet, IdUpdate, RoleId};
 use crate::clock::{Clock, Timestamp};
-use crate::config::RobotIdentity;
 use crate::log::{EventLog, MatchEvent};
 use crate::net::packet::CaptainData;
 use crate::net::team::{AllReports, SetCaptainData, TeammateReport};
+use crate::vocabulary::ids::{IdSet, IdUpdate, RoleId};
+use crate::vocabulary::robot::RobotIdentity;
 use crate::world::{FieldPosition, WorldView};
 
 /// Where the robot's captain data goes (the team communication).

@@ -34,8 +34,8 @@
 use std::time::Duration;
 
 use super::params::AssignmentParams;
-use crate::actors::paths::identification::{BehaviorId, RoleId};
 use crate::net::packet::MAX_ROBOTS;
+use crate::vocabulary::ids::{BehaviorId, RoleId};
 use crate::world::{BodyPosition, FieldPosition, Pose};
 
 /// The two role-exchange strategies the captain plans for.

@@ -52,9 +52,9 @@ use std::collections::{BTreeMap, VecDeque};
 use std::time::Duration;
 
 use super::params::CaptainParams;
-use crate::actors::paths::identification::RoleId;
 use crate::clock::Timestamp;
 use crate::net::packet::{CaptainData, MAX_ROBOTS};
+use crate::vocabulary::ids::RoleId;
 
 /// `captain` value of "nobody" in [`CaptainData`].
 pub const NOBODY: u8 = 0;

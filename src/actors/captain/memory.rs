@@ -17,8 +17,8 @@ use std::collections::BTreeMap;
 use std::time::Duration;
 
 use super::plan::CaptainPlan;
-use crate::actors::paths::identification::RoleId;
 use crate::clock::Timestamp;
+use crate::vocabulary::ids::RoleId;
 
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct PlanMemory {

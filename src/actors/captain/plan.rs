@@ -15,9 +15,9 @@
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
-use crate::actors::paths::identification::RoleId;
 use crate::clock::Timestamp;
 use crate::net::packet::{CaptainData, MAX_ROBOTS};
+use crate::vocabulary::ids::RoleId;
 
 /// A captain's plan as this robot holds it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

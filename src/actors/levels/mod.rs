@@ -4,7 +4,7 @@
 
 use std::fmt::Debug;
 
-use super::paths::identification::{BehaviorId, Level, MotionId, RoleId, ScenarioId, StrategyId};
+use crate::vocabulary::ids::{BehaviorId, Level, MotionId, RoleId, ScenarioId, StrategyId};
 
 pub mod behavior;
 pub mod motion;

@@ -4,7 +4,7 @@
 use std::cell::{RefCell, RefMut};
 use std::rc::Rc;
 
-use crate::hw::body::BodyPort;
+use crate::vocabulary::body::BodyPort;
 
 /// Marker of the Motion level.
 pub enum Motion {}

@@ -14,13 +14,13 @@ use std::time::Duration;
 
 use super::timeout::Waiting;
 use crate::actors::levels::Motion;
-use crate::actors::paths::identification::MotionId;
-use crate::actors::paths::status::{Detail, Report, Status};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
-use crate::hw::body::{ArmTest as ArmResult, BodyCommand, BodyEvent, StaticMotion};
+use crate::vocabulary::body::{ArmTestResult, BodyCommand, BodyEvent, StaticMotion};
+use crate::vocabulary::ids::MotionId;
+use crate::vocabulary::status::{Detail, Report, Status};
 
 pub struct ArmTest {
-    result: Option<ArmResult>,
+    result: Option<ArmTestResult>,
     finished: bool,
     /// Overall deadline, then (after the motion) the deadline for the result.
     waiting: Waiting,
@@ -32,7 +32,7 @@ impl ArmTest {
     }
 
     /// The report of a test result.
-    pub fn report(result: ArmResult) -> Report {
+    pub fn report(result: ArmTestResult) -> Report {
         match (result.left_reached, result.right_reached) {
             (true, true) => Report::with(Status::Success, Detail::TargetReached),
             (false, false) => Report::with(Status::Success, Detail::ObstacleAhead),

@@ -9,9 +9,9 @@
 
 use super::one_shot::{OneShot, OneShotMotion};
 use super::params::MotionParams;
-use crate::actors::paths::identification::MotionId;
-use crate::actors::paths::status::{Report, Status};
-use crate::hw::body::{BodyCommand, BodyEvent};
+use crate::vocabulary::body::{BodyCommand, BodyEvent};
+use crate::vocabulary::ids::MotionId;
+use crate::vocabulary::status::{Report, Status};
 
 /// The ControlledFall scenario.
 pub type ControlledFall = OneShot<FallSafely>;

@@ -15,10 +15,10 @@ use std::time::Duration;
 
 use super::timeout::Waiting;
 use crate::actors::levels::Motion;
-use crate::actors::paths::identification::MotionId;
-use crate::actors::paths::status::{Detail, Report, Status};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
-use crate::hw::body::{BodyCommand, BodyEvent, StaticMotion};
+use crate::vocabulary::body::{BodyCommand, BodyEvent, StaticMotion};
+use crate::vocabulary::ids::MotionId;
+use crate::vocabulary::status::{Detail, Report, Status};
 
 pub struct GetUp {
     motion: StaticMotion,

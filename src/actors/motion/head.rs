@@ -13,10 +13,10 @@ use std::time::Duration;
 
 use super::timeout::{tick, Deadline};
 use crate::actors::levels::Motion;
-use crate::actors::paths::identification::MotionId;
-use crate::actors::paths::status::{Report, Status};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
-use crate::hw::body::{BodyCommand, BodyEvent};
+use crate::vocabulary::body::{BodyCommand, BodyEvent};
+use crate::vocabulary::ids::MotionId;
+use crate::vocabulary::status::{Report, Status};
 
 pub struct Head {
     pan: f64,

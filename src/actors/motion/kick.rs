@@ -21,9 +21,9 @@
 
 use super::one_shot::{OneShot, OneShotMotion};
 use super::params::MotionParams;
-use crate::actors::paths::identification::MotionId;
-use crate::actors::paths::status::{Detail, Report, Status};
-use crate::hw::body::{BodyCommand, BodyEvent, Side, StaticMotion};
+use crate::vocabulary::body::{BodyCommand, BodyEvent, Side, StaticMotion};
+use crate::vocabulary::ids::MotionId;
+use crate::vocabulary::status::{Detail, Report, Status};
 
 /// The static kick with one foot.
 pub type StaticKick = OneShot<KickMotion>;

@@ -16,10 +16,10 @@ use std::time::Duration;
 use super::params::MotionParams;
 use super::timeout::Waiting;
 use crate::actors::levels::Motion;
-use crate::actors::paths::identification::MotionId;
-use crate::actors::paths::status::{Report, Status};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
-use crate::hw::body::{BodyCommand, BodyEvent};
+use crate::vocabulary::body::{BodyCommand, BodyEvent};
+use crate::vocabulary::ids::MotionId;
+use crate::vocabulary::status::{Report, Status};
 
 /// What one one-command motion sends, how long it may take and which body events end it.
 pub trait OneShotMotion: Send + 'static {

@@ -9,10 +9,10 @@
 //! | anything else | keep dribbling sideways |
 
 use crate::actors::levels::Motion;
-use crate::actors::paths::identification::MotionId;
-use crate::actors::paths::status::{Report, Status};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
-use crate::hw::body::{BodyCommand, BodyEvent, Side};
+use crate::vocabulary::body::{BodyCommand, BodyEvent, Side};
+use crate::vocabulary::ids::MotionId;
+use crate::vocabulary::status::{Report, Status};
 
 pub struct OrthoDribble {
     side: Side,

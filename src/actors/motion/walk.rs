@@ -14,10 +14,10 @@
 //! | anything else | keep walking |
 
 use crate::actors::levels::Motion;
-use crate::actors::paths::identification::MotionId;
-use crate::actors::paths::status::{Report, Status};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
-use crate::hw::body::{BodyCommand, BodyEvent, WalkRequest};
+use crate::vocabulary::body::{BodyCommand, BodyEvent, WalkRequest};
+use crate::vocabulary::ids::MotionId;
+use crate::vocabulary::status::{Report, Status};
 
 pub struct Walk {
     request: WalkRequest,

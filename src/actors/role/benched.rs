@@ -2,7 +2,7 @@
 //! camera broke in a fall); it stands still until it is brought back.
 
 use super::inactive::StandStillTable;
-use crate::actors::paths::identification::RoleId;
+use crate::vocabulary::ids::RoleId;
 
 /// The Benched role's table: stand still, like Inactive, under its own id so teammates and the
 /// operator see why the robot does not play.

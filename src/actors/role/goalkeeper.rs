@@ -7,8 +7,8 @@
 use super::machine::{RoleTable, Situation};
 use super::params::RoleParams;
 use super::plan::BehaviorPlan;
-use crate::actors::paths::identification::RoleId;
-use crate::actors::paths::status::{Report, Status};
+use crate::vocabulary::ids::RoleId;
+use crate::vocabulary::status::{Report, Status};
 use crate::world::{GamePhase, GameState};
 
 /// What the game state lets the keeper do.

@@ -4,8 +4,8 @@
 use super::machine::{RoleTable, Situation};
 use super::params::RoleParams;
 use super::plan::BehaviorPlan;
-use crate::actors::paths::identification::RoleId;
-use crate::actors::paths::status::Report;
+use crate::vocabulary::ids::RoleId;
+use crate::vocabulary::status::Report;
 
 /// Stand, whatever happens (Fallen → StandUp → Stand is the machine's).
 pub struct StandStillTable {
@@ -32,8 +32,8 @@ pub fn inactive() -> StandStillTable {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::actors::paths::status::Status;
     use crate::actors::role::test_support::{params, situation};
+    use crate::vocabulary::status::Status;
 
     #[test]
     fn inactive_only_stands() {

@@ -5,8 +5,8 @@
 use super::machine::{RoleTable, Situation};
 use super::params::{by_robot_number, RoleParams};
 use super::plan::BehaviorPlan;
-use crate::actors::paths::identification::RoleId;
-use crate::actors::paths::status::Report;
+use crate::vocabulary::ids::RoleId;
+use crate::vocabulary::status::Report;
 use crate::world::FieldPosition;
 
 /// The kick-off position of `situation.me` for the kick-off side the game state announces
@@ -58,8 +58,8 @@ impl RoleTable for KickOffPositionTable {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::actors::paths::status::Status;
     use crate::actors::role::test_support::{params, situation_in};
+    use crate::vocabulary::status::Status;
     use crate::world::GamePhase;
 
     #[test]

@@ -20,7 +20,7 @@
 //! failed / succeeded, a stand-up attempt failed (StandUp's `StandUpFailed` detail, status
 //! Active) / StandUp succeeded, the own camera saw the ball, a servo fault
 //! (`Trigger::Body`) — and reports the judge's changed verdict upward (`Ctx::report`:
-//! [`crate::actors::paths::status::Detail::Unplayable`] / `PlayableAgain`).
+//! [`crate::vocabulary::status::Detail::Unplayable`] / `PlayableAgain`).
 //!
 //! A role never ends by itself: it repeats until the strategy switches it (seed §4.1).
 
@@ -29,13 +29,13 @@ use std::time::Duration;
 use super::params::RoleParams;
 use super::plan::{BehaviorPlan, Library};
 use crate::actors::levels::Role;
-use crate::actors::paths::identification::{BehaviorId, Level, RoleId, ScenarioId};
-use crate::actors::paths::status::{Detail, Report, Status};
 use crate::actors::playability::{JudgeHandle, Observation};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use crate::clock::Timestamp;
-use crate::config::RobotIdentity;
-use crate::hw::body::BodyEvent;
+use crate::vocabulary::body::BodyEvent;
+use crate::vocabulary::ids::{BehaviorId, Level, RoleId, ScenarioId};
+use crate::vocabulary::robot::RobotIdentity;
+use crate::vocabulary::status::{Detail, Report, Status};
 use crate::world::{FieldPosition, GameState, Pose, WorldModel};
 
 /// What a role's decisions may look at: a snapshot of the world model.

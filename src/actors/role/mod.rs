@@ -35,9 +35,9 @@ pub use plan::{BehaviorLibrary, BehaviorPlan, Library};
 pub use standard::StandardBehaviors;
 
 use crate::actors::levels::Role;
-use crate::actors::paths::identification::RoleId;
 use crate::actors::playability::JudgeHandle;
 use crate::actors::scenario::Scenario;
+use crate::vocabulary::ids::RoleId;
 
 /// The role scenario for `id`, building its behaviors with `library`.
 pub fn role_for(id: RoleId, library: &Library) -> Box<dyn Scenario<Role>> {
@@ -67,7 +67,7 @@ pub fn role_judged(id: RoleId, library: &Library, judge: Option<JudgeHandle>) ->
 pub(crate) mod test_support {
     use super::{RoleParams, Situation};
     use crate::actors::params::PlanningParams;
-    use crate::config::{Generation, RobotIdentity};
+    use crate::vocabulary::robot::{Generation, RobotIdentity};
     use crate::world::{GamePhase, GameState};
 
     pub fn params() -> RoleParams {

@@ -9,8 +9,8 @@
 use std::sync::Arc;
 
 use crate::actors::levels::Behavior;
-use crate::actors::paths::identification::BehaviorId;
 use crate::actors::scenario::Scenario;
+use crate::vocabulary::ids::BehaviorId;
 use crate::world::FieldPosition;
 
 /// A behavior a role wants running, with its parameters.

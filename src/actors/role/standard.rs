@@ -41,7 +41,7 @@ impl BehaviorLibrary for StandardBehaviors {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::actors::paths::identification::BehaviorId;
+    use crate::vocabulary::ids::BehaviorId;
     use crate::world::FieldPosition;
 
     #[test]

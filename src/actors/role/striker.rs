@@ -4,8 +4,8 @@
 use super::machine::{RoleTable, Situation};
 use super::params::RoleParams;
 use super::plan::BehaviorPlan;
-use crate::actors::paths::identification::RoleId;
-use crate::actors::paths::status::{Detail, Report, Status};
+use crate::vocabulary::ids::RoleId;
+use crate::vocabulary::status::{Detail, Report, Status};
 
 /// The striker's transitions (fig. 4.1). Fallen → StandUp → FindBall is the machine's.
 pub struct StrikerTable;

@@ -5,8 +5,8 @@
 use super::machine::{RoleTable, Situation};
 use super::params::RoleParams;
 use super::plan::BehaviorPlan;
-use crate::actors::paths::identification::RoleId;
-use crate::actors::paths::status::{Report, Status};
+use crate::vocabulary::ids::RoleId;
+use crate::vocabulary::status::{Report, Status};
 
 /// The supporter's transitions (fig. 4.18). Fallen → StandUp → FindBall is the machine's.
 pub struct SupporterTable;
@@ -58,8 +58,8 @@ pub fn go_to_ball(situation: &Situation, params: &RoleParams) -> BehaviorPlan {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::actors::paths::status::Detail;
     use crate::actors::role::test_support::{params, situation};
+    use crate::vocabulary::status::Detail;
     use crate::world::{FieldPosition, Pose};
     use BehaviorPlan as P;
 

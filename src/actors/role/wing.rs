@@ -5,8 +5,8 @@
 use super::machine::{RoleTable, Situation};
 use super::params::RoleParams;
 use super::plan::BehaviorPlan;
-use crate::actors::paths::identification::RoleId;
-use crate::actors::paths::status::{Report, Status};
+use crate::vocabulary::ids::RoleId;
+use crate::vocabulary::status::{Report, Status};
 
 /// The wing's transitions (fig. 4.14). Fallen → StandUp → FindBall is the machine's.
 pub struct WingTable;
@@ -39,8 +39,8 @@ impl RoleTable for WingTable {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::actors::paths::status::Detail;
     use crate::actors::role::test_support::{params, situation};
+    use crate::vocabulary::status::Detail;
     use BehaviorPlan as P;
 
     fn next(ended: BehaviorPlan, report: Report) -> BehaviorPlan {

@@ -2,7 +2,7 @@
 //! their kick-off positions in READY, stand still in SET, INITIAL, FINISHED and while
 //! penalised, and play their roles in PLAYING.
 
-use crate::actors::paths::identification::RoleId;
+use crate::vocabulary::ids::RoleId;
 use crate::world::{GamePhase, GameState};
 
 /// What the game state allows.

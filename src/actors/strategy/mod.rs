@@ -23,11 +23,10 @@ pub use params::StrategyParams;
 pub use team_strategy::{TeamStrategy, Tree};
 pub use team_view::{Player, TeamView};
 
-use crate::actors::captain::PlanHandle;
 use crate::actors::levels::Strategy;
 use crate::actors::role::{Library, StandardBehaviors};
 use crate::actors::scenario::Scenario;
-use crate::config::{RobotConfig, StrategyChoice};
+use crate::vocabulary::robot::StrategyChoice;
 
 /// The decision tree of a configured strategy choice.
 pub fn tree_of(choice: StrategyChoice) -> Tree {
@@ -59,16 +58,4 @@ pub fn strategy_with(
     library: Library,
 ) -> Box<dyn Scenario<Strategy>> {
     Box::new(TeamStrategy::new(tree_of(choice), goalkeeper_subtree, library))
-}
-
-/// The strategy of a robot in a match: its team's choice (`team.strategy`,
-/// `team.goalkeeper_subtree`), the playability judgement on (R-EXT-2, `[playability]`), and
-/// in captain mode the captain's plan to follow (R-EXT-1, `captain`: the handle its `Captain`
-/// actor publishes to).
-pub fn strategy_for_robot(config: &RobotConfig, captain: Option<PlanHandle>) -> Box<dyn Scenario<Strategy>> {
-    let team = &config.team;
-    let strategy = TeamStrategy::new(tree_of(team.strategy), team.goalkeeper_subtree, StandardBehaviors::library())
-        .with_playability(Some(config.playability.clone()))
-        .with_captain(captain);
-    Box::new(strategy)
 }

@@ -3,7 +3,7 @@
 
 use super::rules::current_role;
 use super::team_view::TeamView;
-use crate::actors::paths::identification::RoleId;
+use crate::vocabulary::ids::RoleId;
 
 /// This robot's role in PLAYING: Chaser (a robot that is down keeps its role, R-STR-4).
 pub fn decide(view: &TeamView) -> RoleId {
@@ -16,8 +16,8 @@ pub fn decide(view: &TeamView) -> RoleId {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::actors::paths::identification::BehaviorId;
     use crate::actors::strategy::team_view::Player;
+    use crate::vocabulary::ids::BehaviorId;
 
     #[test]
     fn everybody_chases_whatever_the_teammates_do() {

@@ -8,9 +8,9 @@ use std::time::Duration;
 
 use super::params::StrategyParams;
 use super::team_view::{Player, TeamView};
-use crate::actors::paths::identification::{BehaviorId, RoleId};
 use crate::actors::role::params::by_robot_number;
 use crate::clock::Timestamp;
+use crate::vocabulary::ids::{BehaviorId, RoleId};
 use crate::world::FieldPosition;
 
 /// What one robot's strategy remembers between evaluations.

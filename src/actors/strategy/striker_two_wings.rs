@@ -11,8 +11,8 @@ use super::rules::{
     striker_ahead, striker_present_among_others, successor, Memory,
 };
 use super::team_view::TeamView;
-use crate::actors::paths::identification::RoleId;
 use crate::clock::Timestamp;
+use crate::vocabulary::ids::RoleId;
 
 /// This robot's role in PLAYING, as an ordered override chain (first match wins).
 pub fn decide(view: &TeamView, memory: &Memory, now: Timestamp, params: &StrategyParams) -> RoleId {
@@ -60,8 +60,8 @@ pub fn decide(view: &TeamView, memory: &Memory, now: Timestamp, params: &Strateg
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    use crate::actors::paths::identification::BehaviorId;
     use crate::actors::strategy::team_view::Player;
+    use crate::vocabulary::ids::BehaviorId;
     use proptest::prelude::*;
 
     const PARAMS: StrategyParams = StrategyParams {

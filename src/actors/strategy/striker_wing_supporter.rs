@@ -13,8 +13,8 @@ use super::rules::{
     kick_off_taken_by_other, progress_to_ball, striker_ahead, striker_present_among_others, successor, Memory,
 };
 use super::team_view::{Player, TeamView};
-use crate::actors::paths::identification::RoleId;
 use crate::clock::Timestamp;
+use crate::vocabulary::ids::RoleId;
 
 /// The roles after Striker, in priority order.
 const LESSER_ROLES: [RoleId; 2] = [RoleId::Wing, RoleId::Supporter];
@@ -126,8 +126,8 @@ fn role_in_order_of_arrival(view: &TeamView) -> RoleId {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::actors::paths::identification::BehaviorId;
     use crate::actors::strategy::team_view::Player;
+    use crate::vocabulary::ids::BehaviorId;
     use proptest::prelude::*;
 
     const PARAMS: StrategyParams = StrategyParams {

@@ -35,13 +35,13 @@ use super::team_view::TeamView;
 use super::{naive, static_defence, striker_two_wings, striker_wing_supporter};
 use crate::actors::captain::PlanHandle;
 use crate::actors::levels::Strategy;
-use crate::actors::paths::identification::Level;
-use crate::actors::paths::identification::{RoleId, StrategyId};
-use crate::actors::paths::status::{Detail, Unplayability};
 use crate::actors::playability::{JudgeHandle, PlayabilityParams};
 use crate::actors::role::{role_judged, Library};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use crate::log::MatchEvent;
+use crate::vocabulary::ids::Level;
+use crate::vocabulary::ids::{RoleId, StrategyId};
+use crate::vocabulary::status::{Detail, Unplayability};
 use crate::world::{GamePhase, GameState};
 
 /// Which decision tree plays in PLAYING.

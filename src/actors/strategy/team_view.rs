@@ -4,7 +4,7 @@
 //! Only players that take part in decisions are in the view: the robot itself and every
 //! teammate that is alive (heard recently), not penalised and not benched.
 
-use crate::actors::paths::identification::{BehaviorId, IdSet, RoleId};
+use crate::vocabulary::ids::{BehaviorId, IdSet, RoleId};
 use crate::world::WorldModel;
 
 /// One player as the strategy sees it.
@@ -111,7 +111,7 @@ impl TeamView {
 mod tests {
     use super::*;
     use crate::clock::Timestamp;
-    use crate::config::{Generation, RobotIdentity};
+    use crate::vocabulary::robot::{Generation, RobotIdentity};
     use crate::world::TeammateState;
 
     fn mate(robot: u8, role: RoleId, behavior: BehaviorId) -> TeammateState {

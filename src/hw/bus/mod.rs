@@ -62,10 +62,10 @@ pub mod transaction;
 
 use serde::{Deserialize, Serialize};
 
-use crate::hw::body::{ServoFaultKind, ServoFaultReport};
 use crate::hw::dynamixel::ErrorBits;
 use crate::hw::servo::control_table::address;
 use crate::hw::servo::model::decode_load;
+use crate::vocabulary::body::{ServoFaultKind, ServoFaultReport};
 
 pub use config::ServoBusConfig;
 
@@ -99,7 +99,7 @@ impl BusError {
         }
     }
 
-    /// The fault as the body reports it upward (R-MOT-9, issue 3 item 9).
+    /// The fault as the body reports it upward (R-MOT-9).
     pub fn fault_report(&self) -> Option<ServoFaultReport> {
         let (servo_id, kind) = match *self {
             BusError::NoAnswer { id } => (id, ServoFaultKind::NoAnswer),

@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::packet::{PacketBuffer, PacketError};
-use crate::hw::body::ServoFaultKind;
+use crate::vocabulary::body::ServoFaultKind;
 
 /// The error byte of a status packet (bit 7 is always 0).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]

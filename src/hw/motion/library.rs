@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use super::check::Motion;
 use super::error::MotionError;
 use super::ServoNames;
-use crate::hw::body::StaticMotion;
+use crate::vocabulary::body::StaticMotion;
 
 /// All seven static motions of a body, in [`StaticMotion::ALL`] order.
 #[derive(Debug, Clone, PartialEq)]

@@ -16,12 +16,12 @@ use std::sync::Arc;
 use std::thread::JoinHandle;
 use std::time::Duration;
 
-use crate::hw::body::{BodyCommand, BodyEvent, BodyPort};
 use crate::hw::bus::emulated::EmulatedChain;
 use crate::hw::bus::ServoBus;
 use crate::hw::config::HardwareConfig;
 use crate::hw::engine::{CycleReport, MotionEngine};
 use crate::hw::walk::BodyInputs;
+use crate::vocabulary::body::{BodyCommand, BodyEvent, BodyPort};
 
 use super::thread::{prepare_current_thread, ThreadSetup};
 use super::timing::{now_ns, wait_for, LatenessRecord};

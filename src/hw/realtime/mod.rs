@@ -1,4 +1,4 @@
-//! The real-time actor (issue 3 item 8): a dedicated OS thread pinned to a core, SCHED_FIFO
+//! The real-time actor (spec §1, "a dedicated real-time actor"): a dedicated OS thread pinned to a core, SCHED_FIFO
 //! where the OS permits it, running the [`crate::hw::engine::MotionEngine`] in an
 //! absolute-deadline loop at `hardware.loop_rate_hz` (100 Hz by default; 200 Hz works).
 //!

@@ -10,7 +10,8 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use super::model::{ServoModel, POSITION_MAX};
-use crate::config::{ConfigError, Generation, Layers, Validation};
+use crate::config::{ConfigError, Layers, Validation};
+use crate::vocabulary::robot::Generation;
 
 /// Where a servo sits; the walk needs its legs, a fault elsewhere lets it go on.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]

@@ -3,7 +3,8 @@
 use serde::{Deserialize, Serialize};
 
 use super::kinematics::LegGeometry;
-use crate::config::{Generation, Validation};
+use crate::config::Validation;
+use crate::vocabulary::robot::Generation;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

@@ -10,7 +10,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::config::Validation;
-use crate::hw::body::LyingPose;
+use crate::vocabulary::body::LyingPose;
 
 /// `[hardware.fall]`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

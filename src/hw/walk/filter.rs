@@ -12,7 +12,7 @@
 //!    sideways together) however the behaviors combine their requests; the rotation is kept.
 
 use super::config::GaitParameters;
-use crate::hw::body::WalkRequest;
+use crate::vocabulary::body::WalkRequest;
 
 /// A walk speed after the filter: m/s forwards and left, rad/s counter-clockwise.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

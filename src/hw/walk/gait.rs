@@ -20,7 +20,7 @@ use nalgebra::Vector3;
 use super::config::GaitParameters;
 use super::filter::WalkSpeed;
 use super::kinematics::FootTarget;
-use crate::hw::body::Side;
+use crate::vocabulary::body::Side;
 
 /// A foot's offset from its stance position (under its hip), in the body frame.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

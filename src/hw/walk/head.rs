@@ -65,12 +65,12 @@ pub fn center_ball(head: &HeadConfig, camera: CameraOpening, pan: f64, tilt: f64
 
 /// The head's state: where it is commanded to point.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Head {
+pub struct HeadTarget {
     pub pan: f64,
     pub tilt: f64,
 }
 
-impl Head {
+impl HeadTarget {
     /// A new target; returns the clamped angles.
     pub fn point(&mut self, head: &HeadConfig, pan: f64, tilt: f64) -> (f64, f64) {
         let (pan, tilt) = head.clamp(pan, tilt);

@@ -12,5 +12,5 @@ pub use config::{GaitParameters, WalkConfig};
 pub use fall::{BodyInputs, FallConfig, FallDetector, FeetPressure, FootPressure, Tilt};
 pub use filter::{WalkFilter, WalkSpeed};
 pub use gait::{Gait, GaitOutput, GaitPhase, Odometry};
-pub use head::{center_ball, CameraOpening, Head, HeadConfig, ImageOffset};
+pub use head::{center_ball, CameraOpening, HeadConfig, HeadTarget, ImageOffset};
 pub use kinematics::{forward, inverse, FootPose, FootTarget, LegAngles, LegGeometry, Unreachable};

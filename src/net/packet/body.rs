@@ -4,8 +4,8 @@ use serde::{Deserialize, Serialize};
 
 use super::captain::CaptainData;
 use super::quantise::{BodyCm, FieldCm, PoseCm};
-use crate::actors::paths::identification::IdSet;
-use crate::config::TeamColour;
+use crate::vocabulary::ids::IdSet;
+use crate::vocabulary::robot::TeamColour;
 use crate::world::percepts::GoalColour;
 
 /// Who sent a packet and its place in the sender's sequence. Carried in the fixed-layout

@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::actors::paths::identification::RoleId;
+use crate::vocabulary::ids::RoleId;
 
 /// Robot numbers run 1 ..= 11 (the GameController's players array).
 pub const MAX_ROBOTS: usize = 11;

@@ -21,16 +21,17 @@ use actix::{
 use super::messages::{
     AllReports, GetCounters, Heard, LatestReport, SetCaptainData, TeammateReport, WhoHasBehavior, WhoHasRole,
 };
-use super::notify::WorldChanged;
 use super::proxy::TeammateProxy;
 use super::queries;
 use super::state::body_from_world;
-use crate::actors::paths::identification::{IdSet, IdUpdate};
 use crate::clock::Clock;
-use crate::config::{RobotConfig, RobotIdentity, TeamColour};
 use crate::net::auth::{Authenticator, Opener, RateLimitedWarning, Rejection, Sealer};
+use crate::net::config::NetworkConfig;
 use crate::net::packet::CaptainData;
 use crate::net::transport::{IncomingPacket, PacketSink, SendPacer};
+use crate::vocabulary::ids::{IdSet, IdUpdate};
+use crate::vocabulary::robot::{RobotIdentity, TeamColour};
+use crate::world::WorldChanged;
 use crate::world::{NetworkWriter, WorldView};
 
 /// What a [`TeamComm`] is built from.
@@ -51,10 +52,13 @@ pub struct TeamCommSetup {
 }
 
 impl TeamCommSetup {
-    /// From a robot's configuration. `first_sequence`: 0 in simulation,
-    /// [`crate::net::auth::production_first_sequence`] on a robot.
+    /// From a robot's identity, its team colour and its `[network]` section. `first_sequence`:
+    /// 0 in simulation, [`crate::net::auth::production_first_sequence`] on a robot.
+    #[allow(clippy::too_many_arguments)]
     pub fn from_config(
-        config: &RobotConfig,
+        identity: RobotIdentity,
+        team_colour: TeamColour,
+        net: &NetworkConfig,
         clock: Clock,
         world: WorldView,
         network: NetworkWriter,
@@ -62,12 +66,10 @@ impl TeamCommSetup {
         sink: Box<dyn PacketSink>,
         first_sequence: u64,
     ) -> Result<Self, String> {
-        let identity = config.identity();
-        let auth = Authenticator::from_config(&config.network)?;
-        let net = &config.network;
+        let auth = Authenticator::from_config(net)?;
         Ok(TeamCommSetup {
             identity,
-            team_colour: config.team.colour,
+            team_colour,
             clock,
             world,
             network,

@@ -1,9 +1,9 @@
 //! The messages of the team-communication side.
 
-use crate::actors::paths::identification::{BehaviorId, RoleId};
 use crate::clock::Timestamp;
 use crate::net::auth::PacketCounters;
 use crate::net::packet::{CaptainData, TeamPacket};
+use crate::vocabulary::ids::{BehaviorId, RoleId};
 
 /// Which robot runs this behavior (→ robot number; ties to the higher number). A proxy answers
 /// for its teammate (None when lost or penalised); `TeamComm` for the whole team, itself included.

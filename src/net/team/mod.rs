@@ -4,7 +4,7 @@
 //! Wiring (one robot, on its arbiter):
 //!
 //! ```text
-//! let comm = TeamComm::new(TeamCommSetup::from_config(&config, clock, world.view.clone(),
+//! let comm = TeamComm::new(TeamCommSetup::from_config(identity, colour, &network_config, clock, world.view.clone(),
 //!     world.network, notify, sink, first_sequence)?).start();
 //! robot.tap_ids(comm.clone().recipient());           // ids → packets
 //! transport delivers IncomingPacket → comm           // packets → proxies → world model
@@ -12,7 +12,6 @@
 
 pub mod comm;
 pub mod messages;
-pub mod notify;
 pub mod proxy;
 pub mod queries;
 pub mod state;
@@ -21,6 +20,5 @@ pub use comm::{TeamComm, TeamCommSetup};
 pub use messages::{
     AllReports, GetCounters, Heard, LatestReport, SetCaptainData, TeammateReport, WhoHasBehavior, WhoHasRole,
 };
-pub use notify::WorldChanged;
 pub use proxy::TeammateProxy;
 pub use queries::{who_has_behavior, who_has_role};

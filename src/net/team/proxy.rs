@@ -14,11 +14,11 @@ use std::time::Duration;
 use actix::{Actor, AsyncContext, Context, Handler, SpawnHandle};
 
 use super::messages::{Heard, LatestReport, TeammateReport, WhoHasBehavior, WhoHasRole};
-use super::notify::WorldChanged;
 use super::state::teammate_from_packet;
-use crate::actors::robot::WorldChange;
 use crate::clock::Clock;
 use crate::world::NetworkWriter;
+use crate::world::WorldChange;
+use crate::world::WorldChanged;
 
 pub struct TeammateProxy {
     robot: u8,

@@ -2,7 +2,7 @@
 //! behavior, who plays a role. The robot itself counts (its own ids are passed in); lost and
 //! penalised teammates do not. Ties go to the higher robot number.
 
-use crate::actors::paths::identification::{BehaviorId, IdSet, RoleId};
+use crate::vocabulary::ids::{BehaviorId, IdSet, RoleId};
 use crate::world::{TeammateState, WorldModel};
 
 /// The robots taking part in decisions, with their ids: the robot itself (unless penalised)

@@ -1,10 +1,10 @@
 //! From the robot's world model to its packet body, and from a teammate's packet to the
 //! [`TeammateState`] the world model holds.
 
-use crate::actors::paths::identification::{IdSet, RoleId};
 use crate::clock::Timestamp;
-use crate::config::TeamColour;
 use crate::net::packet::{BodyCm, CaptainData, FieldCm, PacketBody, PoseCm, TeamPacket};
+use crate::vocabulary::ids::{IdSet, RoleId};
+use crate::vocabulary::robot::TeamColour;
 use crate::world::{TeammateState, WorldModel};
 
 /// What this robot tells its teammates now.

@@ -1,0 +1,151 @@
+//! What every moving behavior shares: turning errors into walk requests (before the central
+//! filter of the walk engine), the motor schema, and commanding the Motion level without
+//! restarting what runs (R-ARCH-7).
+
+use nalgebra::Vector2;
+
+use super::motor_schema;
+use crate::actors::behavior::params::{BehaviorParams, WalkGains};
+use crate::actors::levels::{Behavior, Motion};
+use crate::actors::motion::{Stand, Walk};
+use crate::actors::scenario::{Ctx, Scenario, Trigger};
+use crate::vocabulary::body::WalkRequest;
+use crate::vocabulary::ids::Level;
+use crate::vocabulary::status::{Report, Status};
+use crate::world::geometry::normalize_angle;
+use crate::world::BodyPosition;
+
+/// The walk request for a wished (forward, sideways) error and rotation error:
+/// f, s proportional, |(f, s)| ≤ max_speed, then bent by the motor schema; r proportional and
+/// limited; and never fast rotation together with fast sideways walking (the known walk
+/// instability, R-MOT-4): |r| / `walk_safety.rotation` + |s| / `walk_safety.sideways` ≤ 1, the
+/// sideways speed giving way.
+pub fn request(
+    gains: &WalkGains,
+    forward: f64,
+    sideways: f64,
+    rotation: f64,
+    obstacles: &[BodyPosition],
+    params: &BehaviorParams,
+) -> WalkRequest {
+    let mut v = Vector2::new(gains.forward_gain * forward, gains.sideways_gain * sideways);
+    if v.norm() > gains.max_speed {
+        v *= gains.max_speed / v.norm();
+    }
+    let v = motor_schema::avoid(v, obstacles, &params.motor_schema);
+    let safety = &params.walk_safety;
+    let r = (gains.rotation_gain * rotation)
+        .clamp(-gains.max_rotation, gains.max_rotation)
+        .clamp(-safety.rotation, safety.rotation);
+    // |r| / rotation + |s| / sideways ≤ 1: a convex set, so the walk filter's blend of two
+    // safe requests is safe too.
+    let sideways_limit = safety.sideways * (1.0 - r.abs() / safety.rotation).max(0.0);
+    let s = v.y.clamp(-sideways_limit, sideways_limit);
+    WalkRequest { forward: finite(v.x), sideways: finite(s), rotation: finite(r), inertia: gains.inertia }
+}
+
+fn finite(x: f64) -> f64 {
+    if x.is_finite() {
+        x
+    } else {
+        0.0
+    }
+}
+
+/// r from the angle to the ball and the angle to the goal (seed §4.1.4): their arithmetic sum,
+/// which turns robot, ball and goal onto one line. Taken as twice the bisector of the two
+/// directions, which is the same sum while both lie ahead but stays right when they lie behind
+/// (two angles near ±π would sum to a full turn, i.e. no turn at all).
+pub fn attack_turn(ball_angle: f64, goal_angle: f64) -> f64 {
+    let bisector = ball_angle + normalize_angle(goal_angle - ball_angle) / 2.0;
+    2.0 * normalize_angle(bisector)
+}
+
+/// The motion level's Fallen reaches a behavior as a status from below (R-ARCH-6).
+pub fn fallen(trigger: &Trigger) -> bool {
+    matches!(trigger, Trigger::Below(update) if update.from == Level::Motion && update.report.status == Status::Fallen)
+}
+
+/// A status from the motion level: (id, report).
+pub fn motion_status(trigger: &Trigger) -> Option<(crate::vocabulary::ids::ScenarioId, Report)> {
+    match trigger {
+        Trigger::Below(update) if update.from == Level::Motion => Some((update.id, update.report)),
+        _ => None,
+    }
+}
+
+/// What this behavior last asked of the legs; switches only on a change, so a running walk is
+/// given a new speed (same id: adopted) and a stand is not stopped again and again.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum Legs {
+    #[default]
+    Unknown,
+    Walking(WalkRequest),
+    Standing,
+    /// A motion of its own (a kick, a stand-up motion, ortho-dribble).
+    Other,
+}
+
+impl Legs {
+    pub fn walk(&mut self, ctx: &Ctx<Behavior>, request: WalkRequest) {
+        if *self != Legs::Walking(request) {
+            ctx.motion().switch(Box::new(Walk::new(request)));
+            *self = Legs::Walking(request);
+        }
+    }
+
+    pub fn stand(&mut self, ctx: &Ctx<Behavior>) {
+        if *self != Legs::Standing {
+            ctx.motion().switch(Box::new(Stand::new()));
+            *self = Legs::Standing;
+        }
+    }
+
+    pub fn play(&mut self, ctx: &Ctx<Behavior>, motion: Box<dyn Scenario<Motion>>) {
+        ctx.motion().switch(motion);
+        *self = Legs::Other;
+    }
+
+    pub fn walking(&self) -> bool {
+        matches!(self, Legs::Walking(_))
+    }
+}
+
+/// Holding a point with hysteresis (R-ARCH-9): stand once within `stop` (and the heading
+/// within `heading_tolerance`), walk again only beyond `restart`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Hold {
+    holding: bool,
+}
+
+impl Hold {
+    /// Whether to stand (true) or walk (false).
+    pub fn update(
+        &mut self,
+        distance: f64,
+        heading_error: f64,
+        stop: f64,
+        restart: f64,
+        heading_tolerance: f64,
+    ) -> bool {
+        self.holding = if self.holding {
+            distance <= restart && heading_error.abs() <= 2.0 * heading_tolerance
+        } else {
+            distance <= stop && heading_error.abs() <= heading_tolerance
+        };
+        self.holding
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_attack_turn_is_the_angle_sum_ahead_and_turns_round_when_both_are_behind() {
+        assert!((attack_turn(0.2, 0.3) - 0.5).abs() < 1e-12);
+        assert!((attack_turn(-0.4, 0.1) + 0.3).abs() < 1e-12);
+        // Ball and goal both behind the robot: a full turn's worth, not zero.
+        assert!(attack_turn(3.0, -3.0).abs() > 3.0);
+    }
+}

@@ -1,7 +1,0 @@
-//! Whole matches in one process: assembling both teams with the simulator, metrics, tournaments.
-pub mod live;
-pub mod metrics;
-pub mod play;
-pub mod setup;
-pub mod summary;
-pub mod tournament;

@@ -1,0 +1,12 @@
+//! Where a robot is assembled: its whole configuration and the wiring of its planning stack to
+//! a body, a world model, the team network and the GameController — the same steps for a robot
+//! process on a real bus and for a robot in a simulated match.
+//!
+//! * [`robot_config`]: `RobotConfig` (every subsystem's section) and the team loader;
+//! * [`wiring`]: the parts both kinds of robot wire alike (team communication, GameController,
+//!   captain);
+//! * [`stack_attachment`]: a planning stack attached to a simulated body.
+
+pub mod robot_config;
+pub mod stack_attachment;
+pub mod wiring;

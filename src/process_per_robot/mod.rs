@@ -1,0 +1,19 @@
+//! One process per robot: `csbp robot` runs one robot's whole stack, `csbp world`
+//! the simulator in real time as a server for the robots' bodies, over the loopback world link
+//! (`docs/world-protocol.md`).
+//!
+//! * [`robot`] — the robot process;
+//! * [`world_server`] — the world process;
+//! * [`link`] — the world link's messages, codec and the robot's remote servo bus;
+//! * [`remote_body`] — the world's side of a remote robot's body;
+//! * [`report`] — the robot's JSON exit report;
+//! * [`shutdown`] — SIGINT/SIGTERM;
+//! * [`config`] — `[process]` (`configs/defaults/process.toml`);
+
+pub mod config;
+pub mod link;
+pub mod remote_body;
+pub mod report;
+pub mod robot;
+pub mod shutdown;
+pub mod world_server;

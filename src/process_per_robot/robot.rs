@@ -1,0 +1,449 @@
+//! One robot's whole stack in its own process (`csbp robot`): the four levels
+//! ([`Robot::spawn`]), team communication over real UDP multicast, the GameController link on
+//! UDP, and the body — the motion engine on the real-time thread (`hw::realtime`) driving a
+//! servo bus:
+//!
+//! * under `csbp world` ([`BodyLink::World`]) the bus is the world link
+//!   ([`RemoteServoBus`]: Dynamixel bytes to the world's emulated chain) and the sensors and
+//!   camera percepts arrive from the world; the robot tells the world what its engine intends
+//!   ([`EngineStatus`]) for the world's physics;
+//! * on a real robot ([`BodyLink::Serial`]) the bus is the serial line.
+//!
+//! The same assembly as the in-process match (`arena::play::add_robot`), over real sockets:
+//! the team side and the GameController receiver come from [`crate::assembly::wiring`], shared by both.
+//! SIGINT/SIGTERM: the walk stops (the real-time thread settles it), the report is written,
+//! the log flushed, and `run` returns `Ok`.
+
+use std::cell::{Cell, RefCell};
+use std::net::{Ipv4Addr, SocketAddr};
+use std::path::PathBuf;
+use std::rc::Rc;
+use std::time::Duration;
+
+use actix::{Actor, AsyncContext, Context};
+use anyhow::Context as _;
+
+use super::config::ProcessConfig;
+use super::link::{EngineStatus, Message, RemoteServoBus, RobotKey, WorldLine, MAX_DATAGRAM};
+use super::report::{GetReport, ReportRecorder};
+use super::shutdown::ShutdownSignals;
+use crate::actors::robot::{Robot, RobotSetup};
+use crate::assembly::robot_config::RobotConfig;
+use crate::assembly::wiring;
+use crate::clock::Clock;
+use crate::hw::bus::serial::SerialBus;
+use crate::hw::bus::ServoBus;
+use crate::hw::engine::{EngineMode, MotionEngine};
+use crate::hw::motion::{BodyLayout, MotionLibrary};
+use crate::hw::realtime::{BodyHardware, BusHardware, RealtimeBody, RealtimeOptions};
+use crate::hw::servo::profile::BodyProfile;
+use crate::hw::walk::fall::BodyInputs;
+use crate::log::EventLog;
+use crate::net::auth::production_first_sequence;
+use crate::net::game_controller::link::{bind_configured, GameControllerLink, GetGameControllerCounters};
+use crate::net::team::GetCounters;
+use crate::net::transport::{MulticastEndpoint, MulticastSettings};
+use crate::vocabulary::body::{BodyCommand, BodyEvent, BodyPort, Side};
+use crate::vocabulary::robot::StrategyChoice;
+use crate::world::PerceptionWriter;
+use crate::world::WorldChange;
+
+/// Where the body is.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum BodyLink {
+    /// Simulated by `csbp world` at this address (loopback).
+    World(SocketAddr),
+    /// The servo bus on this serial device.
+    Serial(String),
+}
+
+/// What a robot process is started with.
+pub struct RobotOptions {
+    pub config: RobotConfig,
+    /// The team's robot marked goalkeeper (from its robot files; the captain needs it before the
+    /// keeper's first packet shows its Goalkeeper role id). None: no keeper, or not known.
+    pub keeper: Option<u8>,
+    pub body: BodyLink,
+    pub process: ProcessConfig,
+    /// Write the event log here.
+    pub log: Option<PathBuf>,
+    /// Write the JSON exit report here.
+    pub report: Option<PathBuf>,
+    /// Serve this robot's own view in the live viewer on this port of 127.0.0.1 (0: any free port).
+    pub viewer: Option<u16>,
+}
+
+/// Runs the robot until SIGINT or SIGTERM.
+pub fn run(options: RobotOptions) -> anyhow::Result<()> {
+    let system = crate::actor_system::real_time_system();
+    system.block_on(run_stack(options))
+}
+
+/// The engine on the real-time thread, shared by the Motion level's port and the poller;
+/// taken out at shutdown.
+type SharedBody = Rc<RefCell<Option<RealtimeBody>>>;
+
+async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
+    let mut signals = ShutdownSignals::install().context("cannot install the SIGINT/SIGTERM handlers")?;
+    let config = &options.config;
+    let identity = config.identity();
+    let key = RobotKey { team: identity.team_number, robot: identity.number };
+    let who = format!("robot {} of team {}", identity.number, config.team.name);
+    let clock = Clock::start();
+    let log = EventLog::hash_only();
+    if let Some(path) = &options.log {
+        let file = std::fs::File::create(path).with_context(|| format!("{}: cannot create the log", path.display()))?;
+        log.set_sink(Box::new(std::io::BufWriter::new(file)));
+    }
+
+    // The body: engine and bus on the real-time thread.
+    let profile = BodyProfile::shipped(identity.generation).map_err(|e| anyhow::anyhow!("{who}: body profile: {e}"))?;
+    let layout = BodyLayout::from_profile(&profile);
+    let motions = MotionLibrary::shipped(&layout).map_err(|e| anyhow::anyhow!("{who}: motions: {e}"))?;
+    let engine = MotionEngine::new(&profile, &config.hardware, motions, None)
+        .map_err(|e| anyhow::anyhow!("{who}: motion engine: {e}"))?;
+    let rt_options = RealtimeOptions::from_config(&config.hardware);
+    let (body, world_link) = match &options.body {
+        BodyLink::World(world) => {
+            let Some(control) = connect(*world, key, &options.process, &mut signals).await? else {
+                return Ok(());
+            };
+            let bus_socket = std::net::UdpSocket::bind(local_for(*world))
+                .with_context(|| format!("{who}: cannot open the bus socket"))?;
+            let line = WorldLine::connect(bus_socket, *world, key, options.process.bus_response_timeout())
+                .with_context(|| format!("{who}: cannot connect the bus socket to {world}"))?;
+            let bus = RemoteServoBus::new(
+                line,
+                config.hardware.servo_bus.retries,
+                config.hardware.servo_bus.status_return_level,
+            );
+            let (inputs_in, inputs_out) = triple_buffer::triple_buffer(&BodyInputs::default());
+            let body = RealtimeBody::spawn(engine, RemoteHardware { bus, inputs: inputs_out }, rt_options)
+                .with_context(|| format!("{who}: cannot start the real-time thread"))?;
+            (body, Some((control, *world, inputs_in)))
+        }
+        BodyLink::Serial(path) => {
+            let mut bus = SerialBus::open(path, config.hardware.baud_rate, &config.hardware.servo_bus)?;
+            bus.apply_settings(&layout.ids).map_err(|e| anyhow::anyhow!("{who}: servo bus on {path}: {e}"))?;
+            let body = RealtimeBody::spawn(engine, BusHardware(bus), rt_options)
+                .with_context(|| format!("{who}: cannot start the real-time thread"))?;
+            (body, None)
+        }
+    };
+    let body: SharedBody = Rc::new(RefCell::new(Some(body)));
+    let kick: Rc<Cell<Option<Side>>> = Rc::default();
+
+    // The planning stack.
+    let model = crate::world::WorldModelHandles::new(identity);
+    let robot = Robot::spawn(RobotSetup {
+        identity,
+        params: config.planning.clone(),
+        clock,
+        world: model.view.clone(),
+        body: Box::new(SharedPort { body: body.clone(), kick: kick.clone() }),
+        log: log.clone(),
+        seed: wiring::robot_seed(0, identity.team_number, identity.number),
+    });
+
+    // The world's side: sensors and frames in, the engine's intentions out.
+    let mut tasks = Vec::new();
+    let control = match world_link {
+        Some((control, world, inputs_in)) => {
+            let control = Rc::new(control);
+            let perception =
+                Perception { writer: model.perception, old_weight: config.planning.position_filter_old_weight };
+            tasks.push(actix_rt::spawn(receive_world(control.clone(), inputs_in, perception, robot.clone(), clock)));
+            Some((control, world))
+        }
+        None => None,
+    };
+    let _poller = BodyPoller {
+        body: body.clone(),
+        kick,
+        robot: robot.clone(),
+        control: control.clone(),
+        key,
+        period: options.process.engine_status_period(),
+    }
+    .start();
+
+    // Team communication over real multicast (the baseline `naive` plays without it), with the
+    // captain in captain mode (R-EXT-1): the same wiring as the in-process match (`assembly::wiring`).
+    let mut _team_task = None;
+    let mut team_comm = None;
+    let mut captain_plan = None;
+    if config.team.strategy != StrategyChoice::Naive {
+        let settings = MulticastSettings::from_config(&config.network).map_err(|e| anyhow::anyhow!("{who}: {e}"))?;
+        let (sink, receiver) = MulticastEndpoint::open(&settings).with_context(|| {
+            format!(
+                "{who}: cannot open the team multicast socket {}:{} on {}",
+                settings.group, settings.port, settings.interface
+            )
+        })?;
+        let side = wiring::start_team_side(wiring::TeamSideSetup {
+            config,
+            clock,
+            world: model.view.clone(),
+            network: model.network,
+            robot: &robot,
+            sink: Box::new(sink),
+            first_sequence: production_first_sequence(),
+            keeper: options.keeper.or(config.robot.goal_keeper.then_some(identity.number)),
+            log: &log,
+        })
+        .map_err(|e| anyhow::anyhow!("{who}: network: {e}"))?;
+        if let Some(side) = side {
+            _team_task = Some(receiver.deliver_to(side.comm.clone().recipient())?);
+            team_comm = Some(side.comm);
+            captain_plan = side.captain_plan;
+        }
+    }
+
+    // The GameController link on UDP.
+    let gc = &config.network.gamecontroller;
+    let receiver = wiring::game_controller_receiver(config);
+    let gc_socket = bind_configured(&config.network)
+        .with_context(|| format!("{who}: cannot open the GameController socket on port {}", gc.port))?;
+    let gc_link = GameControllerLink::new(
+        receiver,
+        model.game_state,
+        Rc::new(robot.clone()),
+        clock,
+        identity.team_number,
+        identity.number,
+    )
+    .with_world(model.view.clone())
+    .start_udp(gc_socket, gc.return_port, Duration::from_secs_f64(1.0 / gc.return_rate_hz))?;
+
+    let recorder =
+        ReportRecorder::new(clock, model.view.clone(), options.process.report_period(), key.team, key.robot).start();
+    robot.tap_ids(recorder.clone().recipient());
+    let _viewer = match options.viewer {
+        Some(port) => Some(crate::viewer::robot_source::start(
+            crate::viewer::robot_source::RobotViewerSetup {
+                port,
+                config: config.clone(),
+                clock,
+                world: model.view.clone(),
+                operator: robot.operator(),
+                log: log.clone(),
+                captain_plan: captain_plan.clone(),
+            },
+            &robot,
+        )?),
+        None => None,
+    };
+    robot.operator().switch_strategy(wiring::strategy_for_robot(config, captain_plan));
+    tracing::info!(robot = identity.number, team = identity.team_number, "running");
+
+    let signal = signals.wait().await;
+    tracing::info!(%signal, "stopping: the walk stops, the log is flushed");
+    // The real-time thread stops the walk and lets it settle (bounded), then ends.
+    let taken = body.borrow_mut().take();
+    let stats = taken.map(RealtimeBody::shutdown).unwrap_or_default();
+    let mut report = recorder.send(GetReport).await.unwrap_or_default();
+    report.body_cycles = stats.cycles;
+    report.body_overruns = stats.overruns;
+    if let Some(comm) = &team_comm {
+        report.team_packets = comm.send(GetCounters).await.ok();
+    }
+    report.game_controller = gc_link.send(GetGameControllerCounters).await.unwrap_or_default();
+    if let Some((control, world)) = &control {
+        if let Ok(bytes) = Message::Bye(key).encode() {
+            let _ = control.send_to(&bytes, *world).await;
+        }
+    }
+    for task in tasks {
+        task.abort();
+    }
+    log.flush();
+    if let Some(path) = &options.report {
+        let text = serde_json::to_string_pretty(&report)?;
+        std::fs::write(path, text).with_context(|| format!("{}: cannot write the report", path.display()))?;
+    }
+    Ok(())
+}
+
+/// A local address of the same kind as the world's (loopback for a loopback world).
+fn local_for(world: SocketAddr) -> SocketAddr {
+    match world {
+        SocketAddr::V4(v4) if v4.ip().is_loopback() => SocketAddr::new(Ipv4Addr::LOCALHOST.into(), 0),
+        SocketAddr::V4(_) => SocketAddr::new(Ipv4Addr::UNSPECIFIED.into(), 0),
+        SocketAddr::V6(_) => SocketAddr::new(std::net::Ipv6Addr::UNSPECIFIED.into(), 0),
+    }
+}
+
+/// Says Hello until the world welcomes the robot. `None`: a stop signal came first.
+async fn connect(
+    world: SocketAddr,
+    key: RobotKey,
+    process: &ProcessConfig,
+    signals: &mut ShutdownSignals,
+) -> anyhow::Result<Option<tokio::net::UdpSocket>> {
+    let socket = tokio::net::UdpSocket::bind(local_for(world)).await.context("cannot open the world control socket")?;
+    let hello = Message::Hello(key).encode()?;
+    let deadline = tokio::time::Instant::now() + process.connect_timeout();
+    let mut buffer = vec![0u8; MAX_DATAGRAM];
+    let mut ticker = tokio::time::interval(process.hello_interval());
+    loop {
+        tokio::select! {
+            _ = signals.wait() => return Ok(None),
+            _ = tokio::time::sleep_until(deadline) => anyhow::bail!(
+                "the world at {world} did not welcome robot {} of team {} within {} s",
+                key.robot, key.team, process.connect_timeout_s
+            ),
+            _ = ticker.tick() => {
+                // Refused while the world is not up yet: try again at the next tick.
+                let _ = socket.send_to(&hello, world).await;
+            }
+            received = socket.recv_from(&mut buffer) => match received.map(|(n, _)| Message::decode(buffer.get(..n).unwrap_or(&[]))) {
+                Ok(Ok(Message::Welcome(k))) if k == key => return Ok(Some(socket)),
+                Ok(Ok(Message::Unknown(k))) if k == key => anyhow::bail!(
+                    "the world at {world} has no robot {} of team {} in its match", key.robot, key.team
+                ),
+                _ => {}
+            },
+        }
+    }
+}
+
+/// The real-time thread's hardware under the world: the bus over the link, the sensors the
+/// world sent last (a triple buffer: the thread never waits).
+struct RemoteHardware {
+    bus: RemoteServoBus,
+    inputs: triple_buffer::Output<BodyInputs>,
+}
+
+impl BodyHardware for RemoteHardware {
+    fn bus(&mut self) -> &mut dyn ServoBus {
+        &mut self.bus
+    }
+    fn sense(&mut self, inputs: &mut BodyInputs) {
+        *inputs = *self.inputs.read();
+    }
+}
+
+/// The Motion level's body port: into the real-time thread's command queue. Remembers a
+/// dynamic kick for the engine status (the world's ball physics needs the kicking foot).
+struct SharedPort {
+    body: SharedBody,
+    kick: Rc<Cell<Option<Side>>>,
+}
+
+impl BodyPort for SharedPort {
+    fn command(&mut self, command: BodyCommand) {
+        if let BodyCommand::DynamicKick(side) = command {
+            self.kick.set(Some(side));
+        }
+        if let Some(body) = self.body.borrow_mut().as_mut() {
+            body.command(command);
+        }
+    }
+}
+
+struct Perception {
+    writer: PerceptionWriter,
+    old_weight: f64,
+}
+
+/// Reads the world's datagrams on the control socket: sensors (to the engine and the world
+/// model) and camera frames (to the world model, and the levels are told).
+async fn receive_world(
+    socket: Rc<tokio::net::UdpSocket>,
+    mut inputs: triple_buffer::Input<BodyInputs>,
+    perception: Perception,
+    robot: Robot,
+    clock: Clock,
+) {
+    let mut buffer = vec![0u8; MAX_DATAGRAM];
+    let mut malformed = 0u64;
+    loop {
+        let length = match socket.recv(&mut buffer).await {
+            Ok(length) => length,
+            Err(error) => {
+                tracing::debug!(%error, "world link receive failed; retrying");
+                tokio::time::sleep(Duration::from_millis(50)).await;
+                continue;
+            }
+        };
+        match Message::decode(buffer.get(..length).unwrap_or(&[])) {
+            Ok(Message::Sensors { inputs: raw, sensors }) => {
+                inputs.write(raw);
+                perception.writer.sensors(sensors);
+            }
+            Ok(Message::Frame(mut percepts)) => {
+                // The world stamps frames with its match time; this robot's clock is its own
+                // (started with the process). The image was taken just now, on loopback.
+                percepts.frame_time = clock.now();
+                perception.writer.frame(percepts, perception.old_weight);
+                robot.world_changed(WorldChange::Percepts);
+            }
+            Ok(_) => {}
+            Err(error) => {
+                malformed += 1;
+                if malformed.is_power_of_two() {
+                    tracing::warn!(%error, malformed, "malformed datagram on the world link dropped");
+                }
+            }
+        }
+    }
+}
+
+/// Polls the real-time thread: its body events go to the robot, and (under the world) what
+/// the engine does goes to the world.
+struct BodyPoller {
+    body: SharedBody,
+    kick: Rc<Cell<Option<Side>>>,
+    robot: Robot,
+    control: Option<(Rc<tokio::net::UdpSocket>, SocketAddr)>,
+    key: RobotKey,
+    period: Duration,
+}
+
+impl BodyPoller {
+    fn poll(&mut self) {
+        let mut events = Vec::new();
+        let status = {
+            let mut guard = self.body.borrow_mut();
+            let Some(body) = guard.as_mut() else { return };
+            body.drain_events(|event| events.push(event));
+            let report = body.state();
+            let walking =
+                matches!(report.mode, EngineMode::Walking | EngineMode::Stopping | EngineMode::EnteringStance);
+            let playing = match report.mode {
+                EngineMode::Static(motion) => Some(motion),
+                _ => None,
+            };
+            (report.odometry, playing, walking)
+        };
+        for event in events {
+            if let BodyEvent::DynamicKickFinished(_) = event {
+                self.kick.set(None);
+            }
+            self.robot.body_event(event);
+        }
+        let (odometry, playing, walking) = status;
+        if !walking {
+            self.kick.set(None);
+        }
+        let Some((socket, world)) = &self.control else { return };
+        let status = EngineStatus {
+            forward: odometry.forward,
+            left: odometry.left,
+            turn: odometry.turn,
+            playing,
+            dynamic_kick: self.kick.get(),
+        };
+        if let Ok(bytes) = (Message::Engine { robot: self.key, status }).encode() {
+            // Non-blocking; a lost status is replaced by the next one.
+            let _ = socket.try_send_to(&bytes, *world);
+        }
+    }
+}
+
+impl Actor for BodyPoller {
+    type Context = Context<Self>;
+    fn started(&mut self, ctx: &mut Context<Self>) {
+        ctx.run_interval(self.period, |poller, _| poller.poll());
+    }
+}

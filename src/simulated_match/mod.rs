@@ -1,0 +1,8 @@
+//! Whole matches in one process: assembling both teams with the simulator, metrics, tournaments.
+pub mod live;
+pub mod match_args;
+pub mod metrics;
+pub mod play;
+pub mod setup;
+pub mod summary;
+pub mod tournament;

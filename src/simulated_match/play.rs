@@ -1,0 +1,228 @@
+//! One whole match in one process: the simulated world and both teams' full planning stacks
+//! (four levels each, team communication through the simulated network, the game state from
+//! GameController packets), all on one actix arbiter on tokio's paused clock. A match is a
+//! pure function of its configurations and seed.
+
+use std::cell::RefCell;
+use std::net::{IpAddr, Ipv4Addr, SocketAddr};
+use std::path::PathBuf;
+use std::rc::Rc;
+use std::time::Duration;
+
+use anyhow::Context as _;
+use serde::Serialize;
+
+use super::metrics::{self, Metrics};
+use crate::actors::robot::{Robot, RobotSetup};
+use crate::assembly::robot_config::{RobotConfig, TeamConfig};
+use crate::assembly::stack_attachment::StackAttachment;
+use crate::assembly::wiring;
+use crate::clock::Clock;
+use crate::log::{Event, EventLog};
+use crate::net::game_controller::receiver::GcOutcome;
+use crate::sim::config::SimConfig;
+use crate::sim::engine_body::EngineBody;
+use crate::sim::faults::FaultSpec;
+use crate::sim::metrics::MatchResult;
+use crate::sim::world::{default_start_pose, TeamInfo, World};
+use crate::world::WorldChange;
+use crate::world::WorldView;
+
+/// Everything a match is a function of.
+#[derive(Clone)]
+pub struct MatchSetup {
+    pub home: TeamConfig,
+    pub away: TeamConfig,
+    pub sim: SimConfig,
+    pub seed: u64,
+    pub faults: Vec<FaultSpec>,
+    /// Stop after this much match time (None: play the whole match).
+    pub limit: Option<Duration>,
+    /// Write the event log to this file.
+    pub log_file: Option<PathBuf>,
+    /// Hand the decoded event log back in the outcome (scenario tests read it).
+    pub keep_events: bool,
+}
+
+/// What a match produced.
+#[derive(Debug, Clone, Serialize)]
+pub struct MatchOutcome {
+    pub home: String,
+    pub away: String,
+    pub result: MatchResult,
+    pub metrics: Metrics,
+    pub wall_seconds: f64,
+    /// The event log, when `MatchSetup::keep_events` asked for it.
+    #[serde(skip)]
+    pub events: Option<Vec<Event>>,
+}
+
+/// The address the simulated GameController sends from (robots check it like a real one).
+const REFEREE: SocketAddr = SocketAddr::new(IpAddr::V4(Ipv4Addr::new(10, 0, 0, 1)), 3838);
+
+/// Plays a match to its end (or to `setup.limit`).
+pub fn play(setup: &MatchSetup) -> anyhow::Result<MatchOutcome> {
+    play_with(setup, None)
+}
+
+/// What [`play_live`] calls after every body cycle (see [`crate::sim::run::run_observed`]).
+pub type Observer = Box<dyn FnMut(&mut World) -> crate::sim::run::Flow>;
+
+/// Builds the observer once the world and the robots (in world order) are assembled.
+pub type MakeObserver<'a> = Box<dyn FnOnce(&World, &[Robot]) -> anyhow::Result<Observer> + 'a>;
+
+/// Like [`MakeObserver`], also given each robot's world model (in world order) to read.
+pub type MakeWatcher<'a> = Box<dyn FnOnce(&World, &[Robot], &[WorldView]) -> anyhow::Result<Observer> + 'a>;
+
+/// [`play`] with an observer of every body cycle.
+pub fn play_live(setup: &MatchSetup, make: MakeObserver<'_>) -> anyhow::Result<MatchOutcome> {
+    play_with(setup, Some(Box::new(move |world: &World, robots: &[Robot], _: &[WorldView]| make(world, robots))))
+}
+
+/// [`play_live`] for an observer that reads the robots' beliefs (the live viewer,
+/// `crate::simulated_match::live`).
+pub fn play_watched(setup: &MatchSetup, make: MakeWatcher<'_>) -> anyhow::Result<MatchOutcome> {
+    play_with(setup, Some(make))
+}
+
+fn play_with(setup: &MatchSetup, make: Option<MakeWatcher<'_>>) -> anyhow::Result<MatchOutcome> {
+    let started = std::time::Instant::now();
+    let system = crate::actor_system::paused_system();
+    let outcome = system.block_on(play_on_arbiter(setup, make));
+    let (result, metrics, events) = outcome?;
+    Ok(MatchOutcome {
+        home: setup.home.team().name.clone(),
+        away: setup.away.team().name.clone(),
+        result,
+        metrics,
+        wall_seconds: started.elapsed().as_secs_f64(),
+        events: setup.keep_events.then_some(events),
+    })
+}
+
+async fn play_on_arbiter(
+    setup: &MatchSetup,
+    make: Option<MakeWatcher<'_>>,
+) -> anyhow::Result<(MatchResult, Metrics, Vec<Event>)> {
+    let clock = Clock::start();
+    let log = EventLog::in_memory();
+    if let Some(path) = &setup.log_file {
+        let file = std::fs::File::create(path).with_context(|| format!("{}: cannot create the log", path.display()))?;
+        log.set_sink(Box::new(std::io::BufWriter::new(file)));
+    }
+    let info = |team: &TeamConfig| TeamInfo { number: team.team().number, colour: team.team().colour };
+    let mut world = World::new(
+        setup.sim.clone(),
+        setup.seed,
+        info(&setup.home),
+        info(&setup.away),
+        clock,
+        log.clone(),
+        &setup.faults,
+    )
+    .map_err(|e| anyhow::anyhow!("the simulation cannot start: {e}"))?;
+
+    let (mut robots, mut views) = (Vec::new(), Vec::new());
+    for (side, team) in [&setup.home, &setup.away].into_iter().enumerate() {
+        let keeper = team.robots.iter().find(|r| r.robot.goal_keeper).map(|r| r.robot.number);
+        for config in &team.robots {
+            let (robot, view) = add_robot(&mut world, side, config, keeper, clock, &log, setup.seed)?;
+            robots.push(robot);
+            views.push(view);
+        }
+    }
+    let world = Rc::new(RefCell::new(world));
+    let result = match make {
+        None => crate::sim::run::run(world.clone(), setup.limit).await,
+        Some(make) => {
+            let mut observe = make(&world.borrow(), &robots, &views)?;
+            crate::sim::run::run_observed(world.clone(), setup.limit, &mut *observe).await
+        }
+    };
+    log.flush();
+    let teams = [setup.home.team().number, setup.away.team().number];
+    let members: Vec<(u8, u8)> = [&setup.home, &setup.away]
+        .iter()
+        .flat_map(|t| t.robots.iter().map(|r| (r.team.number, r.robot.number)))
+        .collect();
+    let end_ms = (result.sim_seconds * 1000.0).round() as u64;
+    let events = log.events();
+    let metrics = metrics::compute(&events, &teams, &members, end_ms);
+    drop(robots);
+    Ok((result, metrics, events))
+}
+
+/// Builds one robot: its simulated body through the real hardware layer, its planning stack,
+/// its team communication (with the captain actor in captain mode, R-EXT-1) and its
+/// game-state side, and attaches them to the world. `keeper`: the team's robot marked goalkeeper.
+/// Returns the stack and a view of its world model.
+fn add_robot(
+    world: &mut World,
+    side: usize,
+    config: &RobotConfig,
+    keeper: Option<u8>,
+    clock: Clock,
+    log: &EventLog,
+    seed: u64,
+) -> anyhow::Result<(Robot, WorldView)> {
+    let identity = config.identity();
+    let hardware = EngineBody::shipped(identity.generation)
+        .map_err(|e| anyhow::anyhow!("robot {} of team {}: body: {e}", identity.number, config.team.name))?;
+    let start = default_start_pose(identity.number, identity.goal_keeper);
+    let handles = world.add_robot(side, identity, Box::new(hardware), start);
+    let model = crate::world::WorldModelHandles::new(identity);
+    let robot = Robot::spawn(RobotSetup {
+        identity,
+        params: config.planning.clone(),
+        clock,
+        world: model.view.clone(),
+        body: Box::new(handles.body_port),
+        log: log.clone(),
+        seed: wiring::robot_seed(seed, identity.team_number, identity.number),
+    });
+
+    // Team communication (the baseline `naive` plays without it), with the captain actor in
+    // captain mode (R-EXT-1): the same wiring as a robot process (`assembly::wiring`).
+    let team_side = wiring::start_team_side(wiring::TeamSideSetup {
+        config,
+        clock,
+        world: model.view.clone(),
+        network: model.network,
+        robot: &robot,
+        sink: Box::new(handles.packet_sink),
+        first_sequence: 0,
+        keeper,
+        log,
+    })
+    .map_err(|e| anyhow::anyhow!("robot {} of team {}: network: {e}", identity.number, config.team.name))?;
+    let (team_inbox, captain_plan) = match team_side {
+        Some(side) => (Some(side.comm.recipient()), side.captain_plan),
+        None => (None, None),
+    };
+
+    // The game-state side: GameController packets → world model → the levels.
+    let mut receiver = wiring::game_controller_receiver(config);
+    let game_state = model.game_state;
+    let notify = robot.clone();
+    let game_controller = Box::new(move |bytes: &[u8]| {
+        if let GcOutcome::Applied { state, changed } = receiver.receive(bytes, REFEREE, clock.now()) {
+            game_state.set(state);
+            if changed {
+                notify.world_changed(WorldChange::Game);
+            }
+        }
+    });
+
+    world.attach(
+        handles.index,
+        Box::new(StackAttachment {
+            robot: robot.clone(),
+            perception: model.perception,
+            old_weight: config.planning.position_filter_old_weight,
+            team_inbox,
+            game_controller,
+        }),
+    );
+    robot.operator().switch_strategy(wiring::strategy_for_robot(config, captain_plan));
+    Ok((robot, model.view))
+}
