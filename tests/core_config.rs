@@ -98,6 +98,21 @@ fn an_unknown_key_is_rejected_not_ignored() {
 }
 
 #[test]
+fn a_misspelt_key_in_the_robot_section_is_named_once() {
+    let (error, text, dir) = error_of(TEAM, &ROBOT.replace("number = 1", "number = 1\nnumbr = 2"), "misspelt");
+    assert!(matches!(error, ConfigError::UnknownKey { .. }), "{text}");
+    assert_names(&text, &dir.join("robot1.toml"), "`robot.numbr`");
+    assert!(!text.contains("numbr.numbr"), "the key is named once: {text}");
+}
+
+#[test]
+fn a_missing_file_names_the_os_reason_once() {
+    let error = load_robot(Path::new("/nonexistent/csbp/robot9.toml")).expect_err("missing");
+    let chain = format!("{:#}", anyhow::Error::new(error));
+    assert_eq!(chain.matches("os error 2").count(), 1, "{chain}");
+}
+
+#[test]
 fn an_out_of_range_value_names_the_range() {
     let (error, text, dir) = error_of(TEAM, &format!("{ROBOT}\n[hardware]\nloop_rate_hz = 5000\n"), "range");
     assert!(matches!(error, ConfigError::OutOfRange { .. }), "{text}");

@@ -164,6 +164,17 @@ fn the_page_streams_frames_and_switches_strategy() -> anyhow::Result<()> {
     })
     .context("the simulation did not take the push towards 90° (+y)")?;
 
+    // Each team's strategy menu shows what that team plays (the away team plays
+    // StrikerWingSupporter, not the menu's first entry).
+    wait_until(Duration::from_secs(5), || {
+        Ok(browser.eval(
+            "const v = window.csbpViewer; return v.frame.teams.length === 2 && v.frame.teams.every(t => { \
+             const s = document.getElementById('strategy-select-' + t.team); \
+             return s && v.hello.strategies[Number(s.value)].label === t.strategy; });",
+        )? == true)
+    })
+    .context("a team's strategy menu does not show the strategy it plays")?;
+
     // Pressing the strategy-switch control changes the strategy the simulation reports.
     let was = team_strategy(&reported_frame(served.port)?, HOME);
     assert_eq!(was, serde_json::json!({"StrikerTwoWings": {"goalkeeper": false}}));

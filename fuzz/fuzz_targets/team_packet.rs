@@ -5,7 +5,7 @@
 #![no_main]
 
 use csbp::net::auth::{Authenticator, Opener, Sealer};
-use csbp::net::gamecontroller::parse_any;
+use csbp::net::game_controller::parse_any;
 use libfuzzer_sys::fuzz_target;
 
 const KEY: &[u8] = b"fuzzing team key, thirty-two b!!";

@@ -43,14 +43,16 @@ pub struct Args {
     /// ground truth and what the robots announce in their team packets; kill, revive and push.
     #[arg(long)]
     pub viewer: bool,
-    /// The viewer's port on 127.0.0.1 (0: any free port).
+    /// The viewer's port on 127.0.0.1 (0: any free port). Only with `--viewer`.
     #[arg(long, default_value_t = 8700, requires = "viewer")]
     pub viewer_port: u16,
     /// Where the viewer hears the team packets: the robots' `--team-port` (default: the team's
-    /// `network.port`).
+    /// `network.port`). Only with `--viewer`: the world itself never listens to team packets (the
+    /// robots exchange them directly); only its viewer does, to show what the robots announce.
     #[arg(long, requires = "viewer")]
     pub team_port: Option<u16>,
-    /// The robots' `--group-interface` (default: the team's `network.interface`).
+    /// The robots' `--group-interface` (default: the team's `network.interface`). Only with
+    /// `--viewer`, for the same reason as `--team-port`.
     #[arg(long, requires = "viewer")]
     pub group_interface: Option<std::net::Ipv4Addr>,
 }

@@ -4,12 +4,10 @@ use std::path::PathBuf;
 
 #[derive(Debug, thiserror::Error)]
 pub enum ConfigError {
-    #[error("{file}: cannot read the file: {source}")]
-    Missing {
-        file: PathBuf,
-        #[source]
-        source: std::io::Error,
-    },
+    /// The OS's reason is part of the message (not a separate error source), so that a chain
+    /// printed with `{:#}` names it once.
+    #[error("{file}: cannot read the file: {reason}")]
+    Missing { file: PathBuf, reason: std::io::Error },
     #[error("{file}: not valid TOML: {message}")]
     Syntax { file: PathBuf, message: String },
     #[error("{file}: key `{key}`: {message}")]

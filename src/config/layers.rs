@@ -25,7 +25,7 @@ impl Layers {
     /// Reads a file and merges it over what is there.
     pub fn add_file(&mut self, path: &Path) -> Result<(), ConfigError> {
         let text = std::fs::read_to_string(path)
-            .map_err(|source| ConfigError::Missing { file: path.to_path_buf(), source })?;
+            .map_err(|reason| ConfigError::Missing { file: path.to_path_buf(), reason })?;
         self.add_text(path, &text)
     }
 
@@ -109,16 +109,26 @@ impl Layers {
         let at = join(section, &path);
         if let Some(rest) = message.strip_prefix("unknown field `") {
             let (field, tail) = rest.split_once('`').unwrap_or((rest, ""));
-            let key = join(&at, field);
+            let key = ending_in(&at, field);
             let expected = tail.trim_start_matches(", expected ").trim_start_matches("one of ").to_string();
             return ConfigError::UnknownKey { file: self.file_of(&key), key, expected };
         }
         if let Some(rest) = message.strip_prefix("missing field `") {
             let field = rest.split('`').next().unwrap_or(rest);
-            let key = join(&at, field);
+            let key = ending_in(&at, field);
             return ConfigError::MissingKey { file: self.file_of(&key), key };
         }
         ConfigError::WrongType { file: self.file_of(&at), key: at, message }
+    }
+}
+
+/// The key of `field` at `at`: the error path already ends in the field for some errors (an
+/// unknown key inside a section) and not for others, so the field is appended only once.
+fn ending_in(at: &str, field: &str) -> String {
+    if at == field || at.ends_with(&format!(".{field}")) {
+        at.to_string()
+    } else {
+        join(at, field)
     }
 }
 

@@ -73,7 +73,7 @@ impl BodyProfile {
     /// Loads and validates a profile file.
     pub fn load(path: &Path) -> Result<BodyProfile, ConfigError> {
         let text = std::fs::read_to_string(path)
-            .map_err(|source| ConfigError::Missing { file: path.to_path_buf(), source })?;
+            .map_err(|reason| ConfigError::Missing { file: path.to_path_buf(), reason })?;
         Self::parse(path, &text)
     }
 

@@ -244,6 +244,12 @@ function updatePanels(f) {
     const strategy = document.getElementById("strategy-" + t.team);
     if (!strategy) continue;
     strategy.textContent = "· " + (t.strategy || "no strategy");
+    // The menu shows what the team plays, unless the operator is choosing in it right now.
+    const select = document.getElementById("strategy-select-" + t.team);
+    const playing = viewer.hello.strategies.findIndex((s) => s.label === t.strategy);
+    if (select && playing >= 0 && document.activeElement !== select && select.value !== String(playing)) {
+      select.value = String(playing);
+    }
     document.getElementById("captain-" + t.team).textContent =
       t.captain ? `· captain ${t.captain.robot} (term ${t.captain.term})` : "";
     const rows = f.robots.filter((r) => r.team === t.team).map((r) => {
