@@ -2,6 +2,7 @@
 //! importing module's own layer or one below it. The order is read from the document's table, so
 //! the document and the rule cannot drift apart; a top-level module missing from the table fails
 //! too. There is no allow-list.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use std::collections::BTreeMap;
 use std::fs;

@@ -1,6 +1,7 @@
 //! Behaviors on a small kinematic field (R-BEH-4/6/7/8): the approach along the arc, the kick
 //! without left/right oscillation, the wings' side negotiation over (simulated) team packets,
 //! the supporter clearing the shot line.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 mod behavior_harness;
 mod common;

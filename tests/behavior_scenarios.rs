@@ -1,5 +1,6 @@
 //! Behavior scenarios (R-BEH-1, R-BEH-3, R-ARCH-6) in scripted situations: FindBall's scans,
 //! StandUp's arm test and repetitions, Fallen forwarded from the motion level.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 mod behavior_harness;
 mod common;

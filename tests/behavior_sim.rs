@@ -1,6 +1,7 @@
 //! Behaviors on the simulator's bodies (real walk engine, motion player, camera model): a lone
 //! robot approaches the ball along the arc and kicks it towards the opponent goal; a pushed
 //! robot stands up with the matching motion.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use std::cell::RefCell;
 use std::rc::Rc;

@@ -1,5 +1,6 @@
 //! The captain's role assignment (R-EXT-1 with R-STR-3/4/6/7, R-ROLE-4): scripted team states
 //! with the expected roles, and invariants over random team states.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use std::time::Duration;
 

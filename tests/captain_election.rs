@@ -8,6 +8,7 @@
 //! Liveness (scripted runs): a captain is elected at the start, a new one after the captain is
 //! killed, the old captain takes over again when it returns, a partition's majority side keeps
 //! playing with a captain.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::time::Duration;

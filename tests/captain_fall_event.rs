@@ -2,6 +2,7 @@
 //! to the Role level, and the 2009 polling chain through Motion and Behavior statuses — turn
 //! every injected fall into exactly one stand-up command on the body port (the speed is the
 //! benchmark's business, not a test's).
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 #[test]
 fn every_fall_reaches_the_stand_up_command_on_both_paths() {

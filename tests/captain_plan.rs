@@ -2,6 +2,7 @@
 //! the pure decision, and three `Captain` actors on the paused clock talking through an
 //! in-memory team network that sends each robot's latest captain data every 200 ms (as
 //! `TeamComm` does).
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use std::cell::{Cell, RefCell};
 use std::rc::Rc;

@@ -1,5 +1,6 @@
 //! R-EXT-2: the role's judgement of whether its robot can still play, as scripted sequences of
 //! observations with the details the role must report upward.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use csbp::actors::playability::{Observation, PlayabilityJudge, PlayabilityParams};
 use csbp::clock::Timestamp;

@@ -1,4 +1,5 @@
 //! Every kind of configuration error names the file, the key and what was expected.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use std::path::{Path, PathBuf};
 

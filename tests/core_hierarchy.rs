@@ -1,5 +1,6 @@
 //! Whole hierarchies on virtual time: long runs stay cheap, and the event log is a pure
 //! function of the seed.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use csbp::bench::hierarchy;
 use csbp::log::{EventKind, EventLog};

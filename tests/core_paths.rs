@@ -1,4 +1,5 @@
 //! The three paths of the actor runtime, each in a scripted situation.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 mod common;
 

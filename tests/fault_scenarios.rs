@@ -2,6 +2,7 @@
 //! in the simulator: the captain killed and coming back, packet loss, a partition, duplicated and
 //! reordered packets, a blind camera. Every scenario also asserts at least one striker at all
 //! times except for bounded gaps, no robot down for more than 30 s, and no invariant violations.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 mod common;
 

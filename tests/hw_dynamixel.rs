@@ -6,6 +6,7 @@
 //!   bits, fault injection — every fault a typed error;
 //! * properties: no byte sequence panics the decoder or the emulator; encode → decode round trips;
 //! * the per-cycle bus calls allocate nothing.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use std::cell::Cell;
 use std::time::Duration;
@@ -32,16 +33,21 @@ thread_local! {
     static ALLOCATIONS: Cell<u64> = const { Cell::new(0) };
 }
 
+// SAFETY: every call is passed unchanged to the system allocator, which upholds GlobalAlloc's
+// contract; counting touches only a thread-local cell and never allocates.
 unsafe impl std::alloc::GlobalAlloc for CountingAllocator {
     unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
         let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+        // SAFETY: the caller's layout is passed on as GlobalAlloc::alloc requires.
         unsafe { std::alloc::System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: std::alloc::Layout) {
+        // SAFETY: ptr came from System.alloc/realloc above with this layout.
         unsafe { std::alloc::System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: std::alloc::Layout, new_size: usize) -> *mut u8 {
         let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+        // SAFETY: ptr came from System with this layout; the caller guarantees new_size.
         unsafe { std::alloc::System.realloc(ptr, layout, new_size) }
     }
 }

@@ -1,6 +1,7 @@
 //! csbp's own serial driver (`SerialBus`, serialport crate) drives `csbp servo-emulator` through
 //! the pseudo-terminal it creates: ping, read model numbers, SYNC_WRITE goals, read the positions
 //! back after the move, error bits and a missing servo as typed errors, SIGTERM stops it.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 #[path = "interop/emulator_process.rs"]
 mod emulator_process;

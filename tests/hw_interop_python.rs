@@ -4,6 +4,7 @@
 //! present positions read back at the goal, error bits reported (tests/interop/sdk_interop.py).
 //!
 //! Needs `dynamixel-sdk` and `pyserial`: `scripts/install-interop.sh` installs them.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 #[path = "interop/emulator_process.rs"]
 mod emulator_process;

@@ -1,6 +1,7 @@
 //! Static motions (R-MOT-1/2/6/8): the shipped files load and are checked, errors name file,
 //! step and servo, the player's speeds end each step on time, a static motion cannot be
 //! interrupted, and the raise-arms test tells free arms from blocked ones.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 #[path = "interop/emulator_process.rs"]
 mod emulator_process;

@@ -1,5 +1,6 @@
 //! The real-time actor: the engine on a pinned thread at 200 Hz with the emulated chain; counts
 //! (cycles, lateness samples, events), not timing, are asserted.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use std::time::{Duration, Instant};
 

@@ -1,5 +1,6 @@
 //! The walk (R-MOT-3/4/5/7/8): leg kinematics of both generations, the central filter, start
 //! without restart, stop to a stable stand, a non-leg servo failure, and fall detection.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use std::time::Duration;
 

@@ -1,6 +1,7 @@
 //! The live viewer's hook into a whole match (`csbp sim --viewer`): observing every body cycle
 //! changes nothing by itself (same log hash as the plain match), and what an observer injects
 //! through the world's fault mechanism happens in the match.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use std::path::Path;
 use std::time::Duration;

@@ -1,5 +1,6 @@
 //! Motion-level scenarios (R-MOT-*) against a recording body: start/stop semantics of the
 //! walk, static motions, the stand-up arm test.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 mod behavior_harness;
 mod common;

@@ -1,5 +1,6 @@
 //! The team-communication actor, the teammate proxies and the GameController link, on
 //! tokio's paused clock (virtual time) in an actix System.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use std::cell::RefCell;
 use std::net::SocketAddr;

@@ -1,6 +1,7 @@
 //! Authentication of team packets: forged tags, wrong keys, replays, duplicates, other teams
 //! and garbage are dropped and counted; no input panics the decoder; a missing key stops
 //! start-up.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use csbp::assembly::robot_config::from_layers;
 use csbp::config::{default_layers, ConfigError};

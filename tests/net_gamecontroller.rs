@@ -1,6 +1,7 @@
 //! GameController: byte-exact vectors (protocol README §1; the SPL return version 4 from the
 //! SPL header file), full 688-byte packets built field by field, the robot's game state, stale
 //! packets and a second controller.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use std::net::SocketAddr;
 use std::time::Duration;

@@ -1,5 +1,6 @@
 //! Real UDP multicast on the loopback interface (TTL 0: nothing leaves the host): two robot
 //! endpoints sharing one port hear each other's datagrams, and themselves.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use std::net::Ipv4Addr;
 use std::time::Duration;

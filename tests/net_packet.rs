@@ -1,5 +1,6 @@
 //! Team packets: round trips, the 128-byte bound over the largest possible packet, and
 //! quantisation.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use csbp::net::auth::{Authenticator, Opener, Sealer};
 use csbp::net::packet::frame::{self, HEADER_LEN, TAG_LEN};

@@ -1,5 +1,6 @@
 //! The strategy's synchronous team queries: the robot itself counts, lost and penalised
 //! teammates do not, ties go to the higher robot number.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use csbp::clock::Timestamp;
 use csbp::net::team::queries::{count_role, who_has_behavior, who_has_role};

@@ -10,6 +10,7 @@
 //! variant show two strikers most of the time, with the three robots' views in agreement.
 //!
 //! Slow by nature (real time); a single test.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use std::collections::BTreeMap;
 use std::io::{BufRead, BufReader};

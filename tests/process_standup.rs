@@ -10,6 +10,7 @@
 //! Pushed over, the remote robot must stand up in the world as the in-process one does
 //! (`tests/sim_standup.rs`): the world learns that the stand-up motion ended from the status
 //! alone, since the robot's engine events stay in the robot process.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use std::rc::Rc;
 

@@ -1,5 +1,6 @@
 //! The match report and the tournament plot: files are produced, non-empty, with the right
 //! image sizes, from a short synthetic match; the numbers they show come from the log.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 mod browser;
 

@@ -1,5 +1,6 @@
 //! Wing, supporter, goalkeeper, kick-off position and inactive on a real robot stack, with
 //! scripted behaviors (R-ROLE-2/3/4).
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 mod common;
 mod role_scripted;

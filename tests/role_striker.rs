@@ -1,5 +1,6 @@
 //! The striker's state machine on a real robot stack (R-ROLE-1, fig. 4.1), with scripted
 //! behaviors that end exactly when the test says.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 mod common;
 mod role_scripted;

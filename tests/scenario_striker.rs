@@ -1,4 +1,5 @@
 //! Scenario tests of the scenario library in the simulator: the striker.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 mod common;
 

@@ -1,4 +1,5 @@
 //! A kicked ball rolls, slows and stops where friction says: after v² / (2a).
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use csbp::sim::ball::Ball;
 use csbp::sim::config::SimConfig;

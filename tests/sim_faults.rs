@@ -1,5 +1,6 @@
 //! Fault injection and invariants: kill / revive, a failing servo, packet loss from a time,
 //! robots inside each other, a behavior stuck without progress.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use csbp::clock::{Clock, Timestamp};
 use csbp::log::{EventKind, EventLog};

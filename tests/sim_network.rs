@@ -1,5 +1,6 @@
 //! The simulated team network: a loss rate p drops about p of the packets; partitions and
 //! powered-off robots get nothing; the same seed gives the same deliveries.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use csbp::clock::Timestamp;
 use csbp::sim::config::SimConfig;

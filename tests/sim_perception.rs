@@ -1,5 +1,6 @@
 //! The camera model: the ball only inside the field of view and the range and not behind a
 //! robot; the 2008 and 2009 profiles differ as specified (rate, lens, localisation).
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use csbp::clock::Timestamp;
 use csbp::sim::config::SimConfig;

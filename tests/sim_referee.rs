@@ -1,5 +1,6 @@
 //! The referee: GameController states from INITIAL to FINISHED sent as real HL packets, goals,
 //! kick-off, half-time side change, the ball out placed back, a robot off the field penalised.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use std::cell::RefCell;
 use std::rc::Rc;

@@ -1,5 +1,6 @@
 //! The floor and the stand-up motions (R-BEH-3): a prone robot cannot raise its arms, a supine
 //! one can; the matching stand-up motion brings it up, the wrong one does not (hazard).
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use csbp::clock::Clock;
 use csbp::log::EventLog;

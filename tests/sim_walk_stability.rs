@@ -1,6 +1,7 @@
 //! The known walk instability (R-MOT-4): the simulator makes a robot that rotates fast while
 //! walking sideways fall (`physics.unstable_*`), and the central walk filter keeps every command
 //! that goes the normal way (body port → motion engine → filter → gait) out of that corner.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use csbp::clock::Clock;
 use csbp::hw::walk::BodyInputs;

@@ -1,5 +1,6 @@
 //! Six bodies walking through the real hardware layer (headless world, no planning): they move
 //! by the forward kinematics of their servos, the run is deterministic per seed.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use csbp::clock::Clock;
 use csbp::sim::config::SimConfig;

@@ -1,4 +1,5 @@
 //! The game state gates play, the baselines, and switching strategy at run time.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 mod common;
 mod role_scripted;

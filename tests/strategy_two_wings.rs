@@ -1,5 +1,6 @@
 //! Striker + two wings (R-STR-6) on three robot stacks sharing one paused clock, their ids
 //! relayed as team packets every 0.2 s, with scripted behaviors.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 mod common;
 mod role_scripted;

@@ -1,5 +1,6 @@
 //! Striker + wing + supporter (R-STR-7) and the goalkeeper subtree (R-STR-8) on robot stacks
 //! sharing one paused clock, with scripted behaviors.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 mod common;
 mod role_scripted;

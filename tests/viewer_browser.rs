@@ -1,6 +1,7 @@
 //! End to end in a real browser: headless Debian Chromium (through chromedriver) against the
 //! live viewer on localhost. Installs chromium and chromium-driver when missing
 //! (scripts/install-browser.sh). Screenshots are kept under target/artifacts/.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 mod browser;
 

@@ -1,4 +1,5 @@
 //! The viewer's wire format: round trips, size, late joiners, and bad input.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use csbp::replay::snapshot;
 use csbp::sim::field::{AbsolutePose, AbsolutePosition};

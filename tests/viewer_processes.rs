@@ -3,6 +3,7 @@
 //! (kill, revive, push; no pause); `csbp robot --viewer` serves that robot's own view, whose
 //! strategy switch reaches its strategy level. Both pages are fetched and their WebSocket
 //! frames decoded.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 mod browser;
 

@@ -1,6 +1,7 @@
 //! The viewer's push with a direction, as the world applies it: a robot pushed from behind
 //! falls forwards (prone), from the front backwards (supine), from the side on its side, and
 //! slides the way it was pushed; the page's command becomes that fault.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 use csbp::clock::Clock;
 use csbp::log::{EventKind, EventLog, MatchEvent};

@@ -1,5 +1,6 @@
 //! Replay timeline: seeking anywhere gives the state the log describes at that time (from the
 //! last snapshot plus the events after it), positions interpolated between samples.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 mod browser;
 

@@ -1,5 +1,6 @@
 //! The viewer server without a browser: the page and its files are served, the WebSocket
 //! sends hello, name table and frames, and commands from the page reach the simulation side.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a failed unwrap is a failed test
 
 mod browser;
 

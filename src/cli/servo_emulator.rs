@@ -13,6 +13,7 @@ use crate::hw::bus::emulated::EmulatedChain;
 use crate::hw::bus::pty::Pty;
 use crate::hw::config::HardwareConfig;
 use crate::hw::servo::BodyProfile;
+use crate::process_per_robot::shutdown::ShutdownSignals;
 use crate::vocabulary::robot::Generation;
 
 #[derive(Debug, clap::Args)]
@@ -39,17 +40,24 @@ fn parse_generation_year(text: &str) -> Result<u16, String> {
 
 static STOP: AtomicBool = AtomicBool::new(false);
 
-extern "C" fn on_signal(_signal: libc::c_int) {
-    STOP.store(true, Ordering::SeqCst);
-}
-
-fn install_signal_handlers() {
-    let handler = on_signal as extern "C" fn(libc::c_int) as libc::sighandler_t;
-    // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
-    unsafe {
-        libc::signal(libc::SIGINT, handler);
-        libc::signal(libc::SIGTERM, handler);
-    }
+/// SIGINT / SIGTERM set [`STOP`]: the same [`ShutdownSignals`] as the robot and world processes
+/// (one signal mechanism in the whole program), on a small runtime thread beside the serving
+/// loop, which stays synchronous.
+fn install_signal_handlers() -> anyhow::Result<()> {
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .context("cannot start the signal thread's runtime")?;
+    let mut signals =
+        runtime.block_on(async { ShutdownSignals::install() }).context("cannot install the SIGINT/SIGTERM handlers")?;
+    std::thread::Builder::new()
+        .name("signals".into())
+        .spawn(move || {
+            runtime.block_on(signals.wait());
+            STOP.store(true, Ordering::SeqCst);
+        })
+        .context("cannot start the signal thread")?;
+    Ok(())
 }
 
 /// A line the emulator serves on.
@@ -110,7 +118,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         }
     };
     std::io::stdout().flush()?;
-    install_signal_handlers();
+    install_signal_handlers()?;
     tracing::info!(servos = profile.servo.len(), generation = args.profile, "servo emulator serving");
     serve(&mut chain, &mut line)
 }

@@ -5,11 +5,16 @@
 //! kept open by the emulator, so a client may open and close it repeatedly without the master
 //! seeing a hang-up.
 
-use std::ffi::CStr;
 use std::fs::File;
 use std::io::{self, Read, Write};
-use std::os::fd::{AsRawFd, FromRawFd};
+use std::os::fd::AsFd;
 use std::time::Duration;
+
+use nix::errno::Errno;
+use nix::poll::{poll, PollFd, PollFlags, PollTimeout};
+use nix::pty::openpty;
+use nix::sys::termios::{cfmakeraw, tcgetattr, tcsetattr, ControlFlags, SetArg};
+use nix::unistd::ttyname;
 
 /// An open pty pair.
 pub struct Pty {
@@ -22,27 +27,11 @@ pub struct Pty {
 impl Pty {
     /// Opens a new pty pair with a raw slave.
     pub fn open() -> io::Result<Pty> {
-        let mut master_fd: libc::c_int = -1;
-        let mut slave_fd: libc::c_int = -1;
-        // SAFETY: openpty writes two fds; null name, termios and winsize are allowed.
-        let result = unsafe {
-            libc::openpty(&mut master_fd, &mut slave_fd, std::ptr::null_mut(), std::ptr::null(), std::ptr::null())
-        };
-        if result != 0 {
-            return Err(io::Error::last_os_error());
-        }
-        // SAFETY: both fds were just returned by openpty and are owned by nobody else.
-        let (master, slave) = unsafe { (File::from_raw_fd(master_fd), File::from_raw_fd(slave_fd)) };
-        set_raw(slave.as_raw_fd())?;
-        set_raw(master.as_raw_fd())?;
-        let mut name = [0 as libc::c_char; 128];
-        // SAFETY: the buffer is valid for its length; ttyname_r NUL-terminates on success.
-        let result = unsafe { libc::ttyname_r(slave.as_raw_fd(), name.as_mut_ptr(), name.len()) };
-        if result != 0 {
-            return Err(io::Error::from_raw_os_error(result));
-        }
-        // SAFETY: NUL-terminated by ttyname_r.
-        let path = unsafe { CStr::from_ptr(name.as_ptr()) }.to_string_lossy().into_owned();
+        let pair = openpty(None, None)?;
+        let (master, slave) = (File::from(pair.master), File::from(pair.slave));
+        set_raw(&slave)?;
+        set_raw(&master)?;
+        let path = ttyname(slave.as_fd())?.to_string_lossy().into_owned();
         Ok(Pty { master, _slave: slave, path })
     }
 
@@ -53,15 +42,14 @@ impl Pty {
 
     /// Waits up to `timeout` for bytes from the client; `Ok(0)` when none came.
     pub fn read_timeout(&mut self, buffer: &mut [u8], timeout: Duration) -> io::Result<usize> {
-        let mut poll = libc::pollfd { fd: self.master.as_raw_fd(), events: libc::POLLIN, revents: 0 };
-        let millis = libc::c_int::try_from(timeout.as_millis()).unwrap_or(libc::c_int::MAX);
-        // SAFETY: one valid pollfd.
-        let ready = unsafe { libc::poll(&mut poll, 1, millis) };
-        if ready < 0 {
-            let error = io::Error::last_os_error();
-            return if error.kind() == io::ErrorKind::Interrupted { Ok(0) } else { Err(error) };
+        let millis = u16::try_from(timeout.as_millis()).unwrap_or(u16::MAX);
+        let mut fds = [PollFd::new(self.master.as_fd(), PollFlags::POLLIN)];
+        match poll(&mut fds, PollTimeout::from(millis)) {
+            Err(Errno::EINTR) | Ok(0) => return Ok(0),
+            Err(error) => return Err(error.into()),
+            Ok(_) => {}
         }
-        if ready == 0 || poll.revents & libc::POLLIN == 0 {
+        if !fds.iter().any(|fd| fd.revents().is_some_and(|events| events.contains(PollFlags::POLLIN))) {
             return Ok(0);
         }
         self.master.read(buffer)
@@ -74,17 +62,11 @@ impl Pty {
     }
 }
 
-fn set_raw(fd: libc::c_int) -> io::Result<()> {
-    // SAFETY: termios is plain data; tcgetattr fills it for a valid fd.
-    let mut termios: libc::termios = unsafe { std::mem::zeroed() };
-    if unsafe { libc::tcgetattr(fd, &mut termios) } != 0 {
-        return Err(io::Error::last_os_error());
-    }
-    // SAFETY: cfmakeraw only edits the struct.
-    unsafe { libc::cfmakeraw(&mut termios) };
-    termios.c_cflag |= libc::CLOCAL | libc::CREAD;
-    if unsafe { libc::tcsetattr(fd, libc::TCSANOW, &termios) } != 0 {
-        return Err(io::Error::last_os_error());
-    }
+/// No echo, no line discipline, the modem lines ignored.
+fn set_raw(fd: &File) -> io::Result<()> {
+    let mut termios = tcgetattr(fd.as_fd())?;
+    cfmakeraw(&mut termios);
+    termios.control_flags |= ControlFlags::CLOCAL | ControlFlags::CREAD;
+    tcsetattr(fd.as_fd(), SetArg::TCSANOW, &termios)?;
     Ok(())
 }
