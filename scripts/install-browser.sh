@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs Debian's headless browser for the viewer's end-to-end test (tests/viewer_browser.rs):
+# Installs Debian's headless browser for the viewer's end-to-end test (tests/viewer/viewer_browser.rs):
 # `chromium` and `chromium-driver`. Idempotent and quick when both are already there; runs
 # `apt-get update` at most once per call, quietly. Needs root (or sudo) only when installing.
 set -euo pipefail

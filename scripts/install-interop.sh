@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs what the Dynamixel interop test (tests/hw_interop_python.rs) needs: the official
+# Installs what the Dynamixel interop test (tests/hardware/hw_interop_python.rs) needs: the official
 # ROBOTIS Python SDK (PyPI `dynamixel-sdk`) and pyserial. Idempotent and quiet: when both
 # import already, it does nothing.
 set -euo pipefail

@@ -1,8 +1,8 @@
 //! Motion-level scenarios (R-MOT-*) against a recording body: start/stop semantics of the
 //! walk, static motions, the stand-up arm test.
 
-mod behavior_harness;
-mod common;
+use crate::behavior_harness;
+use crate::common;
 
 use behavior_harness::{reports, start_motion};
 use common::{advance, identity, run_paused, TestRobot};

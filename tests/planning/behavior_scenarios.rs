@@ -1,8 +1,8 @@
 //! Behavior scenarios (R-BEH-1, R-BEH-3, R-ARCH-6) in scripted situations: FindBall's scans,
 //! StandUp's arm test and repetitions, Fallen forwarded from the motion level.
 
-mod behavior_harness;
-mod common;
+use crate::behavior_harness;
+use crate::common;
 
 use behavior_harness::{frame, reports, set_game, start_behavior};
 use common::{advance, identity, run_paused, TestRobot};

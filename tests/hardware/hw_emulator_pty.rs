@@ -2,8 +2,7 @@
 //! the pseudo-terminal it creates: ping, read model numbers, SYNC_WRITE goals, read the positions
 //! back after the move, error bits and a missing servo as typed errors, SIGTERM stops it.
 
-#[path = "interop/emulator_process.rs"]
-mod emulator_process;
+use crate::emulator_process;
 
 use std::time::{Duration, Instant};
 

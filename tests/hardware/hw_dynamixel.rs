@@ -7,7 +7,6 @@
 //! * properties: no byte sequence panics the decoder or the emulator; encode → decode round trips;
 //! * the per-cycle bus calls allocate nothing.
 
-use std::cell::Cell;
 use std::time::Duration;
 
 use csbp::config::Generation;
@@ -23,37 +22,7 @@ use csbp::hw::servo::control_table::address;
 use csbp::hw::servo::{BodyProfile, ServoModel};
 use proptest::prelude::*;
 
-// ---------------------------------------------------------------------------------------------
-// A counting allocator: counts allocations of the current thread only (tests run in parallel).
-
-struct CountingAllocator;
-
-thread_local! {
-    static ALLOCATIONS: Cell<u64> = const { Cell::new(0) };
-}
-
-unsafe impl std::alloc::GlobalAlloc for CountingAllocator {
-    unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
-        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-        unsafe { std::alloc::System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: std::alloc::Layout) {
-        unsafe { std::alloc::System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: std::alloc::Layout, new_size: usize) -> *mut u8 {
-        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-        unsafe { std::alloc::System.realloc(ptr, layout, new_size) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: CountingAllocator = CountingAllocator;
-
-fn allocations() -> u64 {
-    ALLOCATIONS.with(|c| c.get())
-}
-
-// ---------------------------------------------------------------------------------------------
+use crate::counting_allocator::allocations;
 
 const PING: [u8; 6] = [0xFF, 0xFF, 0x01, 0x02, 0x01, 0xFB];
 const PING_REPLY: [u8; 6] = [0xFF, 0xFF, 0x01, 0x02, 0x00, 0xFC];

@@ -1,8 +1,8 @@
 //! Wing, supporter, goalkeeper, kick-off position and inactive on a real robot stack, with
 //! scripted behaviors (R-ROLE-2/3/4).
 
-mod common;
-mod role_scripted;
+use crate::common;
+use crate::role_scripted;
 
 use common::{advance, run_paused};
 use csbp::actors::paths::identification::{BehaviorId, RoleId};

@@ -3,7 +3,7 @@
 //! reordered packets, a blind camera. Every scenario also asserts at least one striker at all
 //! times except for bounded gaps, no robot down for more than 30 s, and no invariant violations.
 
-mod common;
+use crate::common;
 
 use common::matches::*;
 use csbp::actors::paths::identification::{Level, RoleId, ScenarioId};

@@ -1,7 +1,7 @@
 //! Replay timeline: seeking anywhere gives the state the log describes at that time (from the
 //! last snapshot plus the events after it), positions interpolated between samples.
 
-mod browser;
+use crate::browser;
 
 use browser::synthetic::{self, synthetic_match, truth_ball, truth_pose};
 use csbp::actors::paths::identification::RoleId;

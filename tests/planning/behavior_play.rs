@@ -2,8 +2,8 @@
 //! without left/right oscillation, the wings' side negotiation over (simulated) team packets,
 //! the supporter clearing the shot line.
 
-mod behavior_harness;
-mod common;
+use crate::behavior_harness;
+use crate::common;
 
 use behavior_harness::{behavior_ids, motions_started, reports, set_game, start_behavior, Kinematics, FRAME_S};
 use common::{advance, identity, run_paused, TestRobot};

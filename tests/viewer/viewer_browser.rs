@@ -2,7 +2,7 @@
 //! live viewer on localhost. Installs chromium and chromium-driver when missing
 //! (scripts/install-browser.sh). Screenshots are kept under target/artifacts/.
 
-mod browser;
+use crate::browser;
 
 use std::io::{BufRead, BufReader};
 use std::path::PathBuf;

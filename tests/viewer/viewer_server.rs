@@ -1,7 +1,7 @@
 //! The viewer server without a browser: the page and its files are served, the WebSocket
 //! sends hello, name table and frames, and commands from the page reach the simulation side.
 
-mod browser;
+use crate::browser;
 
 use std::io::{Read, Write};
 use std::net::TcpStream;

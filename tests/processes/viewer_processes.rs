@@ -4,7 +4,7 @@
 //! strategy switch reaches its strategy level. Both pages are fetched and their WebSocket
 //! frames decoded.
 
-mod browser;
+use crate::browser;
 
 use std::io::{BufRead, BufReader};
 use std::net::UdpSocket;

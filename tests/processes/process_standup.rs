@@ -8,7 +8,7 @@
 //! test, the stand-up motion the arm test points to, arm test again after a failed attempt).
 //!
 //! Pushed over, the remote robot must stand up in the world as the in-process one does
-//! (`tests/sim_standup.rs`): the world learns that the stand-up motion ended from the status
+//! (`tests/simulation/sim_standup.rs`): the world learns that the stand-up motion ended from the status
 //! alone, since the robot's engine events stay in the robot process.
 
 use std::rc::Rc;

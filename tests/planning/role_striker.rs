@@ -1,8 +1,8 @@
 //! The striker's state machine on a real robot stack (R-ROLE-1, fig. 4.1), with scripted
 //! behaviors that end exactly when the test says.
 
-mod common;
-mod role_scripted;
+use crate::common;
+use crate::role_scripted;
 
 use common::{advance, run_paused};
 use csbp::actors::paths::identification::{BehaviorId, RoleId};

@@ -2,8 +2,7 @@
 //! step and servo, the player's speeds end each step on time, a static motion cannot be
 //! interrupted, and the raise-arms test tells free arms from blocked ones.
 
-#[path = "interop/emulator_process.rs"]
-mod emulator_process;
+use crate::emulator_process;
 
 use std::io::Write as _;
 use std::path::Path;

@@ -1,7 +1,7 @@
 //! The game state gates play, the baselines, and switching strategy at run time.
 
-mod common;
-mod role_scripted;
+use crate::common;
+use crate::role_scripted;
 
 use common::run_paused;
 use csbp::actors::paths::identification::{RoleId, StrategyId};

@@ -5,8 +5,7 @@
 //!
 //! Needs `dynamixel-sdk` and `pyserial`: `scripts/install-interop.sh` installs them.
 
-#[path = "interop/emulator_process.rs"]
-mod emulator_process;
+use crate::emulator_process;
 
 use std::process::Command;
 

@@ -100,8 +100,8 @@ fn the_operator_brings_the_robot_back() {
 // The whole status path with a scripted body: the real StandUp behavior reports every failed
 // attempt (Detail::StandUpFailed), the role counts them, the strategy benches and reinstates.
 
-mod common;
-mod role_scripted;
+use crate::common;
+use crate::role_scripted;
 
 use std::sync::Arc;
 

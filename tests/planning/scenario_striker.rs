@@ -1,6 +1,6 @@
 //! Scenario tests of the scenario library in the simulator: the striker.
 
-mod common;
+use crate::common;
 
 use common::matches::*;
 use csbp::actors::paths::identification::RoleId;

@@ -13,6 +13,8 @@ use csbp::hw::realtime::{EmulatedHardware, RealtimeBody, RealtimeOptions};
 use csbp::hw::servo::profile::BodyProfile;
 use csbp::hw::walk::{BodyInputs, FeetPressure, FootPressure};
 
+use crate::counting_allocator::allocations;
+
 fn wait_for_event(body: &mut RealtimeBody, wanted: BodyEvent, seen: &mut Vec<BodyEvent>) -> bool {
     let start = Instant::now();
     while start.elapsed() < Duration::from_secs(10) {
@@ -72,33 +74,6 @@ fn the_real_time_loop_runs_the_engine_at_200_hz() {
     eprintln!("200 Hz: {} cycles, lateness p50 {p50} µs p99 {p99} µs max {max} µs, {:?}", stats.cycles, stats.setup);
 }
 
-/// Counts allocations made by the thread that switched counting on.
-struct CountingAllocator;
-
-static ALLOCATIONS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
-
-thread_local! {
-    static COUNTING: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
-}
-
-// SAFETY: every call is forwarded to the system allocator unchanged; the counter is a side effect.
-unsafe impl std::alloc::GlobalAlloc for CountingAllocator {
-    unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
-        if COUNTING.with(|c| c.get()) {
-            ALLOCATIONS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-        }
-        // SAFETY: same layout contract as the caller's.
-        unsafe { std::alloc::System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: std::alloc::Layout) {
-        // SAFETY: `ptr` came from `alloc` above with this layout.
-        unsafe { std::alloc::System.dealloc(ptr, layout) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: CountingAllocator = CountingAllocator;
-
 /// The engine's cycle allocates nothing after construction: walking, a static motion, a servo
 /// fault and a fall, cycle after cycle on the emulated chain.
 #[test]
@@ -118,31 +93,34 @@ fn an_engine_cycle_allocates_nothing() {
     let elbow = layout.index_of("left_elbow").and_then(|i| layout.ids.get(i).copied()).unwrap_or(0);
     let dt = Duration::from_millis(10);
     let mut events = 0usize;
+    // `n` cycles; returns the allocations made inside `MotionEngine::cycle` (this thread's count
+    // around each call; the emulated chain's step is not counted).
     let mut cycle = |engine: &mut MotionEngine, chain: &mut EmulatedChain, inputs: &BodyInputs, n: usize| {
+        let mut inside = 0;
         for _ in 0..n {
-            COUNTING.with(|c| c.set(true));
+            let before = allocations();
             let report = engine.cycle(0.01, chain, inputs);
             events += report.events.len();
-            COUNTING.with(|c| c.set(false));
+            inside += allocations() - before;
             chain.step(dt);
         }
+        inside
     };
     cycle(&mut engine, &mut chain, &standing, 2);
-    let before = ALLOCATIONS.load(std::sync::atomic::Ordering::Relaxed);
+    let mut inside = 0;
     engine.command(BodyCommand::PlayStatic(StaticMotion::Idle));
-    cycle(&mut engine, &mut chain, &standing, 200);
+    inside += cycle(&mut engine, &mut chain, &standing, 200);
     engine.command(BodyCommand::Walk(WalkRequest { forward: 0.1, sideways: 0.02, rotation: 0.2, inertia: 0.3 }));
-    cycle(&mut engine, &mut chain, &standing, 200);
+    inside += cycle(&mut engine, &mut chain, &standing, 200);
     let _ = chain.set_failed(elbow, Some(csbp::hw::bus::emulated_servo::FaultMode::Overload));
-    cycle(&mut engine, &mut chain, &standing, 50);
-    cycle(&mut engine, &mut chain, &air, 100);
-    let after = ALLOCATIONS.load(std::sync::atomic::Ordering::Relaxed);
+    inside += cycle(&mut engine, &mut chain, &standing, 50);
+    inside += cycle(&mut engine, &mut chain, &air, 100);
     assert!(events >= 3, "idle finished, servo fault, fallen: {events} events");
-    assert_eq!(after - before, 0, "allocations inside MotionEngine::cycle");
-    // The counter does count: one allocation while counting is seen.
-    COUNTING.with(|c| c.set(true));
+    assert_eq!(inside, 0, "allocations inside MotionEngine::cycle");
+    // The counter does count: one allocation on this thread is seen.
+    let before = allocations();
     let probe: Vec<u8> = Vec::with_capacity(64);
-    COUNTING.with(|c| c.set(false));
+    let after = allocations();
     drop(std::hint::black_box(probe));
-    assert_eq!(ALLOCATIONS.load(std::sync::atomic::Ordering::Relaxed), after + 1);
+    assert_eq!(after, before + 1);
 }

@@ -1,8 +1,8 @@
 //! Striker + wing + supporter (R-STR-7) and the goalkeeper subtree (R-STR-8) on robot stacks
 //! sharing one paused clock, with scripted behaviors.
 
-mod common;
-mod role_scripted;
+use crate::common;
+use crate::role_scripted;
 
 use common::{identity, run_paused};
 use csbp::actors::paths::identification::{BehaviorId, RoleId, StrategyId};

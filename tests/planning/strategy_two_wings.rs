@@ -1,8 +1,8 @@
 //! Striker + two wings (R-STR-6) on three robot stacks sharing one paused clock, their ids
 //! relayed as team packets every 0.2 s, with scripted behaviors.
 
-mod common;
-mod role_scripted;
+use crate::common;
+use crate::role_scripted;
 
 use common::run_paused;
 use csbp::actors::paths::identification::{BehaviorId, RoleId};

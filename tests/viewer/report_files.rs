@@ -1,7 +1,7 @@
 //! The match report and the tournament plot: files are produced, non-empty, with the right
 //! image sizes, from a short synthetic match; the numbers they show come from the log.
 
-mod browser;
+use crate::browser;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;

@@ -1,6 +1,6 @@
 //! The three paths of the actor runtime, each in a scripted situation.
 
-mod common;
+use crate::common;
 
 use std::sync::{Arc, Mutex};
 

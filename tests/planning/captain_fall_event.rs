@@ -11,8 +11,8 @@ fn every_fall_reaches_the_stand_up_command_on_both_paths() {
     assert!(result.event_path.p50_us > 0.0 && result.polling_chain.p50_us > 0.0);
 }
 
-mod common;
-mod role_scripted;
+use crate::common;
+use crate::role_scripted;
 
 use common::{advance, identity, run_paused};
 use csbp::actors::params::PlanningParams;

@@ -1,0 +1,31 @@
+//! The planning stack: the level hierarchy and its three paths, configuration, the motion,
+//! behavior, role and strategy scenarios, whole-team scenarios and the captain (one test binary;
+//! each module is a former `tests/<name>.rs`).
+
+// Shared helpers.
+#[path = "../common/mod.rs"]
+mod common;
+#[path = "../behavior_harness/mod.rs"]
+mod behavior_harness;
+#[path = "../role_scripted/mod.rs"]
+mod role_scripted;
+
+mod behavior_play;
+mod behavior_scenarios;
+mod behavior_sim;
+mod captain_assignment;
+mod captain_election;
+mod captain_fall_event;
+mod captain_plan;
+mod captain_playability;
+mod core_config;
+mod core_hierarchy;
+mod core_paths;
+mod motion_scenarios;
+mod role_others;
+mod role_striker;
+mod scenario_striker;
+mod scenario_team;
+mod strategy_gate;
+mod strategy_two_wings;
+mod strategy_wing_supporter;

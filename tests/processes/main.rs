@@ -1,0 +1,11 @@
+//! One process per robot: `csbp world` and `csbp robot` processes over loopback, the world link
+//! in lockstep, and the live viewer on processes (one test binary; each module is a former
+//! `tests/<name>.rs`).
+
+// Shared helpers.
+#[path = "../browser/mod.rs"]
+mod browser;
+
+mod process_match;
+mod process_standup;
+mod viewer_processes;

@@ -1,0 +1,18 @@
+//! The simulated KidSize world: ball, walking, perception, referee, network, faults, stand-ups,
+//! whole matches with faults and the live match loop (one test binary; each module is a former
+//! `tests/<name>.rs`).
+
+// Shared helpers.
+#[path = "../common/mod.rs"]
+mod common;
+
+mod fault_scenarios;
+mod live_match;
+mod sim_ball;
+mod sim_faults;
+mod sim_network;
+mod sim_perception;
+mod sim_referee;
+mod sim_standup;
+mod sim_walk_stability;
+mod sim_walking;

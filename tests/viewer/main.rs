@@ -1,0 +1,13 @@
+//! The live viewer and the report files: frames, the server, pushes, replays and the browser
+//! end-to-end test (one test binary; each module is a former `tests/<name>.rs`).
+
+// Shared helpers.
+#[path = "../browser/mod.rs"]
+mod browser;
+
+mod report_files;
+mod viewer_browser;
+mod viewer_frame;
+mod viewer_push;
+mod viewer_replay;
+mod viewer_server;
