@@ -1,5 +1,6 @@
 //! A minimal W3C WebDriver client for chromedriver driving headless Debian Chromium.
 
+use std::io::{BufRead, BufReader};
 use std::path::Path;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
@@ -21,21 +22,46 @@ pub struct Browser {
     session: String,
 }
 
-/// A free localhost port (bound, then released).
-pub fn free_port() -> anyhow::Result<u16> {
-    Ok(std::net::TcpListener::bind(("127.0.0.1", 0))?.local_addr()?.port())
+/// The port in chromedriver's `ChromeDriver was started successfully on port N.` line.
+fn started_on(line: &str) -> Option<u16> {
+    let (_, rest) = line.split_once("started successfully on port ")?;
+    rest.trim().trim_end_matches('.').parse().ok()
 }
 
 impl Browser {
     /// Starts chromedriver and a headless Chromium session with a new empty profile.
     pub fn start(profile: &Path, width: u32, height: u32) -> anyhow::Result<Browser> {
-        let port = free_port()?;
-        let driver = Command::new("chromedriver")
-            .arg(format!("--port={port}"))
-            .stdout(Stdio::null())
+        // Port 0: chromedriver listens on a port the OS assigns and prints it.
+        let mut driver = Command::new("chromedriver")
+            .arg("--port=0")
+            .stdout(Stdio::piped())
             .stderr(Stdio::null())
             .spawn()
             .context("start chromedriver (scripts/install-browser.sh installs it)")?;
+        let Some(stdout) = driver.stdout.take() else {
+            let _ = driver.kill();
+            bail!("no stdout of chromedriver");
+        };
+        // Keep reading, so chromedriver never blocks on a full pipe.
+        let (lines_tx, lines_rx) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            for line in BufReader::new(stdout).lines().map_while(Result::ok) {
+                let _ = lines_tx.send(line);
+            }
+        });
+        let deadline = Instant::now() + Duration::from_secs(15);
+        let mut port = None;
+        while let (None, Some(left)) = (port, deadline.checked_duration_since(Instant::now())) {
+            match lines_rx.recv_timeout(left) {
+                Ok(line) => port = started_on(&line),
+                Err(_) => break,
+            }
+        }
+        let Some(port) = port else {
+            let _ = driver.kill();
+            let _ = driver.wait();
+            bail!("chromedriver did not print the port it listens on within 15 s");
+        };
         let mut browser = Browser { driver, port, session: String::new() };
         wait_until(Duration::from_secs(15), || Ok(request("GET", port, "/status", None).is_ok()))
             .context("chromedriver did not come up")?;

@@ -3,10 +3,10 @@
 //! each module is a former `tests/<name>.rs`).
 
 // Shared helpers.
-#[path = "../common/mod.rs"]
-mod common;
 #[path = "../behavior_harness/mod.rs"]
 mod behavior_harness;
+#[path = "../common/mod.rs"]
+mod common;
 #[path = "../role_scripted/mod.rs"]
 mod role_scripted;
 

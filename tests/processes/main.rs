@@ -5,6 +5,7 @@
 // Shared helpers.
 #[path = "../browser/mod.rs"]
 mod browser;
+mod ports;
 
 mod process_match;
 mod process_standup;

@@ -2,31 +2,23 @@
 //! truth plus what it hears of the robots' team packets, with the controls of a real-time world
 //! (kill, revive, push; no pause); `csbp robot --viewer` serves that robot's own view, whose
 //! strategy switch reaches its strategy level. Both pages are fetched and their WebSocket
-//! frames decoded.
-
-use crate::browser;
+//! frames decoded. Ports: see `ports`.
 
 use std::io::{BufRead, BufReader};
-use std::net::UdpSocket;
 use std::process::{Child, Command, Stdio};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
-use browser::http::request;
-use browser::websocket::Socket;
 use csbp::viewer::encoding::{FrameDecoder, WireFrame};
 use csbp::viewer::frame::ViewOf;
+
+use crate::browser::http::request;
+use crate::browser::websocket::Socket;
+use crate::ports::{one_multi_process_test_at_a_time, world_link_port, HeldPort};
 
 const CSBP: &str = env!("CARGO_BIN_EXE_csbp");
 /// configs/wing_supporter/team.toml
 const TEAM: u8 = 12;
-
-/// `N` different free UDP ports on 127.0.0.1 (all bound at once, then released).
-fn free_ports<const N: usize>() -> [u16; N] {
-    let sockets: Vec<UdpSocket> =
-        (0..N).map(|_| UdpSocket::bind("127.0.0.1:0").unwrap_or_else(|e| panic!("{e}"))).collect();
-    std::array::from_fn(|i| sockets[i].local_addr().map(|a| a.port()).unwrap_or_else(|e| panic!("{e}")))
-}
 
 /// Kills the processes still running when the test fails half-way.
 struct Processes(Vec<Child>);
@@ -40,8 +32,15 @@ impl Drop for Processes {
     }
 }
 
-/// Starts `csbp <args>` and waits for its `viewer: <url>` line; returns the viewer's port.
-fn spawn(processes: &mut Processes, args: &[String]) -> u16 {
+/// What a process printed before its viewer's address.
+struct Started {
+    viewer_port: u16,
+    /// The world link's port, when the process is `csbp world` (its first line).
+    link_port: Option<u16>,
+}
+
+/// Starts `csbp <args>` and waits for its `viewer: <url>` line.
+fn spawn(processes: &mut Processes, args: &[String]) -> Started {
     let mut child =
         Command::new(CSBP).args(args).stdout(Stdio::piped()).spawn().unwrap_or_else(|e| panic!("csbp {args:?}: {e}"));
     let stdout = child.stdout.take().unwrap_or_else(|| panic!("no stdout"));
@@ -53,10 +52,13 @@ fn spawn(processes: &mut Processes, args: &[String]) -> u16 {
             let _ = lines_tx.send(line);
         }
     });
+    let mut link_port = None;
     loop {
         let line = lines_rx.recv_timeout(Duration::from_secs(20)).unwrap_or_else(|e| panic!("csbp {args:?}: {e}"));
+        link_port = link_port.or(world_link_port(&line));
         if let Some(url) = line.strip_prefix("viewer: http://127.0.0.1:") {
-            return url.trim_end_matches('/').parse().unwrap_or_else(|e| panic!("{line}: {e}"));
+            let viewer_port = url.trim_end_matches('/').parse().unwrap_or_else(|e| panic!("{line}: {e}"));
+            return Started { viewer_port, link_port };
         }
     }
 }
@@ -114,6 +116,7 @@ fn terminate(child: &mut Child) -> std::process::ExitStatus {
 
 #[test]
 fn world_and_robot_processes_serve_their_views() {
+    let _machine = one_multi_process_test_at_a_time();
     let dir = std::env::temp_dir().join(format!("csbp-viewer-processes-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap_or_else(|e| panic!("{e}"));
     let sim = dir.join("sim.toml");
@@ -121,7 +124,10 @@ fn world_and_robot_processes_serve_their_views() {
     // One robot of three comes: the world starts without the others after half a second.
     let process = dir.join("process.toml");
     std::fs::write(&process, "[process]\nwait_for_robots_s = 0.5\n").unwrap_or_else(|e| panic!("{e}"));
-    let [link, team_port, gc, gc_return] = free_ports::<4>();
+    // Held until the end of the test, after every process is gone. Nobody answers on the
+    // return port; holding it keeps the robot's return messages from reaching another program.
+    let (team_port, gc, gc_return) = (HeldPort::bind(), HeldPort::bind(), HeldPort::bind());
+    let (team_port, gc, gc_return) = (team_port.port, gc.port, gc_return.port);
     let s = |x: &dyn std::fmt::Display| x.to_string();
     let mut processes = Processes(Vec::new());
 
@@ -134,7 +140,7 @@ fn world_and_robot_processes_serve_their_views() {
         s(&"--process-config"),
         s(&process.display()),
         s(&"--port"),
-        s(&link),
+        s(&0),
         s(&"--gc-port"),
         s(&gc),
         s(&"--viewer"),
@@ -145,7 +151,9 @@ fn world_and_robot_processes_serve_their_views() {
         s(&"--group-interface"),
         s(&"127.0.0.1"),
     ];
-    let world_port = spawn(&mut processes, &world_args);
+    let world = spawn(&mut processes, &world_args);
+    let (world_port, link) = (world.viewer_port, world.link_port);
+    let link = link.unwrap_or_else(|| panic!("the world printed no link address before its viewer's"));
     let robot_args: Vec<String> = vec![
         s(&"robot"),
         s(&"--config"),
@@ -164,7 +172,7 @@ fn world_and_robot_processes_serve_their_views() {
         s(&"--viewer-port"),
         s(&0),
     ];
-    let robot_port = spawn(&mut processes, &robot_args);
+    let robot_port = spawn(&mut processes, &robot_args).viewer_port;
 
     // The same page from both.
     for port in [world_port, robot_port] {
