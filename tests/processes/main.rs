@@ -1,0 +1,14 @@
+//! One process per robot: `csbp world` and `csbp robot` processes over loopback, the world link
+//! in lockstep, and the live viewer on processes (one test binary; each module is a former
+//! `tests/<name>.rs`).
+// Tests may unwrap: a failed unwrap is a failed test, with its location.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+// Shared helpers.
+#[path = "../browser/mod.rs"]
+mod browser;
+mod ports;
+
+mod process_match;
+mod process_standup;
+mod viewer_processes;
