@@ -7,15 +7,19 @@
 //! (`MotionFinished`), waits until the robot walks again, pauses a random 0.1–0.6 ms (so the
 //! planning thread is idle, as between real falls) and injects the next fall.
 //!
-//! The two paths, side by side:
-//! * **event path** (`planning.fall_event = true`): the fall goes straight to the Role level,
-//!   which starts StandUp at once;
-//! * **polling chain** (`false`, the 2009 path): the walk motion ends Fallen, the behavior
-//!   passes Fallen up, the role then starts StandUp.
+//! The two paths, side by side, with the same scenarios ticking at the same periods:
+//! * **event path** (`planning.fall_event = true`, R-EXT-3): the fall goes straight to the Role
+//!   level, which starts StandUp at once; no scenario polls for the fall;
+//! * **polling chain** (`false`, the 2009 path of the thesis): the fallen status climbs the
+//!   levels at their tick periods — the walk motion sees the body's fall and ends Fallen at its
+//!   next tick, the behavior passes Fallen up at its next tick, the role starts StandUp at its
+//!   next tick. All levels tick at the same period (the thesis runs every level's thread at the
+//!   same rate), by default the real-time loop's period (`hardware.loop_rate_hz`).
 //!
 //! The scenarios are minimal ones of this file (walk / stand-up behaviors and motions, a role
-//! that starts StandUp on Fallen or on the fall event), so only the paths are measured. The
-//! target is p99 ≤ 1 ms for the event path. Baseline: the polling chain.
+//! that starts StandUp on Fallen or on the fall event), so only the paths are measured.
+//! Targets: event path p99 ≤ 1 ms and ≤ 0.5 × the polling chain's p99. Baseline: the polling
+//! chain.
 
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
@@ -47,6 +51,10 @@ pub struct Args {
     /// Seed of the pauses between falls.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
+    /// Tick period of every level's scenarios, ms (default: the real-time loop's period,
+    /// 1000 / `hardware.loop_rate_hz`).
+    #[arg(long)]
+    pub level_tick_ms: Option<f64>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -63,8 +71,12 @@ pub struct ReactionBench {
     pub event_path: PathStats,
     /// Baseline: the 2009 polling chain Motion → Behavior → Role.
     pub polling_chain: PathStats,
+    /// Every level's tick period, ms.
+    pub level_tick_ms: f64,
     pub target_p99_us: f64,
     pub event_path_meets_target: bool,
+    /// event-path p99 / polling-chain p99; target ≤ 0.5.
+    pub p99_ratio_event_over_polling: f64,
     /// polling-chain p50 / event-path p50.
     pub speedup_p50: f64,
 }
@@ -74,7 +86,14 @@ const STAND_UP: StaticMotion = StaticMotion::StandUpFromProne;
 
 pub fn run(args: Args) -> anyhow::Result<()> {
     anyhow::ensure!(args.falls >= 1, "--falls must be at least 1");
-    let result = measure(args.falls, args.seed)?;
+    let tick = match args.level_tick_ms {
+        Some(ms) => {
+            anyhow::ensure!(ms.is_finite() && (0.1..=1000.0).contains(&ms), "--level-tick-ms must be 0.1 ..= 1000");
+            Duration::from_secs_f64(ms / 1000.0)
+        }
+        None => default_tick()?,
+    };
+    let result = measure_at(args.falls, args.seed, tick)?;
     if args.json {
         println!("{}", serde_json::to_string_pretty(&result)?);
     } else {
@@ -85,7 +104,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             );
         }
         println!(
-            "target p99 <= {:.0} µs on the event path: {}",
+            "levels tick every {:.1} ms; event p99 / polling p99 = {:.3} (target ≤ 0.5); \
+             target p99 <= {:.0} µs on the event path: {}",
+            result.level_tick_ms,
+            result.p99_ratio_event_over_polling,
             result.target_p99_us,
             if result.event_path_meets_target { "met" } else { "NOT met" }
         );
@@ -93,12 +115,26 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// The levels' default tick period: the real-time loop's period (`hardware.loop_rate_hz`).
+pub fn default_tick() -> anyhow::Result<Duration> {
+    let hardware: crate::hw::config::HardwareConfig = crate::config::default_layers()?.section("hardware")?;
+    Ok(Duration::from_nanos(1_000_000_000 / u64::from(hardware.loop_rate_hz.max(1))))
+}
+
+/// Both paths with the levels ticking at [`default_tick`].
 pub fn measure(falls: u32, seed: u64) -> anyhow::Result<ReactionBench> {
-    let event = stats(measure_path(true, falls, seed)?);
-    let polling = stats(measure_path(false, falls, seed)?);
+    measure_at(falls, seed, default_tick()?)
+}
+
+/// Both paths with every level ticking every `tick`.
+pub fn measure_at(falls: u32, seed: u64, tick: Duration) -> anyhow::Result<ReactionBench> {
+    let event = stats(measure_path(true, falls, seed, tick)?);
+    let polling = stats(measure_path(false, falls, seed, tick)?);
     Ok(ReactionBench {
+        level_tick_ms: tick.as_secs_f64() * 1000.0,
         target_p99_us: 1000.0,
         event_path_meets_target: event.p99_us <= 1000.0,
+        p99_ratio_event_over_polling: event.p99_us / polling.p99_us.max(1e-9),
         speedup_p50: polling.p50_us / event.p50_us.max(1e-9),
         event_path: event,
         polling_chain: polling,
@@ -142,7 +178,7 @@ impl BodyPort for BenchBody {
 }
 
 /// µs per fall of one path.
-fn measure_path(fall_event: bool, falls: u32, seed: u64) -> anyhow::Result<Vec<f64>> {
+fn measure_path(fall_event: bool, falls: u32, seed: u64, tick: Duration) -> anyhow::Result<Vec<f64>> {
     let system = crate::sim_runtime::real_time_system();
     system.block_on(async move {
         let identity = RobotIdentity { number: 1, team_number: 1, generation: Generation::Gen2009, goal_keeper: false };
@@ -158,7 +194,7 @@ fn measure_path(fall_event: bool, falls: u32, seed: u64) -> anyhow::Result<Vec<f
             log: EventLog::hash_only(),
             seed,
         });
-        robot.operator().switch_strategy(Box::new(BenchStrategy));
+        robot.operator().switch_strategy(Box::new(BenchStrategy(Levels { fall_event, tick })));
         let (done, result) = tokio::sync::oneshot::channel();
         let realtime = std::thread::spawn(move || {
             let outcome = realtime_loop(&robot, &from_body, falls, seed);
@@ -205,12 +241,33 @@ fn realtime_loop(
     Ok(samples)
 }
 
-/// Motion: the walk; ends Fallen when the body reports a fall.
-struct BenchWalk;
+/// What every bench scenario knows: which path is measured and the levels' tick period.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Levels {
+    fall_event: bool,
+    tick: Duration,
+}
+
+impl Levels {
+    /// Polling chain only: the fallen condition seen now is acted on at the next tick.
+    fn polls(&self) -> bool {
+        !self.fall_event
+    }
+}
+
+/// Motion: the walk; on the polling chain it ends Fallen at its first tick after the body
+/// reported a fall.
+struct BenchWalk {
+    levels: Levels,
+    fallen: bool,
+}
 
 impl Scenario<Motion> for BenchWalk {
     fn id(&self) -> MotionId {
         MotionId::Walk
+    }
+    fn tick_period(&self) -> Option<Duration> {
+        Some(self.levels.tick)
     }
     fn react(&mut self, trigger: Trigger, ctx: &mut Ctx<Motion>) -> Progress {
         match trigger {
@@ -218,18 +275,25 @@ impl Scenario<Motion> for BenchWalk {
                 ctx.body().port().command(BodyCommand::Walk(WalkRequest { forward: 0.1, ..WalkRequest::default() }));
                 Progress::Running
             }
-            Trigger::Body(BodyEvent::Fallen(_)) => Progress::Done(Report::new(Status::Fallen)),
+            Trigger::Body(BodyEvent::Fallen(_)) if self.levels.polls() => {
+                self.fallen = true;
+                Progress::Running
+            }
+            Trigger::Tick if self.fallen => Progress::Done(Report::new(Status::Fallen)),
             _ => Progress::Running,
         }
     }
 }
 
 /// Motion: the stand-up motion; Success when it has been played.
-struct BenchStandUpMotion;
+struct BenchStandUpMotion(Levels);
 
 impl Scenario<Motion> for BenchStandUpMotion {
     fn id(&self) -> MotionId {
         MotionId::PlayStatic(STAND_UP)
+    }
+    fn tick_period(&self) -> Option<Duration> {
+        Some(self.0.tick)
     }
     fn react(&mut self, trigger: Trigger, ctx: &mut Ctx<Motion>) -> Progress {
         match trigger {
@@ -243,38 +307,50 @@ impl Scenario<Motion> for BenchStandUpMotion {
     }
 }
 
-/// Behavior: walks; passes Fallen up (the polling chain).
-struct BenchWalkBehavior;
+/// Behavior: walks; on the polling chain it passes Fallen up at its first tick after its
+/// motion ended Fallen.
+struct BenchWalkBehavior {
+    levels: Levels,
+    fallen: bool,
+}
 
 impl Scenario<Behavior> for BenchWalkBehavior {
     fn id(&self) -> BehaviorId {
         BehaviorId::GoToBall
     }
+    fn tick_period(&self) -> Option<Duration> {
+        Some(self.levels.tick)
+    }
     fn react(&mut self, trigger: Trigger, ctx: &mut Ctx<Behavior>) -> Progress {
         match trigger {
             Trigger::Started => {
-                ctx.motion().switch(Box::new(BenchWalk));
+                ctx.motion().switch(Box::new(BenchWalk { levels: self.levels, fallen: false }));
                 Progress::Running
             }
             Trigger::Below(update) if update.report.status == Status::Fallen => {
-                Progress::Done(Report::new(Status::Fallen))
+                self.fallen = true;
+                Progress::Running
             }
+            Trigger::Tick if self.fallen => Progress::Done(Report::new(Status::Fallen)),
             _ => Progress::Running,
         }
     }
 }
 
 /// Behavior: StandUp — plays the stand-up motion, Success when it has been played.
-struct BenchStandUp;
+struct BenchStandUp(Levels);
 
 impl Scenario<Behavior> for BenchStandUp {
     fn id(&self) -> BehaviorId {
         BehaviorId::StandUp
     }
+    fn tick_period(&self) -> Option<Duration> {
+        Some(self.0.tick)
+    }
     fn react(&mut self, trigger: Trigger, ctx: &mut Ctx<Behavior>) -> Progress {
         match trigger {
             Trigger::Started => {
-                ctx.motion().switch(Box::new(BenchStandUpMotion));
+                ctx.motion().switch(Box::new(BenchStandUpMotion(self.0)));
                 Progress::Running
             }
             Trigger::Below(update)
@@ -288,17 +364,20 @@ impl Scenario<Behavior> for BenchStandUp {
     }
 }
 
-/// Role: walks; on the fall event or on Fallen from its behavior it starts StandUp, after it
-/// walks again.
+/// Role: walks; on the fall event (at once) or on Fallen from its behavior (at its next tick)
+/// it starts StandUp, after it walks again.
 struct BenchRole {
+    levels: Levels,
     standing_up: bool,
+    fallen: bool,
 }
 
 impl BenchRole {
     fn stand_up(&mut self, ctx: &mut Ctx<Role>) {
+        self.fallen = false;
         if !self.standing_up {
             self.standing_up = true;
-            ctx.behavior().switch(Box::new(BenchStandUp));
+            ctx.behavior().switch(Box::new(BenchStandUp(self.levels)));
         }
     }
 }
@@ -307,16 +386,22 @@ impl Scenario<Role> for BenchRole {
     fn id(&self) -> RoleId {
         RoleId::Striker
     }
+    fn tick_period(&self) -> Option<Duration> {
+        Some(self.levels.tick)
+    }
     fn react(&mut self, trigger: Trigger, ctx: &mut Ctx<Role>) -> Progress {
         match trigger {
-            Trigger::Started => ctx.behavior().switch(Box::new(BenchWalkBehavior)),
+            Trigger::Started => {
+                ctx.behavior().switch(Box::new(BenchWalkBehavior { levels: self.levels, fallen: false }))
+            }
             Trigger::Fall(_) => self.stand_up(ctx),
+            Trigger::Tick if self.fallen => self.stand_up(ctx),
             Trigger::Below(update) if update.from == Level::Behavior => match (update.id, update.report.status) {
                 (ScenarioId::Behavior(BehaviorId::StandUp), Status::Success) => {
                     self.standing_up = false;
-                    ctx.behavior().switch(Box::new(BenchWalkBehavior));
+                    ctx.behavior().switch(Box::new(BenchWalkBehavior { levels: self.levels, fallen: false }));
                 }
-                (_, Status::Fallen) => self.stand_up(ctx),
+                (_, Status::Fallen) => self.fallen = true,
                 _ => {}
             },
             _ => {}
@@ -326,7 +411,7 @@ impl Scenario<Role> for BenchRole {
 }
 
 /// Strategy: runs the bench role.
-struct BenchStrategy;
+struct BenchStrategy(Levels);
 
 impl Scenario<Strategy> for BenchStrategy {
     fn id(&self) -> StrategyId {
@@ -334,7 +419,7 @@ impl Scenario<Strategy> for BenchStrategy {
     }
     fn react(&mut self, trigger: Trigger, ctx: &mut Ctx<Strategy>) -> Progress {
         if trigger == Trigger::Started {
-            ctx.roles().switch(Box::new(BenchRole { standing_up: false }));
+            ctx.roles().switch(Box::new(BenchRole { levels: self.0, standing_up: false, fallen: false }));
         }
         Progress::Running
     }

@@ -1,9 +1,16 @@
 //! `csbp bench rt`: lateness of the real-time loop against its deadlines.
 //!
 //! At 100 Hz and at 200 Hz, idle and with two background threads spinning, for `--seconds`
-//! each: the pinned SCHED_FIFO loop of [`crate::hw::realtime`] and, as the baseline, a tokio
-//! interval on an ordinary thread doing the same work (one engine cycle of a walking 2009 robot
-//! on the emulated chain per tick). Lateness = time from the deadline to the start of the cycle.
+//! each, in one run:
+//! * the **floor**: a bare loop on the same core with the same policy and the same sleep and
+//!   spin (the adaptive wake-up margin of [`crate::hw::realtime::wake`]) and no work — the best
+//!   this machine allows; the same bare loop with the fixed `spin_us` margin, for comparison;
+//! * the pinned SCHED_FIFO loop of [`crate::hw::realtime`] (one engine cycle of a walking 2009
+//!   robot on the emulated chain per tick), and its p99 over the floor's;
+//! * as the other baseline, a tokio interval on an ordinary thread doing the same work.
+//!
+//! Lateness = time from the deadline to the start of the cycle. The CPU time the loops spend
+//! spinning is reported as a share of their wall time.
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
@@ -17,7 +24,9 @@ use crate::hw::bus::emulated::EmulatedChain;
 use crate::hw::config::HardwareConfig;
 use crate::hw::engine::MotionEngine;
 use crate::hw::motion::{BodyLayout, MotionLibrary};
-use crate::hw::realtime::timing::LatenessRecord;
+use crate::hw::realtime::thread::prepare_current_thread;
+use crate::hw::realtime::timing::{now_ns, LatenessRecord};
+use crate::hw::realtime::wake::WakeMargin;
 use crate::hw::realtime::{EmulatedHardware, RealtimeBody, RealtimeOptions};
 use crate::hw::servo::profile::BodyProfile;
 use crate::hw::walk::{BodyInputs, FeetPressure, FootPressure};
@@ -40,12 +49,28 @@ pub struct Lateness {
     pub max_us: u32,
 }
 
+/// A loop's lateness and what its spinning cost.
+#[derive(Debug, Clone, Serialize)]
+pub struct SpinningLoop {
+    pub lateness: Lateness,
+    /// CPU time spent spinning / wall time of the loop, percent.
+    pub spin_cpu_percent: f64,
+    /// The wake-up margin at the end of the run, µs.
+    pub final_margin_us: f64,
+}
+
 #[derive(Debug, Clone, Serialize)]
 pub struct Run {
     pub rate_hz: u32,
     /// "idle" or "two spinning threads".
     pub load: &'static str,
-    pub realtime: Lateness,
+    /// The bare loop (no work), same core, policy, sleep and adaptive spin: the machine's floor.
+    pub floor: SpinningLoop,
+    /// The bare loop with the fixed `spin_us` margin (no learning).
+    pub floor_fixed_spin: SpinningLoop,
+    pub realtime: SpinningLoop,
+    /// real-time p99 / floor p99 (each counted as at least 1 µs); target ≤ 1.2.
+    pub p99_ratio_realtime_over_floor: f64,
     /// Baseline: tokio interval, same work.
     pub tokio_interval: Lateness,
     /// tokio p99 / real-time p99 (real-time p99 counted as at least 1 µs).
@@ -57,6 +82,11 @@ pub struct RtBench {
     pub seconds_per_run: f64,
     pub realtime_thread_pinned_core: Option<usize>,
     pub realtime_thread_fifo: bool,
+    pub realtime_thread_memory_locked: bool,
+    pub spin_us: u32,
+    pub spin_budget_percent: f64,
+    /// The largest real-time / floor p99 ratio of the runs.
+    pub worst_p99_ratio_realtime_over_floor: f64,
     pub runs: Vec<Run>,
     pub target_p99_under_load_us: u32,
     pub worst_realtime_p99_under_load_us: u32,
@@ -70,24 +100,43 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         println!("{}", serde_json::to_string_pretty(&result)?);
     } else {
         println!(
-            "real-time thread: core {:?}, SCHED_FIFO {}",
-            result.realtime_thread_pinned_core, result.realtime_thread_fifo
+            "real-time thread: core {:?}, SCHED_FIFO {}, memory locked {}; spin {} µs + learned, budget {} % of the period",
+            result.realtime_thread_pinned_core,
+            result.realtime_thread_fifo,
+            result.realtime_thread_memory_locked,
+            result.spin_us,
+            result.spin_budget_percent
         );
-        println!("rate  load                   real-time p50/p99/max µs   tokio p50/p99/max µs   p99 ratio");
+        println!(
+            "rate  load                  floor p50/p99 (spin %)  fixed-spin floor p99  real-time p50/p99/max (spin %)  \
+             rt/floor p99  tokio p50/p99/max  tokio/rt p99"
+        );
         for r in &result.runs {
             println!(
-                "{:>3}   {:<22} {:>6} {:>6} {:>8}         {:>6} {:>6} {:>8}   {:>8.1}",
+                "{:>3}   {:<21} {:>5} {:>5} ({:>4.1})     {:>8}              {:>5} {:>5} {:>6} ({:>4.1})         {:>6.2}       \
+                 {:>5} {:>5} {:>6}   {:>8.1}",
                 r.rate_hz,
                 r.load,
-                r.realtime.p50_us,
-                r.realtime.p99_us,
-                r.realtime.max_us,
+                r.floor.lateness.p50_us,
+                r.floor.lateness.p99_us,
+                r.floor.spin_cpu_percent,
+                r.floor_fixed_spin.lateness.p99_us,
+                r.realtime.lateness.p50_us,
+                r.realtime.lateness.p99_us,
+                r.realtime.lateness.max_us,
+                r.realtime.spin_cpu_percent,
+                r.p99_ratio_realtime_over_floor,
                 r.tokio_interval.p50_us,
                 r.tokio_interval.p99_us,
                 r.tokio_interval.max_us,
                 r.p99_ratio_tokio_over_realtime
             );
         }
+        println!(
+            "baseline: the floor (bare loop, same core, policy, sleep and spin); worst real-time / floor p99 {:.2} \
+             (target ≤ 1.2)",
+            result.worst_p99_ratio_realtime_over_floor
+        );
         println!(
             "target p99 under load ≤ {} µs: worst {} µs ({})",
             result.target_p99_under_load_us,
@@ -143,6 +192,10 @@ fn measure(seconds: f64) -> anyhow::Result<RtBench> {
         for loaded in [false, true] {
             let stop = Arc::new(AtomicBool::new(false));
             let load = if loaded { spinners(&stop) } else { Vec::new() };
+            let mut options = RealtimeOptions::from_config(&hardware);
+            options.rate_hz = rate_hz;
+            let floor = floor_run(&options, seconds, true)?;
+            let floor_fixed_spin = floor_run(&options, seconds, false)?;
             let (realtime, thread_setup) = realtime_run(&hardware, rate_hz, seconds)?;
             setup = Some(thread_setup);
             let tokio_interval = tokio_run(&hardware, rate_hz, seconds)?;
@@ -150,22 +203,31 @@ fn measure(seconds: f64) -> anyhow::Result<RtBench> {
             for spinner in load {
                 let _spun = spinner.join();
             }
-            let ratio = f64::from(tokio_interval.p99_us) / f64::from(realtime.p99_us.max(1));
+            let ratio = f64::from(tokio_interval.p99_us) / f64::from(realtime.lateness.p99_us.max(1));
+            let over_floor = f64::from(realtime.lateness.p99_us.max(1)) / f64::from(floor.lateness.p99_us.max(1));
             runs.push(Run {
                 rate_hz,
                 load: if loaded { "two spinning threads" } else { "idle" },
+                floor,
+                floor_fixed_spin,
                 realtime,
+                p99_ratio_realtime_over_floor: over_floor,
                 tokio_interval,
                 p99_ratio_tokio_over_realtime: ratio,
             });
         }
     }
-    let worst = runs.iter().filter(|r| r.load != "idle").map(|r| r.realtime.p99_us).max().unwrap_or(0);
+    let worst = runs.iter().filter(|r| r.load != "idle").map(|r| r.realtime.lateness.p99_us).max().unwrap_or(0);
+    let worst_ratio = runs.iter().map(|r| r.p99_ratio_realtime_over_floor).fold(0.0, f64::max);
     let setup = setup.unwrap_or_default();
     Ok(RtBench {
         seconds_per_run: seconds,
         realtime_thread_pinned_core: setup.core,
         realtime_thread_fifo: setup.fifo,
+        realtime_thread_memory_locked: setup.memory_locked,
+        spin_us: hardware.realtime.spin_us,
+        spin_budget_percent: hardware.realtime.spin_budget_percent,
+        worst_p99_ratio_realtime_over_floor: worst_ratio,
         runs,
         target_p99_under_load_us: 50,
         worst_realtime_p99_under_load_us: worst,
@@ -173,11 +235,51 @@ fn measure(seconds: f64) -> anyhow::Result<RtBench> {
     })
 }
 
+fn spinning(lateness: &LatenessRecord, spun_ns: u64, loop_ns: u64, margin_ns: u64) -> SpinningLoop {
+    SpinningLoop {
+        lateness: summary(lateness),
+        spin_cpu_percent: 100.0 * spun_ns as f64 / loop_ns.max(1) as f64,
+        final_margin_us: margin_ns as f64 / 1e3,
+    }
+}
+
+/// The bare loop: the real-time thread's setup, sleep and spin, and nothing else. `adaptive`
+/// false: the margin stays at `spin_us` (a budget of exactly that).
+fn floor_run(options: &RealtimeOptions, seconds: f64, adaptive: bool) -> anyhow::Result<SpinningLoop> {
+    let options = *options;
+    let period_ns = 1_000_000_000 / u64::from(options.rate_hz.max(1));
+    let cycles = (seconds * f64::from(options.rate_hz)) as usize;
+    let thread = std::thread::Builder::new().name("csbp-rt-floor".into()).spawn(move || {
+        let _setup = prepare_current_thread(options.core, options.fifo_priority);
+        let budget = if adaptive {
+            options.spin_budget_percent
+        } else {
+            // The fixed margin as a share of the period: the margin can never grow.
+            (f64::from(options.spin_us) * 1e3 / period_ns as f64 * 100.0).min(100.0)
+        };
+        let mut margin = WakeMargin::new(period_ns, options.spin_us, budget);
+        let mut record = LatenessRecord::with_capacity(cycles + 1);
+        let started = now_ns();
+        let mut deadline = started + period_ns;
+        for _ in 0..cycles {
+            margin.wait(deadline);
+            record.record(now_ns().saturating_sub(deadline));
+            deadline += period_ns;
+            let now = now_ns();
+            if now > deadline + period_ns {
+                deadline = now + period_ns;
+            }
+        }
+        spinning(&record, margin.spun_total_ns, now_ns().saturating_sub(started), margin.margin_ns())
+    })?;
+    thread.join().map_err(|_| anyhow::anyhow!("the floor loop thread panicked"))
+}
+
 fn realtime_run(
     hardware: &HardwareConfig,
     rate_hz: u32,
     seconds: f64,
-) -> anyhow::Result<(Lateness, crate::hw::realtime::thread::ThreadSetup)> {
+) -> anyhow::Result<(SpinningLoop, crate::hw::realtime::thread::ThreadSetup)> {
     let (engine, chain) = walking_engine(hardware)?;
     let mut options = RealtimeOptions::from_config(hardware);
     options.rate_hz = rate_hz;
@@ -188,7 +290,7 @@ fn realtime_run(
     body.command(BodyCommand::Walk(WALK));
     std::thread::sleep(Duration::from_secs_f64(seconds));
     let stats = body.shutdown();
-    Ok((summary(&stats.lateness), stats.setup))
+    Ok((spinning(&stats.lateness, stats.spun_ns, stats.loop_ns, stats.final_margin_ns), stats.setup))
 }
 
 fn tokio_run(hardware: &HardwareConfig, rate_hz: u32, seconds: f64) -> anyhow::Result<Lateness> {

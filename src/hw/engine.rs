@@ -870,9 +870,11 @@ impl MotionEngine {
 
     /// Reads every servo; a new fault becomes one `ServoFault` event.
     fn read_all(&mut self, bus: &mut dyn ServoBus) {
+        let mut results = [Err(BusError::NoAnswer { id: 0 }); MAX_SERVOS];
+        bus.read_states(self.layout.ids.get(..MAX_SERVOS).unwrap_or(&self.layout.ids), &mut results);
         for index in 0..self.layout.len() {
             let Some(&id) = self.layout.ids.get(index) else { continue };
-            let result = bus.read_state(id);
+            let Some(&result) = results.get(index) else { continue };
             let fault = match result {
                 Ok(state) => {
                     if let Some(slot) = self.present.get_mut(index) {

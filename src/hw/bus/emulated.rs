@@ -23,8 +23,15 @@ use crate::hw::servo::model::ServoModel;
 use crate::hw::servo::BodyProfile;
 
 use super::emulated_servo::{EmulatedServo, FaultMode};
-use super::transaction::{BusStatistics, Link, Transactor};
-use super::BusError;
+use super::transaction::{status_from, BusStatistics, Link, Transactor};
+use super::{BusError, ServoBus, ServoState};
+
+/// Most reads one read cycle sends at once (the engine's most servos).
+const CYCLE_READS: usize = 32;
+/// A READ instruction packet: FF FF id 4 READ address length checksum.
+const READ_PACKET: usize = 8;
+/// Present position, speed and load: 6 bytes from address 36.
+const READ_STATE_BYTES: usize = 6;
 
 /// A hook named a servo that is not on the chain.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
@@ -82,6 +89,14 @@ impl Servos {
 
     fn find(&mut self, id: u8) -> Option<&mut EmulatedServo> {
         self.ids.find(&mut self.list, id)
+    }
+
+    /// One decoded frame from the line: an instruction executed, or a damaged one answered.
+    fn receive(&mut self, event: DecodeEvent<'_>, replies: &mut Vec<u8>) {
+        match event {
+            DecodeEvent::Frame(frame) => self.execute(frame.id, frame.as_instruction(), replies),
+            DecodeEvent::BadChecksum { id, .. } => self.damaged(id, replies),
+        }
     }
 
     /// Whether an instruction may change a servo's id (then the [`IdIndex`] is rebuilt).
@@ -268,23 +283,8 @@ impl EmulatedChain {
 
     /// Bytes in from the line; the servos' answers are appended to `replies`.
     pub fn handle(&mut self, input: &[u8], replies: &mut Vec<u8>) {
-        let mut rest = input;
-        loop {
-            let taken = self.decoder.feed(rest);
-            rest = rest.get(taken..).unwrap_or(&[]);
-            while let Some(event) = self.decoder.next_event() {
-                match event {
-                    DecodeEvent::Frame(frame) => self.servos.execute(frame.id, frame.as_instruction(), replies),
-                    DecodeEvent::BadChecksum { id, .. } => self.servos.damaged(id, replies),
-                }
-            }
-            if rest.is_empty() {
-                return;
-            }
-            if taken == 0 {
-                self.decoder.reset();
-            }
-        }
+        let servos = &mut self.servos;
+        self.decoder.decode(input, |event| servos.receive(event, replies));
     }
 
     /// Advances every servo by `dt`.
@@ -339,6 +339,63 @@ impl EmulatedChain {
         self.client.statistics()
     }
 
+    /// The read cycle at once, the same bytes as one READ after the other: every READ packet
+    /// goes on the line back to back, the servos execute them in order (each answer lands
+    /// after the previous one), then each answer is decoded as its own transaction would
+    /// decode it. A READ changes no servo, so the results are those of the reads one by one;
+    /// where the client would not await an answer (status return level 0, the broadcast id)
+    /// the reads go one by one.
+    fn read_cycle(&mut self, ids: &[u8], out: &mut [Result<ServoState, BusError>]) {
+        let count = ids.len().min(out.len());
+        let one_by_one = count > CYCLE_READS
+            || self.client.status_return_level() < 1
+            || ids.iter().take(count).any(|&id| id == BROADCAST_ID);
+        if one_by_one {
+            for (&id, slot) in ids.iter().zip(out.iter_mut()) {
+                *slot = self.read_state(id);
+            }
+            return;
+        }
+        let mut line = [0u8; CYCLE_READS * READ_PACKET];
+        let mut packet = PacketBuffer::new();
+        for (&id, slot) in ids.iter().take(count).zip(line.chunks_exact_mut(READ_PACKET)) {
+            let read = Instruction::Read { address: address::PRESENT_POSITION, length: READ_STATE_BYTES as u8 };
+            if read.encode(id, &mut packet).is_ok() && packet.as_bytes().len() == READ_PACKET {
+                slot.copy_from_slice(packet.as_bytes());
+            }
+        }
+        self.pending.clear();
+        self.read_offset = 0;
+        let mut ends = [0usize; CYCLE_READS];
+        let mut frames = 0;
+        let (servos, pending) = (&mut self.servos, &mut self.pending);
+        self.decoder.decode(line.get(..count * READ_PACKET).unwrap_or(&[]), |event| {
+            servos.receive(event, pending);
+            if let Some(end) = ends.get_mut(frames) {
+                *end = pending.len();
+            }
+            frames += 1;
+        });
+        if frames != count {
+            // Bytes left in the servos' decoder from outside a transaction took part: READs
+            // change nothing, so the reads one by one give the answers as they would have been.
+            for (&id, slot) in ids.iter().zip(out.iter_mut()) {
+                *slot = self.read_state(id);
+            }
+            return;
+        }
+        let mut start = 0;
+        for ((&id, slot), &end) in ids.iter().zip(out.iter_mut()).zip(ends.iter()).take(count) {
+            let answer = self.pending.get(start..end).unwrap_or(&[]);
+            let mut bytes = [0u8; READ_STATE_BYTES];
+            let outcome = status_from(answer, id, &mut bytes);
+            self.client.count_exchange(READ_PACKET, answer.len(), &outcome);
+            *slot = outcome.map(|()| ServoState::from_bytes(&bytes));
+            start = end;
+        }
+        self.read_offset = self.pending.len();
+    }
+
     fn transact(&mut self, id: u8, instruction: Instruction<'_>, out: &mut [u8]) -> Result<(), BusError> {
         let mut link = LoopLink {
             servos: &mut self.servos,
@@ -367,13 +424,8 @@ impl Link for LoopLink<'_> {
     }
 
     fn send(&mut self, bytes: &[u8]) -> Result<(), BusError> {
-        self.decoder.feed(bytes);
-        while let Some(event) = self.decoder.next_event() {
-            match event {
-                DecodeEvent::Frame(frame) => self.servos.execute(frame.id, frame.as_instruction(), self.pending),
-                DecodeEvent::BadChecksum { id, .. } => self.servos.damaged(id, self.pending),
-            }
-        }
+        let (servos, pending) = (&mut *self.servos, &mut *self.pending);
+        self.decoder.decode(bytes, |event| servos.receive(event, pending));
         Ok(())
     }
 
@@ -388,6 +440,16 @@ impl Link for LoopLink<'_> {
         *self.read_offset += count;
         Ok(count)
     }
+
+    fn take_received(&mut self) -> Option<&[u8]> {
+        let start = (*self.read_offset).min(self.pending.len());
+        *self.read_offset = self.pending.len();
+        self.pending.get(start..)
+    }
 }
 
-crate::servo_bus_via_transact!(EmulatedChain);
+crate::servo_bus_via_transact!(EmulatedChain, {
+    fn read_states(&mut self, ids: &[u8], out: &mut [Result<ServoState, BusError>]) {
+        self.read_cycle(ids, out);
+    }
+});

@@ -196,15 +196,20 @@ impl EmulatedServo {
     }
 
     /// Checks a write: every byte lands in a writable register, every value is in its range,
-    /// a goal position lies within the angle limits. Returns the table as it would be.
-    fn check_write(&self, address: u8, data: &[u8]) -> Result<[u8; TABLE_LENGTH], ErrorBits> {
+    /// a goal position lies within the angle limits — all read from the table as it would be
+    /// after the write, without building that table.
+    fn check_write(&self, address: u8, data: &[u8]) -> WriteResult {
         let start = usize::from(address);
         let end = start + data.len();
-        let mut next = self.table;
-        match next.get_mut(start..end) {
-            Some(target) if !data.is_empty() => target.copy_from_slice(data),
-            _ => return Err(ErrorBits(ErrorBits::RANGE)),
+        if data.is_empty() || end > TABLE_LENGTH {
+            return Err(ErrorBits(ErrorBits::RANGE));
         }
+        // A byte of the table after the write.
+        let after = |index: usize| match index.checked_sub(start).and_then(|offset| data.get(offset)) {
+            Some(&byte) => byte,
+            None => self.table.get(index).copied().unwrap_or(0),
+        };
+        let word = |index: usize| u16::from_le_bytes([after(index), after(index + 1)]);
         let mut touched = start;
         while touched < end {
             let Some(register) = u8::try_from(touched).ok().and_then(register_covering) else {
@@ -213,48 +218,59 @@ impl EmulatedServo {
             if !register.writable {
                 return Err(ErrorBits(ErrorBits::RANGE));
             }
+            let at = usize::from(register.address);
             let value = match register.size {
-                2 => u16::from_le_bytes([
-                    next.get(usize::from(register.address)).copied().unwrap_or(0),
-                    next.get(usize::from(register.address) + 1).copied().unwrap_or(0),
-                ]),
-                _ => u16::from(next.get(usize::from(register.address)).copied().unwrap_or(0)),
+                2 => word(at),
+                _ => u16::from(after(at)),
             };
             if value < register.min || value > register.max {
                 return Err(ErrorBits(ErrorBits::RANGE));
             }
-            touched = usize::from(register.address) + usize::from(register.size);
+            touched = at + usize::from(register.size);
         }
-        let word = |table: &[u8; TABLE_LENGTH], a: u8| {
-            u16::from_le_bytes([
-                table.get(usize::from(a)).copied().unwrap_or(0),
-                table.get(usize::from(a) + 1).copied().unwrap_or(0),
-            ])
-        };
         let goal_written = start < usize::from(address::GOAL_POSITION) + 2 && end > usize::from(address::GOAL_POSITION);
         if goal_written {
-            let goal = word(&next, address::GOAL_POSITION);
-            let cw = word(&next, address::CW_ANGLE_LIMIT);
-            let ccw = word(&next, address::CCW_ANGLE_LIMIT);
+            let goal = word(usize::from(address::GOAL_POSITION));
+            let cw = word(usize::from(address::CW_ANGLE_LIMIT));
+            let ccw = word(usize::from(address::CCW_ANGLE_LIMIT));
             if goal < cw || goal > ccw {
                 return Err(ErrorBits(ErrorBits::ANGLE_LIMIT));
             }
         }
-        Ok(next)
+        Ok(())
+    }
+
+    /// The table with `data` written from `address` (checked by [`Self::check_write`]).
+    fn written(&self, address: u8, data: &[u8]) -> [u8; TABLE_LENGTH] {
+        let mut next = self.table;
+        let start = usize::from(address);
+        if let Some(target) = next.get_mut(start..start + data.len()) {
+            target.copy_from_slice(data);
+        }
+        next
     }
 
     /// WRITE: applied whole or not at all. Writing the goal position turns torque on.
     pub(crate) fn write(&mut self, address: u8, data: &[u8]) -> WriteResult {
-        let next = self.check_write(address, data)?;
-        self.commit(next, address, data.len());
+        self.check_write(address, data)?;
+        let start = usize::from(address);
+        if let Some(target) = self.table.get_mut(start..start + data.len()) {
+            target.copy_from_slice(data);
+        }
+        self.after_commit(address, data.len());
         Ok(())
     }
 
     fn commit(&mut self, next: [u8; TABLE_LENGTH], address: u8, length: usize) {
+        self.table = next;
+        self.after_commit(address, length);
+    }
+
+    /// What a committed write of `length` bytes from `address` causes.
+    fn after_commit(&mut self, address: u8, length: usize) {
         let end = usize::from(address) + length;
         let goal_written =
             usize::from(address) < usize::from(address::GOAL_POSITION) + 2 && end > usize::from(address::GOAL_POSITION);
-        self.table = next;
         if goal_written {
             self.set_byte(address::TORQUE_ENABLE, 1);
         }
@@ -263,7 +279,8 @@ impl EmulatedServo {
 
     /// REG_WRITE: checked now, applied on ACTION.
     pub(crate) fn reg_write(&mut self, address: u8, data: &[u8]) -> WriteResult {
-        let next = self.check_write(address, data)?;
+        self.check_write(address, data)?;
+        let next = self.written(address, data);
         self.registered = Some((next, address, data.len() as u8));
         self.set_byte(address::REGISTERED, 1);
         Ok(())

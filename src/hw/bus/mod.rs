@@ -8,9 +8,16 @@
 /// method: every instruction is one transaction (the serial line, the emulated chain and the
 /// world link differ only in how a transaction reaches the servos).
 #[macro_export]
+///
+/// `servo_bus_via_transact!(Type, { fn … })` adds (overriding) methods to the impl.
 macro_rules! servo_bus_via_transact {
     ($bus:ty) => {
+        $crate::servo_bus_via_transact!($bus, {});
+    };
+    ($bus:ty, { $($extra:item)* }) => {
         impl $crate::hw::bus::ServoBus for $bus {
+            $($extra)*
+
             fn ping(&mut self, id: u8) -> Result<(), $crate::hw::bus::BusError> {
                 self.transact(id, $crate::hw::dynamixel::Instruction::Ping, &mut [])
             }
@@ -219,6 +226,16 @@ pub trait ServoBus {
         let mut bytes = [0u8; 6];
         self.read(id, address::PRESENT_POSITION, &mut bytes)?;
         Ok(ServoState::from_bytes(&bytes))
+    }
+
+    /// The read cycle: [`ServoBus::read_state`] of every servo in `ids`, in order, each
+    /// result in the slot of `out` at the same position (extra slots are left alone). A bus
+    /// that can answer the whole cycle at once (the in-process chain) overrides this; the
+    /// results are those of the reads one by one.
+    fn read_states(&mut self, ids: &[u8], out: &mut [Result<ServoState, BusError>]) {
+        for (&id, slot) in ids.iter().zip(out.iter_mut()) {
+            *slot = self.read_state(id);
+        }
     }
 
     /// A two-byte register.

@@ -3,6 +3,7 @@
 //! return level says one comes), check it, retry a bounded number of times.
 
 use crate::hw::dynamixel::decoder::DecodeEvent;
+use crate::hw::dynamixel::scan::scan;
 use crate::hw::dynamixel::{Decoder, Instruction, PacketBuffer, BROADCAST_ID};
 
 use super::BusError;
@@ -18,6 +19,12 @@ pub trait Link {
     /// Reads what arrived into `buffer`, waiting at most until the response timeout is over;
     /// `Ok(0)` when it is.
     fn receive(&mut self, buffer: &mut [u8]) -> Result<usize, BusError>;
+    /// Everything that arrived so far, where it lies, taken at once (not returned by a later
+    /// [`Link::receive`]): for a link that holds its input in memory (the in-process chain),
+    /// so an answer is decoded without a copy. `None` (the default): read through `receive`.
+    fn take_received(&mut self) -> Option<&[u8]> {
+        None
+    }
 }
 
 /// Counters since creation.
@@ -80,6 +87,19 @@ impl Transactor {
         self.status_return_level
     }
 
+    /// Counts one exchange made without [`Transactor::transact`] (the in-process chain's read
+    /// cycle, [`crate::hw::bus::emulated`]) as a transaction without retries would count it.
+    pub(crate) fn count_exchange(&mut self, sent: usize, received: usize, outcome: &Result<(), BusError>) {
+        self.statistics.transactions += 1;
+        self.statistics.bytes_sent += sent as u64;
+        self.statistics.bytes_received += received as u64;
+        match outcome {
+            Err(BusError::NoAnswer { .. }) => self.statistics.no_answers += 1,
+            Err(BusError::Checksum { .. }) => self.statistics.checksum_errors += 1,
+            _ => {}
+        }
+    }
+
     /// Sends `instruction` to `id` and awaits its answer; READ data lands in `out`.
     pub fn transact(
         &mut self,
@@ -128,28 +148,29 @@ impl Transactor {
     }
 
     fn await_status(&mut self, link: &mut impl Link, id: u8, out: &mut [u8]) -> Result<(), BusError> {
+        if self.decoder.buffered() == 0 {
+            if let Some(mut rest) = link.take_received() {
+                self.statistics.bytes_received += rest.len() as u64;
+                loop {
+                    let found = scan(rest);
+                    rest = rest.get(found.skipped..).unwrap_or(&[]);
+                    let Some((event, used)) = found.found else {
+                        // An incomplete frame: the rest of it may still come through `receive`.
+                        self.decoder.feed(rest);
+                        break;
+                    };
+                    if let Some(outcome) = status_outcome(event, id, out) {
+                        return outcome;
+                    }
+                    rest = rest.get(used..).unwrap_or(&[]);
+                }
+            }
+        }
         let mut chunk = [0u8; 128];
         loop {
             while let Some(event) = self.decoder.next_event() {
-                match event {
-                    DecodeEvent::Frame(frame) if frame.id == id => {
-                        let status = frame.as_status();
-                        if status.parameters.len() != out.len() && status.errors.is_empty() {
-                            return Err(BusError::Malformed { id, reason: "wrong number of parameter bytes" });
-                        }
-                        if status.parameters.len() == out.len() {
-                            out.copy_from_slice(status.parameters);
-                        }
-                        if !status.errors.is_empty() {
-                            return Err(BusError::ServoError { id, errors: status.errors });
-                        }
-                        return Ok(());
-                    }
-                    DecodeEvent::BadChecksum { id: damaged, .. } if damaged == id => {
-                        return Err(BusError::Checksum { id });
-                    }
-                    // A stray frame from another servo, or noise: keep waiting.
-                    DecodeEvent::Frame(_) | DecodeEvent::BadChecksum { .. } => {}
+                if let Some(outcome) = status_outcome(event, id, out) {
+                    return outcome;
                 }
             }
             let count = link.receive(&mut chunk)?;
@@ -166,5 +187,42 @@ impl Transactor {
                 self.decoder.feed(data.get(taken..).unwrap_or(&[]));
             }
         }
+    }
+}
+
+/// The outcome of awaiting servo `id`'s status when `answer` is everything that arrived (no
+/// more comes): the first frame that settles it, or no answer.
+pub(crate) fn status_from(answer: &[u8], id: u8, out: &mut [u8]) -> Result<(), BusError> {
+    let mut rest = answer;
+    loop {
+        let found = scan(rest);
+        rest = rest.get(found.skipped..).unwrap_or(&[]);
+        let Some((event, used)) = found.found else { return Err(BusError::NoAnswer { id }) };
+        if let Some(outcome) = status_outcome(event, id, out) {
+            return outcome;
+        }
+        rest = rest.get(used..).unwrap_or(&[]);
+    }
+}
+
+/// What a decoded frame means for a transaction awaiting servo `id`'s status: its outcome, or
+/// `None` for a stray frame from another servo or noise (keep waiting). READ data lands in `out`.
+fn status_outcome(event: DecodeEvent<'_>, id: u8, out: &mut [u8]) -> Option<Result<(), BusError>> {
+    match event {
+        DecodeEvent::Frame(frame) if frame.id == id => {
+            let status = frame.as_status();
+            if status.parameters.len() != out.len() && status.errors.is_empty() {
+                return Some(Err(BusError::Malformed { id, reason: "wrong number of parameter bytes" }));
+            }
+            if status.parameters.len() == out.len() {
+                out.copy_from_slice(status.parameters);
+            }
+            if !status.errors.is_empty() {
+                return Some(Err(BusError::ServoError { id, errors: status.errors }));
+            }
+            Some(Ok(()))
+        }
+        DecodeEvent::BadChecksum { id: damaged, .. } if damaged == id => Some(Err(BusError::Checksum { id })),
+        DecodeEvent::Frame(_) | DecodeEvent::BadChecksum { .. } => None,
     }
 }

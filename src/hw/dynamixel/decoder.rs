@@ -13,7 +13,7 @@
 //! | checksum right                              | report [`DecodeEvent::Frame`], continue after it     |
 
 use super::instruction::{Instruction, InstructionError};
-use super::packet::checksum;
+use super::scan::scan;
 use super::status::{ErrorBits, StatusPacket};
 
 /// Bytes the decoder can hold: several maximal packets.
@@ -109,57 +109,60 @@ impl Decoder {
         self.skipped
     }
 
-    fn byte(&self, index: usize) -> u8 {
-        self.buffer.get(index).copied().unwrap_or(0)
-    }
-
-    fn skip(&mut self, count: usize) {
-        let count = count.min(self.end - self.start);
-        self.start += count;
-        self.skipped += count as u64;
-    }
-
     /// The next frame or checksum error in the buffered bytes, if complete.
     pub fn next_event(&mut self) -> Option<DecodeEvent<'_>> {
-        loop {
-            let available = self.buffer.get(self.start..self.end).unwrap_or(&[]);
-            match available.windows(2).position(|w| w == [0xFF, 0xFF]) {
-                Some(offset) => self.skip(offset),
-                None => {
-                    // Keep a trailing FF: it may be the first header byte of the next packet.
-                    let keep = usize::from(available.last() == Some(&0xFF));
-                    self.skip(available.len() - keep);
-                    if self.start == self.end {
-                        self.reset();
-                    }
-                    return None;
+        let available = self.buffer.get(self.start..self.end).unwrap_or(&[]);
+        let found = scan(available);
+        self.start += found.skipped;
+        self.skipped += found.skipped as u64;
+        match found.found {
+            Some((event, used)) => {
+                self.start += used;
+                Some(event)
+            }
+            None => {
+                if self.start == self.end {
+                    self.start = 0;
+                    self.end = 0;
                 }
+                None
             }
-            if self.buffered() < 4 {
-                return None;
+        }
+    }
+
+    /// Decodes `bytes` (any split, any length) and hands every event to `on_event`, in order.
+    /// When nothing is buffered the frames are read where they lie in `bytes` and only an
+    /// incomplete tail is copied in: the same events, the same state afterwards, as feeding
+    /// the bytes and calling [`Decoder::next_event`] until `None`.
+    pub fn decode(&mut self, bytes: &[u8], mut on_event: impl FnMut(DecodeEvent<'_>)) {
+        let mut rest = bytes;
+        if self.buffered() == 0 {
+            loop {
+                let found = scan(rest);
+                self.skipped += found.skipped as u64;
+                rest = rest.get(found.skipped..).unwrap_or(&[]);
+                let Some((event, used)) = found.found else { break };
+                on_event(event);
+                rest = rest.get(used..).unwrap_or(&[]);
             }
-            let id = self.byte(self.start + 2);
-            let length = usize::from(self.byte(self.start + 3));
-            if id == 0xFF || length < 2 {
-                self.skip(1);
-                continue;
+            // The tail is at most one incomplete frame (< MAX_PACKET bytes): it fits.
+            self.reset();
+            if rest.is_empty() {
+                return;
             }
-            let total = 4 + length;
-            if self.buffered() < total {
-                return None;
+        }
+        loop {
+            let taken = self.feed(rest);
+            rest = rest.get(taken..).unwrap_or(&[]);
+            while let Some(event) = self.next_event() {
+                on_event(event);
             }
-            let body = self.buffer.get(self.start + 2..self.start + total - 1).unwrap_or(&[]);
-            let expected = checksum(body);
-            let received = self.byte(self.start + total - 1);
-            if expected != received {
-                self.skip(1);
-                return Some(DecodeEvent::BadChecksum { id, expected, received });
+            if rest.is_empty() {
+                return;
             }
-            let first = self.byte(self.start + 4);
-            let frame_start = self.start;
-            self.start += total;
-            let parameters = self.buffer.get(frame_start + 5..frame_start + total - 1).unwrap_or(&[]);
-            return Some(DecodeEvent::Frame(Frame { id, first, parameters }));
+            if taken == 0 {
+                self.reset();
+            }
         }
     }
 }

@@ -4,7 +4,8 @@
 //! * [`instruction`]: PING, READ, WRITE, REG_WRITE, ACTION, RESET, SYNC_WRITE — encode and parse;
 //! * [`status`]: status packets and the seven error bits;
 //! * [`decoder`]: the streaming decoder that finds frames in a byte stream and resynchronises
-//!   after garbage bytes, split reads and wrong checksums.
+//!   after garbage bytes, split reads and wrong checksums;
+//! * [`scan`]: the next whole frame in a slice (the decoder's rules, without copying).
 //!
 //! Frame layout (instruction and status alike): `FF FF ID LEN B P1..PN CHK` with LEN = N + 2,
 //! B the instruction (instruction packet) or the error byte (status packet), and
@@ -13,6 +14,7 @@
 pub mod decoder;
 pub mod instruction;
 pub mod packet;
+pub mod scan;
 pub mod status;
 
 pub use decoder::{DecodeEvent, Decoder, Frame};

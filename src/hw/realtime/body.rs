@@ -7,7 +7,9 @@
 //! * body events go out through a second rtrb queue, drained by an actix-side poller with
 //!   [`RealtimeBody::drain_events`].
 //!
-//! The loop: wait for the absolute deadline (sleep, then spin the last `spin_us`), take the
+//! The loop: wait for the absolute deadline (sleep, then spin the adaptive wake-up margin of
+//! [`super::wake`]: `spin_us` plus how late the OS wakes the thread, within
+//! `spin_budget_percent` of the period), take the
 //! queued commands, read the sensors, run ONE engine cycle (one bus transaction), publish. It
 //! allocates nothing, takes no lock and sends no actix message.
 
@@ -23,8 +25,9 @@ use crate::hw::config::HardwareConfig;
 use crate::hw::engine::{CycleReport, MotionEngine};
 use crate::hw::walk::BodyInputs;
 
-use super::thread::{prepare_current_thread, ThreadSetup};
-use super::timing::{now_ns, wait_for, LatenessRecord};
+use super::thread::{current_core, prepare_current_thread, ThreadSetup};
+use super::timing::{now_ns, LatenessRecord};
+use super::wake::WakeMargin;
 
 /// What the real-time thread drives: a servo bus, the body's sensors, and (for an emulated
 /// chain run in real time) the servos' physics.
@@ -84,6 +87,13 @@ pub struct RealtimeStats {
     pub dropped_events: u64,
     /// Lateness against each deadline, µs (the first `record_lateness` cycles).
     pub lateness: LatenessRecord,
+    /// CPU time spent spinning before deadlines, and the wall time of the loop (ns).
+    pub spun_ns: u64,
+    pub loop_ns: u64,
+    /// The wake-up margin at the end (ns).
+    pub final_margin_ns: u64,
+    /// The core the thread ran on at the end, as the OS says (`sched_getcpu`).
+    pub observed_core: Option<usize>,
 }
 
 /// How to run the loop.
@@ -93,6 +103,7 @@ pub struct RealtimeOptions {
     pub core: i32,
     pub fifo_priority: i32,
     pub spin_us: u32,
+    pub spin_budget_percent: f64,
     pub command_queue: usize,
     pub event_queue: usize,
     pub shutdown_timeout_s: f64,
@@ -109,6 +120,7 @@ impl RealtimeOptions {
             core: rt.core,
             fifo_priority: rt.fifo_priority,
             spin_us: rt.spin_us,
+            spin_budget_percent: rt.spin_budget_percent,
             command_queue: rt.command_queue as usize,
             event_queue: rt.event_queue as usize,
             shutdown_timeout_s: rt.shutdown_timeout_s,
@@ -235,12 +247,13 @@ impl<H: BodyHardware> Loop<H> {
         };
         let period_ns = 1_000_000_000 / u64::from(self.options.rate_hz.max(1));
         let dt = Duration::from_nanos(period_ns);
-        let spin_ns = u64::from(self.options.spin_us) * 1_000;
+        let mut margin = WakeMargin::new(period_ns, self.options.spin_us, self.options.spin_budget_percent);
         let mut inputs = BodyInputs::default();
-        let mut deadline = now_ns() + period_ns;
+        let started = now_ns();
+        let mut deadline = started + period_ns;
         let mut stopping_since: Option<u64> = None;
         loop {
-            wait_for(deadline, spin_ns);
+            margin.wait(deadline);
             let lateness = now_ns().saturating_sub(deadline);
             stats.lateness.record(lateness);
             self.counters.max_lateness_ns.fetch_max(lateness, Ordering::Relaxed);
@@ -279,6 +292,10 @@ impl<H: BodyHardware> Loop<H> {
                 deadline = now + period_ns;
             }
         }
+        stats.spun_ns = margin.spun_total_ns;
+        stats.loop_ns = now_ns().saturating_sub(started);
+        stats.final_margin_ns = margin.margin_ns();
+        stats.observed_core = current_core();
         stats
     }
 }

@@ -13,6 +13,9 @@ pub struct RealtimeConfig {
     pub fifo_priority: i32,
     /// The loop sleeps until this many µs before the deadline, then spins.
     pub spin_us: u32,
+    /// The most of each period the spin may take (percent): the adaptive wake-up margin
+    /// (`hw::realtime::wake`) grows up to this to cover late wake-ups.
+    pub spin_budget_percent: f64,
     /// Capacity of the command queue (commands beyond it are dropped and counted).
     pub command_queue: u32,
     /// Capacity of the body-event queue.
@@ -26,6 +29,7 @@ impl RealtimeConfig {
         v.range("realtime.core", self.core, -1, 1023);
         v.range("realtime.fifo_priority", self.fifo_priority, 1, 99);
         v.range("realtime.spin_us", self.spin_us, 0, 5_000);
+        v.range("realtime.spin_budget_percent", self.spin_budget_percent, 0.0, 50.0);
         v.range("realtime.command_queue", self.command_queue, 4, 65_536);
         v.range("realtime.event_queue", self.event_queue, 4, 65_536);
         v.range("realtime.shutdown_timeout_s", self.shutdown_timeout_s, 0.0, 30.0);

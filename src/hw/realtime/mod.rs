@@ -9,6 +9,7 @@ pub mod body;
 pub mod config;
 pub mod thread;
 pub mod timing;
+pub mod wake;
 
 pub use body::{BodyHardware, BusHardware, EmulatedHardware, RealtimeBody, RealtimeOptions, RealtimeStats};
 pub use config::RealtimeConfig;

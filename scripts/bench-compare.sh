@@ -1,0 +1,119 @@
+#!/usr/bin/env bash
+# Side-by-side speed comparison of a base revision and the working tree (issue 15).
+#
+#   scripts/bench-compare.sh REV [ROUNDS]
+#
+# Builds REV in a temporary git worktree (removed at the end; the binary reads its shipped
+# configs from it while it runs) with its own target directory, builds the working tree,
+# both in release, then runs `csbp bench match --json` and `csbp bench sim-world --json` for
+# both binaries interleaved (base, tree, base, tree, … ROUNDS times, default 3) on the same
+# machine in the same run, and prints a table: each figure's median over the rounds for both
+# revisions and the ratio tree / base. The machine is noisy; only the ratios of one run mean
+# anything.
+#
+# Environment:
+#   CSBP_COMPARE_DIR   where the base worktree and its target directory live
+#                      (default: target/bench-compare inside the working tree; the target
+#                      directory is kept so a second run only rebuilds what changed)
+#   CSBP_BENCH_ARGS    extra arguments for both benches (e.g. "--seed 3")
+set -euo pipefail
+
+if [ $# -lt 1 ] || [ $# -gt 2 ]; then
+    echo "usage: scripts/bench-compare.sh REV [ROUNDS]" >&2
+    exit 2
+fi
+rev_name="$1"
+rounds="${2:-3}"
+case "$rounds" in
+    '' | *[!0-9]* | 0) echo "bench-compare: ROUNDS must be a positive integer, got '$rounds'" >&2; exit 2 ;;
+esac
+
+tree="$(git rev-parse --show-toplevel)"
+rev="$(git -C "$tree" rev-parse --verify --quiet "$rev_name^{commit}")" || {
+    echo "bench-compare: '$rev_name' is not a commit in $tree" >&2
+    exit 2
+}
+short="$(git -C "$tree" rev-parse --short "$rev")"
+compare_dir="${CSBP_COMPARE_DIR:-$tree/target/bench-compare}"
+base_checkout="$compare_dir/src-$short"
+base_target="$compare_dir/target-$short"
+mkdir -p "$compare_dir"
+
+cleanup() {
+    if [ -d "$base_checkout" ]; then
+        git -C "$tree" worktree remove --force "$base_checkout" >/dev/null 2>&1 || true
+    fi
+}
+trap cleanup EXIT
+
+echo "bench-compare: building base $short in $base_checkout (target $base_target)" >&2
+cleanup
+git -C "$tree" worktree add --detach --force "$base_checkout" "$rev" >/dev/null 2>&1
+(cd "$base_checkout" && CARGO_TARGET_DIR="$base_target" cargo build --release --quiet --bin csbp)
+base_bin="$compare_dir/csbp-$short"
+cp "$base_target/release/csbp" "$base_bin"
+# The checkout stays until the end: the binary reads its shipped configs and motions from it.
+
+echo "bench-compare: building the working tree" >&2
+tree_target="${CARGO_TARGET_DIR:-$tree/target}"
+(cd "$tree" && cargo build --release --quiet --bin csbp)
+tree_bin="$compare_dir/csbp-tree"
+cp "$tree_target/release/csbp" "$tree_bin"
+tree_label="tree ($(git -C "$tree" rev-parse --short HEAD)$(git -C "$tree" diff --quiet HEAD || echo '+dirty'))"
+
+results="$compare_dir/results.jsonl"
+: >"$results"
+read -r -a extra <<<"${CSBP_BENCH_ARGS:-}"
+for round in $(seq 1 "$rounds"); do
+    for bench in match sim-world; do
+        for side in base tree; do
+            if [ "$side" = base ]; then bin="$base_bin"; else bin="$tree_bin"; fi
+            echo "bench-compare: round $round/$rounds: $side bench $bench" >&2
+            "$bin" bench "$bench" --json "${extra[@]}" | python3 -c '
+import json, sys
+side, bench, round_ = sys.argv[1], sys.argv[2], int(sys.argv[3])
+print(json.dumps({"side": side, "bench": bench, "round": round_, "result": json.load(sys.stdin)}))
+' "$side" "$bench" "$round" >>"$results"
+        done
+    done
+done
+
+python3 - "$results" "$short" "$tree_label" <<'PY'
+import json, statistics, sys
+
+path, base_label, tree_label = sys.argv[1], sys.argv[2], sys.argv[3]
+rows = [json.loads(line) for line in open(path)]
+
+# (bench, figure, higher is better)
+FIGURES = [
+    ("match", "virtual_per_wall", True),
+    ("match", "wall_seconds", False),
+    ("match", "peak_memory_mib", False),
+    ("sim-world", "virtual_seconds_per_wall_second", True),
+    ("sim-world", "wall_us_per_robot_tick", False),
+    ("sim-world", "peak_memory_kb", False),
+]
+
+def values(bench, figure, side):
+    return [r["result"][figure] for r in rows
+            if r["bench"] == bench and r["side"] == side and isinstance(r["result"].get(figure), (int, float))]
+
+print(f"{'bench':<10} {'figure':<34} {'base ' + base_label:>14} {tree_label:>20} {'tree/base':>10}")
+for bench, figure, higher in FIGURES:
+    base, tree = values(bench, figure, "base"), values(bench, figure, "tree")
+    if not base or not tree:
+        continue
+    b, t = statistics.median(base), statistics.median(tree)
+    ratio = t / b if b else float("nan")
+    better = "higher is better" if higher else "lower is better"
+    print(f"{bench:<10} {figure:<34} {b:>14.2f} {t:>20.2f} {ratio:>9.2f}x  ({better})")
+
+# Same configuration, same seed: the simulation itself must not have changed.
+for bench, key in [("sim-world", "log_hash"), ("match", "events"), ("match", "score")]:
+    seen = {side: {json.dumps(r["result"].get(key)) for r in rows if r["bench"] == bench and r["side"] == side}
+            for side in ("base", "tree")}
+    same = seen["base"] == seen["tree"]
+    print(f"{bench:<10} {key:<34} {'identical' if same else 'DIFFERENT: ' + str(seen)}")
+rounds = max((r["round"] for r in rows), default=0)
+print(f"(median of {rounds} interleaved rounds per figure, base and tree alternating on the same machine)")
+PY
