@@ -16,6 +16,8 @@
 #                      (default: target/bench-compare inside the working tree; the target
 #                      directory is kept so a second run only rebuilds what changed)
 #   CSBP_BENCH_ARGS    extra arguments for both benches (e.g. "--seed 3")
+#   CSBP_COMPARE_REBUILD  set: rebuild the base even if its binary (named by the full commit
+#                      hash, so it cannot be stale) is already there
 set -euo pipefail
 
 if [ $# -lt 1 ] || [ $# -gt 2 ]; then
@@ -46,13 +48,17 @@ cleanup() {
 }
 trap cleanup EXIT
 
-echo "bench-compare: building base $short in $base_checkout (target $base_target)" >&2
+base_bin="$compare_dir/csbp-$rev"
 cleanup
 git -C "$tree" worktree add --detach --force "$base_checkout" "$rev" >/dev/null 2>&1
-(cd "$base_checkout" && CARGO_TARGET_DIR="$base_target" cargo build --release --quiet --bin csbp)
-base_bin="$compare_dir/csbp-$short"
-cp "$base_target/release/csbp" "$base_bin"
 # The checkout stays until the end: the binary reads its shipped configs and motions from it.
+if [ -x "$base_bin" ] && [ -z "${CSBP_COMPARE_REBUILD:-}" ]; then
+    echo "bench-compare: base $short already built ($base_bin; CSBP_COMPARE_REBUILD=1 rebuilds it)" >&2
+else
+    echo "bench-compare: building base $short in $base_checkout (target $base_target)" >&2
+    (cd "$base_checkout" && CARGO_TARGET_DIR="$base_target" cargo build --release --quiet --bin csbp)
+    cp "$base_target/release/csbp" "$base_bin"
+fi
 
 echo "bench-compare: building the working tree" >&2
 tree_target="${CARGO_TARGET_DIR:-$tree/target}"

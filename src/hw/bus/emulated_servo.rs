@@ -61,6 +61,9 @@ pub struct EmulatedServo {
     fault: Option<FaultMode>,
     /// The overload bit from being back-driven.
     overloaded: bool,
+    /// The last step of this length (seconds) changed nothing, and nothing was changed since:
+    /// the next step of the same length would change nothing either (a servo at rest).
+    settled_for: Option<f64>,
 }
 
 /// Why a write was refused.
@@ -80,6 +83,7 @@ impl EmulatedServo {
             external_load: 0.0,
             fault: None,
             overloaded: false,
+            settled_for: None,
         }
     }
 
@@ -141,6 +145,7 @@ impl EmulatedServo {
     }
 
     pub(crate) fn set_fault(&mut self, fault: Option<FaultMode>) {
+        self.settled_for = None;
         self.fault = fault;
         let (temperature, voltage) = match fault {
             Some(FaultMode::Overheating) => (self.byte(address::TEMPERATURE_LIMIT).saturating_add(5), 120),
@@ -153,6 +158,7 @@ impl EmulatedServo {
     }
 
     pub(crate) fn set_block(&mut self, limit: Option<u16>) {
+        self.settled_for = None;
         self.block = limit.map(|limit| {
             let limit = f64::from(limit.min(POSITION_MAX));
             (limit, if self.position <= limit { BlockSide::Below } else { BlockSide::Above })
@@ -160,21 +166,25 @@ impl EmulatedServo {
     }
 
     pub(crate) fn set_external_load(&mut self, load: f64) {
+        self.settled_for = None;
         self.external_load = if load.is_finite() { load.clamp(-1.0, 1.0) } else { 0.0 };
     }
 
     /// Moves the joint by hand (torque off, like recording a motion) or places it.
     pub(crate) fn set_present_position(&mut self, position: u16) {
+        self.settled_for = None;
         self.position = f64::from(position.min(POSITION_MAX));
         self.set_word(address::PRESENT_POSITION, position.min(POSITION_MAX));
     }
 
     pub(crate) fn set_angle_limits(&mut self, cw: u16, ccw: u16) {
+        self.settled_for = None;
         self.set_word(address::CW_ANGLE_LIMIT, cw.min(POSITION_MAX));
         self.set_word(address::CCW_ANGLE_LIMIT, ccw.min(POSITION_MAX));
     }
 
     pub(crate) fn set_torque(&mut self, on: bool) {
+        self.settled_for = None;
         self.set_byte(address::TORQUE_ENABLE, u8::from(on));
     }
 
@@ -253,11 +263,17 @@ impl EmulatedServo {
     /// WRITE: applied whole or not at all. Writing the goal position turns torque on.
     pub(crate) fn write(&mut self, address: u8, data: &[u8]) -> WriteResult {
         self.check_write(address, data)?;
+        let before = self.table;
         let start = usize::from(address);
         if let Some(target) = self.table.get_mut(start..start + data.len()) {
             target.copy_from_slice(data);
         }
         self.after_commit(address, data.len());
+        // A write changes only the table; the same values again (the per-cycle goals of a
+        // servo at rest) leave it settled.
+        if self.table != before {
+            self.settled_for = None;
+        }
         Ok(())
     }
 
@@ -279,6 +295,7 @@ impl EmulatedServo {
 
     /// REG_WRITE: checked now, applied on ACTION.
     pub(crate) fn reg_write(&mut self, address: u8, data: &[u8]) -> WriteResult {
+        self.settled_for = None;
         self.check_write(address, data)?;
         let next = self.written(address, data);
         self.registered = Some((next, address, data.len() as u8));
@@ -288,6 +305,7 @@ impl EmulatedServo {
 
     /// ACTION: applies the registered write; without one it is an instruction error.
     pub(crate) fn action(&mut self) -> WriteResult {
+        self.settled_for = None;
         let Some((next, address, length)) = self.registered.take() else {
             return Err(ErrorBits(ErrorBits::INSTRUCTION));
         };
@@ -307,6 +325,7 @@ impl EmulatedServo {
 
     /// RESET: factory table (id 1), position kept.
     pub(crate) fn reset(&mut self) {
+        self.settled_for = None;
         self.table = factory_table(self.model, 1);
         self.set_word(address::GOAL_POSITION, self.position.round() as u16);
         self.registered = None;
@@ -318,9 +337,17 @@ impl EmulatedServo {
     /// Advances the physics by `dt`.
     pub fn step(&mut self, dt: Duration) {
         let seconds = dt.as_secs_f64();
-        if seconds <= 0.0 {
+        if seconds <= 0.0 || self.settled_for == Some(seconds) {
             return;
         }
+        let before = (self.table, self.position.to_bits(), self.velocity.to_bits(), self.overloaded);
+        self.advance(seconds);
+        let after = (self.table, self.position.to_bits(), self.velocity.to_bits(), self.overloaded);
+        self.settled_for = (before == after).then_some(seconds);
+    }
+
+    /// The physics of one step of `seconds` (> 0).
+    fn advance(&mut self, seconds: f64) {
         let torque_limit = f64::from(self.word(address::TORQUE_LIMIT).min(self.word(address::MAX_TORQUE)));
         let limit_fraction = torque_limit / f64::from(TORQUE_MAX);
         let max_speed = self.max_speed;
