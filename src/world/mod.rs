@@ -128,17 +128,6 @@ impl NetworkWriter {
     pub fn teammate(&self, state: TeammateState) {
         self.0.borrow_mut().teammates.insert(state.robot, state);
     }
-    /// Marks teammates silent since before `deadline` as lost (and returns which changed).
-    pub fn mark_lost_before(&self, deadline: Timestamp) -> Vec<u8> {
-        let mut changed = Vec::new();
-        for mate in self.0.borrow_mut().teammates.values_mut() {
-            if !mate.lost && mate.heard_at < deadline {
-                mate.lost = true;
-                changed.push(mate.robot);
-            }
-        }
-        changed
-    }
 }
 
 /// Write access of the game-state side (GameController packets).

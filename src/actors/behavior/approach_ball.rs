@@ -31,7 +31,7 @@ use super::helpers::ball::{ball, seen_within};
 use super::helpers::drive::Hold;
 use super::helpers::drive::{attack_turn, fallen, request, Legs};
 use super::helpers::field::{obstacles, opponent_goal};
-use super::helpers::head_control::{center_ball, look_at};
+use super::helpers::head_control::follow_ball;
 use super::helpers::kick_off_rule::{edge_point, KickOffGuard};
 use super::helpers::position_error::position_error;
 use crate::actors::levels::Behavior;
@@ -114,10 +114,7 @@ impl ApproachBall {
         };
         // Head: keep the ball centred.
         let lens = params.camera.lens(ctx.me().generation);
-        let (pan, tilt) = match belief.image {
-            Some(image) => center_ball(sensors.head_pan, sensors.head_tilt, image, lens, &params.head),
-            None => look_at(belief.body, sensors.head_pan, sensors.head_tilt, &params.head),
-        };
+        let (pan, tilt) = follow_ball(&belief, belief.body, &sensors, lens, &params.head);
         ctx.motion().head(pan, tilt);
         if !may_walk {
             self.legs.stand(ctx);

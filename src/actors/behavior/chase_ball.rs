@@ -15,7 +15,7 @@
 use super::helpers::ball::own_ball;
 use super::helpers::drive::{attack_turn, fallen, motion_status, request, Legs};
 use super::helpers::field::{obstacles, opponent_goal};
-use super::helpers::head_control::{center_ball, look_at};
+use super::helpers::head_control::follow_ball;
 use super::helpers::position_error::position_error;
 use crate::actors::levels::Behavior;
 use crate::actors::motion::StaticKick;
@@ -85,10 +85,7 @@ impl ChaseBall {
             return Progress::Running;
         };
         let lens = params.camera.lens(ctx.me().generation);
-        let (pan, tilt) = match belief.image {
-            Some(image) => center_ball(sensors.head_pan, sensors.head_tilt, image, lens, &params.head),
-            None => look_at(belief.body, sensors.head_pan, sensors.head_tilt, &params.head),
-        };
+        let (pan, tilt) = follow_ball(&belief, belief.body, &sensors, lens, &params.head);
         ctx.motion().head(pan, tilt);
         let b = belief.body;
         let goal_angle = goal.map_or(0.0, |g| g.angle());

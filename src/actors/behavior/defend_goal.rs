@@ -18,7 +18,7 @@ use super::go_to_position::steer;
 use super::helpers::ball::ball;
 use super::helpers::drive::{fallen, motion_status, Hold, Legs};
 use super::helpers::field::{obstacles, HALF_LENGTH};
-use super::helpers::head_control::{center_ball, look_at};
+use super::helpers::head_control::follow_ball;
 use crate::actors::levels::Behavior;
 use crate::actors::motion::PlayStatic;
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
@@ -53,10 +53,7 @@ impl DefendGoal {
         drop(world);
         if let Some(belief) = belief {
             let lens = params.camera.lens(ctx.me().generation);
-            let (pan, tilt) = match belief.image {
-                Some(image) => center_ball(sensors.head_pan, sensors.head_tilt, image, lens, &params.head),
-                None => look_at(belief.body, sensors.head_pan, sensors.head_tilt, &params.head),
-            };
+            let (pan, tilt) = follow_ball(&belief, belief.body, &sensors, lens, &params.head);
             ctx.motion().head(pan, tilt);
             if belief.body.distance() < k.clear_distance {
                 return Progress::Done(Report::new(Status::Success));

@@ -19,7 +19,7 @@ use nalgebra::Vector2;
 use super::helpers::ball::ball;
 use super::helpers::drive::{fallen, request, Hold, Legs};
 use super::helpers::field::{opponent_goal, own_goal};
-use super::helpers::head_control::{center_ball, look_at};
+use super::helpers::head_control::follow_ball;
 use crate::actors::levels::Behavior;
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use crate::clock::Timestamp;
@@ -92,10 +92,7 @@ impl SupportFront {
         let may_walk = world.game.may_walk();
         drop(world);
         let lens = params.camera.lens(ctx.me().generation);
-        let (pan, tilt) = match belief.image {
-            Some(image) => center_ball(sensors.head_pan, sensors.head_tilt, image, lens, &params.head),
-            None => look_at(b, sensors.head_pan, sensors.head_tilt, &params.head),
-        };
+        let (pan, tilt) = follow_ball(&belief, b, &sensors, lens, &params.head);
         ctx.motion().head(pan, tilt);
         if !may_walk {
             self.legs.stand(ctx);

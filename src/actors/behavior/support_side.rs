@@ -27,7 +27,7 @@ use super::go_to_position::steer;
 use super::helpers::ball::ball;
 use super::helpers::drive::{fallen, Hold, Legs};
 use super::helpers::field::{obstacles, OPPONENT_GOAL};
-use super::helpers::head_control::{center_ball, look_at};
+use super::helpers::head_control::follow_ball;
 use super::helpers::kick_off_rule::{outside_circle, KickOffGuard};
 use crate::actors::levels::Behavior;
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
@@ -156,10 +156,7 @@ impl SupportSide {
         // Head on the ball.
         let sensors = world.sensors;
         let lens = params.camera.lens(ctx.me().generation);
-        let (pan, tilt) = match belief.image {
-            Some(image) => center_ball(sensors.head_pan, sensors.head_tilt, image, lens, &params.head),
-            None => look_at(belief.body, sensors.head_pan, sensors.head_tilt, &params.head),
-        };
+        let (pan, tilt) = follow_ball(&belief, belief.body, &sensors, lens, &params.head);
         let may_walk = world.game.may_walk();
         let game = world.game;
         let obstacles = obstacles(&world);

@@ -3,9 +3,26 @@
 //! Conventions: pan positive turns the head to the left, tilt positive looks down; image
 //! coordinates are normalised, x to the right, y downwards, ±1 at the borders.
 
+use super::ball::BallBelief;
 use crate::actors::behavior::params::{HeadParams, Lens};
 use crate::world::percepts::ImagePoint;
-use crate::world::BodyPosition;
+use crate::world::{BodyPosition, BodySensors};
+
+/// Where the head follows the ball: centerBall while the ball is in the image, else look at its
+/// believed body-frame position (`at`: usually `belief.body`). Every behaviour that watches the
+/// ball points its head this way.
+pub fn follow_ball(
+    belief: &BallBelief,
+    at: BodyPosition,
+    sensors: &BodySensors,
+    lens: Lens,
+    head: &HeadParams,
+) -> (f64, f64) {
+    match belief.image {
+        Some(image) => center_ball(sensors.head_pan, sensors.head_tilt, image, lens, head),
+        None => look_at(at, sensors.head_pan, sensors.head_tilt, head),
+    }
+}
 
 /// centerBall: turn pan/tilt by the ball's normalised offset from the image centre, converted
 /// to angles by the opening angle, clamped to the league's maximum head angle.
