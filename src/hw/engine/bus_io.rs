@@ -1,0 +1,59 @@
+//! The engine's bus I/O: torque, and the read of every servo's present state with its faults.
+
+use super::*;
+
+/// The fault a failed read stands for.
+pub(super) fn fault_kind(error: &BusError) -> Option<ServoFaultKind> {
+    error.fault_report().map(|r| r.kind).or(Some(ServoFaultKind::NoAnswer))
+}
+
+impl MotionEngine {
+    /// Torque limits that changed since they were last sent: one SYNC_WRITE.
+    pub(super) fn send_torque(&mut self, bus: &mut dyn ServoBus) {
+        if self.torque == self.torque_sent {
+            return;
+        }
+        let mut entries = [0u8; MAX_SERVOS * 3];
+        let mut count = 0;
+        for ((&id, &torque), slot) in self.layout.ids.iter().zip(&self.torque).zip(entries.chunks_exact_mut(3)) {
+            let [low, high] = torque.min(TORQUE_MAX).to_le_bytes();
+            slot.copy_from_slice(&[id, low, high]);
+            count += 1;
+        }
+        let data = entries.get(..count * 3).unwrap_or(&[]);
+        if bus.sync_write_raw(address::TORQUE_LIMIT, 2, data).is_ok() {
+            self.torque_sent.copy_from_slice(&self.torque);
+        }
+    }
+
+    /// Reads every servo; a new fault becomes one `ServoFault` event.
+    pub(super) fn read_all(&mut self, bus: &mut dyn ServoBus) {
+        let mut results = [Err(BusError::NoAnswer { id: 0 }); MAX_SERVOS];
+        bus.read_states(self.layout.ids.get(..MAX_SERVOS).unwrap_or(&self.layout.ids), &mut results);
+        for index in 0..self.layout.len() {
+            let Some(&id) = self.layout.ids.get(index) else { continue };
+            let Some(&result) = results.get(index) else { continue };
+            let fault = match result {
+                Ok(state) => {
+                    if let Some(slot) = self.present.get_mut(index) {
+                        *slot = state;
+                    }
+                    if let Some(slot) = self.present_positions.get_mut(index) {
+                        *slot = state.position;
+                    }
+                    None
+                }
+                Err(error) => fault_kind(&error),
+            };
+            let before = self.faults.get(index).copied().flatten();
+            if fault.is_some() && fault != before {
+                if let Some(kind) = fault {
+                    self.report.events.push(BodyEvent::ServoFault(ServoFaultReport { servo_id: id, kind }));
+                }
+            }
+            if let Some(slot) = self.faults.get_mut(index) {
+                *slot = fault;
+            }
+        }
+    }
+}

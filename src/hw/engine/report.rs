@@ -1,0 +1,109 @@
+//! What a cycle reports: every servo's goal and state, the events, the walk's state.
+
+use super::*;
+
+/// One servo in the cycle report.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+pub struct ServoReport {
+    pub id: u8,
+    /// Goal position sent this cycle.
+    pub goal: u16,
+    /// Present position / speed / load as last read.
+    pub present: ServoState,
+    /// The servo's fault in this cycle's read (None: answered cleanly).
+    pub fault: Option<ServoFaultKind>,
+}
+
+/// The events of one cycle (fixed capacity, no allocation).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct EventList {
+    items: [Option<BodyEvent>; MAX_EVENTS],
+    len: usize,
+    /// Events beyond the capacity (lost).
+    pub overflow: u32,
+}
+
+impl EventList {
+    pub(super) fn push(&mut self, event: BodyEvent) {
+        match self.items.get_mut(self.len) {
+            Some(slot) => {
+                *slot = Some(event);
+                self.len += 1;
+            }
+            None => self.overflow += 1,
+        }
+    }
+
+    pub(super) fn clear(&mut self) {
+        *self = EventList::default();
+    }
+
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    pub fn iter(&self) -> impl Iterator<Item = BodyEvent> + '_ {
+        self.items.iter().take(self.len).filter_map(|e| *e)
+    }
+}
+
+/// What one cycle did: the events, the intended odometry and the servos' state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CycleReport {
+    /// Cycles since the engine was made (1 for the first).
+    pub cycle: u64,
+    pub mode: EngineMode,
+    pub events: EventList,
+    /// Body displacement the walk intended in this cycle (body frame).
+    pub odometry: Odometry,
+    /// The filtered walk speed.
+    pub walk_speed: WalkSpeed,
+    pub phase: Option<GaitPhase>,
+    /// Head target (pan, tilt) in radians.
+    pub head: (f64, f64),
+    /// Servos in profile order; `servo_count` are valid.
+    pub servos: [ServoReport; MAX_SERVOS],
+    pub servo_count: usize,
+    /// The SYNC_WRITE of this cycle failed (the reads still ran).
+    pub write_error: Option<BusError>,
+}
+
+impl CycleReport {
+    pub(super) fn empty() -> Self {
+        CycleReport {
+            cycle: 0,
+            mode: EngineMode::Ready,
+            events: EventList::default(),
+            odometry: Odometry::default(),
+            walk_speed: WalkSpeed::ZERO,
+            phase: None,
+            head: (0.0, 0.0),
+            servos: [ServoReport::default(); MAX_SERVOS],
+            servo_count: 0,
+            write_error: None,
+        }
+    }
+
+    pub fn servos(&self) -> &[ServoReport] {
+        self.servos.get(..self.servo_count).unwrap_or(&[])
+    }
+}
+
+impl MotionEngine {
+    pub(super) fn finish_report(&mut self) {
+        self.report.cycle = self.cycles;
+        self.report.mode = self.mode;
+        self.report.walk_speed = self.filter.current();
+        self.report.phase = self.gait.phase();
+        self.report.head = (self.head.pan, self.head.tilt);
+        for (index, slot) in self.report.servos.iter_mut().enumerate().take(self.layout.len()) {
+            slot.goal = self.goals.get(index).map(|g| g.position).unwrap_or(0);
+            slot.present = self.present.get(index).copied().unwrap_or_default();
+            slot.fault = self.faults.get(index).copied().flatten();
+        }
+    }
+}
