@@ -23,8 +23,8 @@
 //! unless one is running or the robot lies.
 //!
 //! The parts, one concern each: this file holds the engine's state, the command table and the
-//! cycle; [`modes`] the mode transitions, [`legs`] the legs and the head (kinematics, goals),
-//! [`checks`] the post-motion checks, [`bus_io`] torque and the read-back, [`report`] what a
+//! cycle; `modes` the mode transitions, `legs` the legs and the head (kinematics, goals),
+//! `checks` the post-motion checks, `bus_io` torque and the read-back, `report` what a
 //! cycle reports.
 
 mod bus_io;
