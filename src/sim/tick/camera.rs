@@ -1,0 +1,55 @@
+//! Camera frames: each robot's percepts at its camera's rate.
+
+use super::*;
+
+impl World {
+    pub(super) fn camera_frames(&mut self, now_ms: u64) {
+        let radius = self.config.physics.robot_radius;
+        let positions: Vec<Option<AbsolutePosition>> =
+            self.robots.iter().map(|r| (!r.removed).then_some(r.body.pose.position)).collect();
+        for index in 0..self.robots.len() {
+            if self.robots[index].next_frame_ms > now_ms {
+                continue;
+            }
+            let period = self.robots[index].camera.frame_period_ms();
+            let others: Vec<(AbsolutePosition, f64)> = positions
+                .iter()
+                .enumerate()
+                .filter_map(|(i, p)| p.filter(|_| i != index).map(|p| (p, radius)))
+                .collect();
+            let end = self.end_of(self.robots[index].team);
+            let ball = self.ball_in_play.then_some(self.ball.position);
+            let robot = &mut self.robots[index];
+            robot.next_frame_ms += period;
+            if !robot.powered {
+                continue;
+            }
+            let at = Timestamp::from_millis(now_ms);
+            let blind = robot.blind_until.is_some_and(|until| now_ms < until);
+            let percepts = if blind || robot.removed || robot.body.down() {
+                // A blind camera, a robot off the field, or one lying on the floor: no detections.
+                Percepts { frame_time: at, ..Percepts::default() }
+            } else {
+                let state = robot.body.state;
+                let viewer = Viewer {
+                    pose: robot.body.pose,
+                    head: HeadAngles { pan: state.head_pan, tilt: state.head_tilt },
+                    feet: Some((
+                        BodyPosition::new(state.left_foot.x, state.left_foot.y),
+                        BodyPosition::new(state.right_foot.x, state.right_foot.y),
+                    )),
+                };
+                let scene = Scene { field: &self.field, ball, ball_radius: self.config.ball.radius, robots: &others };
+                let mut percepts = robot.camera.frame(at, &viewer, &scene, &mut robot.rng);
+                if let Some(localisation) = robot.localisation.as_mut() {
+                    percepts.localisation = Some(localisation.estimate(robot.body.pose, end, &mut robot.rng));
+                }
+                percepts
+            };
+            robot.metrics.frames += 1;
+            if let Some(attachment) = robot.attachment.as_mut() {
+                attachment.camera_frame(percepts);
+            }
+        }
+    }
+}
