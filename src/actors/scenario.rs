@@ -7,7 +7,7 @@
 //! final [`Report`].
 
 use std::any::Any;
-use std::cell::{Ref, RefCell, RefMut};
+use std::cell::{RefCell, RefMut};
 use std::rc::Rc;
 use std::time::Duration;
 
@@ -116,8 +116,11 @@ impl<L: LevelKind> Ctx<L> {
     pub fn now(&self) -> Timestamp {
         self.shared.clock.now()
     }
-    pub fn world(&self) -> Ref<'_, WorldModel> {
-        self.shared.world.read()
+    /// A snapshot of the robot's world model as it is now. Scenarios read copies, never a
+    /// borrow: nothing a scenario holds can collide with a writer (a missed `drop` of a borrow
+    /// would be a runtime panic).
+    pub fn world(&self) -> WorldModel {
+        self.shared.world.read().clone()
     }
     /// The ids running on the lower levels of this robot.
     pub fn ids(&self) -> IdSet {

@@ -50,7 +50,6 @@ impl DefendGoal {
         let sensors = world.sensors;
         let may_walk = world.game.may_walk();
         let obstacles = obstacles(&world);
-        drop(world);
         if let Some(belief) = belief {
             let lens = params.camera.lens(ctx.me().generation);
             let (pan, tilt) = follow_ball(&belief, belief.body, &sensors, lens, &params.head);

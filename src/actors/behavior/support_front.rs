@@ -68,7 +68,6 @@ impl SupportFront {
             self.clearing_until = Some(now.plus(std::time::Duration::from_secs_f64(p.clear_hold_s)));
         }
         let Some(belief) = ball(&world, now, &params.ball) else {
-            drop(world);
             if now.since(self.last_ball_at).as_secs_f64() > params.ball.lost_s {
                 return Progress::Done(Report::with(Status::Failure, Detail::BallLost));
             }
@@ -90,7 +89,6 @@ impl SupportFront {
         let heading_error = normalize_angle((-to_goal.y).atan2(-to_goal.x));
         let sensors = world.sensors;
         let may_walk = world.game.may_walk();
-        drop(world);
         let lens = params.camera.lens(ctx.me().generation);
         let (pan, tilt) = follow_ball(&belief, b, &sensors, lens, &params.head);
         ctx.motion().head(pan, tilt);

@@ -128,7 +128,6 @@ impl SupportSide {
         let now = ctx.now();
         let world = ctx.world();
         let Some(belief) = ball(&world, now, &params.ball) else {
-            drop(world);
             if now.since(self.last_ball_at).as_secs_f64() > params.ball.lost_s {
                 return Progress::Done(Report::with(Status::Failure, Detail::BallLost));
             }
@@ -160,7 +159,6 @@ impl SupportSide {
         let may_walk = world.game.may_walk();
         let game = world.game;
         let obstacles = obstacles(&world);
-        drop(world);
         ctx.motion().head(pan, tilt);
         if !may_walk {
             self.legs.stand(ctx);
