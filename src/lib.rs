@@ -5,10 +5,12 @@
 //! * [`net`]: team packets over UDP multicast, teammate proxies, GameController;
 //! * [`sim`]: the simulated KidSize world;
 //! * [`world`]: the per-robot world model every level reads;
-//! * [`config`], [`clock`], [`log`]: configuration, the one clock, the event log.
+//! * [`config`], [`clock`], [`log`]: configuration, the one clock, the event log;
+//! * [`assets`]: the `configs/` files built into the binary and the asset directory.
 
 pub mod actors;
 pub mod arena;
+pub mod assets;
 pub mod bench;
 pub mod cli;
 pub mod clock;

@@ -77,6 +77,8 @@ fn configured_strategy(team: &TeamConfig) -> StrategyId {
         StrategyChoice::StrikerWingSupporter => StrategyId::StrikerWingSupporter { goalkeeper },
         StrategyChoice::Naive => StrategyId::Naive,
         StrategyChoice::Static => StrategyId::Static,
+        StrategyChoice::OffensiveDefensive => StrategyId::OffensiveDefensive,
+        StrategyChoice::TimeToBall => StrategyId::TimeToBall,
     }
 }
 

@@ -15,18 +15,11 @@ pub const DEFAULT_HOME: &str = "configs/two_wings/team.toml";
 /// The default away team of the main job.
 pub const DEFAULT_AWAY: &str = "configs/wing_supporter/team.toml";
 
-/// A configuration path as given, or, when it is relative and not found, below the crate's
-/// own directory (so `csbp` finds the shipped `configs/` when started elsewhere).
+/// A configuration path as given, or, when it is relative and not found, the asset
+/// directory's copy; a path found in neither is read from the files built into the binary
+/// (see [`crate::assets`]), so `csbp` finds the shipped `configs/` when started elsewhere.
 pub fn resolve(path: &Path) -> PathBuf {
-    if path.exists() || path.is_absolute() {
-        return path.to_path_buf();
-    }
-    let shipped = Path::new(env!("CARGO_MANIFEST_DIR")).join(path);
-    if shipped.exists() {
-        shipped
-    } else {
-        path.to_path_buf()
-    }
+    crate::assets::resolve(path)
 }
 
 /// Loads both teams; an away team with the home team's colour plays in the other colour.

@@ -19,6 +19,10 @@ pub mod world;
 #[derive(Debug, Parser)]
 #[command(name = "csbp", version, about, long_about = None)]
 pub struct Cli {
+    /// Asset directory mirroring configs/ (motions/, defaults/, <team>/ …): its files win over
+    /// the ones built into the binary; default: the CSBP_ASSETS environment variable.
+    #[arg(long, global = true, value_name = "DIR")]
+    pub assets: Option<std::path::PathBuf>,
     #[command(subcommand)]
     pub command: Option<Command>,
 }
@@ -49,6 +53,9 @@ pub enum Command {
 }
 
 pub fn run(cli: Cli) -> anyhow::Result<()> {
+    if let Some(directory) = &cli.assets {
+        crate::assets::set_asset_directory(directory)?;
+    }
     match cli.command {
         Some(Command::Motion(args)) => motion::run(args),
         Some(Command::Bench(args)) => bench::run(args),

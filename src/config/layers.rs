@@ -24,7 +24,7 @@ impl Layers {
 
     /// Reads a file and merges it over what is there.
     pub fn add_file(&mut self, path: &Path) -> Result<(), ConfigError> {
-        let text = std::fs::read_to_string(path)
+        let text = crate::assets::read_to_string(path)
             .map_err(|source| ConfigError::Missing { file: path.to_path_buf(), source })?;
         self.add_text(path, &text)
     }

@@ -87,6 +87,10 @@ pub enum StrategyChoice {
     Naive,
     /// Baseline: robots hold defensive spots and kick when the ball comes close.
     Static,
+    /// R-STR-9: the offensive ↔ defensive variant (seed §3.2.4).
+    OffensiveDefensive,
+    /// The reference opponent: roles by estimated time to reach the ball (not the thesis).
+    TimeToBall,
 }
 
 /// Field-player colour, as the GameController numbers it.
@@ -153,6 +157,10 @@ pub fn default_layers() -> Result<Layers, ConfigError> {
     let mut layers = Layers::new();
     for (name, text) in DEFAULTS {
         layers.add_text(Path::new(name), text)?;
+        // The asset directory's `defaults/<file>` is merged over the built-in one.
+        if let Some(file) = crate::assets::in_asset_directory(Path::new(name)) {
+            layers.add_file(&file)?;
+        }
     }
     Ok(layers)
 }

@@ -46,7 +46,10 @@ fn formation(strategy: StrategyChoice) -> Option<Formation> {
     match strategy {
         StrategyChoice::StrikerTwoWings => Some(Formation::StrikerTwoWings),
         StrategyChoice::StrikerWingSupporter => Some(Formation::StrikerWingSupporter),
-        StrategyChoice::Naive | StrategyChoice::Static => None,
+        StrategyChoice::Naive
+        | StrategyChoice::Static
+        | StrategyChoice::OffensiveDefensive
+        | StrategyChoice::TimeToBall => None,
     }
 }
 

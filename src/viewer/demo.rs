@@ -213,6 +213,8 @@ impl DemoMatch {
                 }
                 StrategyId::Naive => (false, &[RoleId::Chaser; 3]),
                 StrategyId::Static => (false, &[RoleId::Defender; 3]),
+                StrategyId::OffensiveDefensive => (false, &[RoleId::Striker, RoleId::Wing, RoleId::Goalkeeper]),
+                StrategyId::TimeToBall => (false, &[RoleId::Striker, RoleId::Wing, RoleId::Defender]),
                 StrategyId::Stopped => (false, &[RoleId::Inactive; 3]),
             };
             let ball = self.ball;

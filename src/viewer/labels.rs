@@ -26,6 +26,8 @@ pub fn strategy(id: StrategyId) -> String {
         StrategyId::StrikerWingSupporter { goalkeeper } => format!("StrikerWingSupporter{}", keeper(goalkeeper)),
         StrategyId::Naive => "Naive".into(),
         StrategyId::Static => "Static".into(),
+        StrategyId::OffensiveDefensive => "OffensiveDefensive".into(),
+        StrategyId::TimeToBall => "TimeToBall".into(),
     }
 }
 
@@ -57,5 +59,7 @@ pub fn choice_of(strategy: StrategyId) -> Option<(crate::config::StrategyChoice,
         StrategyId::StrikerWingSupporter { goalkeeper } => Some((StrategyChoice::StrikerWingSupporter, goalkeeper)),
         StrategyId::Naive => Some((StrategyChoice::Naive, false)),
         StrategyId::Static => Some((StrategyChoice::Static, false)),
+        StrategyId::OffensiveDefensive => Some((StrategyChoice::OffensiveDefensive, false)),
+        StrategyId::TimeToBall => Some((StrategyChoice::TimeToBall, false)),
     }
 }

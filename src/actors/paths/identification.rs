@@ -114,6 +114,10 @@ pub enum StrategyId {
     },
     Naive,
     Static,
+    /// R-STR-9.
+    OffensiveDefensive,
+    /// The reference opponent (roles by time to reach the ball).
+    TimeToBall,
 }
 
 /// A scenario id; it names its level.

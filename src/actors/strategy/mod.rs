@@ -4,6 +4,9 @@
 //! * [`game_gate`]: what the game state allows (Inactive, KickOffPosition, play);
 //! * [`rules`]: the rule pieces and the memory the trees share;
 //! * [`striker_two_wings`] (R-STR-6), [`striker_wing_supporter`] (R-STR-7): the decision trees;
+//! * [`offensive_defensive`]: the offensive ↔ defensive variant (R-STR-9, seed §3.2.4);
+//! * [`time_to_ball`]: the reference opponent (roles by time to reach the ball, after the
+//!   published descriptions of B-Human and HULKs; not the thesis);
 //! * [`naive`], [`static_defence`]: the baselines (no roles exchange, no teammates);
 //! * [`team_strategy`]: the scenario that runs a tree, with the goalkeeper subtree (R-STR-8).
 //!
@@ -11,6 +14,7 @@
 
 pub mod game_gate;
 pub mod naive;
+pub mod offensive_defensive;
 pub mod params;
 pub mod rules;
 pub mod static_defence;
@@ -18,6 +22,7 @@ pub mod striker_two_wings;
 pub mod striker_wing_supporter;
 pub mod team_strategy;
 pub mod team_view;
+pub mod time_to_ball;
 
 pub use params::StrategyParams;
 pub use team_strategy::{TeamStrategy, Tree};
@@ -36,6 +41,8 @@ pub fn tree_of(choice: StrategyChoice) -> Tree {
         StrategyChoice::StrikerWingSupporter => Tree::StrikerWingSupporter,
         StrategyChoice::Naive => Tree::Naive,
         StrategyChoice::Static => Tree::Static,
+        StrategyChoice::OffensiveDefensive => Tree::OffensiveDefensive,
+        StrategyChoice::TimeToBall => Tree::TimeToBall,
     }
 }
 

@@ -3,7 +3,18 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::time_to_ball::TimeToBallParams;
 use crate::config::Validation;
+
+/// Who races the striker when nobody has been near the ball for `race_timeout_s` (R-STR-6/7).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Racers {
+    /// The best-placed wing (or supporter) only, one racer at a time (csbp's default).
+    BestPlaced,
+    /// Every wing (and supporter): "both wings become strikers" (seed §4.4.1, the thesis).
+    AllWings,
+}
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -27,25 +38,36 @@ pub struct StrategyParams {
     /// furthest on its way to the ball (by behavior id, R-STR-5; equal: the higher robot
     /// number) give way, so a race nobody wins at once still ends with one striker, seconds.
     pub striker_collapse_s: f64,
+    /// Who races when the race is due: the best placed only, or all wings (the thesis).
+    pub racers: Racers,
+    /// The collapse rule above on; off: strikers that have not reached the ball all stay
+    /// strikers until one does (the thesis).
+    pub striker_collapse: bool,
+    /// The reference opponent (`strategy = "time_to_ball"`).
+    pub time_to_ball: TimeToBallParams,
 }
 
 impl StrategyParams {
     pub fn validate(&self, v: &mut Validation) {
-        v.range("strategy.race_timeout_s", self.race_timeout_s, 1.0, 120.0);
+        v.range("strategy.race_timeout_s", self.race_timeout_s, 0.0, 120.0);
         v.range("strategy.min_role_hold_s", self.min_role_hold_s, 0.0, 60.0);
         v.range("strategy.successor_grace_s", self.successor_grace_s, 0.0, 1.8);
         v.range("strategy.striker_collapse_s", self.striker_collapse_s, 0.5, 30.0);
+        self.time_to_ball.validate(v);
     }
 
     /// The values of `configs/defaults/planning.toml`, for when that file cannot be read
     /// (a test keeps the two equal).
-    pub fn fallback() -> Self {
+    pub const fn fallback() -> Self {
         StrategyParams {
             race_timeout_s: 20.0,
             min_role_hold_s: 1.0,
             successor_grace_s: 1.0,
             kick_off_striker_from_table: false,
             striker_collapse_s: 2.0,
+            racers: Racers::BestPlaced,
+            striker_collapse: true,
+            time_to_ball: TimeToBallParams::fallback(),
         }
     }
 }

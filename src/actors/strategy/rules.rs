@@ -6,7 +6,7 @@
 
 use std::time::Duration;
 
-use super::params::StrategyParams;
+use super::params::{Racers, StrategyParams};
 use super::team_view::{Player, TeamView};
 use crate::actors::paths::identification::{BehaviorId, RoleId};
 use crate::actors::role::params::by_robot_number;
@@ -96,6 +96,17 @@ pub fn striker_ahead(view: &TeamView) -> bool {
     view.others()
         .filter(|p| able_field(p) && p.has_role(RoleId::Striker))
         .any(|p| (progress_to_ball(p.behavior), p.robot) > mine)
+}
+
+/// The race is due and nobody is near the ball now: this wing (or supporter) races the striker —
+/// every one of them (`racers = "all_wings"`, the thesis: "both wings become strikers"), or
+/// only the best placed, one racer at a time (`"best_placed"`).
+pub fn may_race(view: &TeamView, successor_is_me: bool, params: &StrategyParams) -> bool {
+    !view.anyone_near_ball()
+        && match params.racers {
+            Racers::AllWings => true,
+            Racers::BestPlaced => successor_is_me && able_strikers_among_others(view) <= 1,
+        }
 }
 
 /// Some other field player can carry the attack: a striker that is not down (R-STR-3).
@@ -218,6 +229,7 @@ mod tests {
             successor_grace_s: 1.0,
             kick_off_striker_from_table: false,
             striker_collapse_s: 2.0,
+            ..StrategyParams::fallback()
         };
         let at = |s: u64| Timestamp::from_millis(s * 1000);
         let memory = Memory { role_since: at(5), last_near_ball: at(2), ..Memory::default() };

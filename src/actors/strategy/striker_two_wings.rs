@@ -7,8 +7,8 @@
 
 use super::params::StrategyParams;
 use super::rules::{
-    able_striker_among_others, able_strikers_among_others, beaten_at_ball, current_role, kick_off_taken_by_other,
-    striker_ahead, striker_present_among_others, successor, Memory,
+    able_striker_among_others, beaten_at_ball, current_role, kick_off_taken_by_other, may_race, striker_ahead,
+    striker_present_among_others, successor, Memory,
 };
 use super::team_view::TeamView;
 use crate::actors::paths::identification::RoleId;
@@ -33,7 +33,9 @@ pub fn decide(view: &TeamView, memory: &Memory, now: Timestamp, params: &Strateg
         RoleId::Striker if beaten_at_ball(view) && memory.held(now, params) => RoleId::Wing,
         // 4. Two strikers for the collapse time and this one is not the furthest on its way
         //    to the ball (behavior ids, R-STR-5; equal: the higher number keeps it).
-        RoleId::Striker if memory.collapse_due(now, params) && striker_ahead(view) => RoleId::Wing,
+        RoleId::Striker if params.striker_collapse && memory.collapse_due(now, params) && striker_ahead(view) => {
+            RoleId::Wing
+        }
         RoleId::Striker => RoleId::Striker,
         // 5. No able striker left (R-STR-3): the best-placed wing takes over at once (within
         //    the next packet), every wing if the successor has not after the grace time.
@@ -43,9 +45,7 @@ pub fn decide(view: &TeamView, memory: &Memory, now: Timestamp, params: &Strateg
         //    (rule 4 then keeps the one that gets further; both wings at once would mean three
         //    strikers for the whole race). One racer at a time: once it runs as striker, the
         //    other wing — now the only one, so the "best placed" — stays.
-        RoleId::Wing if memory.race_due(now, params) && successor_is_me && able_strikers_among_others(view) <= 1 => {
-            RoleId::Striker
-        }
+        RoleId::Wing if memory.race_due(now, params) && may_race(view, successor_is_me, params) => RoleId::Striker,
         RoleId::Wing => RoleId::Wing,
         // 7. Coming into play: at the kick-off everybody is a striker; a robot returning to
         //    a game that has a striker joins as a wing.
@@ -70,6 +70,7 @@ pub(crate) mod tests {
         successor_grace_s: 1.0,
         kick_off_striker_from_table: false,
         striker_collapse_s: 2.0,
+        ..StrategyParams::fallback()
     };
 
     fn at(seconds: u64) -> Timestamp {

@@ -9,8 +9,8 @@
 
 use super::params::StrategyParams;
 use super::rules::{
-    able_striker_among_others, able_strikers_among_others, beaten_at_ball, current_role, held_by_other,
-    kick_off_taken_by_other, progress_to_ball, striker_ahead, striker_present_among_others, successor, Memory,
+    able_striker_among_others, beaten_at_ball, current_role, held_by_other, kick_off_taken_by_other, may_race,
+    progress_to_ball, striker_ahead, striker_present_among_others, successor, Memory,
 };
 use super::team_view::{Player, TeamView};
 use crate::actors::paths::identification::RoleId;
@@ -37,7 +37,9 @@ pub fn decide(view: &TeamView, memory: &Memory, now: Timestamp, params: &Strateg
         RoleId::Striker if beaten_at_ball(view) && memory.held(now, params) => role_in_order_of_arrival(view),
         // 4. Several strikers for the collapse time, nobody at the ball yet: all but the one
         //    furthest on its way (behavior ids, R-STR-5; equal: the higher number) give way.
-        RoleId::Striker if memory.collapse_due(now, params) && striker_ahead(view) => role_in_order_of_arrival(view),
+        RoleId::Striker if params.striker_collapse && memory.collapse_due(now, params) && striker_ahead(view) => {
+            role_in_order_of_arrival(view)
+        }
         RoleId::Striker => RoleId::Striker,
         // 5. The striker cannot continue (down or gone, R-STR-3): the best-placed of the others
         //    takes over at once, every other one if it has not after the grace time.
@@ -48,9 +50,7 @@ pub fn decide(view: &TeamView, memory: &Memory, now: Timestamp, params: &Strateg
         }
         // 6. Nobody near the ball for the race timeout: the best-placed one races the striker,
         //    one racer at a time (rule 4 keeps whichever gets further).
-        RoleId::Wing | RoleId::Supporter
-            if memory.race_due(now, params) && successor_is_me && able_strikers_among_others(view) <= 1 =>
-        {
+        RoleId::Wing | RoleId::Supporter if memory.race_due(now, params) && may_race(view, successor_is_me, params) => {
             RoleId::Striker
         }
         // 7. Each role once: of two robots with the same role the lower number moves to the
@@ -136,6 +136,7 @@ mod tests {
         successor_grace_s: 1.0,
         kick_off_striker_from_table: false,
         striker_collapse_s: 2.0,
+        ..StrategyParams::fallback()
     };
 
     fn at(seconds: u64) -> Timestamp {

@@ -32,7 +32,8 @@ use std::time::Duration;
 use super::game_gate::Gate;
 use super::rules::{self, Memory};
 use super::team_view::TeamView;
-use super::{naive, static_defence, striker_two_wings, striker_wing_supporter};
+use super::time_to_ball::{self, FieldView};
+use super::{naive, offensive_defensive, static_defence, striker_two_wings, striker_wing_supporter};
 use crate::actors::captain::PlanHandle;
 use crate::actors::levels::Strategy;
 use crate::actors::paths::identification::Level;
@@ -51,6 +52,10 @@ pub enum Tree {
     StrikerWingSupporter,
     Naive,
     Static,
+    /// R-STR-9.
+    OffensiveDefensive,
+    /// The reference opponent.
+    TimeToBall,
 }
 
 /// A strategy: a decision tree, optionally with the goalkeeper subtree (R-STR-8).
@@ -162,9 +167,12 @@ impl TeamStrategy {
     fn evaluate(&mut self, ctx: &mut Ctx<Strategy>) {
         let now = ctx.now();
         let me = ctx.me();
-        let (mut view, game) = {
+        let (mut view, game, field) = {
             let world = ctx.world();
-            (TeamView::read(&world, ctx.ids()), world.game)
+            let field = (self.tree == Tree::TimeToBall)
+                .then(|| FieldView::read(&world, now, &ctx.params().strategy.time_to_ball))
+                .unwrap_or_default();
+            (TeamView::read(&world, ctx.ids()), world.game, field)
         };
         // The role it assigned is running even before its id comes back up the id path.
         if let (Some(role), Some(own)) = (self.assigned, view.players.iter_mut().find(|p| p.robot == me.number)) {
@@ -196,8 +204,8 @@ impl TeamStrategy {
                 Some(role) => role,
                 // 4, 5.
                 None => match &self.captain {
-                    Some(plan) => plan.role_or(me.number, now, || self.play(&view, now, ctx)),
-                    None => self.play(&view, now, ctx),
+                    Some(plan) => plan.role_or(me.number, now, || self.play(&view, &field, now, ctx)),
+                    None => self.play(&view, &field, now, ctx),
                 },
             },
         };
@@ -219,13 +227,17 @@ impl TeamStrategy {
         self.last_game = Some((game.phase, game.penalised));
     }
 
-    fn play(&self, view: &TeamView, now: crate::clock::Timestamp, ctx: &Ctx<Strategy>) -> RoleId {
+    fn play(&self, view: &TeamView, field: &FieldView, now: crate::clock::Timestamp, ctx: &Ctx<Strategy>) -> RoleId {
         let params = &ctx.params().strategy;
         match self.tree {
             Tree::StrikerTwoWings => striker_two_wings::decide(view, &self.memory, now, params),
             Tree::StrikerWingSupporter => striker_wing_supporter::decide(view, &self.memory, now, params),
             Tree::Naive => naive::decide(view),
             Tree::Static => static_defence::decide(view),
+            Tree::OffensiveDefensive => offensive_defensive::decide(view, &self.memory, now, params),
+            Tree::TimeToBall => {
+                time_to_ball::decide(view, field, &ctx.params().role.defender_spots, &params.time_to_ball)
+            }
         }
     }
 
@@ -281,6 +293,8 @@ impl Scenario<Strategy> for TeamStrategy {
             Tree::StrikerWingSupporter => StrategyId::StrikerWingSupporter { goalkeeper },
             Tree::Naive => StrategyId::Naive,
             Tree::Static => StrategyId::Static,
+            Tree::OffensiveDefensive => StrategyId::OffensiveDefensive,
+            Tree::TimeToBall => StrategyId::TimeToBall,
         }
     }
 

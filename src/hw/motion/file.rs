@@ -42,8 +42,8 @@ pub struct RawStep {
 
 impl MotionFile {
     pub fn load(path: &Path) -> Result<MotionFile, MotionError> {
-        let text =
-            std::fs::read_to_string(path).map_err(|source| MotionError::Read { file: path.to_path_buf(), source })?;
+        let text = crate::assets::read_to_string(path)
+            .map_err(|source| MotionError::Read { file: path.to_path_buf(), source })?;
         MotionFile::parse(path, &text)
     }
 

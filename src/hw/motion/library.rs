@@ -8,6 +8,9 @@ use super::error::MotionError;
 use super::ServoNames;
 use crate::hw::body::StaticMotion;
 
+/// The folder of the shipped motion files (relative: see [`crate::assets`]).
+pub const SHIPPED_DIRECTORY: &str = "configs/motions";
+
 /// All seven static motions of a body, in [`StaticMotion::ALL`] order.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MotionLibrary {
@@ -35,9 +38,10 @@ impl MotionLibrary {
         Ok(MotionLibrary { profile: body.profile, motions })
     }
 
-    /// The library of the motion files shipped with csbp (`configs/motions/` of the source tree).
+    /// The library of the motion files shipped with csbp: `configs/motions/`, found as
+    /// [`crate::assets`] finds files (working directory, asset directory, built into the binary).
     pub fn shipped(body: &ServoNames) -> Result<MotionLibrary, MotionError> {
-        MotionLibrary::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/motions"), body)
+        MotionLibrary::load(Path::new(SHIPPED_DIRECTORY), body)
     }
 
     /// The body profile the motions were checked against.

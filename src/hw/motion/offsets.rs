@@ -40,8 +40,8 @@ impl Offsets {
     }
 
     pub fn load(path: &Path, body: &ServoNames) -> Result<Offsets, MotionError> {
-        let text =
-            std::fs::read_to_string(path).map_err(|source| MotionError::Read { file: path.to_path_buf(), source })?;
+        let text = crate::assets::read_to_string(path)
+            .map_err(|source| MotionError::Read { file: path.to_path_buf(), source })?;
         Offsets::parse(path, &text, body)
     }
 

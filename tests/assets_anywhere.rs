@@ -1,0 +1,87 @@
+//! A `csbp` binary copied into an empty folder (as onto a robot) still finds its motions, team
+//! files and defaults: they are built into it (`src/assets.rs`); an asset directory
+//! (`--assets DIR` / `CSBP_ASSETS`) overrides them file by file.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// An empty folder holding only a copy of the built binary.
+fn lonely_binary(name: &str) -> (PathBuf, PathBuf) {
+    let folder = std::env::temp_dir().join(format!("csbp-anywhere-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&folder);
+    std::fs::create_dir_all(&folder).expect("temp folder");
+    let binary = folder.join("csbp");
+    std::fs::copy(env!("CARGO_BIN_EXE_csbp"), &binary).expect("copy the binary");
+    (folder, binary)
+}
+
+fn run(binary: &Path, folder: &Path, args: &[&str]) -> Output {
+    Command::new(binary)
+        .args(args)
+        .current_dir(folder)
+        .env_remove("CSBP_ASSETS")
+        .output()
+        .expect("run the copied binary")
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+#[test]
+fn a_copied_binary_plays_a_match_shows_motions_and_loads_robot_configs_from_an_empty_folder() {
+    let (folder, binary) = lonely_binary("plain");
+    let sim = run(&binary, &folder, &["sim", "--duration", "20", "--json"]);
+    assert!(sim.status.success(), "sim failed: {}", text(&sim.stderr));
+    let summary: serde_json::Value = serde_json::from_slice(&sim.stdout).expect("sim --json prints JSON");
+    assert!(summary.get("log_hash").and_then(|h| h.as_str()).is_some_and(|h| h.len() == 64), "{summary}");
+
+    let show = run(&binary, &folder, &["motion", "show", "configs/motions/2009/kick_left.toml"]);
+    assert!(show.status.success(), "motion show failed: {}", text(&show.stderr));
+    assert!(text(&show.stdout).contains("profile 2009"), "{}", text(&show.stdout));
+
+    // The robot configuration loads and validates (every layer built in); without a body link
+    // the command stops right after with the message about the link, not about a file.
+    let robot = run(&binary, &folder, &["robot", "--config", "configs/two_wings/robot2.toml"]);
+    let said = text(&robot.stderr);
+    assert!(!robot.status.success());
+    assert!(said.contains("--world") && said.contains("--serial"), "{said}");
+    let help = run(&binary, &folder, &["robot", "--help"]);
+    assert!(help.status.success(), "{}", text(&help.stderr));
+
+    // A file that exists nowhere is named, with where it was looked for.
+    let missing = run(&binary, &folder, &["robot", "--config", "configs/nobody/robot1.toml", "--serial", "/dev/null"]);
+    let said = text(&missing.stderr);
+    assert!(said.contains("configs/nobody/team.toml") && said.contains("built into csbp"), "{said}");
+    let _ = std::fs::remove_dir_all(&folder);
+}
+
+#[test]
+fn the_asset_directory_overrides_a_built_in_motion_and_the_working_directory_wins_over_both() {
+    let (folder, binary) = lonely_binary("override");
+    let assets = folder.join("robot_assets");
+    std::fs::create_dir_all(assets.join("motions/2009")).expect("asset folder");
+    let shipped = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/motions/2009/idle.toml"))
+        .expect("shipped idle motion");
+    let tuned = shipped.replacen("description = \"", "description = \"tuned on robot 2: ", 1);
+    assert_ne!(tuned, shipped, "the shipped motion has a description");
+    std::fs::write(assets.join("motions/2009/idle.toml"), tuned).expect("tuned motion");
+    let file = "configs/motions/2009/idle.toml";
+
+    let built_in = run(&binary, &folder, &["motion", "show", file]);
+    assert!(!text(&built_in.stdout).contains("tuned on robot 2"), "{}", text(&built_in.stdout));
+    let flag = run(&binary, &folder, &["--assets", "robot_assets", "motion", "show", file]);
+    assert!(text(&flag.stdout).contains("tuned on robot 2"), "{} {}", text(&flag.stdout), text(&flag.stderr));
+    let variable = Command::new(&binary)
+        .args(["motion", "show", file])
+        .current_dir(&folder)
+        .env("CSBP_ASSETS", &assets)
+        .output()
+        .expect("run with CSBP_ASSETS");
+    assert!(text(&variable.stdout).contains("tuned on robot 2"), "{}", text(&variable.stderr));
+
+    // A not-a-folder asset directory is an error naming it.
+    let wrong = run(&binary, &folder, &["--assets", "nowhere", "motion", "show", file]);
+    assert!(!wrong.status.success() && text(&wrong.stderr).contains("--assets nowhere"), "{}", text(&wrong.stderr));
+    let _ = std::fs::remove_dir_all(&folder);
+}
