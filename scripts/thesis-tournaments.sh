@@ -6,7 +6,8 @@
 #
 #   bash scripts/thesis-tournaments.sh [GAMES] [OUT_DIR]
 #
-# Prints one line per pairing; the JSON of each is kept in OUT_DIR (default: a temp folder).
+# Prints one line per pairing; the JSON of each is kept in OUT_DIR (default: a temp folder);
+# TABLE=main or TABLE=deviations runs one half.
 set -euo pipefail
 games="${1:-20}"
 out="${2:-$(mktemp -d)}"
@@ -35,7 +36,11 @@ variant no_collapse striker_collapse false
 
 run() {
     local home="$1" away="$2" label="$3"
-    "$csbp" tournament --home "$home" --away "$away" --games "$games" --seed 1 --json >"$out/$label.json"
+    # Resumable: a pairing whose JSON is already in OUT_DIR is not played again.
+    if [[ ! -s "$out/$label.json" ]]; then
+        "$csbp" tournament --home "$home" --away "$away" --games "$games" --seed 1 --json >"$out/$label.json.part"
+        mv "$out/$label.json.part" "$out/$label.json"
+    fi
     python3 - "$out/$label.json" "$label" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
@@ -48,20 +53,23 @@ PY
 
 naive="$root/configs/naive/team.toml"
 reference="$root/configs/reference/team.toml"
-case "${TABLE:-all}" in
-deviations | all)
+# In order of importance (a slow machine may stop early): the tuned team and the thesis as
+# written against naive, csbp's strategies against the reference opponent, then each deviation
+# switched back alone.
+table="${TABLE:-all}"
+if [[ "$table" == all || "$table" == main ]]; then
     run "$root/configs/two_wings/team.toml" "$naive" tuned_vs_naive
+    run "$root/configs/thesis/team.toml" "$naive" thesis_vs_naive
+    for team in two_wings thesis captain; do
+        run "$root/configs/$team/team.toml" "$reference" "${team}_vs_reference"
+    done
+    run "$reference" "$naive" reference_vs_naive
+    run "$root/configs/captain/team.toml" "$naive" captain_vs_naive
+    run "$root/configs/offensive_defensive/team.toml" "$naive" offensive_defensive_vs_naive
+fi
+if [[ "$table" == all || "$table" == deviations ]]; then
     for v in racers_all_wings race_at_once successor_all no_kick_off_table no_collapse; do
         run "$variants/$v/team.toml" "$naive" "${v}_vs_naive"
     done
-    run "$root/configs/thesis/team.toml" "$naive" thesis_vs_naive
-    ;;&
-reference | all)
-    run "$reference" "$naive" reference_vs_naive
-    run "$root/configs/offensive_defensive/team.toml" "$naive" offensive_defensive_vs_naive
-    for team in two_wings captain thesis offensive_defensive; do
-        run "$root/configs/$team/team.toml" "$reference" "${team}_vs_reference"
-    done
-    ;;
-esac
+fi
 echo "JSON in $out"

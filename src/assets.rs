@@ -92,11 +92,6 @@ pub fn resolve(path: &Path) -> PathBuf {
     in_asset_directory(path).unwrap_or_else(|| path.to_path_buf())
 }
 
-/// A file exists on disk, in the asset directory or among the built-in files.
-pub fn exists(path: &Path) -> bool {
-    resolve(path).is_file() || embedded(path).is_some()
-}
-
 /// Reads `path` by the lookup order above. The error says where it was looked for.
 pub fn read_to_string(path: &Path) -> std::io::Result<String> {
     let on_disk = resolve(path);

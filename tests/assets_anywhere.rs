@@ -4,6 +4,11 @@
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
+use std::sync::Mutex;
+
+/// One test at a time: a binary being copied while another test starts a process would be
+/// "text file busy" for that moment (the child inherits the open file until it execs).
+static ONE_AT_A_TIME: Mutex<()> = Mutex::new(());
 
 /// An empty folder holding only a copy of the built binary.
 fn lonely_binary(name: &str) -> (PathBuf, PathBuf) {
@@ -30,6 +35,7 @@ fn text(bytes: &[u8]) -> String {
 
 #[test]
 fn a_copied_binary_plays_a_match_shows_motions_and_loads_robot_configs_from_an_empty_folder() {
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
     let (folder, binary) = lonely_binary("plain");
     let sim = run(&binary, &folder, &["sim", "--duration", "20", "--json"]);
     assert!(sim.status.success(), "sim failed: {}", text(&sim.stderr));
@@ -57,7 +63,8 @@ fn a_copied_binary_plays_a_match_shows_motions_and_loads_robot_configs_from_an_e
 }
 
 #[test]
-fn the_asset_directory_overrides_a_built_in_motion_and_the_working_directory_wins_over_both() {
+fn the_asset_directory_overrides_a_built_in_motion_file_by_file() {
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
     let (folder, binary) = lonely_binary("override");
     let assets = folder.join("robot_assets");
     std::fs::create_dir_all(assets.join("motions/2009")).expect("asset folder");
