@@ -169,9 +169,11 @@ impl TeamStrategy {
         let me = ctx.me();
         let (mut view, game, field) = {
             let world = ctx.world();
-            let field = (self.tree == Tree::TimeToBall)
-                .then(|| FieldView::read(&world, now, &ctx.params().strategy.time_to_ball))
-                .unwrap_or_default();
+            let field = if self.tree == Tree::TimeToBall {
+                FieldView::read(&world, now, &ctx.params().strategy.time_to_ball)
+            } else {
+                FieldView::default()
+            };
             (TeamView::read(&world, ctx.ids()), world.game, field)
         };
         // The role it assigned is running even before its id comes back up the id path.
