@@ -5,11 +5,13 @@
 //! * [`net`]: team packets over UDP multicast, teammate proxies, GameController;
 //! * [`sim`]: the simulated KidSize world;
 //! * [`world`]: the per-robot world model every level reads;
-//! * [`config`], [`clock`], [`log`]: configuration, the one clock, the event log.
+//! * [`config`], [`clock`], [`log`]: configuration, the one clock, the event log;
+//! * [`assets`]: the `configs/` files built into the binary and the asset directory.
 
 pub mod actor_system;
 pub mod actors;
 pub mod assembly;
+pub mod assets;
 pub mod bench;
 pub mod cli;
 pub mod clock;

@@ -33,6 +33,10 @@ pub fn default_layers() -> Result<Layers, ConfigError> {
     let mut layers = Layers::new();
     for (name, text) in DEFAULTS {
         layers.add_text(Path::new(name), text)?;
+        // The asset directory's `defaults/<file>` is merged over the built-in one.
+        if let Some(file) = crate::assets::in_asset_directory(Path::new(name)) {
+            layers.add_file(&file)?;
+        }
     }
     Ok(layers)
 }

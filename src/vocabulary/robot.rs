@@ -54,6 +54,10 @@ pub enum StrategyChoice {
     Naive,
     /// Baseline: robots hold defensive spots and kick when the ball comes close.
     Static,
+    /// R-STR-9: the offensive ↔ defensive variant (seed §3.2.4).
+    OffensiveDefensive,
+    /// The reference opponent: roles by estimated time to reach the ball (not the thesis).
+    TimeToBall,
 }
 
 /// Field-player colour, as the GameController numbers it.

@@ -29,5 +29,7 @@ mod role_striker;
 mod scenario_striker;
 mod scenario_team;
 mod strategy_gate;
+mod strategy_offensive_defensive;
+mod strategy_thesis_mode;
 mod strategy_two_wings;
 mod strategy_wing_supporter;

@@ -9,6 +9,7 @@
 mod browser;
 mod ports;
 
+mod assets_anywhere;
 mod process_match;
 mod process_standup;
 mod viewer_processes;
