@@ -5,7 +5,6 @@
 //!   higher levels and out to the teammates);
 //! * [`level`]: the level actor, one active scenario at a time;
 //! * [`scenario`]: the scenario trait and the actor that runs one;
-//! * [`transparent`]: scenarios made of sub-scenarios (R-ARCH-2);
 //! * [`robot`]: one robot's four levels wired together.
 
 pub mod behavior;
@@ -20,4 +19,3 @@ pub mod robot;
 pub mod role;
 pub mod scenario;
 pub mod strategy;
-pub mod transparent;
