@@ -83,6 +83,21 @@ pub fn run(options: RobotOptions) -> anyhow::Result<()> {
 /// taken out at shutdown.
 type SharedBody = Rc<RefCell<Option<RealtimeBody>>>;
 
+/// The world link of a robot under `csbp world`: the control socket, the world's address and
+/// where the world's sensor readings go to the real-time thread.
+type WorldConnection = (tokio::net::UdpSocket, SocketAddr, triple_buffer::Input<BodyInputs>);
+
+/// The robot's team side: the team communication actor (none for `naive`), the task delivering
+/// multicast packets to it, and the captain's plan in captain mode.
+#[derive(Default)]
+struct TeamNetwork {
+    _task: Option<crate::net::transport::udp::ReceiveTask>,
+    comm: Option<actix::Addr<crate::net::team::TeamComm>>,
+    captain_plan: Option<crate::actors::captain::PlanHandle>,
+}
+
+/// The steps of a robot process, in order: log, body, planning stack, the world's side,
+/// team network, GameController, report and viewer; then wait for a signal and shut down.
 async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
     let mut signals = ShutdownSignals::install().context("cannot install the SIGINT/SIGTERM handlers")?;
     let config = &options.config;
@@ -90,45 +105,9 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
     let key = RobotKey { team: identity.team_number, robot: identity.number };
     let who = format!("robot {} of team {}", identity.number, config.team.name);
     let clock = Clock::start();
-    let log = EventLog::hash_only();
-    if let Some(path) = &options.log {
-        let file = std::fs::File::create(path).with_context(|| format!("{}: cannot create the log", path.display()))?;
-        log.set_sink(Box::new(std::io::BufWriter::new(file)));
-    }
-
-    // The body: engine and bus on the real-time thread.
-    let profile = BodyProfile::shipped(identity.generation).map_err(|e| anyhow::anyhow!("{who}: body profile: {e}"))?;
-    let layout = BodyLayout::from_profile(&profile);
-    let motions = MotionLibrary::shipped(&layout).map_err(|e| anyhow::anyhow!("{who}: motions: {e}"))?;
-    let engine = MotionEngine::new(&profile, &config.hardware, motions, None)
-        .map_err(|e| anyhow::anyhow!("{who}: motion engine: {e}"))?;
-    let rt_options = RealtimeOptions::from_config(&config.hardware);
-    let (body, world_link) = match &options.body {
-        BodyLink::World(world) => {
-            let Some(control) = connect(*world, key, &options.process, &mut signals).await? else {
-                return Ok(());
-            };
-            let bus_socket = std::net::UdpSocket::bind(local_for(*world))
-                .with_context(|| format!("{who}: cannot open the bus socket"))?;
-            let line = WorldLine::connect(bus_socket, *world, key, options.process.bus_response_timeout())
-                .with_context(|| format!("{who}: cannot connect the bus socket to {world}"))?;
-            let bus = RemoteServoBus::new(
-                line,
-                config.hardware.servo_bus.retries,
-                config.hardware.servo_bus.status_return_level,
-            );
-            let (inputs_in, inputs_out) = triple_buffer::triple_buffer(&BodyInputs::default());
-            let body = RealtimeBody::spawn(engine, RemoteHardware { bus, inputs: inputs_out }, rt_options)
-                .with_context(|| format!("{who}: cannot start the real-time thread"))?;
-            (body, Some((control, *world, inputs_in)))
-        }
-        BodyLink::Serial(path) => {
-            let mut bus = SerialBus::open(path, config.hardware.baud_rate, &config.hardware.servo_bus)?;
-            bus.apply_settings(&layout.ids).map_err(|e| anyhow::anyhow!("{who}: servo bus on {path}: {e}"))?;
-            let body = RealtimeBody::spawn(engine, BusHardware(bus), rt_options)
-                .with_context(|| format!("{who}: cannot start the real-time thread"))?;
-            (body, None)
-        }
+    let log = open_log(&options)?;
+    let Some((body, world_link)) = start_body(&options, key, &who, &mut signals).await? else {
+        return Ok(());
     };
     let body: SharedBody = Rc::new(RefCell::new(Some(body)));
     let kick: Rc<Cell<Option<Side>>> = Rc::default();
@@ -167,54 +146,8 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
     }
     .start();
 
-    // Team communication over real multicast (the baseline `naive` plays without it), with the
-    // captain in captain mode (R-EXT-1): the same wiring as the in-process match (`assembly::wiring`).
-    let mut _team_task = None;
-    let mut team_comm = None;
-    let mut captain_plan = None;
-    if config.team.strategy != StrategyChoice::Naive {
-        let settings = MulticastSettings::from_config(&config.network).map_err(|e| anyhow::anyhow!("{who}: {e}"))?;
-        let (sink, receiver) = MulticastEndpoint::open(&settings).with_context(|| {
-            format!(
-                "{who}: cannot open the team multicast socket {}:{} on {}",
-                settings.group, settings.port, settings.interface
-            )
-        })?;
-        let side = wiring::start_team_side(wiring::TeamSideSetup {
-            config,
-            clock,
-            world: model.view.clone(),
-            network: model.network,
-            robot: &robot,
-            sink: Box::new(sink),
-            first_sequence: production_first_sequence(),
-            keeper: options.keeper.or(config.robot.goal_keeper.then_some(identity.number)),
-            log: &log,
-        })
-        .map_err(|e| anyhow::anyhow!("{who}: network: {e}"))?;
-        if let Some(side) = side {
-            _team_task = Some(receiver.deliver_to(side.comm.clone().recipient())?);
-            team_comm = Some(side.comm);
-            captain_plan = side.captain_plan;
-        }
-    }
-
-    // The GameController link on UDP.
-    let gc = &config.network.gamecontroller;
-    let receiver = wiring::game_controller_receiver(config);
-    let gc_socket = bind_configured(&config.network)
-        .with_context(|| format!("{who}: cannot open the GameController socket on port {}", gc.port))?;
-    let gc_link = GameControllerLink::new(
-        receiver,
-        model.game_state,
-        Rc::new(robot.clone()),
-        clock,
-        identity.team_number,
-        identity.number,
-    )
-    .with_world(model.view.clone())
-    .start_udp(gc_socket, gc.return_port, Duration::from_secs_f64(1.0 / gc.return_rate_hz))?;
-
+    let team = start_team_network(&options, &who, clock, &model.view, model.network, &robot, &log)?;
+    let gc_link = start_game_controller(config, &who, clock, &model.view, model.game_state, &robot)?;
     let recorder =
         ReportRecorder::new(clock, model.view.clone(), options.process.report_period(), key.team, key.robot).start();
     robot.tap_ids(recorder.clone().recipient());
@@ -227,13 +160,13 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
                 world: model.view.clone(),
                 operator: robot.operator(),
                 log: log.clone(),
-                captain_plan: captain_plan.clone(),
+                captain_plan: team.captain_plan.clone(),
             },
             &robot,
         )?),
         None => None,
     };
-    robot.operator().switch_strategy(wiring::strategy_for_robot(config, captain_plan));
+    robot.operator().switch_strategy(wiring::strategy_for_robot(config, team.captain_plan.clone()));
     tracing::info!(robot = identity.number, team = identity.team_number, "running");
 
     let signal = signals.wait().await;
@@ -244,7 +177,7 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
     let mut report = recorder.send(GetReport).await.unwrap_or_default();
     report.body_cycles = stats.cycles;
     report.body_overruns = stats.overruns;
-    if let Some(comm) = &team_comm {
+    if let Some(comm) = &team.comm {
         report.team_packets = comm.send(GetCounters).await.ok();
     }
     report.game_controller = gc_link.send(GetGameControllerCounters).await.unwrap_or_default();
@@ -262,6 +195,133 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
         std::fs::write(path, text).with_context(|| format!("{}: cannot write the report", path.display()))?;
     }
     Ok(())
+}
+
+/// The event log, written to `--log` when given (else only hashed).
+fn open_log(options: &RobotOptions) -> anyhow::Result<EventLog> {
+    let log = EventLog::hash_only();
+    if let Some(path) = &options.log {
+        let file = std::fs::File::create(path).with_context(|| format!("{}: cannot create the log", path.display()))?;
+        log.set_sink(Box::new(std::io::BufWriter::new(file)));
+    }
+    Ok(log)
+}
+
+/// The body: engine and bus on the real-time thread, over the world link or a serial bus.
+/// None when a signal stopped the process while it waited for the world.
+async fn start_body(
+    options: &RobotOptions,
+    key: RobotKey,
+    who: &str,
+    signals: &mut ShutdownSignals,
+) -> anyhow::Result<Option<(RealtimeBody, Option<WorldConnection>)>> {
+    let config = &options.config;
+    let identity = config.identity();
+    let profile = BodyProfile::shipped(identity.generation).map_err(|e| anyhow::anyhow!("{who}: body profile: {e}"))?;
+    let layout = BodyLayout::from_profile(&profile);
+    let motions = MotionLibrary::shipped(&layout).map_err(|e| anyhow::anyhow!("{who}: motions: {e}"))?;
+    let engine = MotionEngine::new(&profile, &config.hardware, motions, None)
+        .map_err(|e| anyhow::anyhow!("{who}: motion engine: {e}"))?;
+    let rt_options = RealtimeOptions::from_config(&config.hardware);
+    match &options.body {
+        BodyLink::World(world) => {
+            let Some(control) = connect(*world, key, &options.process, signals).await? else {
+                return Ok(None);
+            };
+            let bus_socket = std::net::UdpSocket::bind(local_for(*world))
+                .with_context(|| format!("{who}: cannot open the bus socket"))?;
+            let line = WorldLine::connect(bus_socket, *world, key, options.process.bus_response_timeout())
+                .with_context(|| format!("{who}: cannot connect the bus socket to {world}"))?;
+            let bus = RemoteServoBus::new(
+                line,
+                config.hardware.servo_bus.retries,
+                config.hardware.servo_bus.status_return_level,
+            );
+            let (inputs_in, inputs_out) = triple_buffer::triple_buffer(&BodyInputs::default());
+            let body = RealtimeBody::spawn(engine, RemoteHardware { bus, inputs: inputs_out }, rt_options)
+                .with_context(|| format!("{who}: cannot start the real-time thread"))?;
+            Ok(Some((body, Some((control, *world, inputs_in)))))
+        }
+        BodyLink::Serial(path) => {
+            let mut bus = SerialBus::open(path, config.hardware.baud_rate, &config.hardware.servo_bus)?;
+            bus.apply_settings(&layout.ids).map_err(|e| anyhow::anyhow!("{who}: servo bus on {path}: {e}"))?;
+            let body = RealtimeBody::spawn(engine, BusHardware(bus), rt_options)
+                .with_context(|| format!("{who}: cannot start the real-time thread"))?;
+            Ok(Some((body, None)))
+        }
+    }
+}
+
+/// Team communication over real multicast (the baseline `naive` plays without it), with the
+/// captain in captain mode (R-EXT-1): the same wiring as the in-process match
+/// (`assembly::wiring`).
+fn start_team_network(
+    options: &RobotOptions,
+    who: &str,
+    clock: Clock,
+    world: &crate::world::WorldView,
+    network: crate::world::NetworkWriter,
+    robot: &Robot,
+    log: &EventLog,
+) -> anyhow::Result<TeamNetwork> {
+    let config = &options.config;
+    if config.team.strategy == StrategyChoice::Naive {
+        return Ok(TeamNetwork::default());
+    }
+    let settings = MulticastSettings::from_config(&config.network).map_err(|e| anyhow::anyhow!("{who}: {e}"))?;
+    let (sink, receiver) = MulticastEndpoint::open(&settings).with_context(|| {
+        format!(
+            "{who}: cannot open the team multicast socket {}:{} on {}",
+            settings.group, settings.port, settings.interface
+        )
+    })?;
+    let identity = config.identity();
+    let side = wiring::start_team_side(wiring::TeamSideSetup {
+        config,
+        clock,
+        world: world.clone(),
+        network,
+        robot,
+        sink: Box::new(sink),
+        first_sequence: production_first_sequence(),
+        keeper: options.keeper.or(config.robot.goal_keeper.then_some(identity.number)),
+        log,
+    })
+    .map_err(|e| anyhow::anyhow!("{who}: network: {e}"))?;
+    let Some(side) = side else {
+        return Ok(TeamNetwork::default());
+    };
+    Ok(TeamNetwork {
+        _task: Some(receiver.deliver_to(side.comm.clone().recipient())?),
+        comm: Some(side.comm),
+        captain_plan: side.captain_plan,
+    })
+}
+
+/// The GameController link on UDP: packets to the game state, return messages back.
+fn start_game_controller(
+    config: &RobotConfig,
+    who: &str,
+    clock: Clock,
+    world: &crate::world::WorldView,
+    game_state: crate::world::GameStateWriter,
+    robot: &Robot,
+) -> anyhow::Result<actix::Addr<GameControllerLink>> {
+    let identity = config.identity();
+    let gc = &config.network.gamecontroller;
+    let receiver = wiring::game_controller_receiver(config);
+    let gc_socket = bind_configured(&config.network)
+        .with_context(|| format!("{who}: cannot open the GameController socket on port {}", gc.port))?;
+    Ok(GameControllerLink::new(
+        receiver,
+        game_state,
+        Rc::new(robot.clone()),
+        clock,
+        identity.team_number,
+        identity.number,
+    )
+    .with_world(world.clone())
+    .start_udp(gc_socket, gc.return_port, Duration::from_secs_f64(1.0 / gc.return_rate_hz))?)
 }
 
 /// A local address of the same kind as the world's (loopback for a loopback world).
