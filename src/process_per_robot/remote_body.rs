@@ -2,7 +2,7 @@
 //! (`csbp robot --world`): the servo chain stays in the world (the robot's bus reaches it
 //! over the link), the engine's intentions arrive as [`EngineStatus`] messages.
 //!
-//! [`RemoteBody`] implements the simulator's [`BodyHardware`] like `sim::engine_body` does,
+//! [`RemoteBody`] implements the simulator's [`SimulatedHardware`] like `sim::engine_body` does,
 //! but its cycle only moves the emulated servos and reads them back ([`ServoReadback`], shared
 //! with `sim::engine_body`): feet from the forward kinematics of the leg servos' present
 //! positions, head angles from the head servos. The bus transactions themselves are served
@@ -26,7 +26,7 @@ use crate::hw::engine::MotionEngine;
 use crate::hw::motion::{BodyLayout, MotionLibrary};
 use crate::hw::servo::profile::BodyProfile;
 use crate::hw::walk::fall::BodyInputs;
-use crate::sim::hardware::{BodyHardware, HardwareState, IntendedOdometry};
+use crate::sim::hardware::{HardwareState, IntendedOdometry, SimulatedHardware};
 use crate::sim::servo_readback::ServoReadback;
 use crate::vocabulary::body::{BodyCommand, BodyEvent, StaticMotion};
 use crate::vocabulary::robot::Generation;
@@ -100,7 +100,7 @@ fn ended(before: Option<StaticMotion>, now: Option<StaticMotion>) -> Option<Stat
     before.filter(|&motion| now != Some(motion))
 }
 
-impl BodyHardware for RemoteBody {
+impl SimulatedHardware for RemoteBody {
     fn command(&mut self, _command: BodyCommand) {
         // The robot's Motion level commands its own engine in its own process; nothing is
         // queued into the world's body port of a remote robot.

@@ -19,7 +19,7 @@ use rand_chacha::ChaCha8Rng;
 
 use super::config::PhysicsConfig;
 use super::field::AbsolutePose;
-use super::hardware::{BodyHardware, FootPoint, HardwareState};
+use super::hardware::{FootPoint, HardwareState, SimulatedHardware};
 use crate::hw::walk::fall::{BodyInputs, FeetPressure, FootPressure, Tilt};
 use crate::vocabulary::body::{BodyCommand, BodyEvent, BodyPort, LyingPose, StaticMotion};
 
@@ -90,7 +90,7 @@ impl BodyPort for SimBodyPort {
 
 /// One robot's body.
 pub struct SimBody {
-    pub hardware: Box<dyn BodyHardware>,
+    pub hardware: Box<dyn SimulatedHardware>,
     pub commands: CommandQueue,
     pub pose: AbsolutePose,
     pub posture: Posture,
@@ -116,7 +116,7 @@ pub struct SimBody {
 }
 
 impl SimBody {
-    pub fn new(hardware: Box<dyn BodyHardware>, pose: AbsolutePose, weight: f64) -> SimBody {
+    pub fn new(hardware: Box<dyn SimulatedHardware>, pose: AbsolutePose, weight: f64) -> SimBody {
         SimBody {
             hardware,
             commands: CommandQueue::default(),

@@ -5,7 +5,7 @@
 
 use std::time::Duration;
 
-use super::hardware::{BodyHardware, HardwareState, IntendedOdometry};
+use super::hardware::{HardwareState, IntendedOdometry, SimulatedHardware};
 use super::servo_readback::ServoReadback;
 use crate::hw::bus::emulated::EmulatedChain;
 use crate::hw::bus::emulated_servo::FaultMode;
@@ -57,7 +57,7 @@ impl EngineBody {
     }
 }
 
-impl BodyHardware for EngineBody {
+impl SimulatedHardware for EngineBody {
     fn command(&mut self, command: BodyCommand) {
         if let BodyCommand::DynamicKick(side) = command {
             self.dynamic_kick = Some(side);

@@ -44,7 +44,7 @@ pub struct HardwareState {
 }
 
 /// The hardware layer of one simulated robot.
-pub trait BodyHardware {
+pub trait SimulatedHardware {
     /// A command from the Motion level (through the world's body port).
     fn command(&mut self, command: BodyCommand);
 

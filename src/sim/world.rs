@@ -21,7 +21,7 @@ use super::body::{SimBody, SimBodyPort};
 use super::config::SimConfig;
 use super::faults::{FaultSpec, TeamRef};
 use super::field::{AbsolutePose, AbsolutePosition, Field, TeamEnd};
-use super::hardware::BodyHardware;
+use super::hardware::SimulatedHardware;
 use super::invariants::Invariants;
 use super::localisation::Localisation;
 use super::metrics::{GoalRecord, MatchResult, RobotMetrics};
@@ -192,7 +192,7 @@ impl World {
         &mut self,
         team: usize,
         identity: RobotIdentity,
-        hardware: Box<dyn BodyHardware>,
+        hardware: Box<dyn SimulatedHardware>,
         start: Pose,
     ) -> RobotHandles {
         let team = team.min(1);
