@@ -56,7 +56,8 @@ fn the_match_report_writes_every_picture_as_png_and_svg() {
     let dir = scratch("match");
     let field = FieldGeometry::from_defaults().unwrap_or_else(|e| panic!("{e}"));
     let files = report::match_report(&synthetic_match(None), &field, &dir).unwrap_or_else(|e| panic!("{e}"));
-    for stem in ["trajectories_half1", "trajectories_half2", "roles", "heatmap", "summary"] {
+    assert!(files.contains(&dir.join("report.html")), "report.html not listed");
+    for stem in ["trajectories_half1", "trajectories_half2", "roles", "heatmap"] {
         assert!(files.contains(&dir.join(format!("{stem}.png"))), "{stem}.png not listed");
         svg(&dir.join(format!("{stem}.svg")));
     }
@@ -67,12 +68,10 @@ fn the_match_report_writes_every_picture_as_png_and_svg() {
     assert_eq!(png(&dir.join("trajectories_half2.png")), (w, h));
     assert_eq!(png(&dir.join("roles.png")), (1200, 160 + 60 * 6));
     assert_eq!(png(&dir.join("heatmap.png")).0, 1400, "two heat maps side by side");
-    let (sw, sh) = png(&dir.join("summary.png"));
-    assert!(sw == 1200 && sh > 300, "summary {sw}×{sh}");
+    assert!(!dir.join("summary.png").exists(), "no text rendered as an image: report.html has the table");
     let summary = std::fs::read_to_string(dir.join("summary.txt")).unwrap_or_default();
     assert!(summary.contains("team 3: 1   team 7: 0"), "{summary}");
     assert!(summary.contains("Falls 1, stand-ups 1"), "{summary}");
-    assert!(svg(&dir.join("summary.svg")).contains("Match summary"), "the SVG carries the text");
     let metrics: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("metrics.json")).unwrap_or_default())
             .unwrap_or_default();
@@ -127,6 +126,7 @@ fn game(name: &str, home_goals: u32, away_goals: u32, one_striker: f64) -> GameS
         away: team(7, "naive", away_goals, 0.3),
         playing_seconds: 1200.0,
         invariant_violations: 0,
+        report: None,
     }
 }
 
@@ -136,7 +136,8 @@ fn the_tournament_plot_shows_every_game() {
     let games = [game("seed 1", 3, 1, 0.95), game("seed 2", 0, 2, 0.9), game("seed 3", 2, 2, 0.97)];
     assert_eq!(games.iter().map(GameSummary::goal_difference).collect::<Vec<_>>(), [2, -2, 0]);
     let files = report::tournament(&games, &dir).unwrap_or_else(|e| panic!("{e}"));
-    assert_eq!(files.len(), 3);
+    assert_eq!(files.len(), 4);
+    assert_eq!(files.first(), Some(&dir.join("tournament.html")), "the page first");
     assert_eq!(png(&dir.join("tournament.png")), (1200, 1000));
     assert!(svg(&dir.join("tournament.svg")).contains("mean +0.00"));
     let back: Vec<GameSummary> =

@@ -7,7 +7,9 @@
 //! * sends a frame about 30 times a second of wall time — ground truth, each robot's belief of
 //!   the ball (from its world model), the head pan, and the team packets delivered since the
 //!   previous frame (noted by the simulated network) — and
-//! * writes a replay snapshot into the event log every 2 s of match time.
+//! * writes a replay snapshot into the event log every 2 s of match time, and
+//! * when the match is over, writes its report, serves it at `/report` (the page shows a link)
+//!   and keeps the viewer up until Enter is pressed.
 
 use std::cell::RefCell;
 use std::collections::BTreeMap;
@@ -60,13 +62,49 @@ pub fn play_with_viewer(setup: &MatchSetup, port: u16) -> anyhow::Result<MatchOu
     std::io::stdout().flush()?;
     let strategies: BTreeMap<u8, StrategyId> =
         [&setup.home, &setup.away].iter().map(|t| (t.team().number, configured_strategy(t))).collect();
+    let report = EndReport { setup: setup.clone(), limit_ms: setup.limit.map(|l| l.as_millis() as u64) };
     play_watched(
         setup,
         Box::new(move |world: &World, robots: &[Robot], views: &[WorldView]| -> anyhow::Result<Observer> {
             let mut live = Live::new(viewer, world, robots, views, strategies);
-            Ok(Box::new(move |world: &mut World| live.observe(world)))
+            let mut report = Some(report);
+            Ok(Box::new(move |world: &mut World| {
+                let flow = live.observe(world);
+                let over =
+                    report.as_ref().is_some_and(|r| world.is_over() || r.limit_ms.is_some_and(|l| world.now_ms() >= l));
+                if let (true, Some(report)) = (over, report.take()) {
+                    report.serve(&live.viewer, &live.log);
+                }
+                flow
+            }))
         }),
     )
+}
+
+/// The report written when the match is over.
+struct EndReport {
+    setup: MatchSetup,
+    limit_ms: Option<u64>,
+}
+
+impl EndReport {
+    /// Writes the report from the log so far, serves it at `/report` and waits for Enter (or the
+    /// end of standard input) before the viewer stops.
+    fn serve(self, viewer: &ViewerHandle, log: &EventLog) {
+        let events = log.events();
+        let field = crate::report::from_setup::field_of(&self.setup);
+        let info = crate::report::from_setup::info_of(&self.setup);
+        match crate::report::report_html(&events, &field, &info, &crate::report::ReportSettings::default()) {
+            Ok(html) => {
+                viewer.set_report(html);
+                println!("match over; report: {}report (press Enter to stop the viewer)", viewer.url());
+                let _ = std::io::stdout().flush();
+                let mut line = String::new();
+                let _ = std::io::stdin().read_line(&mut line);
+            }
+            Err(e) => tracing::warn!("viewer: the match report could not be written: {e}"),
+        }
+    }
 }
 
 /// The strategy id a team's configuration starts with.

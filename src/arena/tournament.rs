@@ -49,6 +49,11 @@ pub struct TournamentSummary {
     pub reports: Vec<crate::report::GameSummary>,
 }
 
+/// Called in the game's thread right after each game with its outcome (the event log in it):
+/// writes the game's report and returns its link for the tournament page (`csbp tournament
+/// --report`). The events are dropped afterwards.
+pub type GameReport<'a> = &'a (dyn Fn(&MatchOutcome) -> anyhow::Result<String> + Sync);
+
 /// Plays `games` matches with seeds `first_seed ..`, `threads` at a time; `progress` is called
 /// after each game with (done, total).
 pub fn run(
@@ -58,11 +63,24 @@ pub fn run(
     threads: usize,
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> anyhow::Result<TournamentSummary> {
+    run_reported(setup, games, first_seed, threads, progress, None)
+}
+
+/// [`run`], with `report` called after each game (see [`GameReport`]).
+pub fn run_reported(
+    setup: &MatchSetup,
+    games: usize,
+    first_seed: u64,
+    threads: usize,
+    progress: &(dyn Fn(usize, usize) + Sync),
+    report: Option<GameReport<'_>>,
+) -> anyhow::Result<TournamentSummary> {
     anyhow::ensure!(games > 0, "a tournament needs at least one game");
     let started = std::time::Instant::now();
     let next = AtomicUsize::new(0);
     let done = AtomicUsize::new(0);
-    let results: Mutex<Vec<Option<anyhow::Result<MatchOutcome>>>> = Mutex::new((0..games).map(|_| None).collect());
+    type Played = anyhow::Result<(MatchOutcome, Option<String>)>;
+    let results: Mutex<Vec<Option<Played>>> = Mutex::new((0..games).map(|_| None).collect());
     std::thread::scope(|scope| {
         for _ in 0..threads.clamp(1, games) {
             scope.spawn(|| loop {
@@ -72,7 +90,12 @@ pub fn run(
                 }
                 let mut game_setup = setup.clone();
                 game_setup.seed = first_seed + game as u64;
-                let outcome = play(&game_setup);
+                game_setup.keep_events |= report.is_some();
+                let outcome = play(&game_setup).and_then(|mut outcome| {
+                    let link = report.map(|report| report(&outcome)).transpose()?;
+                    outcome.events = None;
+                    Ok((outcome, link))
+                });
                 if let Ok(mut slots) = results.lock() {
                     slots[game] = Some(outcome);
                 }
@@ -85,14 +108,16 @@ pub fn run(
     let mut reports = Vec::with_capacity(games);
     let numbers = [setup.home.team().number, setup.away.team().number];
     for (game, slot) in slots.into_iter().enumerate() {
-        let outcome = slot.ok_or_else(|| anyhow::anyhow!("game {game} did not run"))??;
+        let (outcome, link) = slot.ok_or_else(|| anyhow::anyhow!("game {game} did not run"))??;
         lines.push(line(&outcome));
         let (home_goals, away_goals) = outcome.result.score;
-        reports.push(crate::report::GameSummary::from_metrics(
+        let mut game_summary = crate::report::GameSummary::from_metrics(
             &format!("seed {}", outcome.result.seed),
             [(numbers[0], &outcome.home, u32::from(home_goals)), (numbers[1], &outcome.away, u32::from(away_goals))],
             &outcome.metrics,
-        ));
+        );
+        game_summary.report = link;
+        reports.push(game_summary);
     }
     let mut summary = summarise(
         setup.home.team().name.clone(),

@@ -19,8 +19,9 @@ pub struct Args {
     /// Print one JSON object instead of the table.
     #[arg(long)]
     pub json: bool,
-    /// Also draw the goal differences and metrics across the games into this directory
-    /// (tournament.png, tournament.svg, tournament.json).
+    /// Also write reports into this directory: each game's own report (`seed-N/report.html`)
+    /// and the tournament page linking them (`tournament.html`: goal-difference distribution,
+    /// the games sorted by goal difference), plus tournament.png, .svg and .json.
     #[arg(long)]
     pub report: Option<PathBuf>,
 }
@@ -37,10 +38,25 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         }
         let _ = std::io::stderr().flush();
     };
-    let summary = tournament::run(&match_setup, args.games, args.game.seed, threads, &progress)?;
+    let game_report = |outcome: &crate::arena::play::MatchOutcome| -> anyhow::Result<String> {
+        let (Some(dir), Some(events)) = (&args.report, &outcome.events) else {
+            anyhow::bail!("seed {}: no event log to report on", outcome.result.seed);
+        };
+        let mut game_setup = match_setup.clone();
+        game_setup.seed = outcome.result.seed;
+        let folder = format!("seed-{}", outcome.result.seed);
+        crate::report::from_setup::write_report(&game_setup, events, &dir.join(&folder))?;
+        Ok(format!("{folder}/{}", crate::report::REPORT_PAGE))
+    };
+    let hook: Option<tournament::GameReport<'_>> = if args.report.is_some() { Some(&game_report) } else { None };
+    let summary = tournament::run_reported(&match_setup, args.games, args.game.seed, threads, &progress, hook)?;
     if let Some(dir) = &args.report {
-        for file in crate::report::tournament(&summary.reports, dir)? {
+        let files = crate::report::tournament(&summary.reports, dir)?;
+        for file in &files {
             eprintln!("report: {}", file.display());
+        }
+        if let (Some(page), false) = (files.first(), args.json) {
+            println!("report: {}", page.display());
         }
     }
     if args.json {

@@ -1,10 +1,6 @@
-//! A one-page summary of the numbers of a match.
-
-use plotters::coord::Shift;
-use plotters::prelude::*;
+//! The numbers of a match as plain text (`summary.txt`; the HTML page shows them as tables).
 
 use super::data::MatchData;
-use super::picture::{DrawResult, Picture};
 
 pub struct Summary<'a> {
     pub data: &'a MatchData,
@@ -56,22 +52,5 @@ impl Summary<'_> {
             ));
         }
         lines
-    }
-}
-
-impl Picture for Summary<'_> {
-    fn size(&self) -> (u32, u32) {
-        (1200, 120 + 26 * self.lines().len() as u32)
-    }
-
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
-        root.fill(&WHITE)?;
-        root.draw(&Text::new("Match summary", (30, 25), ("sans-serif", 30).into_font().style(FontStyle::Bold)))?;
-        let body = ("sans-serif", 17).into_font();
-        for (i, line) in self.lines().into_iter().enumerate() {
-            root.draw(&Text::new(line, (30, 80 + 26 * i as i32), body.clone()))?;
-        }
-        root.present()?;
-        Ok(())
     }
 }

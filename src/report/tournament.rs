@@ -31,6 +31,9 @@ pub struct GameSummary {
     pub away: TeamSummary,
     pub playing_seconds: f64,
     pub invariant_violations: u32,
+    /// The game's own report page, relative to the tournament page (`csbp tournament --report`).
+    #[serde(default)]
+    pub report: Option<String>,
 }
 
 impl GameSummary {
@@ -54,6 +57,7 @@ impl GameSummary {
             away: side(teams[1]),
             playing_seconds: metrics.playing_seconds,
             invariant_violations: metrics.invariant_violations,
+            report: None,
         }
     }
 
@@ -129,11 +133,16 @@ impl Picture for TournamentPicture<'_> {
     }
 }
 
-/// Writes `dir/tournament.png` and `.svg` (goal differences and metrics per game) and
-/// `dir/tournament.json` (the summaries); returns the paths.
+/// Writes `dir/tournament.html` (the page linking the games' reports), `dir/tournament.png` and
+/// `.svg` (goal differences and metrics per game) and `dir/tournament.json` (the summaries);
+/// returns the paths, the page first.
 pub fn tournament(games: &[GameSummary], dir: &Path) -> anyhow::Result<Vec<PathBuf>> {
     std::fs::create_dir_all(dir).map_err(|e| anyhow::anyhow!("{}: cannot create: {e}", dir.display()))?;
-    let mut files = write_both(dir, "tournament", &TournamentPicture { games })?;
+    let page = dir.join("tournament.html");
+    std::fs::write(&page, super::html::tournament::tournament_page(games))
+        .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", page.display()))?;
+    let mut files = vec![page];
+    files.extend(write_both(dir, "tournament", &TournamentPicture { games })?);
     let json = dir.join("tournament.json");
     std::fs::write(&json, serde_json::to_string_pretty(games)?)
         .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", json.display()))?;

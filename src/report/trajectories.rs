@@ -1,17 +1,22 @@
-//! Ball and robot trajectories of one half, on the field to scale.
+//! Ball and robot trajectories of one half, on the field to scale, broken where the referee
+//! moved a robot or the ball (`super::tracks`): a placement is a mark, not a line.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::data::MatchData;
+use super::data::Placed;
 use super::field::{draw_lines, extent, height_for};
 use super::picture::{team_colour, DrawResult, Picture};
+use super::settings::ReportSettings;
+use super::tracks::{MarkKind, Track};
 use crate::viewer::hello::FieldGeometry;
 
 pub struct Trajectories<'a> {
     pub data: &'a MatchData,
     pub field: &'a FieldGeometry,
     pub first_half: bool,
+    pub settings: &'a ReportSettings,
 }
 
 const WIDTH: u32 = 1200;
@@ -38,21 +43,29 @@ impl Picture for Trajectories<'_> {
             .build_cartesian_2d(x, y)?;
         chart.configure_mesh().disable_mesh().x_desc("x (m, towards yellow)").y_desc("y (m)").draw()?;
         draw_lines(&mut chart, self.field)?;
-        for (i, label) in (0..self.data.roster.len()).map(|i| (i, self.data.robot_label(i))) {
-            let team = self.data.team_index(self.data.roster[i].0);
-            let colour = team_colour(team, i);
-            let path: Vec<(f64, f64)> = samples.iter().filter_map(|s| s.robots.get(i).copied().flatten()).collect();
-            chart
-                .draw_series(LineSeries::new(path, colour.stroke_width(2)))?
-                .label(label)
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], colour.stroke_width(3)));
-        }
-        let ball: Vec<(f64, f64)> = samples.iter().filter_map(|s| s.ball).collect();
         let orange = RGBColor(255, 152, 0);
-        chart
-            .draw_series(LineSeries::new(ball, orange.stroke_width(3)))?
-            .label("ball")
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], orange.stroke_width(3)));
+        let objects = (0..self.data.roster.len()).map(Placed::Robot).chain(std::iter::once(Placed::Ball));
+        for what in objects {
+            let (label, colour, width) = match what {
+                Placed::Robot(i) => {
+                    let team = self.data.roster.get(i).map_or(0, |r| r.0);
+                    (self.data.robot_label(i), team_colour(self.data.team_index(team), i), 2)
+                }
+                Placed::Ball => ("ball".to_string(), orange, 3),
+            };
+            let track = Track::of(self.data, what, self.first_half, self.settings);
+            for (k, segment) in track.segments.iter().enumerate() {
+                let path: Vec<(f64, f64)> = segment.iter().map(|p| (p.x, p.y)).collect();
+                let series = chart.draw_series(LineSeries::new(path, colour.stroke_width(width)))?;
+                if k == 0 {
+                    series
+                        .label(label.clone())
+                        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], colour.stroke_width(3)));
+                }
+            }
+            let placed = track.marks.iter().filter(|m| !matches!(m.kind, MarkKind::Start | MarkKind::End));
+            chart.draw_series(placed.map(|m| Circle::new((m.at.x, m.at.y), 5, colour.stroke_width(2))))?;
+        }
         chart.configure_series_labels().background_style(WHITE.mix(0.85)).border_style(BLACK).draw()?;
         root.present()?;
         Ok(())

@@ -8,7 +8,8 @@
 //! ```
 //!
 //! Routes: `/` (page), `/viewer.js`, `/viewer.css`, `/ws` (WebSocket), `/api/frame` (the latest
-//! frame as JSON, for tools and tests), `/api/stats` (counters as JSON).
+//! frame as JSON, for tools and tests), `/api/stats` (counters as JSON), `/report` (the match
+//! report page once the match is over, [`ViewerHandle::set_report`]; 404 until then).
 
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
@@ -52,6 +53,8 @@ struct Shared {
     pages: broadcast::Sender<Bytes>,
     encoder: Mutex<FrameEncoder>,
     latest: Mutex<Option<(Frame, Bytes)>>,
+    /// The match report page, once written.
+    report: Mutex<Option<String>>,
     commands: mpsc::UnboundedSender<ViewerCommand>,
     frames_encoded: AtomicU64,
     bytes_encoded: AtomicU64,
@@ -78,6 +81,7 @@ pub fn serve(port: u16, hello: Hello) -> anyhow::Result<ViewerHandle> {
         pages,
         encoder: Mutex::new(FrameEncoder::new()),
         latest: Mutex::new(None),
+        report: Mutex::new(None),
         commands: commands_tx,
         frames_encoded: AtomicU64::new(0),
         bytes_encoded: AtomicU64::new(0),
@@ -100,6 +104,7 @@ pub fn serve(port: u16, hello: Hello) -> anyhow::Result<ViewerHandle> {
                     .route("/ws", web::get().to(socket))
                     .route("/api/frame", web::get().to(latest_frame))
                     .route("/api/stats", web::get().to(stats))
+                    .route("/report", web::get().to(report_page))
             })
             .workers(1)
             .disable_signals()
@@ -135,6 +140,13 @@ impl ViewerHandle {
     pub fn set_hello(&self, hello: &Hello) {
         if let Ok(mut slot) = self.shared.hello.lock() {
             *slot = hello.to_json();
+        }
+    }
+
+    /// Serves `html` (a whole match report page) at `/report` from now on.
+    pub fn set_report(&self, html: String) {
+        if let Ok(mut slot) = self.shared.report.lock() {
+            *slot = Some(html);
         }
     }
 
@@ -209,6 +221,15 @@ async fn latest_frame(shared: web::Data<Shared>) -> HttpResponse {
     match frame {
         Some(frame) => HttpResponse::Ok().json(frame),
         None => HttpResponse::NotFound().body("no frame yet"),
+    }
+}
+
+async fn report_page(shared: web::Data<Shared>) -> HttpResponse {
+    match shared.report.lock().ok().and_then(|r| r.clone()) {
+        Some(html) => HttpResponse::Ok().content_type("text/html; charset=utf-8").body(html),
+        None => HttpResponse::NotFound()
+            .content_type("text/plain; charset=utf-8")
+            .body("the match report is written when the match ends"),
     }
 }
 

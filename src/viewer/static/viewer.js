@@ -149,6 +149,14 @@ function onText(text) {
   }
 }
 
+// Once the match is over the server offers its report at /report: show the link then.
+function offerReport() {
+  const link = document.getElementById("report-link");
+  if (!link || !link.hidden || !viewer.hello || viewer.hello.mode !== "live") return;
+  fetch("/report").then((r) => { if (r.ok) link.hidden = false; }).catch(() => {});
+}
+setInterval(offerReport, 2000);
+
 function onFrame(f, size) {
   viewer.framesReceived += 1;
   viewer.bytesReceived += size;
