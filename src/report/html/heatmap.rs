@@ -64,8 +64,8 @@ fn panel(page: &Page<'_>, half: usize, first_half: bool) -> String {
         let attacks = data.attacks.get(k).map_or(GoalColour::Yellow, |a| a[half]);
         let y = if k == 0 { ARROW_ROOM / 2.0 + 5.0 } else { height - ARROW_ROOM / 2.0 + 5.0 };
         let (from, to, anchor, text_x) = match attacks {
-            GoalColour::Yellow => (PANEL_WIDTH * 0.30, PANEL_WIDTH * 0.70, "end", PANEL_WIDTH * 0.28),
-            GoalColour::Blue => (PANEL_WIDTH * 0.70, PANEL_WIDTH * 0.30, "start", PANEL_WIDTH * 0.72),
+            GoalColour::Yellow => (PANEL_WIDTH * 0.62, PANEL_WIDTH * 0.92, "end", PANEL_WIDTH * 0.60),
+            GoalColour::Blue => (PANEL_WIDTH * 0.38, PANEL_WIDTH * 0.08, "start", PANEL_WIDTH * 0.40),
         };
         let head = if to > from { -8.0 } else { 8.0 };
         svg.push_str(&format!(
@@ -89,7 +89,7 @@ fn panel(page: &Page<'_>, half: usize, first_half: bool) -> String {
         })
         .collect();
     format!(
-        r#"<div class="panel" id="heatmap-half{}"><h3>{} half</h3>{svg}<p class="legend">{}<br>{}</p></div>"#,
+        r#"<div class="panel" id="heatmap-half{}" style="width:{PANEL_WIDTH}px"><h3>{} half</h3>{svg}<p class="legend">{}<br>{}</p></div>"#,
         half + 1,
         if first_half { "First" } else { "Second" },
         escape(&caption),

@@ -27,7 +27,7 @@ svg{display:block;max-width:100%;height:auto}\
 svg text{font-family:inherit;font-size:12px;fill:#333}\
 svg text.tick{text-anchor:middle;fill:#666;font-size:11px}\
 svg text.label{font-size:13px}\
-ol.goals{columns:4 220px;margin:8px 0;padding-left:28px;font-size:14px}\
-ol.goals li{break-inside:avoid;margin:1px 0}\
+ol.goals{columns:4 270px;margin:8px 0;padding-left:28px;font-size:14px}\
+ol.goals li{break-inside:avoid;margin:1px 0;white-space:nowrap}\
 .empty{color:#9e9e9e;font-style:italic}\
 ";

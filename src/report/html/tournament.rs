@@ -9,6 +9,8 @@ const WIDTH: f64 = 900.0;
 const HEIGHT: f64 = 220.0;
 const LEFT: f64 = 50.0;
 const BOTTOM: f64 = 30.0;
+/// Room above the tallest bar for its count.
+const TOP: f64 = 24.0;
 
 /// The page for `games` (in play order).
 pub fn tournament_page(games: &[GameSummary]) -> String {
@@ -55,7 +57,7 @@ fn distribution(games: &[GameSummary]) -> String {
     let count = |v: i64| differences.iter().filter(|&&d| d == v).count();
     let most = values.iter().map(|&v| count(v)).max().unwrap_or(0).max(1);
     let slot = (WIDTH - LEFT - 10.0) / values.len().max(1) as f64;
-    let plot = HEIGHT - BOTTOM - 10.0;
+    let plot = HEIGHT - BOTTOM - TOP;
     let mut svg = format!(
         r#"<svg width="{WIDTH}" height="{HEIGHT}" viewBox="0 0 {WIDTH} {HEIGHT}" role="img" aria-label="goal difference distribution">"#
     );
@@ -69,24 +71,25 @@ fn distribution(games: &[GameSummary]) -> String {
             _ => "#757575",
         };
         svg.push_str(&format!(
-            r#"<rect class="bar" x="{:.1}" y="{:.1}" width="{:.1}" height="{h:.1}" fill="{colour}"><title>{n} games with goal difference {v:+}</title></rect><text x="{:.1}" y="{:.1}" class="tick">{v:+}</text>"#,
+            r#"<rect class="bar" x="{:.1}" y="{:.1}" width="{:.1}" height="{h:.1}" fill="{colour}"><title>{n} games with goal difference {v:+}</title></rect><text x="{:.1}" y="{:.1}" class="tick">{}</text>"#,
             x + slot * 0.15,
-            10.0 + plot - h,
+            TOP + plot - h,
             slot * 0.7,
             x + slot / 2.0,
-            HEIGHT - BOTTOM + 16.0
+            HEIGHT - BOTTOM + 16.0,
+            if v == 0 { "0".to_string() } else { format!("{v:+}") }
         ));
         if n > 0 {
             svg.push_str(&format!(
                 r#"<text x="{:.1}" y="{:.1}" class="tick">{n}</text>"#,
                 x + slot / 2.0,
-                10.0 + plot - h - 4.0
+                TOP + plot - h - 4.0
             ));
         }
     }
     svg.push_str(&format!(
         r##"<line x1="{LEFT}" y1="{0:.1}" x2="{1:.1}" y2="{0:.1}" stroke="#999"/><text x="{2:.1}" y="{3:.1}" class="tick">goal difference (home − away); bar height: games</text></svg>"##,
-        10.0 + plot,
+        TOP + plot,
         WIDTH - 10.0,
         WIDTH / 2.0,
         HEIGHT - 2.0
