@@ -34,7 +34,11 @@ impl Default for Args {
 pub fn run(args: Args) -> anyhow::Result<()> {
     let match_setup = args.game.build(args.log.clone())?;
     let outcome = if args.viewer {
-        crate::simulated_match::live::play_with_viewer(&match_setup, args.port)?
+        crate::simulated_match::live::play_with_viewer(
+            &match_setup,
+            args.port,
+            Box::new(crate::report::from_setup::report_page),
+        )?
     } else {
         play::play(&match_setup)?
     };

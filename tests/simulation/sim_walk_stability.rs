@@ -8,7 +8,7 @@ use csbp::log::EventLog;
 use csbp::sim::attachment::SharedRecorder;
 use csbp::sim::config::SimConfig;
 use csbp::sim::engine_body::EngineBody;
-use csbp::sim::hardware::{BodyHardware, HardwareState, IntendedOdometry};
+use csbp::sim::hardware::{HardwareState, IntendedOdometry, SimulatedHardware};
 use csbp::sim::world::{TeamInfo, World};
 use csbp::vocabulary::body::{BodyCommand, BodyEvent, BodyPort, WalkRequest};
 use csbp::vocabulary::robot::{Generation, RobotIdentity, TeamColour};
@@ -21,7 +21,7 @@ struct RawWalk {
     rotation: f64,
 }
 
-impl BodyHardware for RawWalk {
+impl SimulatedHardware for RawWalk {
     fn command(&mut self, _command: BodyCommand) {}
     fn cycle(&mut self, dt: f64, _inputs: &BodyInputs, _events: &mut Vec<BodyEvent>) -> HardwareState {
         HardwareState {

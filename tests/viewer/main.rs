@@ -8,6 +8,7 @@
 mod browser;
 
 mod report_files;
+mod report_page;
 mod viewer_browser;
 mod viewer_frame;
 mod viewer_push;
