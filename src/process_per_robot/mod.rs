@@ -2,7 +2,7 @@
 //! the simulator in real time as a server for the robots' bodies, over the loopback world link
 //! (`docs/world-protocol.md`).
 //!
-//! * [`robot`] — the robot process;
+//! * [`robot`] — the robot process (its start-up steps in `robot_start`);
 //! * [`world_server`] — the world process;
 //! * [`link`] — the world link's messages, codec and the robot's remote servo bus;
 //! * [`remote_body`] — the world's side of a remote robot's body;
@@ -15,5 +15,6 @@ pub mod link;
 pub mod remote_body;
 pub mod report;
 pub mod robot;
+mod robot_start;
 pub mod shutdown;
 pub mod world_server;

@@ -24,27 +24,21 @@ use actix::{Actor, AsyncContext, Context};
 use anyhow::Context as _;
 
 use super::config::ProcessConfig;
-use super::link::{EngineStatus, Message, RemoteServoBus, RobotKey, WorldLine, MAX_DATAGRAM};
+use super::link::{EngineStatus, Message, RemoteServoBus, RobotKey, MAX_DATAGRAM};
 use super::report::{GetReport, ReportRecorder};
+use super::robot_start::{open_log, start_body, start_game_controller, start_team_network};
 use super::shutdown::ShutdownSignals;
 use crate::actors::robot::{Robot, RobotSetup};
 use crate::assembly::robot_config::RobotConfig;
 use crate::assembly::wiring;
 use crate::clock::Clock;
-use crate::hw::bus::serial::SerialBus;
 use crate::hw::bus::ServoBus;
-use crate::hw::engine::{EngineMode, MotionEngine};
-use crate::hw::motion::{BodyLayout, MotionLibrary};
-use crate::hw::realtime::{BodyHardware, BusHardware, RealtimeBody, RealtimeOptions};
-use crate::hw::servo::profile::BodyProfile;
+use crate::hw::engine::EngineMode;
+use crate::hw::realtime::{BodyHardware, RealtimeBody};
 use crate::hw::walk::fall::BodyInputs;
-use crate::log::EventLog;
-use crate::net::auth::production_first_sequence;
-use crate::net::game_controller::link::{bind_configured, GameControllerLink, GetGameControllerCounters};
+use crate::net::game_controller::link::GetGameControllerCounters;
 use crate::net::team::GetCounters;
-use crate::net::transport::{MulticastEndpoint, MulticastSettings};
 use crate::vocabulary::body::{BodyCommand, BodyEvent, BodyPort, Side};
-use crate::vocabulary::robot::StrategyChoice;
 use crate::world::PerceptionWriter;
 use crate::world::WorldChange;
 
@@ -82,19 +76,6 @@ pub fn run(options: RobotOptions) -> anyhow::Result<()> {
 /// The engine on the real-time thread, shared by the Motion level's port and the poller;
 /// taken out at shutdown.
 type SharedBody = Rc<RefCell<Option<RealtimeBody>>>;
-
-/// The world link of a robot under `csbp world`: the control socket, the world's address and
-/// where the world's sensor readings go to the real-time thread.
-type WorldConnection = (tokio::net::UdpSocket, SocketAddr, triple_buffer::Input<BodyInputs>);
-
-/// The robot's team side: the team communication actor (none for `naive`), the task delivering
-/// multicast packets to it, and the captain's plan in captain mode.
-#[derive(Default)]
-struct TeamNetwork {
-    _task: Option<crate::net::transport::udp::ReceiveTask>,
-    comm: Option<actix::Addr<crate::net::team::TeamComm>>,
-    captain_plan: Option<crate::actors::captain::PlanHandle>,
-}
 
 /// The steps of a robot process, in order: log, body, planning stack, the world's side,
 /// team network, GameController, report and viewer; then wait for a signal and shut down.
@@ -197,135 +178,8 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// The event log, written to `--log` when given (else only hashed).
-fn open_log(options: &RobotOptions) -> anyhow::Result<EventLog> {
-    let log = EventLog::hash_only();
-    if let Some(path) = &options.log {
-        let file = std::fs::File::create(path).with_context(|| format!("{}: cannot create the log", path.display()))?;
-        log.set_sink(Box::new(std::io::BufWriter::new(file)));
-    }
-    Ok(log)
-}
-
-/// The body: engine and bus on the real-time thread, over the world link or a serial bus.
-/// None when a signal stopped the process while it waited for the world.
-async fn start_body(
-    options: &RobotOptions,
-    key: RobotKey,
-    who: &str,
-    signals: &mut ShutdownSignals,
-) -> anyhow::Result<Option<(RealtimeBody, Option<WorldConnection>)>> {
-    let config = &options.config;
-    let identity = config.identity();
-    let profile = BodyProfile::shipped(identity.generation).map_err(|e| anyhow::anyhow!("{who}: body profile: {e}"))?;
-    let layout = BodyLayout::from_profile(&profile);
-    let motions = MotionLibrary::shipped(&layout).map_err(|e| anyhow::anyhow!("{who}: motions: {e}"))?;
-    let engine = MotionEngine::new(&profile, &config.hardware, motions, None)
-        .map_err(|e| anyhow::anyhow!("{who}: motion engine: {e}"))?;
-    let rt_options = RealtimeOptions::from_config(&config.hardware);
-    match &options.body {
-        BodyLink::World(world) => {
-            let Some(control) = connect(*world, key, &options.process, signals).await? else {
-                return Ok(None);
-            };
-            let bus_socket = std::net::UdpSocket::bind(local_for(*world))
-                .with_context(|| format!("{who}: cannot open the bus socket"))?;
-            let line = WorldLine::connect(bus_socket, *world, key, options.process.bus_response_timeout())
-                .with_context(|| format!("{who}: cannot connect the bus socket to {world}"))?;
-            let bus = RemoteServoBus::new(
-                line,
-                config.hardware.servo_bus.retries,
-                config.hardware.servo_bus.status_return_level,
-            );
-            let (inputs_in, inputs_out) = triple_buffer::triple_buffer(&BodyInputs::default());
-            let body = RealtimeBody::spawn(engine, RemoteHardware { bus, inputs: inputs_out }, rt_options)
-                .with_context(|| format!("{who}: cannot start the real-time thread"))?;
-            Ok(Some((body, Some((control, *world, inputs_in)))))
-        }
-        BodyLink::Serial(path) => {
-            let mut bus = SerialBus::open(path, config.hardware.baud_rate, &config.hardware.servo_bus)?;
-            bus.apply_settings(&layout.ids).map_err(|e| anyhow::anyhow!("{who}: servo bus on {path}: {e}"))?;
-            let body = RealtimeBody::spawn(engine, BusHardware(bus), rt_options)
-                .with_context(|| format!("{who}: cannot start the real-time thread"))?;
-            Ok(Some((body, None)))
-        }
-    }
-}
-
-/// Team communication over real multicast (the baseline `naive` plays without it), with the
-/// captain in captain mode (R-EXT-1): the same wiring as the in-process match
-/// (`assembly::wiring`).
-fn start_team_network(
-    options: &RobotOptions,
-    who: &str,
-    clock: Clock,
-    world: &crate::world::WorldView,
-    network: crate::world::NetworkWriter,
-    robot: &Robot,
-    log: &EventLog,
-) -> anyhow::Result<TeamNetwork> {
-    let config = &options.config;
-    if config.team.strategy == StrategyChoice::Naive {
-        return Ok(TeamNetwork::default());
-    }
-    let settings = MulticastSettings::from_config(&config.network).map_err(|e| anyhow::anyhow!("{who}: {e}"))?;
-    let (sink, receiver) = MulticastEndpoint::open(&settings).with_context(|| {
-        format!(
-            "{who}: cannot open the team multicast socket {}:{} on {}",
-            settings.group, settings.port, settings.interface
-        )
-    })?;
-    let identity = config.identity();
-    let side = wiring::start_team_side(wiring::TeamSideSetup {
-        config,
-        clock,
-        world: world.clone(),
-        network,
-        robot,
-        sink: Box::new(sink),
-        first_sequence: production_first_sequence(),
-        keeper: options.keeper.or(config.robot.goal_keeper.then_some(identity.number)),
-        log,
-    })
-    .map_err(|e| anyhow::anyhow!("{who}: network: {e}"))?;
-    let Some(side) = side else {
-        return Ok(TeamNetwork::default());
-    };
-    Ok(TeamNetwork {
-        _task: Some(receiver.deliver_to(side.comm.clone().recipient())?),
-        comm: Some(side.comm),
-        captain_plan: side.captain_plan,
-    })
-}
-
-/// The GameController link on UDP: packets to the game state, return messages back.
-fn start_game_controller(
-    config: &RobotConfig,
-    who: &str,
-    clock: Clock,
-    world: &crate::world::WorldView,
-    game_state: crate::world::GameStateWriter,
-    robot: &Robot,
-) -> anyhow::Result<actix::Addr<GameControllerLink>> {
-    let identity = config.identity();
-    let gc = &config.network.gamecontroller;
-    let receiver = wiring::game_controller_receiver(config);
-    let gc_socket = bind_configured(&config.network)
-        .with_context(|| format!("{who}: cannot open the GameController socket on port {}", gc.port))?;
-    Ok(GameControllerLink::new(
-        receiver,
-        game_state,
-        Rc::new(robot.clone()),
-        clock,
-        identity.team_number,
-        identity.number,
-    )
-    .with_world(world.clone())
-    .start_udp(gc_socket, gc.return_port, Duration::from_secs_f64(1.0 / gc.return_rate_hz))?)
-}
-
 /// A local address of the same kind as the world's (loopback for a loopback world).
-fn local_for(world: SocketAddr) -> SocketAddr {
+pub(super) fn local_for(world: SocketAddr) -> SocketAddr {
     match world {
         SocketAddr::V4(v4) if v4.ip().is_loopback() => SocketAddr::new(Ipv4Addr::LOCALHOST.into(), 0),
         SocketAddr::V4(_) => SocketAddr::new(Ipv4Addr::UNSPECIFIED.into(), 0),
@@ -334,7 +188,7 @@ fn local_for(world: SocketAddr) -> SocketAddr {
 }
 
 /// Says Hello until the world welcomes the robot. `None`: a stop signal came first.
-async fn connect(
+pub(super) async fn connect(
     world: SocketAddr,
     key: RobotKey,
     process: &ProcessConfig,
@@ -369,9 +223,9 @@ async fn connect(
 
 /// The real-time thread's hardware under the world: the bus over the link, the sensors the
 /// world sent last (a triple buffer: the thread never waits).
-struct RemoteHardware {
-    bus: RemoteServoBus,
-    inputs: triple_buffer::Output<BodyInputs>,
+pub(super) struct RemoteHardware {
+    pub(super) bus: RemoteServoBus,
+    pub(super) inputs: triple_buffer::Output<BodyInputs>,
 }
 
 impl BodyHardware for RemoteHardware {
