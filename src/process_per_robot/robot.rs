@@ -70,7 +70,16 @@ pub struct RobotOptions {
 /// Runs the robot until SIGINT or SIGTERM.
 pub fn run(options: RobotOptions) -> anyhow::Result<()> {
     let system = crate::actor_system::real_time_system();
-    system.block_on(run_stack(options))
+    system.block_on(async {
+        let result = run_stack(options).await;
+        if result.is_err() {
+            // A start-up step failed after earlier steps had started actors: let them start
+            // inside the runtime (an actor first polled while the runtime shuts down panics with
+            // "no reactor running"), then stop with the step's error alone.
+            tokio::time::sleep(Duration::from_millis(10)).await;
+        }
+        result
+    })
 }
 
 /// The engine on the real-time thread, shared by the Motion level's port and the poller;

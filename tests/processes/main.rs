@@ -12,4 +12,5 @@ mod ports;
 mod assets_anywhere;
 mod process_match;
 mod process_standup;
+mod robot_startup_error;
 mod viewer_processes;
