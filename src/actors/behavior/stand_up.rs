@@ -23,7 +23,7 @@
 //! After a failed stand-up the robot is tested again, since a failed attempt may have left it
 //! lying otherwise; the idle position is not played again: every stand-up motion ends in the
 //! idle posture (its last keyframe is the idle position, checked for the shipped motions by
-//! `tests/sim_standup.rs`), so the servos already hold it. This saves one idle motion (1.5 s on
+//! `tests/simulation/sim_standup.rs`), so the servos already hold it. This saves one idle motion (1.5 s on
 //! the 2009 robot) per failed attempt of the about 10 s an attempt takes.
 
 use super::helpers::drive::motion_status;

@@ -14,7 +14,7 @@
 //! r + `follower_timeout`. A new captain needs a majority of votes; any two majorities share a
 //! robot, and that robot voted only after its promise ended — when the old captain's lease on
 //! it had already run out. So at any instant at most one robot holds a lease; the old one
-//! notices within one tick (`tick_s` ≤ `follower_timeout − lease`). `tests/captain_election.rs`
+//! notices within one tick (`tick_s` ≤ `follower_timeout − lease`). `tests/planning/captain_election.rs`
 //! checks this over random message orders, losses, duplicates, delays, kills and partitions.
 //!
 //! **What a robot sends** ([`Election::outgoing`]):
