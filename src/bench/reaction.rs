@@ -20,6 +20,9 @@
 //! that starts StandUp on Fallen or on the fall event), so only the paths are measured.
 //! Targets: event path p99 ≤ 1 ms and ≤ 0.5 × the polling chain's p99. Baseline: the polling
 //! chain.
+//!
+//! One file on purpose: the event path and the polling chain are measured by the same harness, so
+//! the two numbers stay comparable.
 
 use std::sync::mpsc;
 use std::time::{Duration, Instant};

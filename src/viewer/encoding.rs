@@ -19,6 +19,9 @@
 //!
 //! Version 1 (before the robot view and delivered packets): fov u16 (1e-4 rad), range u16 mm,
 //! packets with one receiver byte, no view; 2 bytes more per robot, 1 less per packet.
+//!
+//! One file on purpose: the frame layout, the name interning and the encoder must change together
+//! with the page's decoder, field by field.
 
 use std::collections::BTreeMap;
 

@@ -40,11 +40,13 @@ fn keeper(goalkeeper: bool) -> &'static str {
 }
 
 /// The strategies the operator can switch a team to, in the order the page lists them.
-pub const STRATEGY_CHOICES: [StrategyId; 6] = [
+pub const STRATEGY_CHOICES: [StrategyId; 8] = [
     StrategyId::StrikerTwoWings { goalkeeper: false },
     StrategyId::StrikerTwoWings { goalkeeper: true },
     StrategyId::StrikerWingSupporter { goalkeeper: false },
     StrategyId::StrikerWingSupporter { goalkeeper: true },
+    StrategyId::OffensiveDefensive,
+    StrategyId::TimeToBall,
     StrategyId::Naive,
     StrategyId::Static,
 ];
@@ -61,5 +63,29 @@ pub fn choice_of(strategy: StrategyId) -> Option<(crate::vocabulary::robot::Stra
         StrategyId::Static => Some((StrategyChoice::Static, false)),
         StrategyId::OffensiveDefensive => Some((StrategyChoice::OffensiveDefensive, false)),
         StrategyId::TimeToBall => Some((StrategyChoice::TimeToBall, false)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::vocabulary::robot::StrategyChoice;
+
+    /// The operator's menu offers every strategy a team can be configured with.
+    #[test]
+    fn the_menu_offers_every_configurable_strategy() {
+        for choice in [
+            StrategyChoice::StrikerTwoWings,
+            StrategyChoice::StrikerWingSupporter,
+            StrategyChoice::Naive,
+            StrategyChoice::Static,
+            StrategyChoice::OffensiveDefensive,
+            StrategyChoice::TimeToBall,
+        ] {
+            assert!(
+                STRATEGY_CHOICES.iter().any(|&s| choice_of(s).map(|(c, _)| c) == Some(choice)),
+                "{choice:?} is missing from the menu"
+            );
+        }
     }
 }

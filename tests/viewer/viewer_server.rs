@@ -108,7 +108,7 @@ fn the_socket_streams_frames_and_forwards_commands() {
     let (opcode, hello) = socket.read();
     let hello: serde_json::Value = serde_json::from_slice(&hello).unwrap_or_default();
     assert_eq!((opcode, &hello["type"], &hello["mode"]), (1, &serde_json::json!("hello"), &serde_json::json!("live")));
-    assert_eq!(hello["strategies"].as_array().map(Vec::len), Some(6));
+    assert_eq!(hello["strategies"].as_array().map(Vec::len), Some(csbp::viewer::labels::STRATEGY_CHOICES.len()));
     let mut decoder = FrameDecoder::new();
     let (opcode, names) = socket.read();
     assert_eq!(opcode, 2, "binary");

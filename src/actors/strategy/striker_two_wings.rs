@@ -4,6 +4,8 @@
 //! joins the striker and the collapse rule keeps whichever of the two is further on its way to
 //! the ball; a robot returning to play joins as a wing — SupportSide's id negotiation gives it
 //! the free side.
+//!
+//! (The decision table is short; most of this file is its tests.)
 
 use super::params::StrategyParams;
 use super::rules::{

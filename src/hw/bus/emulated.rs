@@ -11,6 +11,9 @@
 //! answered; the status return level of each servo decides what it answers; a damaged
 //! instruction addressed to a servo is answered with the checksum bit; an unknown or
 //! malformed instruction with the instruction bit.
+//!
+//! One file on purpose: every servo-side rule of protocol 1.0 (broadcast, status return level,
+//! bulk and sync instructions, resynchronisation) in one place, read against the protocol notes.
 
 use std::time::Duration;
 
