@@ -21,12 +21,25 @@ fn lonely_binary(name: &str) -> (PathBuf, PathBuf) {
 }
 
 fn run(binary: &Path, folder: &Path, args: &[&str]) -> Output {
-    Command::new(binary)
-        .args(args)
-        .current_dir(folder)
-        .env_remove("CSBP_ASSETS")
-        .output()
-        .expect("run the copied binary")
+    let mut command = Command::new(binary);
+    command.args(args).current_dir(folder).env_remove("CSBP_ASSETS");
+    output_of(&mut command)
+}
+
+/// Runs a freshly copied binary. Another test of this binary may fork at the moment the copy's
+/// file is still open for writing; its child holds that descriptor until it execs, and the
+/// kernel refuses to run the copy meanwhile ("text file busy"). That lasts microseconds: try
+/// again.
+fn output_of(command: &mut Command) -> Output {
+    for _ in 0..100 {
+        match command.output() {
+            Err(e) if e.raw_os_error() == Some(libc::ETXTBSY) => {
+                std::thread::sleep(std::time::Duration::from_millis(10))
+            }
+            result => return result.expect("run the copied binary"),
+        }
+    }
+    panic!("the copied binary stayed busy for a second")
 }
 
 fn text(bytes: &[u8]) -> String {
@@ -79,12 +92,9 @@ fn the_asset_directory_overrides_a_built_in_motion_file_by_file() {
     assert!(!text(&built_in.stdout).contains("tuned on robot 2"), "{}", text(&built_in.stdout));
     let flag = run(&binary, &folder, &["--assets", "robot_assets", "motion", "show", file]);
     assert!(text(&flag.stdout).contains("tuned on robot 2"), "{} {}", text(&flag.stdout), text(&flag.stderr));
-    let variable = Command::new(&binary)
-        .args(["motion", "show", file])
-        .current_dir(&folder)
-        .env("CSBP_ASSETS", &assets)
-        .output()
-        .expect("run with CSBP_ASSETS");
+    let variable = output_of(
+        Command::new(&binary).args(["motion", "show", file]).current_dir(&folder).env("CSBP_ASSETS", &assets),
+    );
     assert!(text(&variable.stdout).contains("tuned on robot 2"), "{}", text(&variable.stderr));
 
     // A not-a-folder asset directory is an error naming it.
