@@ -8,6 +8,7 @@
 //!   step (type a number first to give that step's duration), `q` to finish;
 //! * `edit FILE --step N --servo NAME --position P` — changes one value, keeps the file's layout.
 
+use std::fmt::Write as _;
 use std::io::BufRead;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -127,24 +128,25 @@ fn offsets_for(path: Option<&Path>, layout: &BodyLayout) -> anyhow::Result<Offse
 fn show(file: &Path) -> anyhow::Result<()> {
     let (layout, _) = body_of_file(file, None)?;
     let motion = Motion::load(file, &layout)?;
-    println!("{} — {} (profile {})", file.display(), motion.description, layout.profile);
-    println!("{} steps, {} servos, {:.2} s", motion.steps.len(), motion.servos.len(), motion.duration_s());
-    print!("{:<24}", "servo \\ step");
+    let mut out = String::new();
+    let _ = writeln!(out, "{} — {} (profile {})", file.display(), motion.description, layout.profile);
+    let _ = writeln!(out, "{} steps, {} servos, {:.2} s", motion.steps.len(), motion.servos.len(), motion.duration_s());
+    let _ = write!(out, "{:<24}", "servo \\ step");
     for number in 1..=motion.steps.len() {
-        print!("{number:>8}");
+        let _ = write!(out, "{number:>8}");
     }
-    println!();
-    print!("{:<24}", "duration_s");
+    let _ = writeln!(out);
+    let _ = write!(out, "{:<24}", "duration_s");
     for step in &motion.steps {
-        print!("{:>8.2}", step.duration_s);
+        let _ = write!(out, "{:>8.2}", step.duration_s);
     }
-    println!();
+    let _ = writeln!(out);
     for (column, &servo) in motion.servos.iter().enumerate() {
-        print!("{:<24}", layout.name(servo));
+        let _ = write!(out, "{:<24}", layout.name(servo));
         for step in &motion.steps {
-            print!("{:>8.1}", step.positions.get(column).copied().unwrap_or(f64::NAN).to_degrees() + 0.0);
+            let _ = write!(out, "{:>8.1}", step.positions.get(column).copied().unwrap_or(f64::NAN).to_degrees() + 0.0);
         }
-        println!();
+        let _ = writeln!(out);
     }
     // A step faster than the servo can move ends late.
     for (number, pair) in motion.steps.windows(2).enumerate() {
@@ -155,7 +157,8 @@ fn show(file: &Path) -> anyhow::Result<()> {
             let needed = (to - from).abs() / after.duration_s;
             let model = layout.models.get(servo).copied();
             if let Some(model) = model.filter(|m| needed > m.no_load_speed_radians_per_second()) {
-                println!(
+                let _ = writeln!(
+                    out,
                     "warning: step {}: {} needs {:.1} rad/s, an {model} reaches {:.1} rad/s: the step ends late",
                     number + 2,
                     layout.name(servo),
@@ -165,7 +168,17 @@ fn show(file: &Path) -> anyhow::Result<()> {
             }
         }
     }
-    Ok(())
+    print_to_stdout(&out)
+}
+
+/// Writes `text` to standard output; a reader that closed the pipe early (`| head`) has what it
+/// wanted, which is not an error.
+fn print_to_stdout(text: &str) -> anyhow::Result<()> {
+    use std::io::Write as _;
+    match std::io::stdout().lock().write_all(text.as_bytes()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        other => Ok(other?),
+    }
 }
 
 /// The bus a command drives: a serial port or the emulated chain (stepped in real time).

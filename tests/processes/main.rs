@@ -10,6 +10,7 @@ mod browser;
 mod ports;
 
 mod assets_anywhere;
+mod closed_pipe;
 mod process_match;
 mod process_standup;
 mod robot_startup_error;
