@@ -1,4 +1,5 @@
 pub mod bus;
+pub mod camera;
 pub mod config;
 pub mod dynamixel;
 pub mod engine;

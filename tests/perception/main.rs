@@ -1,0 +1,2 @@
+//! Perception from the robot's own senses: colour vision on camera images, self-localisation.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
