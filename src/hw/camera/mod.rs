@@ -4,11 +4,13 @@
 //! The same types serve the real camera, a recorded frame sequence and the simulator's renderer,
 //! so the vision cannot tell them apart.
 
+pub mod colour_class;
 pub mod frame;
 pub mod image;
 pub mod lens;
 pub mod mount;
 
+pub use colour_class::ColourClass;
 pub use frame::{CameraFrame, HeadJoints};
 pub use image::{FrameError, Yuv, YuyvImage};
 pub use lens::{Lens, LensError, LensKind, PixelPoint};
