@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::config::Validation;
+use crate::config::{Validate, Validation};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -24,14 +24,14 @@ pub struct PlanningParams {
     pub behavior: crate::actors::behavior::BehaviorParams,
 }
 
-impl PlanningParams {
-    pub fn validate(&self, v: &mut Validation) {
-        v.range("position_filter_old_weight", self.position_filter_old_weight, 0.0, 0.99);
-        v.range("strategy_period_s", self.strategy_period_s, 0.01, 10.0);
-        self.role.validate(v);
-        self.strategy.validate(v);
-        self.motion.validate(v);
-        self.behavior.validate(v);
+impl Validate for PlanningParams {
+    fn validate(&self, v: &mut Validation) {
+        crate::check_range!(v, self.position_filter_old_weight, 0.0, 0.99);
+        crate::check_range!(v, self.strategy_period_s, 0.01, 10.0);
+        v.section("role", &self.role);
+        v.section("strategy", &self.strategy);
+        v.section("motion", &self.motion);
+        v.section("behavior", &self.behavior);
     }
 }
 

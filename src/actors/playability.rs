@@ -20,7 +20,7 @@ use std::time::Duration;
 use serde::{Deserialize, Serialize};
 
 use crate::clock::Timestamp;
-use crate::config::{Layers, Validation};
+use crate::config::{Layers, Validate, Validation};
 use crate::vocabulary::status::{Detail, Unplayability};
 
 /// `[playability]` (documented in `configs/defaults/captain.toml`).
@@ -34,13 +34,6 @@ pub struct PlayabilityParams {
 }
 
 impl PlayabilityParams {
-    pub fn validate(&self, v: &mut Validation) {
-        v.range("find_ball_failures", self.find_ball_failures, 1, 100);
-        v.range("stand_up_failures", self.stand_up_failures, 1, 100);
-        v.range("servo_errors", self.servo_errors, 1, 200);
-        v.range("servo_window_s", self.servo_window_s, 0.1, 600.0);
-    }
-
     pub fn from_layers(layers: &Layers) -> Result<Self, crate::config::ConfigError> {
         let params: PlayabilityParams = layers.section("playability")?;
         let mut v = Validation::default();
@@ -59,6 +52,15 @@ impl PlayabilityParams {
 
     fn window(&self) -> Duration {
         Duration::from_secs_f64(if self.servo_window_s.is_finite() { self.servo_window_s.max(0.0) } else { 0.0 })
+    }
+}
+
+impl Validate for PlayabilityParams {
+    fn validate(&self, v: &mut Validation) {
+        crate::check_range!(v, self.find_ball_failures, 1, 100);
+        crate::check_range!(v, self.stand_up_failures, 1, 100);
+        crate::check_range!(v, self.servo_errors, 1, 200);
+        crate::check_range!(v, self.servo_window_s, 0.1, 600.0);
     }
 }
 

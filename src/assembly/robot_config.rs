@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 use crate::actors::captain::CaptainParams;
 use crate::actors::params::PlanningParams;
 use crate::actors::playability::PlayabilityParams;
-use crate::config::{default_layers, ConfigError, Layers, Validation};
+use crate::config::{default_layers, ConfigError, Layers, Validate, Validation};
 use crate::hw::config::HardwareConfig;
 use crate::net::config::NetworkConfig;
 use crate::vocabulary::robot::{Generation, RobotIdentity, StrategyChoice, TeamColour};

@@ -22,10 +22,13 @@ pub enum ConfigError {
     Invalid { file: PathBuf, key: String, message: String },
 }
 
-/// Collects range and consistency problems of a loaded section, by key path.
+/// Collects range and consistency problems of a loaded section, by key path. Keys are
+/// relative to the sections entered with [`Validation::section`] / [`Validation::within`].
 #[derive(Debug, Default)]
 pub struct Validation {
     problems: Vec<Problem>,
+    /// The sections entered so far, outermost first.
+    path: Vec<String>,
 }
 
 #[derive(Debug, Clone)]
@@ -38,11 +41,32 @@ pub struct Problem {
 }
 
 impl Validation {
+    /// The full key path of `key` in the current section.
+    fn full_key(&self, key: &str) -> String {
+        if self.path.is_empty() {
+            key.to_string()
+        } else {
+            format!("{}.{key}", self.path.join("."))
+        }
+    }
+
+    /// Checks `parameters` as the sub-section `name` of the current section.
+    pub fn section<T: super::Validate + ?Sized>(&mut self, name: &str, parameters: &T) {
+        self.within(name, |v| parameters.validate(v));
+    }
+
+    /// Runs `checks` inside the sub-section `name` (for rules that need values from elsewhere).
+    pub fn within(&mut self, name: &str, checks: impl FnOnce(&mut Validation)) {
+        self.path.push(name.to_string());
+        checks(self);
+        self.path.pop();
+    }
+
     /// Checks `low <= value <= high`.
     pub fn range<T: PartialOrd + std::fmt::Display>(&mut self, key: &str, value: T, low: T, high: T) {
         if !(value >= low && value <= high) {
             self.problems.push(Problem {
-                key: key.to_string(),
+                key: self.full_key(key),
                 value: value.to_string(),
                 expected: format!("{low} ..= {high}"),
                 is_range: true,
@@ -54,7 +78,7 @@ impl Validation {
     pub fn rule(&mut self, key: &str, holds: bool, message: &str) {
         if !holds {
             self.problems.push(Problem {
-                key: key.to_string(),
+                key: self.full_key(key),
                 value: String::new(),
                 expected: message.to_string(),
                 is_range: false,

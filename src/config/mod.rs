@@ -14,11 +14,13 @@
 
 pub mod error;
 pub mod layers;
+pub mod validate;
 
 use std::path::Path;
 
 pub use error::{ConfigError, Validation};
 pub use layers::Layers;
+pub use validate::Validate;
 
 /// The defaults compiled into the binary, with the path they are known by in errors.
 pub const DEFAULTS: [(&str, &str); 4] = [

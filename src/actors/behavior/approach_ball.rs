@@ -41,6 +41,10 @@ use crate::vocabulary::ids::BehaviorId;
 use crate::vocabulary::status::{Detail, Report, Status};
 use crate::world::geometry::normalize_angle;
 use crate::world::BodyPosition;
+use serde::{Deserialize, Serialize};
+
+use super::params::WalkGains;
+use crate::config::{Validate, Validation};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum State {
@@ -215,6 +219,41 @@ impl Scenario<Behavior> for ApproachBall {
             }
             _ => Progress::Running,
         }
+    }
+}
+
+/// `[planning.behavior.approach_ball]`, documented in `configs/defaults/planning.toml`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ApproachBallParams {
+    pub behind_distance: f64,
+    pub arc_gain: f64,
+    pub enter_distance: f64,
+    pub enter_angle: f64,
+    pub exit_distance: f64,
+    pub exit_angle: f64,
+    pub success_x_tolerance: f64,
+    pub success_y_tolerance: f64,
+    pub success_angle_tolerance: f64,
+    pub confirm_frames: u32,
+    pub turn_in_place_angle: f64,
+    pub walk: WalkGains,
+}
+
+impl Validate for ApproachBallParams {
+    fn validate(&self, v: &mut Validation) {
+        crate::check_range!(v, self.behind_distance, 0.05, 1.0);
+        crate::check_range!(v, self.arc_gain, 0.0, 2.0);
+        crate::check_range!(v, self.enter_distance, 0.1, 3.0);
+        crate::check_range!(v, self.enter_angle, 0.01, 3.2);
+        crate::check_range!(v, self.exit_distance, self.enter_distance, 5.0);
+        crate::check_range!(v, self.exit_angle, self.enter_angle, 3.2);
+        crate::check_range!(v, self.success_x_tolerance, 0.005, 0.5);
+        crate::check_range!(v, self.success_y_tolerance, 0.005, 0.5);
+        crate::check_range!(v, self.success_angle_tolerance, 0.01, 1.5);
+        crate::check_range!(v, self.confirm_frames, 1, 100);
+        crate::check_range!(v, self.turn_in_place_angle, 0.3, 3.2);
+        v.section("walk", &self.walk);
     }
 }
 

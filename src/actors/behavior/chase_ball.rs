@@ -24,6 +24,10 @@ use crate::vocabulary::body::Side;
 use crate::vocabulary::ids::{BehaviorId, MotionId, ScenarioId};
 use crate::vocabulary::status::{Report, Status};
 use crate::world::BodyPosition;
+use serde::{Deserialize, Serialize};
+
+use super::params::WalkGains;
+use crate::config::{Validate, Validation};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Phase {
@@ -158,5 +162,26 @@ impl Scenario<Behavior> for ChaseBall {
             }
             _ => Progress::Running,
         }
+    }
+}
+
+/// `[planning.behavior.chase_ball]`, documented in `configs/defaults/planning.toml`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ChaseBallParams {
+    pub kick_distance: f64,
+    pub kick_half_width: f64,
+    pub kick_angle_tolerance: f64,
+    pub search_rotation: f64,
+    pub walk: WalkGains,
+}
+
+impl Validate for ChaseBallParams {
+    fn validate(&self, v: &mut Validation) {
+        crate::check_range!(v, self.kick_distance, 0.05, 1.0);
+        crate::check_range!(v, self.kick_half_width, 0.01, 0.5);
+        crate::check_range!(v, self.kick_angle_tolerance, 0.01, 3.2);
+        crate::check_range!(v, self.search_rotation, 0.05, 3.0);
+        v.section("walk", &self.walk);
     }
 }

@@ -27,6 +27,10 @@ use crate::vocabulary::body::StaticMotion;
 use crate::vocabulary::ids::{BehaviorId, MotionId, ScenarioId};
 use crate::vocabulary::status::{Report, Status};
 use crate::world::FieldPosition;
+use serde::{Deserialize, Serialize};
+
+use super::params::WalkGains;
+use crate::config::{Validate, Validation};
 
 pub struct DefendGoal {
     diving: bool,
@@ -133,5 +137,36 @@ impl Scenario<Behavior> for DefendGoal {
             Trigger::Started | Trigger::Percepts | Trigger::Game => self.frame(ctx),
             _ => Progress::Running,
         }
+    }
+}
+
+/// `[planning.behavior.defend_goal]`, documented in `configs/defaults/planning.toml`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DefendGoalParams {
+    pub line_offset: f64,
+    pub max_y: f64,
+    pub ball_follow_factor: f64,
+    pub dive_distance: f64,
+    pub dive_min_offset: f64,
+    pub dive_approach_speed: f64,
+    pub clear_distance: f64,
+    pub stop_tolerance: f64,
+    pub restart_tolerance: f64,
+    pub walk: WalkGains,
+}
+
+impl Validate for DefendGoalParams {
+    fn validate(&self, v: &mut Validation) {
+        crate::check_range!(v, self.line_offset, 0.0, 1.5);
+        crate::check_range!(v, self.max_y, 0.0, 2.0);
+        crate::check_range!(v, self.ball_follow_factor, 0.0, 1.0);
+        crate::check_range!(v, self.dive_distance, 0.0, 3.0);
+        crate::check_range!(v, self.dive_min_offset, 0.0, 1.0);
+        crate::check_range!(v, self.dive_approach_speed, 0.0, 10.0);
+        crate::check_range!(v, self.clear_distance, 0.0, 3.0);
+        crate::check_range!(v, self.stop_tolerance, 0.01, 2.0);
+        crate::check_range!(v, self.restart_tolerance, self.stop_tolerance, 5.0);
+        v.section("walk", &self.walk);
     }
 }

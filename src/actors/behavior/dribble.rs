@@ -30,6 +30,10 @@ use crate::vocabulary::ids::BehaviorId;
 use crate::vocabulary::robot::Generation;
 use crate::vocabulary::status::{Detail, Report, Status};
 use crate::world::BodyPosition;
+use serde::{Deserialize, Serialize};
+
+use super::params::WalkGains;
+use crate::config::{Validate, Validation};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Mode {
@@ -163,5 +167,32 @@ impl Scenario<Behavior> for Dribble {
             Trigger::Started | Trigger::Percepts => self.frame(ctx),
             _ => Progress::Running,
         }
+    }
+}
+
+/// `[planning.behavior.dribble]`, documented in `configs/defaults/planning.toml`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DribbleParams {
+    pub ball_ahead_of_feet: f64,
+    pub push_speed: f64,
+    pub obstacle_ahead_distance: f64,
+    pub obstacle_half_width: f64,
+    pub obstacle_clear_frames: u32,
+    pub ball_too_far: f64,
+    pub feet_fallback_s: f64,
+    pub walk: WalkGains,
+}
+
+impl Validate for DribbleParams {
+    fn validate(&self, v: &mut Validation) {
+        crate::check_range!(v, self.ball_ahead_of_feet, 0.0, 0.5);
+        crate::check_range!(v, self.push_speed, 0.0, 1.0);
+        crate::check_range!(v, self.obstacle_ahead_distance, 0.05, 3.0);
+        crate::check_range!(v, self.obstacle_half_width, 0.01, 1.0);
+        crate::check_range!(v, self.obstacle_clear_frames, 1, 100);
+        crate::check_range!(v, self.ball_too_far, 0.1, 5.0);
+        crate::check_range!(v, self.feet_fallback_s, 0.0, 10.0);
+        v.section("walk", &self.walk);
     }
 }

@@ -20,12 +20,15 @@
 
 use super::helpers::drive::{fallen, Legs};
 use super::helpers::head_control::{at_limit, center_ball, centred};
-use super::params::{BehaviorParams, HeadParams, Lens};
+use super::params::{BehaviorParams, HeadParams, LensAngles};
 use crate::actors::levels::Behavior;
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use crate::vocabulary::ids::BehaviorId;
 use crate::vocabulary::robot::Generation;
 use crate::vocabulary::status::{Detail, Report, Status};
+use serde::{Deserialize, Serialize};
+
+use crate::config::{Validate, Validation};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum State {
@@ -131,7 +134,7 @@ fn columns(step: f64, head: &HeadParams, current_pan: f64) -> Vec<f64> {
 
 /// The scan pattern (pan, tilt) of a generation (R-BEH-1).
 pub fn scan_pattern(generation: Generation, params: &BehaviorParams, current_pan: f64) -> Vec<(f64, f64)> {
-    let lens: Lens = params.camera.lens(generation);
+    let lens: LensAngles = params.camera.lens(generation);
     let scan = &params.find_ball;
     let pans = columns(lens.fov_horizontal * (1.0 - scan.overlap), &params.head, current_pan);
     match generation {
@@ -181,6 +184,26 @@ impl Scenario<Behavior> for FindBall {
             Trigger::Percepts => self.frame(ctx),
             _ => Progress::Running,
         }
+    }
+}
+
+/// `[planning.behavior.find_ball]`, documented in `configs/defaults/planning.toml`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FindBallParams {
+    pub overlap: f64,
+    pub scan_tilt_2009: f64,
+    pub scan_tilt_near_2008: f64,
+    pub scan_tilt_far_2008: f64,
+    pub settle_frames_max: u32,
+    pub center_frames_max: u32,
+}
+
+impl Validate for FindBallParams {
+    fn validate(&self, v: &mut Validation) {
+        crate::check_range!(v, self.overlap, 0.0, 0.9);
+        crate::check_range!(v, self.settle_frames_max, 1, 100);
+        crate::check_range!(v, self.center_frames_max, 1, 100);
     }
 }
 

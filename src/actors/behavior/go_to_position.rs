@@ -21,6 +21,9 @@ use crate::vocabulary::ids::BehaviorId;
 use crate::vocabulary::status::{Detail, Report, Status};
 use crate::world::geometry::normalize_angle;
 use crate::world::{BodyPosition, FieldPosition, Pose};
+use serde::{Deserialize, Serialize};
+
+use crate::config::{Validate, Validation};
 
 /// How far a pose is from a target, and the walk that closes the gap.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -137,5 +140,28 @@ impl Scenario<Behavior> for GoToPosition {
             self.retarget(newer.target, newer.heading);
         }
         Progress::Running
+    }
+}
+
+/// `[planning.behavior.go_to_position]`, documented in `configs/defaults/planning.toml`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GoToPositionParams {
+    pub position_tolerance: f64,
+    pub heading_tolerance: f64,
+    pub restart_distance: f64,
+    pub face_travel_distance: f64,
+    pub no_pose_s: f64,
+    pub walk: WalkGains,
+}
+
+impl Validate for GoToPositionParams {
+    fn validate(&self, v: &mut Validation) {
+        crate::check_range!(v, self.position_tolerance, 0.01, 2.0);
+        crate::check_range!(v, self.heading_tolerance, 0.01, 3.2);
+        crate::check_range!(v, self.restart_distance, self.position_tolerance, 5.0);
+        crate::check_range!(v, self.face_travel_distance, 0.0, 10.0);
+        crate::check_range!(v, self.no_pose_s, 0.1, 60.0);
+        v.section("walk", &self.walk);
     }
 }

@@ -22,6 +22,9 @@ use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use crate::vocabulary::ids::BehaviorId;
 use crate::vocabulary::status::{Report, Status};
 use crate::world::FieldPosition;
+use serde::{Deserialize, Serialize};
+
+use crate::config::{Validate, Validation};
 
 pub struct HoldSpot {
     spot: FieldPosition,
@@ -110,5 +113,20 @@ impl Scenario<Behavior> for HoldSpot {
             }
             _ => Progress::Running,
         }
+    }
+}
+
+/// `[planning.behavior.hold_spot]`, documented in `configs/defaults/planning.toml`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HoldSpotParams {
+    pub engage_distance: f64,
+    pub release_distance: f64,
+}
+
+impl Validate for HoldSpotParams {
+    fn validate(&self, v: &mut Validation) {
+        crate::check_range!(v, self.engage_distance, 0.1, 6.0);
+        crate::check_range!(v, self.release_distance, self.engage_distance, 8.0);
     }
 }

@@ -37,6 +37,10 @@ use crate::vocabulary::body::{Side, WalkRequest};
 use crate::vocabulary::ids::{BehaviorId, MotionId, ScenarioId};
 use crate::vocabulary::status::{Detail, Report, Status};
 use crate::world::BodyPosition;
+use serde::{Deserialize, Serialize};
+
+use super::params::WalkGains;
+use crate::config::{Validate, Validation};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Phase {
@@ -207,6 +211,44 @@ impl Scenario<Behavior> for Kick {
             }
             _ => Progress::Running,
         }
+    }
+}
+
+/// `[planning.behavior.kick]`, documented in `configs/defaults/planning.toml`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct KickParams {
+    pub ball_ahead_of_foot: f64,
+    pub tolerance_x: f64,
+    pub tolerance_y: f64,
+    pub confirmations: u32,
+    pub switch_margin: f64,
+    pub feet_fallback_s: f64,
+    pub fallback_foot_x: f64,
+    pub fallback_foot_y: f64,
+    pub ball_too_far: f64,
+    pub relax_after_s: f64,
+    pub relax_per_s: f64,
+    pub use_dynamic_kick: bool,
+    pub dynamic_kick_robot_distance: f64,
+    pub walk: WalkGains,
+}
+
+impl Validate for KickParams {
+    fn validate(&self, v: &mut Validation) {
+        crate::check_range!(v, self.ball_ahead_of_foot, 0.0, 0.5);
+        crate::check_range!(v, self.tolerance_x, 0.005, 0.5);
+        crate::check_range!(v, self.tolerance_y, 0.005, 0.5);
+        crate::check_range!(v, self.confirmations, 1, 50);
+        crate::check_range!(v, self.switch_margin, 0.0, 0.5);
+        crate::check_range!(v, self.feet_fallback_s, 0.0, 10.0);
+        crate::check_range!(v, self.fallback_foot_x, -0.3, 0.3);
+        crate::check_range!(v, self.fallback_foot_y, 0.0, 0.3);
+        crate::check_range!(v, self.ball_too_far, 0.1, 5.0);
+        crate::check_range!(v, self.relax_after_s, 0.0, 60.0);
+        crate::check_range!(v, self.relax_per_s, 0.0, 10.0);
+        crate::check_range!(v, self.dynamic_kick_robot_distance, 0.0, 3.0);
+        v.section("walk", &self.walk);
     }
 }
 

@@ -31,6 +31,10 @@ use crate::clock::Timestamp;
 use crate::vocabulary::ids::BehaviorId;
 use crate::vocabulary::robot::Generation;
 use crate::vocabulary::status::{Detail, Report, Status};
+use serde::{Deserialize, Serialize};
+
+use super::params::WalkGains;
+use crate::config::{Validate, Validation};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Phase {
@@ -209,5 +213,30 @@ impl Scenario<Behavior> for SearchBall {
             Trigger::Percepts => self.frame(ctx),
             _ => Progress::Running,
         }
+    }
+}
+
+/// `[planning.behavior.search_ball]`, documented in `configs/defaults/planning.toml`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SearchBallParams {
+    pub retarget_distance: f64,
+    pub head_step_frames: u32,
+    pub look_around_rotation: f64,
+    pub look_around_s: f64,
+    pub own_goal_stop_distance: f64,
+    pub goal_search_s: f64,
+    pub walk: WalkGains,
+}
+
+impl Validate for SearchBallParams {
+    fn validate(&self, v: &mut Validation) {
+        crate::check_range!(v, self.retarget_distance, 0.01, 5.0);
+        crate::check_range!(v, self.head_step_frames, 1, 100);
+        crate::check_range!(v, self.look_around_rotation, 0.05, 3.0);
+        crate::check_range!(v, self.look_around_s, 0.5, 120.0);
+        crate::check_range!(v, self.own_goal_stop_distance, 0.2, 6.0);
+        crate::check_range!(v, self.goal_search_s, 0.5, 120.0);
+        v.section("walk", &self.walk);
     }
 }

@@ -33,6 +33,9 @@ use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use crate::vocabulary::body::StaticMotion;
 use crate::vocabulary::ids::{BehaviorId, MotionId, ScenarioId};
 use crate::vocabulary::status::{Detail, Report, Status};
+use serde::{Deserialize, Serialize};
+
+use crate::config::{Validate, Validation};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Step {
@@ -156,5 +159,18 @@ impl Scenario<Behavior> for StandUp {
                 _ => Progress::Running,
             },
         }
+    }
+}
+
+/// `[planning.behavior.stand_up]`, documented in `configs/defaults/planning.toml`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StandUpParams {
+    pub standing_pressure_n: f64,
+}
+
+impl Validate for StandUpParams {
+    fn validate(&self, v: &mut Validation) {
+        crate::check_range!(v, self.standing_pressure_n, 0.0, 100.0);
     }
 }

@@ -27,6 +27,10 @@ use crate::vocabulary::ids::BehaviorId;
 use crate::vocabulary::status::{Detail, Report, Status};
 use crate::world::geometry::normalize_angle;
 use crate::world::{BodyPosition, WorldModel};
+use serde::{Deserialize, Serialize};
+
+use super::params::WalkGains;
+use crate::config::{Validate, Validation};
 
 /// A live teammate is kicking (the striker's Kick id, R-ARCH-8).
 pub fn teammate_kicking(world: &WorldModel) -> bool {
@@ -130,6 +134,29 @@ impl Scenario<Behavior> for SupportFront {
             Trigger::Percepts | Trigger::Teammates | Trigger::Game => self.frame(ctx),
             _ => Progress::Running,
         }
+    }
+}
+
+/// `[planning.behavior.support_front]`, documented in `configs/defaults/planning.toml`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SupportFrontParams {
+    pub front_distance: f64,
+    pub clear_offset: f64,
+    pub clear_hold_s: f64,
+    pub stop_tolerance: f64,
+    pub restart_tolerance: f64,
+    pub walk: WalkGains,
+}
+
+impl Validate for SupportFrontParams {
+    fn validate(&self, v: &mut Validation) {
+        crate::check_range!(v, self.front_distance, 0.1, 3.0);
+        crate::check_range!(v, self.clear_offset, 0.1, 3.0);
+        crate::check_range!(v, self.clear_hold_s, 0.0, 30.0);
+        crate::check_range!(v, self.stop_tolerance, 0.01, 2.0);
+        crate::check_range!(v, self.restart_tolerance, self.stop_tolerance, 5.0);
+        v.section("walk", &self.walk);
     }
 }
 

@@ -36,6 +36,10 @@ use crate::vocabulary::body::Side;
 use crate::vocabulary::ids::BehaviorId;
 use crate::vocabulary::status::{Detail, Report, Status};
 use crate::world::{FieldPosition, WorldModel};
+use serde::{Deserialize, Serialize};
+
+use super::params::WalkGains;
+use crate::config::{Validate, Validation};
 
 fn other(side: Side) -> Side {
     match side {
@@ -215,6 +219,29 @@ impl Scenario<Behavior> for SupportSide {
             Trigger::Percepts | Trigger::Teammates | Trigger::Game => self.decide(ctx),
             _ => Progress::Running,
         }
+    }
+}
+
+/// `[planning.behavior.support_side]`, documented in `configs/defaults/planning.toml`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SupportSideParams {
+    pub ahead: f64,
+    pub side: f64,
+    pub neutral_min_s: f64,
+    pub stop_tolerance: f64,
+    pub restart_tolerance: f64,
+    pub walk: WalkGains,
+}
+
+impl Validate for SupportSideParams {
+    fn validate(&self, v: &mut Validation) {
+        crate::check_range!(v, self.ahead, -3.0, 3.0);
+        crate::check_range!(v, self.side, 0.1, 3.0);
+        crate::check_range!(v, self.neutral_min_s, 0.0, 10.0);
+        crate::check_range!(v, self.stop_tolerance, 0.01, 2.0);
+        crate::check_range!(v, self.restart_tolerance, self.stop_tolerance, 5.0);
+        v.section("walk", &self.walk);
     }
 }
 

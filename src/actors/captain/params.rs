@@ -5,7 +5,7 @@ use std::time::Duration;
 
 use serde::{Deserialize, Serialize};
 
-use crate::config::{Layers, Validation};
+use crate::config::{Layers, Validate, Validation};
 
 /// The defaults file of this section (not yet in `crate::config::DEFAULTS`: the lead registers it).
 pub const DEFAULTS_FILE: (&str, &str) =
@@ -53,24 +53,6 @@ fn seconds(s: f64) -> Duration {
 }
 
 impl CaptainParams {
-    pub fn validate(&self, v: &mut Validation) {
-        v.range("tick_s", self.tick_s, 0.001, 1.0);
-        v.range("heartbeat_s", self.heartbeat_s, 0.01, 2.0);
-        v.range("follower_timeout_s", self.follower_timeout_s, 0.05, 30.0);
-        v.range("lease_s", self.lease_s, 0.02, 30.0);
-        v.rule("lease_s", self.lease_s < self.follower_timeout_s, "a lease shorter than follower_timeout_s");
-        v.rule(
-            "tick_s",
-            self.tick_s <= self.follower_timeout_s - self.lease_s,
-            "a tick no longer than follower_timeout_s - lease_s (the old captain stops in time)",
-        );
-        v.range("election_timeout_s", self.election_timeout_s, 0.05, 30.0);
-        v.range("takeover_delay_s", self.takeover_delay_s, 0.0, 60.0);
-        v.range("boot_quiet_s", self.boot_quiet_s, 0.0, 30.0);
-        v.range("plan_freshness_s", self.plan_freshness_s, 0.05, 30.0);
-        self.assignment.validate(v);
-    }
-
     /// The section from merged layers (the defaults file alone, or a robot's layers).
     pub fn from_layers(layers: &Layers) -> Result<Self, crate::config::ConfigError> {
         let params: CaptainParams = layers.section("captain")?;
@@ -113,17 +95,37 @@ impl CaptainParams {
     }
 }
 
-impl AssignmentParams {
-    pub fn validate(&self, v: &mut Validation) {
-        v.range("assignment.walk_speed_mps", self.walk_speed_mps, 0.01, 5.0);
-        v.range("assignment.turn_speed_radps", self.turn_speed_radps, 0.01, 20.0);
-        v.range("assignment.fallen_penalty_s", self.fallen_penalty_s, 0.0, 120.0);
-        v.range("assignment.ball_not_seen_penalty_s", self.ball_not_seen_penalty_s, 0.0, 120.0);
-        v.range("assignment.ball_seen_max_age_s", self.ball_seen_max_age_s, 0.0, 60.0);
-        v.range("assignment.no_position_penalty_s", self.no_position_penalty_s, 0.0, 600.0);
-        v.range("assignment.striker_bonus_s", self.striker_bonus_s, 0.0, 60.0);
-        v.range("assignment.keep_bonus_s", self.keep_bonus_s, 0.0, 60.0);
-        v.range("assignment.min_hold_s", self.min_hold_s, 0.0, 60.0);
+impl Validate for CaptainParams {
+    fn validate(&self, v: &mut Validation) {
+        crate::check_range!(v, self.tick_s, 0.001, 1.0);
+        crate::check_range!(v, self.heartbeat_s, 0.01, 2.0);
+        crate::check_range!(v, self.follower_timeout_s, 0.05, 30.0);
+        crate::check_range!(v, self.lease_s, 0.02, 30.0);
+        v.rule("lease_s", self.lease_s < self.follower_timeout_s, "a lease shorter than follower_timeout_s");
+        v.rule(
+            "tick_s",
+            self.tick_s <= self.follower_timeout_s - self.lease_s,
+            "a tick no longer than follower_timeout_s - lease_s (the old captain stops in time)",
+        );
+        crate::check_range!(v, self.election_timeout_s, 0.05, 30.0);
+        crate::check_range!(v, self.takeover_delay_s, 0.0, 60.0);
+        crate::check_range!(v, self.boot_quiet_s, 0.0, 30.0);
+        crate::check_range!(v, self.plan_freshness_s, 0.05, 30.0);
+        v.section("assignment", &self.assignment);
+    }
+}
+
+impl Validate for AssignmentParams {
+    fn validate(&self, v: &mut Validation) {
+        crate::check_range!(v, self.walk_speed_mps, 0.01, 5.0);
+        crate::check_range!(v, self.turn_speed_radps, 0.01, 20.0);
+        crate::check_range!(v, self.fallen_penalty_s, 0.0, 120.0);
+        crate::check_range!(v, self.ball_not_seen_penalty_s, 0.0, 120.0);
+        crate::check_range!(v, self.ball_seen_max_age_s, 0.0, 60.0);
+        crate::check_range!(v, self.no_position_penalty_s, 0.0, 600.0);
+        crate::check_range!(v, self.striker_bonus_s, 0.0, 60.0);
+        crate::check_range!(v, self.keep_bonus_s, 0.0, 60.0);
+        crate::check_range!(v, self.min_hold_s, 0.0, 60.0);
     }
 }
 

@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::config::Validation;
+use crate::config::{Validate, Validation};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -33,18 +33,18 @@ pub struct MotionParams {
     pub timeout_tick_s: f64,
 }
 
-impl MotionParams {
-    pub fn validate(&self, v: &mut Validation) {
-        v.range("motion.stop_walk_timeout_s", self.stop_walk_timeout_s, 0.1, 30.0);
-        v.range("motion.static_motion_timeout_s", self.static_motion_timeout_s, 0.5, 60.0);
-        v.range("motion.head_tolerance_rad", self.head_tolerance_rad, 0.001, 0.5);
-        v.range("motion.head_timeout_s", self.head_timeout_s, 0.05, 10.0);
-        v.range("motion.arm_test_shoulder_stiffness", self.arm_test_shoulder_stiffness, 0.0, 1.0);
-        v.range("motion.arm_test_result_timeout_s", self.arm_test_result_timeout_s, 0.05, 10.0);
-        v.range("motion.standing_check_timeout_s", self.standing_check_timeout_s, 0.05, 10.0);
-        v.range("motion.dynamic_kick_timeout_s", self.dynamic_kick_timeout_s, 0.1, 10.0);
-        v.range("motion.controlled_fall_timeout_s", self.controlled_fall_timeout_s, 0.1, 10.0);
-        v.range("motion.timeout_tick_s", self.timeout_tick_s, 0.01, 2.0);
+impl Validate for MotionParams {
+    fn validate(&self, v: &mut Validation) {
+        crate::check_range!(v, self.stop_walk_timeout_s, 0.1, 30.0);
+        crate::check_range!(v, self.static_motion_timeout_s, 0.5, 60.0);
+        crate::check_range!(v, self.head_tolerance_rad, 0.001, 0.5);
+        crate::check_range!(v, self.head_timeout_s, 0.05, 10.0);
+        crate::check_range!(v, self.arm_test_shoulder_stiffness, 0.0, 1.0);
+        crate::check_range!(v, self.arm_test_result_timeout_s, 0.05, 10.0);
+        crate::check_range!(v, self.standing_check_timeout_s, 0.05, 10.0);
+        crate::check_range!(v, self.dynamic_kick_timeout_s, 0.1, 10.0);
+        crate::check_range!(v, self.controlled_fall_timeout_s, 0.1, 10.0);
+        crate::check_range!(v, self.timeout_tick_s, 0.01, 2.0);
     }
 }
 

@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::config::Validation;
+use crate::config::{Validate, Validation};
 use crate::world::FieldPosition;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -40,27 +40,6 @@ pub struct RoleParams {
 }
 
 impl RoleParams {
-    pub fn validate(&self, v: &mut Validation) {
-        v.range("role.field_half_length_m", self.field_half_length_m, 1.0, 10.0);
-        v.range("role.field_half_width_m", self.field_half_width_m, 1.0, 10.0);
-        v.range("role.shot_distance_m", self.shot_distance_m, 0.2, 6.0);
-        v.range("role.dribble_margin_m", self.dribble_margin_m, 0.0, 2.0);
-        v.range("role.supporter_go_to_ball_min_m", self.supporter_go_to_ball_min_m, 0.0, 6.0);
-        v.range("role.loop_guard_ends", self.loop_guard_ends, 2, 1000);
-        v.range("role.tick_s", self.tick_s, 0.05, 10.0);
-        for (key, table) in [
-            ("role.kick_off_ours", &self.kick_off_ours),
-            ("role.kick_off_theirs", &self.kick_off_theirs),
-            ("role.defender_spots", &self.defender_spots),
-        ] {
-            v.rule(key, !table.is_empty(), "at least one position");
-            v.rule(key, table.iter().all(|p| self.inside(*p)), "positions inside the field");
-            v.rule(key, table.iter().all(|p| p.x <= 0.0), "positions in the own half (x <= 0)");
-        }
-        v.rule("role.keeper_position", self.inside(self.keeper_position), "a position inside the field");
-        v.rule("role.keeper_position", self.keeper_position.x < 0.0, "a position in the own half (x < 0)");
-    }
-
     fn inside(&self, p: FieldPosition) -> bool {
         p.x.is_finite()
             && p.y.is_finite()
@@ -93,6 +72,37 @@ impl RoleParams {
     }
 }
 
+impl Validate for RoleParams {
+    fn validate(&self, v: &mut Validation) {
+        crate::check_range!(v, self.field_half_length_m, 1.0, 10.0);
+        crate::check_range!(v, self.field_half_width_m, 1.0, 10.0);
+        crate::check_range!(v, self.shot_distance_m, 0.2, 6.0);
+        crate::check_range!(v, self.dribble_margin_m, 0.0, 2.0);
+        crate::check_range!(v, self.supporter_go_to_ball_min_m, 0.0, 6.0);
+        crate::check_range!(v, self.loop_guard_ends, 2, 1000);
+        crate::check_range!(v, self.tick_s, 0.05, 10.0);
+        // Each table: at least one position, all inside the field, all in the own half.
+        let table_rules = |table: &[FieldPosition]| {
+            [
+                (!table.is_empty(), "at least one position"),
+                (table.iter().all(|p| self.inside(*p)), "positions inside the field"),
+                (table.iter().all(|p| p.x <= 0.0), "positions in the own half (x <= 0)"),
+            ]
+        };
+        for (holds, message) in table_rules(&self.kick_off_ours) {
+            crate::check_rule!(v, self.kick_off_ours, holds, message);
+        }
+        for (holds, message) in table_rules(&self.kick_off_theirs) {
+            crate::check_rule!(v, self.kick_off_theirs, holds, message);
+        }
+        for (holds, message) in table_rules(&self.defender_spots) {
+            crate::check_rule!(v, self.defender_spots, holds, message);
+        }
+        crate::check_rule!(v, self.keeper_position, self.inside(self.keeper_position), "a position inside the field");
+        crate::check_rule!(v, self.keeper_position, self.keeper_position.x < 0.0, "a position in the own half (x < 0)");
+    }
+}
+
 /// Entry `number - 1` of a position table, or its last entry for robots beyond it.
 pub fn by_robot_number(table: &[FieldPosition], number: u8) -> FieldPosition {
     let index = usize::from(number.max(1) - 1);
@@ -120,7 +130,7 @@ mod tests {
         params.defender_spots.clear();
         params.keeper_position = FieldPosition::new(-3.5, 0.0);
         let mut v = Validation::default();
-        params.validate(&mut v);
+        v.section("role", &params);
         let keys: Vec<String> = v.into_problems().into_iter().map(|p| p.key).collect();
         assert!(keys.contains(&"role.kick_off_ours".to_string()), "{keys:?}");
         assert!(keys.contains(&"role.defender_spots".to_string()), "{keys:?}");

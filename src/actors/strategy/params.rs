@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::time_to_ball::TimeToBallParams;
-use crate::config::Validation;
+use crate::config::{Validate, Validation};
 
 /// Who races the striker when nobody has been near the ball for `race_timeout_s` (R-STR-6/7).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -48,14 +48,6 @@ pub struct StrategyParams {
 }
 
 impl StrategyParams {
-    pub fn validate(&self, v: &mut Validation) {
-        v.range("strategy.race_timeout_s", self.race_timeout_s, 0.0, 120.0);
-        v.range("strategy.min_role_hold_s", self.min_role_hold_s, 0.0, 60.0);
-        v.range("strategy.successor_grace_s", self.successor_grace_s, 0.0, 1.8);
-        v.range("strategy.striker_collapse_s", self.striker_collapse_s, 0.5, 30.0);
-        self.time_to_ball.validate(v);
-    }
-
     /// The values of `configs/defaults/planning.toml`, for when that file cannot be read
     /// (a test keeps the two equal).
     pub const fn fallback() -> Self {
@@ -69,6 +61,16 @@ impl StrategyParams {
             striker_collapse: true,
             time_to_ball: TimeToBallParams::fallback(),
         }
+    }
+}
+
+impl Validate for StrategyParams {
+    fn validate(&self, v: &mut Validation) {
+        crate::check_range!(v, self.race_timeout_s, 0.0, 120.0);
+        crate::check_range!(v, self.min_role_hold_s, 0.0, 60.0);
+        crate::check_range!(v, self.successor_grace_s, 0.0, 1.8);
+        crate::check_range!(v, self.striker_collapse_s, 0.5, 30.0);
+        v.section("time_to_ball", &self.time_to_ball);
     }
 }
 

@@ -25,7 +25,7 @@ use serde::{Deserialize, Serialize};
 use super::team_view::TeamView;
 use crate::actors::role::params::by_robot_number;
 use crate::clock::Timestamp;
-use crate::config::Validation;
+use crate::config::{Validate, Validation};
 use crate::vocabulary::ids::RoleId;
 use crate::world::{FieldPosition, Pose, WorldModel};
 
@@ -47,16 +47,6 @@ pub struct TimeToBallParams {
 }
 
 impl TimeToBallParams {
-    pub fn validate(&self, v: &mut Validation) {
-        v.range("strategy.time_to_ball.walk_speed_mps", self.walk_speed_mps, 0.01, 2.0);
-        v.range("strategy.time_to_ball.turn_speed_radps", self.turn_speed_radps, 0.01, 10.0);
-        v.range("strategy.time_to_ball.ball_not_seen_penalty_s", self.ball_not_seen_penalty_s, 0.0, 60.0);
-        v.range("strategy.time_to_ball.ball_seen_max_age_s", self.ball_seen_max_age_s, 0.1, 30.0);
-        v.range("strategy.time_to_ball.no_position_penalty_s", self.no_position_penalty_s, 0.0, 600.0);
-        v.range("strategy.time_to_ball.striker_bonus_s", self.striker_bonus_s, 0.0, 60.0);
-        v.range("strategy.time_to_ball.keep_bonus_m", self.keep_bonus_m, 0.0, 10.0);
-    }
-
     /// The values of `configs/defaults/planning.toml`.
     pub const fn fallback() -> Self {
         TimeToBallParams {
@@ -68,6 +58,18 @@ impl TimeToBallParams {
             striker_bonus_s: 3.0,
             keep_bonus_m: 0.5,
         }
+    }
+}
+
+impl Validate for TimeToBallParams {
+    fn validate(&self, v: &mut Validation) {
+        crate::check_range!(v, self.walk_speed_mps, 0.01, 2.0);
+        crate::check_range!(v, self.turn_speed_radps, 0.01, 10.0);
+        crate::check_range!(v, self.ball_not_seen_penalty_s, 0.0, 60.0);
+        crate::check_range!(v, self.ball_seen_max_age_s, 0.1, 30.0);
+        crate::check_range!(v, self.no_position_penalty_s, 0.0, 600.0);
+        crate::check_range!(v, self.striker_bonus_s, 0.0, 60.0);
+        crate::check_range!(v, self.keep_bonus_m, 0.0, 10.0);
     }
 }
 

@@ -2,10 +2,12 @@
 //! need it, global values fluctuate; otherwise the own recent sighting, then the teammates'
 //! shared (global) ball. And the position filter new = 0.9·measured + 0.1·old (R-BEH-6).
 
-use crate::actors::behavior::params::BallParams;
 use crate::clock::Timestamp;
 use crate::world::percepts::ImagePoint;
 use crate::world::{BodyPosition, FieldPosition, WorldModel};
+use serde::{Deserialize, Serialize};
+
+use crate::config::{Validate, Validation};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum BallSource {
@@ -108,6 +110,23 @@ impl PositionFilter {
     }
     pub fn reset(&mut self) {
         self.value = None;
+    }
+}
+
+/// `[planning.behavior.ball]`, documented in `configs/defaults/planning.toml`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BallParams {
+    pub lost_s: f64,
+    pub remember_s: f64,
+    pub team_ball_max_age_s: f64,
+}
+
+impl Validate for BallParams {
+    fn validate(&self, v: &mut Validation) {
+        crate::check_range!(v, self.lost_s, 0.05, 10.0);
+        crate::check_range!(v, self.remember_s, 0.0, 30.0);
+        crate::check_range!(v, self.team_ball_max_age_s, 0.0, 30.0);
     }
 }
 

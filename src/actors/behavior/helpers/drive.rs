@@ -5,7 +5,7 @@
 use nalgebra::Vector2;
 
 use super::motor_schema;
-use crate::actors::behavior::params::{BehaviorParams, WalkGains};
+use crate::actors::behavior::params::BehaviorParams;
 use crate::actors::levels::{Behavior, Motion};
 use crate::actors::motion::{Stand, Walk};
 use crate::actors::scenario::{Ctx, Scenario, Trigger};
@@ -14,6 +14,9 @@ use crate::vocabulary::ids::Level;
 use crate::vocabulary::status::{Report, Status};
 use crate::world::geometry::normalize_angle;
 use crate::world::BodyPosition;
+use serde::{Deserialize, Serialize};
+
+use crate::config::{Validate, Validation};
 
 /// The walk request for a wished (forward, sideways) error and rotation error:
 /// f, s proportional, |(f, s)| ≤ max_speed, then bent by the motor schema; r proportional and
@@ -134,6 +137,45 @@ impl Hold {
             distance <= stop && heading_error.abs() <= heading_tolerance
         };
         self.holding
+    }
+}
+
+/// Rotation and sideways walking together are unstable (R-MOT-4): behaviors keep
+/// |r| / `rotation` + |s| / `sideways` ≤ 1 (rad/s, m/s).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WalkSafetyParams {
+    pub sideways: f64,
+    pub rotation: f64,
+}
+
+impl Validate for WalkSafetyParams {
+    fn validate(&self, v: &mut Validation) {
+        crate::check_range!(v, self.sideways, 0.01, 1.0);
+        crate::check_range!(v, self.rotation, 0.05, 10.0);
+    }
+}
+
+/// How a behavior turns a position error into a walk request (before the central filter).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WalkGains {
+    pub forward_gain: f64,
+    pub sideways_gain: f64,
+    pub rotation_gain: f64,
+    pub max_speed: f64,
+    pub max_rotation: f64,
+    pub inertia: f64,
+}
+
+impl Validate for WalkGains {
+    fn validate(&self, v: &mut Validation) {
+        crate::check_range!(v, self.forward_gain, 0.0, 20.0);
+        crate::check_range!(v, self.sideways_gain, 0.0, 20.0);
+        crate::check_range!(v, self.rotation_gain, 0.0, 20.0);
+        crate::check_range!(v, self.max_speed, 0.0, 2.0);
+        crate::check_range!(v, self.max_rotation, 0.0, 10.0);
+        crate::check_range!(v, self.inertia, 0.0, 0.99);
     }
 }
 

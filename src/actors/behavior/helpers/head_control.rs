@@ -4,9 +4,12 @@
 //! coordinates are normalised, x to the right, y downwards, ±1 at the borders.
 
 use super::ball::BallBelief;
-use crate::actors::behavior::params::{HeadParams, Lens};
+use crate::actors::behavior::params::LensAngles;
 use crate::world::percepts::ImagePoint;
 use crate::world::{BodyPosition, BodySensors};
+use serde::{Deserialize, Serialize};
+
+use crate::config::{Validate, Validation};
 
 /// Where the head follows the ball: centerBall while the ball is in the image, else look at its
 /// believed body-frame position (`at`: usually `belief.body`). Every behaviour that watches the
@@ -15,7 +18,7 @@ pub fn follow_ball(
     belief: &BallBelief,
     at: BodyPosition,
     sensors: &BodySensors,
-    lens: Lens,
+    lens: LensAngles,
     head: &HeadParams,
 ) -> (f64, f64) {
     match belief.image {
@@ -26,7 +29,7 @@ pub fn follow_ball(
 
 /// centerBall: turn pan/tilt by the ball's normalised offset from the image centre, converted
 /// to angles by the opening angle, clamped to the league's maximum head angle.
-pub fn center_ball(pan: f64, tilt: f64, image: ImagePoint, lens: Lens, head: &HeadParams) -> (f64, f64) {
+pub fn center_ball(pan: f64, tilt: f64, image: ImagePoint, lens: LensAngles, head: &HeadParams) -> (f64, f64) {
     let pan = pan - head.center_gain * image.x * lens.fov_horizontal / 2.0;
     let tilt = tilt + head.center_gain * image.y * lens.fov_vertical / 2.0;
     clamp(pan, tilt, head)
@@ -66,6 +69,30 @@ pub fn look_at(body: BodyPosition, pan: f64, tilt: f64, head: &HeadParams) -> (f
     clamp(pan + camera.angle(), tilt, head)
 }
 
+/// `[planning.behavior.head]`, documented in `configs/defaults/planning.toml`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HeadParams {
+    pub max_pan: f64,
+    pub min_tilt: f64,
+    pub max_tilt: f64,
+    pub walk_tilt: f64,
+    pub center_tolerance: f64,
+    pub center_gain: f64,
+}
+
+impl Validate for HeadParams {
+    fn validate(&self, v: &mut Validation) {
+        crate::check_range!(v, self.max_pan, 0.0, 2.5);
+        crate::check_range!(v, self.min_tilt, -1.6, 1.6);
+        crate::check_range!(v, self.max_tilt, -1.6, 1.6);
+        crate::check_rule!(v, self.max_tilt, self.max_tilt >= self.min_tilt, "max_tilt >= min_tilt");
+        crate::check_range!(v, self.walk_tilt, self.min_tilt, self.max_tilt);
+        crate::check_range!(v, self.center_tolerance, 0.0, 1.0);
+        crate::check_range!(v, self.center_gain, 0.05, 1.0);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -91,7 +118,7 @@ mod tests {
             center_tolerance: 0.1,
             center_gain: 1.0,
         };
-        let lens = Lens { fov_horizontal: 1.4, fov_vertical: 1.05 };
+        let lens = LensAngles { fov_horizontal: 1.4, fov_vertical: 1.05 };
         // Ball at the right border: pan right by half the opening angle.
         let (pan, tilt) = center_ball(0.0, 0.3, ImagePoint { x: 1.0, y: 0.0 }, lens, &head);
         assert!((pan + 0.7).abs() < 1e-12 && (tilt - 0.3).abs() < 1e-12);

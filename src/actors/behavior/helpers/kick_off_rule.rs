@@ -16,9 +16,11 @@
 //! | otherwise | yes |
 
 use super::field::CENTRE;
-use crate::actors::behavior::params::KickOffRuleParams;
 use crate::clock::Timestamp;
 use crate::world::{FieldPosition, GamePhase, GameState};
+use serde::{Deserialize, Serialize};
+
+use crate::config::{Validate, Validation};
 
 /// Remembers since when the rule has held (per behavior run).
 #[derive(Debug, Clone, Copy, Default)]
@@ -71,6 +73,25 @@ pub fn edge_point(from: FieldPosition, params: &KickOffRuleParams) -> FieldPosit
         return FieldPosition::new(CENTRE.x - keep_out, CENTRE.y);
     }
     FieldPosition::from_vector(CENTRE.vector() + offset * (keep_out / distance))
+}
+
+/// The kick-off rule (see [`super::helpers::kick_off_rule`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct KickOffRuleParams {
+    pub circle_radius: f64,
+    pub margin: f64,
+    pub ball_on_spot_distance: f64,
+    pub free_s: f64,
+}
+
+impl Validate for KickOffRuleParams {
+    fn validate(&self, v: &mut Validation) {
+        crate::check_range!(v, self.circle_radius, 0.0, 3.0);
+        crate::check_range!(v, self.margin, 0.0, 2.0);
+        crate::check_range!(v, self.ball_on_spot_distance, 0.01, 1.0);
+        crate::check_range!(v, self.free_s, 0.0, 60.0);
+    }
 }
 
 #[cfg(test)]

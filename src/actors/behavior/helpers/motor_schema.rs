@@ -5,8 +5,10 @@
 
 use nalgebra::Vector2;
 
-use crate::actors::behavior::params::MotorSchemaParams;
 use crate::world::BodyPosition;
+use serde::{Deserialize, Serialize};
+
+use crate::config::{Validate, Validation};
 
 /// The wished (f, s) bent around the obstacles (body frame).
 pub fn avoid(wished: Vector2<f64>, obstacles: &[BodyPosition], params: &MotorSchemaParams) -> Vector2<f64> {
@@ -36,6 +38,23 @@ pub fn avoid(wished: Vector2<f64>, obstacles: &[BodyPosition], params: &MotorSch
         return Vector2::new(-wished.y, wished.x);
     }
     sum / norm * speed
+}
+
+/// `[planning.behavior.motor_schema]`, documented in `configs/defaults/planning.toml`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MotorSchemaParams {
+    pub goal_weight: f64,
+    pub obstacle_weight: f64,
+    pub obstacle_radius: f64,
+}
+
+impl Validate for MotorSchemaParams {
+    fn validate(&self, v: &mut Validation) {
+        crate::check_range!(v, self.goal_weight, 0.0, 10.0);
+        crate::check_range!(v, self.obstacle_weight, 0.0, 10.0);
+        crate::check_range!(v, self.obstacle_radius, 0.0, 3.0);
+    }
 }
 
 #[cfg(test)]
