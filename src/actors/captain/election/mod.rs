@@ -48,10 +48,11 @@
 //! again after `election_timeout`; a captain steps down when penalised, when a preferred robot
 //! has been alive for `takeover_delay`, or when its lease has lapsed for `follower_timeout`.
 
-use std::collections::{BTreeMap, VecDeque};
-use std::time::Duration;
+mod mode;
+mod timing;
 
-use super::params::CaptainParams;
+use std::collections::BTreeMap;
+
 use crate::clock::Timestamp;
 use crate::net::packet::{CaptainData, MAX_ROBOTS};
 use crate::vocabulary::ids::RoleId;
@@ -59,37 +60,10 @@ use crate::vocabulary::ids::RoleId;
 /// `captain` value of "nobody" in [`CaptainData`].
 pub const NOBODY: u8 = 0;
 
-/// The timing of the election.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ElectionTiming {
-    pub heartbeat: Duration,
-    pub follower_timeout: Duration,
-    pub lease: Duration,
-    pub election_timeout: Duration,
-    pub takeover_delay: Duration,
-    pub boot_quiet: Duration,
-}
+pub use mode::Mode;
+pub use timing::ElectionTiming;
 
-impl ElectionTiming {
-    pub fn from_params(params: &CaptainParams) -> Self {
-        ElectionTiming {
-            heartbeat: params.heartbeat(),
-            follower_timeout: params.follower_timeout(),
-            lease: params.lease(),
-            election_timeout: params.election_timeout(),
-            takeover_delay: params.takeover_delay(),
-            boot_quiet: params.boot_quiet(),
-        }
-    }
-}
-
-/// What the robot is in the election.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Mode {
-    Follower,
-    Candidate,
-    Captain,
-}
+use mode::{Candidacy, Captaincy, ModeState};
 
 /// A summary for viewers, logs and tests.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -137,20 +111,12 @@ pub struct Election {
     /// Terms up to this one are closed to this robot's vote (it may have voted before a restart).
     vote_floor: u32,
     vote: Option<u8>,
-    mode: Mode,
-    /// Stepped down in this term: announces `NOBODY`.
-    released: bool,
+    /// Follower, candidate or captain, with what only that mode keeps.
+    state: ModeState,
     /// No vote for anybody but this robot before the instant.
     promise: Option<(u8, Timestamp)>,
     /// The epoch this robot acknowledges (follower) or last issued (captain).
     epoch: u16,
-    candidacy_at: Timestamp,
-    votes: BTreeMap<u8, ()>,
-    /// Epochs of the current term this robot issued, with when (the captain's lease clock).
-    issued: VecDeque<(u16, Timestamp)>,
-    acks: BTreeMap<u8, u16>,
-    lease_lapsed_since: Option<Timestamp>,
-    rival_since: Option<(u8, Timestamp)>,
     plan: Option<ReceivedPlan>,
     peers: BTreeMap<u8, Peer>,
 }
@@ -171,16 +137,9 @@ impl Election {
             term: 0,
             vote_floor: 0,
             vote: None,
-            mode: Mode::Follower,
-            released: false,
+            state: ModeState::Follower { released: false },
             promise: None,
             epoch: 0,
-            candidacy_at: now,
-            votes: BTreeMap::new(),
-            issued: VecDeque::new(),
-            acks: BTreeMap::new(),
-            lease_lapsed_since: None,
-            rival_since: None,
             plan: None,
             peers: BTreeMap::new(),
         }
@@ -235,14 +194,14 @@ impl Election {
     /// Captain with a valid lease at `now`: a majority acknowledged an epoch issued less than
     /// `lease` ago.
     pub fn leased(&self, now: Timestamp) -> bool {
-        if self.mode != Mode::Captain {
-            return false;
+        match &self.state {
+            ModeState::Captain(captaincy) => 1 + captaincy.supporters(self.timing.lease, now) >= self.majority(),
+            _ => false,
         }
-        let fresh = |epoch: u16| {
-            self.issued.iter().any(|(e, at)| *e == epoch && now.since(*at) < self.timing.lease && *at <= now)
-        };
-        let supporters = self.acks.values().filter(|e| fresh(**e)).count();
-        1 + supporters >= self.majority()
+    }
+
+    pub fn mode(&self) -> Mode {
+        self.state.mode()
     }
 
     /// A teammate's data as its packet carried it, `heard_at` when the packet arrived.
@@ -270,7 +229,7 @@ impl Election {
         if data.term > self.term {
             if is_plan_of(&data, from) {
                 self.adopt_term(data.term);
-            } else if self.mode == Mode::Captain && self.leased(now) && self.preferred(now) == Some(self.me) {
+            } else if self.mode() == Mode::Captain && self.leased(now) && self.preferred(now) == Some(self.me) {
                 // A robot stuck in a higher term (it lost us for a while): re-elect above it.
                 self.stand(data.term, now);
                 return;
@@ -284,12 +243,10 @@ impl Election {
         if data.captain == from && data.epoch >= 1 {
             // A plan, or a captain's heartbeat without orders. Its sender has a majority of
             // this term, so no other robot can win it: follow it.
-            if self.mode == Mode::Captain {
+            if self.mode() == Mode::Captain {
                 return; // two captains in one term cannot happen (majorities overlap)
             }
-            self.mode = Mode::Follower;
-            self.released = false;
-            self.votes.clear();
+            self.state = ModeState::Follower { released: false };
             self.vote = Some(from);
             self.promise_to(from, now.plus(self.timing.follower_timeout));
             self.epoch = self.epoch.max(data.epoch);
@@ -298,7 +255,7 @@ impl Election {
             }
         } else if data.captain == from && data.epoch == 0 {
             // A candidacy.
-            let open = self.mode == Mode::Follower
+            let open = self.mode() == Mode::Follower
                 && self.vote.is_none()
                 && self.term > self.vote_floor
                 && !self.quiet(now)
@@ -306,20 +263,16 @@ impl Election {
                 && self.preferred(now) == Some(from);
             if open {
                 self.vote = Some(from);
-                self.released = false;
+                self.state = ModeState::Follower { released: false };
                 self.epoch = 0;
                 self.promise_to(from, now.plus(self.timing.follower_timeout));
             }
         } else if data.captain == self.me {
-            match self.mode {
-                Mode::Candidate if data.epoch == 0 => {
-                    self.votes.insert(from, ());
-                    self.acks.insert(from, 0);
+            match &mut self.state {
+                ModeState::Candidate(candidacy) if data.epoch == 0 => {
+                    candidacy.votes.insert(from);
                 }
-                Mode::Captain => {
-                    let ack = self.acks.entry(from).or_insert(data.epoch);
-                    *ack = (*ack).max(data.epoch);
-                }
+                ModeState::Captain(captaincy) => captaincy.acknowledged(from, data.epoch),
                 _ => {}
             }
         } else if data.captain == NOBODY && self.promise.is_some_and(|(to, _)| to == from) {
@@ -333,33 +286,22 @@ impl Election {
         }
         self.term = term;
         self.vote = None;
-        self.mode = Mode::Follower;
-        self.released = false;
+        self.state = ModeState::Follower { released: false };
         self.epoch = 0;
-        self.votes.clear();
-        self.acks.clear();
-        self.issued.clear();
-        self.lease_lapsed_since = None;
     }
 
     /// Stand as candidate in a term above `above` (and above everything this robot knows).
     fn stand(&mut self, above: u32, now: Timestamp) {
         let term = self.term.max(above).max(self.vote_floor).saturating_add(1);
         self.adopt_term(term);
-        self.mode = Mode::Candidate;
+        self.state = ModeState::Candidate(Candidacy::new(now));
         self.vote = Some(self.me);
-        self.candidacy_at = now;
-        self.issued.push_back((0, now));
         self.promise = None;
     }
 
     fn step_down(&mut self) {
-        self.mode = Mode::Follower;
-        self.released = true;
+        self.state = ModeState::Follower { released: true };
         self.epoch = self.epoch.saturating_add(1);
-        self.issued.clear();
-        self.acks.clear();
-        self.lease_lapsed_since = None;
     }
 
     /// Timers: call at every tick (and after hearing).
@@ -374,45 +316,34 @@ impl Election {
             self.promise = None;
         }
         let preferred = self.preferred(now);
-        match self.mode {
+        match &self.state {
             // A follower with no living captain that is itself preferred stands.
-            Mode::Follower => {
+            ModeState::Follower { .. } => {
                 if self.promise.is_none() && !self.quiet(now) && preferred == Some(self.me) {
                     self.stand(self.term, now);
                 }
             }
-            Mode::Candidate => {
+            ModeState::Candidate(candidacy) => {
                 if !self.eligible || preferred != Some(self.me) {
-                    self.mode = Mode::Follower;
-                    self.released = true;
-                } else if 1 + self.votes.len() >= self.majority() {
-                    self.mode = Mode::Captain;
+                    self.state = ModeState::Follower { released: true };
+                } else if 1 + candidacy.votes.len() >= self.majority() {
+                    self.state = ModeState::Captain(Captaincy::elected(candidacy));
                     self.epoch = 0;
-                    self.rival_since = None;
-                } else if now.since(self.candidacy_at) >= self.timing.election_timeout {
+                } else if now.since(candidacy.since) >= self.timing.election_timeout {
                     self.stand(self.term, now);
                 }
             }
-            Mode::Captain => self.update_captain(preferred, now),
+            ModeState::Captain(_) => self.update_captain(preferred, now),
         }
     }
 
     fn update_captain(&mut self, preferred: Option<u8>, now: Timestamp) {
+        let leased = self.leased(now);
+        let (me, timing) = (self.me, self.timing);
+        let ModeState::Captain(captaincy) = &mut self.state else { return };
         // Takeover by a lower-numbered robot, once it has been alive for the takeover delay.
-        match preferred {
-            Some(p) if p != self.me => match self.rival_since {
-                Some((r, _)) if r == p => {}
-                _ => self.rival_since = Some((p, now)),
-            },
-            _ => self.rival_since = None,
-        }
-        let handover = self.rival_since.is_some_and(|(_, since)| now.since(since) >= self.timing.takeover_delay);
-        if self.leased(now) {
-            self.lease_lapsed_since = None;
-        } else if self.lease_lapsed_since.is_none() {
-            self.lease_lapsed_since = Some(now);
-        }
-        let lapsed_long = self.lease_lapsed_since.is_some_and(|since| now.since(since) >= self.timing.follower_timeout);
+        let handover = captaincy.watch_rival(preferred.filter(|p| *p != me), now, timing.takeover_delay);
+        let lapsed_long = captaincy.watch_lease(leased, now, timing.follower_timeout);
         if !self.eligible || handover || lapsed_long {
             self.step_down();
         } else if self.epoch == u16::MAX {
@@ -423,24 +354,23 @@ impl Election {
     /// The captain issues its next epoch now: a heartbeat has passed since its last one (or it
     /// has just been elected).
     pub fn due(&self, now: Timestamp) -> bool {
-        self.mode == Mode::Captain
-            && self.issued.back().map_or(true, |(e, at)| *e == 0 || now.since(*at) >= self.timing.heartbeat)
+        match &self.state {
+            ModeState::Captain(captaincy) => captaincy.due(self.timing.heartbeat, now),
+            _ => false,
+        }
     }
 
     /// Issues the next epoch. With the lease it carries `roles` (orders); without it, it is a
     /// heartbeat without orders, which the followers acknowledge and so renew the lease.
     /// Returns the orders when there are any.
     pub fn issue(&mut self, roles: [Option<RoleId>; MAX_ROBOTS], now: Timestamp) -> Option<CaptainData> {
-        if self.mode != Mode::Captain || self.epoch == u16::MAX {
+        if self.epoch == u16::MAX {
             return None;
         }
         let leased = self.leased(now);
+        let ModeState::Captain(captaincy) = &mut self.state else { return None };
         self.epoch += 1;
-        self.issued.push_back((self.epoch, now));
-        let keep = (self.timing.lease.as_secs_f64() / self.timing.heartbeat.as_secs_f64().max(1e-3)) as usize + 4;
-        while self.issued.len() > keep.max(4) {
-            self.issued.pop_front();
-        }
+        captaincy.issued(self.epoch, now, &self.timing);
         if !leased {
             return None;
         }
@@ -453,16 +383,16 @@ impl Election {
     pub fn outgoing(&self, now: Timestamp) -> CaptainData {
         let none = [None; MAX_ROBOTS];
         let base = CaptainData { term: self.term, epoch: self.epoch, captain: NOBODY, roles: none };
-        match self.mode {
-            Mode::Captain => match self.plan {
+        match self.state {
+            ModeState::Captain(_) => match self.plan {
                 Some(plan) if self.leased(now) && plan.data.term == self.term && plan.data.epoch == self.epoch => {
                     plan.data
                 }
                 _ => CaptainData { captain: self.me, ..base },
             },
-            Mode::Candidate => CaptainData { epoch: 0, captain: self.me, ..base },
-            Mode::Follower if self.released => CaptainData { captain: NOBODY, ..base },
-            Mode::Follower => CaptainData { captain: self.vote.unwrap_or(NOBODY), ..base },
+            ModeState::Candidate(_) => CaptainData { epoch: 0, captain: self.me, ..base },
+            ModeState::Follower { released: true } => CaptainData { captain: NOBODY, ..base },
+            ModeState::Follower { released: false } => CaptainData { captain: self.vote.unwrap_or(NOBODY), ..base },
         }
     }
 
@@ -472,14 +402,13 @@ impl Election {
     }
 
     pub fn status(&self, now: Timestamp) -> ElectionStatus {
-        let captain = match self.mode {
-            Mode::Captain => Some(self.me),
-            Mode::Candidate => None,
-            Mode::Follower if self.released => None,
-            Mode::Follower => {
+        let captain = match self.state {
+            ModeState::Captain(_) => Some(self.me),
+            ModeState::Candidate(_) | ModeState::Follower { released: true } => None,
+            ModeState::Follower { released: false } => {
                 self.vote.filter(|v| self.plan.is_some_and(|p| p.data.term == self.term && p.data.captain == *v))
             }
         };
-        ElectionStatus { term: self.term, mode: self.mode, issuing: self.leased(now), captain, epoch: self.epoch }
+        ElectionStatus { term: self.term, mode: self.mode(), issuing: self.leased(now), captain, epoch: self.epoch }
     }
 }
