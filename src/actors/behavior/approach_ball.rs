@@ -132,17 +132,13 @@ impl ApproachBall {
             let facing = (-point.y).atan2(-point.x);
             let gp = &params.go_to_position;
             let s = steer(pose, point, Some(facing), gp.face_travel_distance, &a.walk, &obstacles, params);
-            if self.hold.update(
-                s.distance,
-                s.heading_error,
-                gp.position_tolerance,
-                gp.restart_distance,
-                gp.heading_tolerance,
-            ) {
-                self.legs.stand(ctx);
-            } else {
-                self.legs.walk(ctx, s.request);
-            }
+            self.hold.stand_or_walk(
+                ctx,
+                &mut self.legs,
+                (s.distance, s.heading_error),
+                s.request,
+                gp.hold_tolerances(),
+            );
             return Progress::Running;
         }
 

@@ -16,7 +16,7 @@
 
 use super::go_to_position::steer;
 use super::helpers::ball::ball;
-use super::helpers::drive::{fallen, motion_status, Hold, Legs};
+use super::helpers::drive::{fallen, motion_status, Hold, HoldTolerances, Legs};
 use super::helpers::field::{obstacles, HALF_LENGTH};
 use super::helpers::head_control::follow_ball;
 use crate::actors::levels::Behavior;
@@ -98,11 +98,9 @@ impl DefendGoal {
             FieldPosition::new(-HALF_LENGTH + k.line_offset, (ball_y * k.ball_follow_factor).clamp(-k.max_y, k.max_y));
         let gp = &params.go_to_position;
         let s = steer(pose, spot, Some(0.0), gp.face_travel_distance, &k.walk, &obstacles, params);
-        if self.hold.update(s.distance, s.heading_error, k.stop_tolerance, k.restart_tolerance, gp.heading_tolerance) {
-            self.legs.stand(ctx);
-        } else {
-            self.legs.walk(ctx, s.request);
-        }
+        let tolerances =
+            HoldTolerances { stop: k.stop_tolerance, restart: k.restart_tolerance, heading: gp.heading_tolerance };
+        self.hold.stand_or_walk(ctx, &mut self.legs, (s.distance, s.heading_error), s.request, tolerances);
         Progress::Running
     }
 }

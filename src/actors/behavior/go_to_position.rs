@@ -10,7 +10,7 @@
 //! | within `position_tolerance` and `heading_tolerance` | stand, Done(Success, TargetReached) |
 //! | otherwise | walk: far away facing the way, near turning to the heading |
 
-use super::helpers::drive::{fallen, request, Legs};
+use super::helpers::drive::{fallen, request, HoldTolerances, Legs};
 use super::helpers::field::obstacles;
 use super::params::{BehaviorParams, WalkGains};
 use crate::actors::levels::Behavior;
@@ -153,6 +153,17 @@ pub struct GoToPositionParams {
     pub face_travel_distance: f64,
     pub no_pose_s: f64,
     pub walk: WalkGains,
+}
+
+impl GoToPositionParams {
+    /// Holding a position as GoToPosition reaches one.
+    pub fn hold_tolerances(&self) -> HoldTolerances {
+        HoldTolerances {
+            stop: self.position_tolerance,
+            restart: self.restart_distance,
+            heading: self.heading_tolerance,
+        }
+    }
 }
 
 impl Validate for GoToPositionParams {

@@ -79,17 +79,7 @@ impl HoldSpot {
         let heading = (OPPONENT_GOAL.y - self.spot.y).atan2(OPPONENT_GOAL.x - self.spot.x);
         let gp = &params.go_to_position;
         let s = steer(pose, self.spot, Some(heading), gp.face_travel_distance, &gp.walk, &obstacles, params);
-        if self.hold.update(
-            s.distance,
-            s.heading_error,
-            gp.position_tolerance,
-            gp.restart_distance,
-            gp.heading_tolerance,
-        ) {
-            self.legs.stand(ctx);
-        } else {
-            self.legs.walk(ctx, s.request);
-        }
+        self.hold.stand_or_walk(ctx, &mut self.legs, (s.distance, s.heading_error), s.request, gp.hold_tolerances());
         Progress::Running
     }
 }

@@ -17,7 +17,7 @@
 use nalgebra::Vector2;
 
 use super::helpers::ball::ball;
-use super::helpers::drive::{fallen, request, Hold, Legs};
+use super::helpers::drive::{fallen, request, Hold, HoldTolerances, Legs};
 use super::helpers::field::{opponent_goal, own_goal};
 use super::helpers::head_control::follow_ball;
 use crate::actors::levels::Behavior;
@@ -100,13 +100,10 @@ impl SupportFront {
             self.legs.stand(ctx);
             return Progress::Running;
         }
-        let tolerance = params.go_to_position.heading_tolerance;
-        if self.hold.update(target.distance(), heading_error, p.stop_tolerance, p.restart_tolerance, tolerance) {
-            self.legs.stand(ctx);
-        } else {
-            let r = request(&p.walk, target.x, target.y, heading_error, &[], params);
-            self.legs.walk(ctx, r);
-        }
+        let heading = params.go_to_position.heading_tolerance;
+        let tolerances = HoldTolerances { stop: p.stop_tolerance, restart: p.restart_tolerance, heading };
+        let walk = request(&p.walk, target.x, target.y, heading_error, &[], params);
+        self.hold.stand_or_walk(ctx, &mut self.legs, (target.distance(), heading_error), walk, tolerances);
         Progress::Running
     }
 }

@@ -25,7 +25,7 @@
 
 use super::go_to_position::steer;
 use super::helpers::ball::ball;
-use super::helpers::drive::{fallen, Hold, Legs};
+use super::helpers::drive::{fallen, Hold, HoldTolerances, Legs};
 use super::helpers::field::{obstacles, OPPONENT_GOAL};
 use super::helpers::head_control::follow_ball;
 use super::helpers::kick_off_rule::{outside_circle, KickOffGuard};
@@ -182,11 +182,9 @@ impl SupportSide {
         let heading = (OPPONENT_GOAL.y - point.y).atan2(OPPONENT_GOAL.x - point.x);
         let gp = &params.go_to_position;
         let s = steer(pose, point, Some(heading), gp.face_travel_distance, &w.walk, &obstacles, params);
-        if self.hold.update(s.distance, s.heading_error, w.stop_tolerance, w.restart_tolerance, gp.heading_tolerance) {
-            self.legs.stand(ctx);
-        } else {
-            self.legs.walk(ctx, s.request);
-        }
+        let tolerances =
+            HoldTolerances { stop: w.stop_tolerance, restart: w.restart_tolerance, heading: gp.heading_tolerance };
+        self.hold.stand_or_walk(ctx, &mut self.legs, (s.distance, s.heading_error), s.request, tolerances);
         Progress::Running
     }
 }

@@ -114,8 +114,17 @@ impl Legs {
     }
 }
 
-/// Holding a point with hysteresis (R-ARCH-9): stand once within `stop` (and the heading
-/// within `heading_tolerance`), walk again only beyond `restart`.
+/// When a held point counts as reached: within `stop` metres and `heading` radians; left
+/// again beyond `restart` metres or twice the heading tolerance.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HoldTolerances {
+    pub stop: f64,
+    pub restart: f64,
+    pub heading: f64,
+}
+
+/// Holding a point with hysteresis (R-ARCH-9): stand once within the stop tolerances, walk
+/// again only beyond the restart ones. Every behaviour that holds a position goes through here.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct Hold {
     holding: bool,
@@ -123,20 +132,29 @@ pub struct Hold {
 
 impl Hold {
     /// Whether to stand (true) or walk (false).
-    pub fn update(
-        &mut self,
-        distance: f64,
-        heading_error: f64,
-        stop: f64,
-        restart: f64,
-        heading_tolerance: f64,
-    ) -> bool {
+    pub fn update(&mut self, distance: f64, heading_error: f64, tolerances: HoldTolerances) -> bool {
         self.holding = if self.holding {
-            distance <= restart && heading_error.abs() <= 2.0 * heading_tolerance
+            distance <= tolerances.restart && heading_error.abs() <= 2.0 * tolerances.heading
         } else {
-            distance <= stop && heading_error.abs() <= heading_tolerance
+            distance <= tolerances.stop && heading_error.abs() <= tolerances.heading
         };
         self.holding
+    }
+
+    /// Stands the legs at the point, or walks them with `request` towards it.
+    pub fn stand_or_walk(
+        &mut self,
+        ctx: &Ctx<Behavior>,
+        legs: &mut Legs,
+        (distance, heading_error): (f64, f64),
+        request: WalkRequest,
+        tolerances: HoldTolerances,
+    ) {
+        if self.update(distance, heading_error, tolerances) {
+            legs.stand(ctx);
+        } else {
+            legs.walk(ctx, request);
+        }
     }
 }
 
