@@ -172,6 +172,8 @@ pub struct Kinematics {
     pub head_tilt: f64,
     pub fov: f64,
     pub others: Vec<FieldPosition>,
+    /// The frames carry the robot's pose (the 2009 localisation); false: none (2008).
+    pub localised: bool,
     /// Commands already handled.
     seen: usize,
     /// Static motion being played and the frames it has left.
@@ -191,6 +193,7 @@ impl Kinematics {
             head_tilt: 0.3,
             fov: FOV_HORIZONTAL,
             others: Vec::new(),
+            localised: true,
             seen: 0,
             playing: None,
             closest_to_ball: f64::INFINITY,
@@ -279,7 +282,7 @@ impl Kinematics {
                 .filter_map(|&o| self.sighting(o))
                 .map(|sighting| RobotSighting { sighting })
                 .collect(),
-            localisation: Some(self.pose),
+            localisation: self.localised.then_some(self.pose),
             ..Percepts::default()
         }
     }

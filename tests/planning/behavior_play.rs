@@ -216,6 +216,30 @@ fn two_wings_neutral_at_the_same_instant_end_on_opposite_sides_and_never_conflic
 }
 
 #[test]
+fn a_wing_without_localisation_walks_to_its_body_frame_point_beside_the_ball() {
+    run_paused(|| async {
+        let mut me = identity(2);
+        me.generation = csbp::vocabulary::robot::Generation::Gen2008;
+        let wing = TestRobot::new(me);
+        set_game(&wing, GamePhase::Playing);
+        // Facing +x, the ball 1 m ahead and 0.5 m to the right; no pose in the frames.
+        let ball = FieldPosition::new(0.0, 0.0);
+        let mut world = Kinematics::new(Pose::new(-1.0, 0.5, 0.0), ball);
+        world.localised = false;
+        world.step(&wing);
+        start_behavior(&wing, Box::new(SupportSide::new()));
+        world.run_until(&wing, 15.0, |_| false).await;
+        // The nearer side is the left of the ball (ahead = 0, side = 0.9 in the defaults): the
+        // wing walked there and stands beside the ball, still facing the attack direction.
+        let side = csbp::actors::params::PlanningParams::default().behavior.support_side.side;
+        let position = world.pose.position;
+        assert!(position.distance(FieldPosition::new(0.0, side)) < 0.3, "the wing stands at {position:?}");
+        assert!(world.pose.heading.abs() < 0.1, "heading {}", world.pose.heading);
+        assert_eq!(current_behavior(&wing), Some(BehaviorId::SupportLeft));
+    });
+}
+
+#[test]
 fn the_supporter_leaves_the_shot_line_when_the_strikers_kick_id_appears() {
     run_paused(|| async {
         let supporter = TestRobot::new(identity(2));

@@ -18,3 +18,4 @@ mod sim_referee;
 mod sim_standup;
 mod sim_walk_stability;
 mod sim_walking;
+mod sim_wings_2008;

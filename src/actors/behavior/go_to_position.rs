@@ -46,11 +46,24 @@ pub fn steer(
     obstacles: &[BodyPosition],
     params: &BehaviorParams,
 ) -> Steering {
-    let body = pose.to_body(target);
-    let distance = body.distance();
-    let heading_error = heading.map_or(0.0, |h| normalize_angle(h - pose.heading));
-    let turn = if distance > face_travel_distance { body.angle() } else { heading_error };
-    Steering { distance, heading_error, request: request(gains, body.x, body.y, turn, obstacles, params) }
+    let heading_error = heading.map(|h| normalize_angle(h - pose.heading));
+    steer_body(pose.to_body(target), heading_error, face_travel_distance, gains, obstacles, params)
+}
+
+/// Steering towards `target` in the body frame (without localisation): as [`steer`], with the
+/// remaining turn to the wished heading given directly.
+pub fn steer_body(
+    target: BodyPosition,
+    heading_error: Option<f64>,
+    face_travel_distance: f64,
+    gains: &WalkGains,
+    obstacles: &[BodyPosition],
+    params: &BehaviorParams,
+) -> Steering {
+    let distance = target.distance();
+    let heading_error = heading_error.unwrap_or(0.0);
+    let turn = if distance > face_travel_distance { target.angle() } else { heading_error };
+    Steering { distance, heading_error, request: request(gains, target.x, target.y, turn, obstacles, params) }
 }
 
 pub struct GoToPosition {

@@ -21,12 +21,15 @@
 //!
 //! Positioning: walk to the point (moved out of the centre circle while the opponent's kick-off
 //! rule holds, [`super::helpers::kick_off_rule`]), stand within `stop_tolerance`, walk again beyond
-//! `restart_tolerance`. Lost teammates are left out of every decision.
+//! `restart_tolerance`. Lost teammates are left out of every decision. Without localisation (the
+//! 2008 robots) the point is computed in the body frame, as the thesis does: beside the ball
+//! across the attack direction, which is the opponent goal's direction when it is in view and
+//! the robot's own forward direction otherwise ([`body_frame_point`]).
 
-use super::go_to_position::steer;
+use super::go_to_position::{steer, steer_body};
 use super::helpers::ball::ball;
 use super::helpers::drive::{fallen, Hold, HoldTolerances, Legs};
-use super::helpers::field::{obstacles, OPPONENT_GOAL};
+use super::helpers::field::{goal_sighting, obstacles, OPPONENT_GOAL};
 use super::helpers::head_control::follow_ball;
 use super::helpers::kick_off_rule::{outside_circle, KickOffGuard};
 use crate::actors::levels::Behavior;
@@ -35,7 +38,7 @@ use crate::clock::Timestamp;
 use crate::vocabulary::body::Side;
 use crate::vocabulary::ids::BehaviorId;
 use crate::vocabulary::status::{Detail, Report, Status};
-use crate::world::{FieldPosition, WorldModel};
+use crate::world::{BodyPosition, FieldPosition, WorldModel};
 use serde::{Deserialize, Serialize};
 
 use super::params::WalkGains;
@@ -46,6 +49,23 @@ fn other(side: Side) -> Side {
         Side::Left => Side::Right,
         Side::Right => Side::Left,
     }
+}
+
+/// The support point in the body frame, without localisation: `ahead` metres from the ball
+/// towards the attack and `lateral` metres to its left (negative: right). The attack direction
+/// is the opponent goal's when it is in view (then also the heading to turn to, facing it),
+/// else the robot's own forward direction (no turn).
+pub fn body_frame_point(
+    ball: BodyPosition,
+    opponent_goal: Option<BodyPosition>,
+    ahead: f64,
+    lateral: f64,
+) -> (BodyPosition, Option<f64>) {
+    let towards_goal = opponent_goal.map(|goal| goal.y.atan2(goal.x));
+    let attack = towards_goal.unwrap_or(0.0);
+    let (sin, cos) = attack.sin_cos();
+    let point = BodyPosition::new(ball.x + ahead * cos - lateral * sin, ball.y + ahead * sin + lateral * cos);
+    (point, towards_goal)
 }
 
 /// What the live teammates announce: (sides taken with the announcer's robot id, neutral ids).
@@ -168,22 +188,26 @@ impl SupportSide {
             self.legs.stand(ctx);
             return Progress::Running;
         }
+        let lateral = if wish == Side::Left { w.side } else { -w.side };
+        let gp = &params.go_to_position;
+        let tolerances =
+            HoldTolerances { stop: w.stop_tolerance, restart: w.restart_tolerance, heading: gp.heading_tolerance };
         let (Some(pose), Some(ball_field)) = (pose, belief.field) else {
-            // No localisation: keep the ball in view and wait for the pose.
-            self.legs.stand(ctx);
+            // No localisation (the 2008 robots): P_l / P_r in the body frame (seed §4.2.1).
+            let opponent_goal = goal_sighting(&world, true);
+            let (point, heading_error) = body_frame_point(belief.body, opponent_goal, w.ahead, lateral);
+            // Without a turn unless the goal is seen: the body frame then stays the one P is in.
+            let s = steer_body(point, heading_error, f64::INFINITY, &w.walk, &obstacles, params);
+            self.hold.stand_or_walk(ctx, &mut self.legs, (s.distance, s.heading_error), s.request, tolerances);
             return Progress::Running;
         };
-        let lateral = if wish == Side::Left { w.side } else { -w.side };
         let mut point = FieldPosition::new(ball_field.x + w.ahead, ball_field.y + lateral);
         // The opponent's kick-off: stay outside the centre circle (RoboCup kick-off rule).
         if self.kick_off.holds(&game, Some(ball_field), now, &params.kick_off_rule) {
             point = outside_circle(point, &params.kick_off_rule);
         }
         let heading = (OPPONENT_GOAL.y - point.y).atan2(OPPONENT_GOAL.x - point.x);
-        let gp = &params.go_to_position;
         let s = steer(pose, point, Some(heading), gp.face_travel_distance, &w.walk, &obstacles, params);
-        let tolerances =
-            HoldTolerances { stop: w.stop_tolerance, restart: w.restart_tolerance, heading: gp.heading_tolerance };
         self.hold.stand_or_walk(ctx, &mut self.legs, (s.distance, s.heading_error), s.request, tolerances);
         Progress::Running
     }
@@ -258,5 +282,18 @@ mod tests {
         // A committed lower id on the same side as a higher id yields; the higher one stays.
         assert_eq!(negotiate(Some(Side::Left), Side::Left, 2, &[(Side::Left, 3)], &[], true).0, Some(Side::Right));
         assert_eq!(negotiate(Some(Side::Left), Side::Left, 3, &[(Side::Left, 2)], &[], true).0, Some(Side::Left));
+    }
+
+    #[test]
+    fn the_body_frame_point_lies_beside_the_ball_across_the_attack_direction() {
+        let ball = BodyPosition::new(1.0, 0.0);
+        // No goal in view: the attack is the robot's forward direction; left is +y; no turn.
+        let (point, turn) = body_frame_point(ball, None, 0.2, 0.9);
+        assert!((point.x - 1.2).abs() < 1e-12 && (point.y - 0.9).abs() < 1e-12, "{point:?}");
+        assert_eq!(turn, None);
+        // The opponent goal to the robot's left: the attack points left, "left of it" is behind.
+        let (point, turn) = body_frame_point(ball, Some(BodyPosition::new(0.0, 3.0)), 0.2, 0.9);
+        assert!((point.x - 0.1).abs() < 1e-12 && (point.y - 0.2).abs() < 1e-12, "{point:?}");
+        assert!(turn.is_some_and(|t| (t - std::f64::consts::FRAC_PI_2).abs() < 1e-12));
     }
 }
