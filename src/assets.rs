@@ -74,6 +74,12 @@ pub fn embedded(path: &Path) -> Option<&'static str> {
     built_in().iter().find(|(name, _)| *name == key).map(|(_, text)| *text)
 }
 
+/// The built-in bytes of a binary file (a colour table `configs/vision/…/*.ctab`), if any.
+pub fn embedded_bytes(path: &Path) -> Option<&'static [u8]> {
+    let key = key_of(path)?;
+    table::BINARY_FILES.iter().find(|(name, _)| *name == key).map(|(_, bytes)| *bytes)
+}
+
 /// Where `path` (relative, as the built-in table names it) lies in the asset directory,
 /// when that file exists.
 pub fn in_asset_directory(path: &Path) -> Option<PathBuf> {
@@ -111,6 +117,23 @@ pub fn read_to_string(path: &Path) -> std::io::Result<String> {
             }
         },
         Err(error) => Err(error),
+    }
+}
+
+/// Reads a binary file by the lookup order above (a colour table).
+pub fn read_bytes(path: &Path) -> std::io::Result<Vec<u8>> {
+    let on_disk = resolve(path);
+    match std::fs::read(&on_disk) {
+        Err(error) if error.kind() == std::io::ErrorKind::NotFound && !path.is_absolute() => {
+            match embedded_bytes(path) {
+                Some(bytes) => Ok(bytes.to_vec()),
+                None => Err(std::io::Error::new(
+                    std::io::ErrorKind::NotFound,
+                    "not in the working directory, the asset directory, nor among the files built into csbp",
+                )),
+            }
+        }
+        other => other,
     }
 }
 

@@ -3,6 +3,7 @@
 //! * [`actors`]: the four levels, their scenarios and the three paths (the planning stack);
 //! * [`hw`]: the hardware layer (servo bus, motions, walk engine, real-time actor);
 //! * [`net`]: team packets over UDP multicast, teammate proxies, GameController;
+//! * [`vision`]: colour vision, camera frames to percepts;
 //! * [`sim`]: the simulated KidSize world;
 //! * [`world`]: the per-robot world model every level reads;
 //! * [`config`], [`clock`], [`log`]: configuration, the one clock, the event log;
@@ -25,5 +26,6 @@ pub mod report;
 pub mod sim;
 pub mod simulated_match;
 pub mod viewer;
+pub mod vision;
 pub mod vocabulary;
 pub mod world;

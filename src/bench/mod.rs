@@ -8,3 +8,5 @@ pub mod reaction;
 pub mod rt;
 pub mod servo;
 pub mod sim_world;
+pub mod vision;
+pub mod vision_scenes;

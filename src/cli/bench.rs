@@ -26,6 +26,8 @@ pub enum Which {
     Net(bench::net::Args),
     /// Fall → first stand-up servo command, real time: event path vs polling chain, p50/p99/max.
     Reaction(bench::reaction::Args),
+    /// Colour vision: ms per 320×240 and 640×480 frame on one core, p50/p99, budgets 1 and 4 ms.
+    Vision(bench::vision::Args),
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -37,5 +39,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         Which::SimWorld(a) => bench::sim_world::run(a),
         Which::Net(a) => bench::net::run(a),
         Which::Reaction(a) => bench::reaction::run(a),
+        Which::Vision(a) => bench::vision::run(a),
     }
 }

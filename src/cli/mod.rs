@@ -12,6 +12,7 @@ pub mod servo_emulator;
 pub mod sim;
 pub mod tournament;
 pub mod viewer_demo;
+pub mod vision;
 pub mod world;
 
 /// csbp — Concurrent Scenario-Based Planning for humanoid soccer robots.
@@ -49,6 +50,8 @@ pub enum Command {
     Robot(robot::Args),
     /// The simulator in real time as a server for `csbp robot` processes.
     World(world::Args),
+    /// Colour vision: build a robot's colour table from labelled frames.
+    Vision(vision::Args),
 }
 
 pub fn run(cli: Cli) -> anyhow::Result<()> {
@@ -66,6 +69,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Some(Command::Report(args)) => report::run(args),
         Some(Command::Robot(args)) => robot::run(args),
         Some(Command::World(args)) => world::run(args),
+        Some(Command::Vision(args)) => vision::run(args),
         None => default_job(),
     }
 }

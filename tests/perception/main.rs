@@ -1,2 +1,7 @@
 //! Perception from the robot's own senses: colour vision on camera images, self-localisation.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
+
+mod painter;
+mod vision_colour_table;
+mod vision_geometry;
+mod vision_painted;

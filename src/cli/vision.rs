@@ -1,0 +1,91 @@
+//! `csbp vision …`: colour calibration of the vision.
+
+use std::path::PathBuf;
+
+use clap::Subcommand;
+
+use crate::vision::calibration::{calibrate, CalibrationParams};
+use crate::vision::hand_made::hand_made_table;
+use crate::vision::table_file;
+use crate::vision::LabelledFrame;
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(subcommand)]
+    pub which: Which,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Which {
+    /// Build a colour table from labelled frames (`*.lfrm` files: a YUYV image and a colour class
+    /// per pixel) and write it as a `*.ctab` file.
+    Calibrate(CalibrateArgs),
+}
+
+#[derive(Debug, clap::Args)]
+pub struct CalibrateArgs {
+    /// Labelled-frame files.
+    #[arg(long, num_args = 1.., value_name = "FILE")]
+    pub frames: Vec<PathBuf>,
+    /// Write the hand-made table (rules on hue, saturation and brightness) instead; no frames.
+    #[arg(long, conflicts_with = "frames")]
+    pub hand_made: bool,
+    /// The colour table file to write.
+    #[arg(long, value_name = "TABLE")]
+    pub out: PathBuf,
+    /// Votes a table cell needs to take a class.
+    #[arg(long, default_value_t = CalibrationParams::default().min_votes)]
+    pub min_votes: u32,
+    /// How far (cells) a class spreads into colours no labelled pixel had.
+    #[arg(long, default_value_t = CalibrationParams::default().fill_radius)]
+    pub fill_radius: u32,
+    /// Print one JSON object.
+    #[arg(long)]
+    pub json: bool,
+}
+
+pub fn run(args: Args) -> anyhow::Result<()> {
+    match args.which {
+        Which::Calibrate(args) => run_calibrate(args),
+    }
+}
+
+fn run_calibrate(args: CalibrateArgs) -> anyhow::Result<()> {
+    let (table, summary) = if args.hand_made {
+        (hand_made_table(), None)
+    } else {
+        anyhow::ensure!(!args.frames.is_empty(), "--frames: give at least one labelled-frame file (or --hand-made)");
+        let frames = args.frames.iter().map(|file| LabelledFrame::load(file)).collect::<Result<Vec<_>, _>>()?;
+        let params = CalibrationParams { min_votes: args.min_votes, fill_radius: args.fill_radius };
+        let (table, summary) = calibrate(&frames, params);
+        anyhow::ensure!(summary.labelled_pixels > 0, "--frames: the frames have no labelled pixel");
+        (table, Some(summary))
+    };
+    table_file::save(&table, &args.out)?;
+    let bytes = table_file::encode(&table).len();
+    if args.json {
+        let value = serde_json::json!({
+            "out": args.out,
+            "bytes": bytes,
+            "labelled_pixels": summary.as_ref().map(|s| s.labelled_pixels),
+            "voted_cells": summary.as_ref().map(|s| s.voted_cells),
+            "filled_cells": summary.as_ref().map(|s| s.filled_cells),
+            "agreement": summary.as_ref().map(|s| s.agreement),
+        });
+        println!("{}", serde_json::to_string_pretty(&value)?);
+    } else {
+        match summary {
+            Some(s) => println!(
+                "{}: {} bytes from {} labelled pixels ({} cells voted, {} filled); the table agrees with {:.2} % of the labels",
+                args.out.display(),
+                bytes,
+                s.labelled_pixels,
+                s.voted_cells,
+                s.filled_cells,
+                s.agreement * 100.0
+            ),
+            None => println!("{}: the hand-made table, {} bytes", args.out.display(), bytes),
+        }
+    }
+    Ok(())
+}
