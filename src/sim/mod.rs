@@ -29,6 +29,7 @@ pub mod metrics;
 pub mod network;
 pub mod perception;
 pub mod referee;
+pub mod render;
 pub mod run;
 pub mod servo_readback;
 pub mod tick;

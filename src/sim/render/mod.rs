@@ -1,0 +1,44 @@
+//! The simulated camera: each robot's YUYV frame rendered from ground truth, through its
+//! profile's lens, with a label image of what every pixel truly shows.
+//!
+//! Rendering one robot's frame:
+//!
+//! ```text
+//! let renderer = Renderer::for_profile(Generation::Gen2009, &sim_config)?;   // once
+//! let scene = RenderScene { ball: Some(SceneBall { position, radius }), robots: vec![…] };
+//! let view = CameraView { body: pose, head: HeadJoints { pan, tilt }, motion: CameraMotion::default() };
+//! let rendered = renderer.render(&scene, &view, &Lighting::NEUTRAL, exposure, &mut rng)?;
+//! // rendered.frame: CameraFrame (YUYV image, exposure, head joints); rendered.labels: truth
+//! ```
+//!
+//! `WorldCameras` renders the robots of a running `World` the same way. Rendering draws only
+//! from the RNG it is handed, a fixed number of draws per frame: same seed, same bytes.
+
+pub mod blur;
+pub mod config;
+pub mod ground;
+pub mod labels;
+pub mod lighting;
+pub mod rays;
+pub mod renderer;
+pub mod scene;
+pub mod sensor;
+pub mod shapes;
+pub mod solids;
+pub mod world_cameras;
+
+pub use config::RenderConfig;
+pub use labels::{LabelImage, ObjectExtent, SceneObject};
+pub use lighting::Lighting;
+pub use renderer::{RenderedFrame, Renderer};
+pub use scene::{CameraMotion, CameraView, RenderScene, SceneBall, SceneRobot};
+pub use world_cameras::WorldCameras;
+
+/// A frame that cannot be rendered.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RenderError {
+    #[error("the scene has {solids} solids, the renderer holds at most {limit}")]
+    TooManyObjects { solids: usize, limit: usize },
+    #[error("rendered image: {0}")]
+    Image(#[from] crate::hw::camera::FrameError),
+}

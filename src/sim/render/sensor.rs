@@ -1,0 +1,76 @@
+//! The image sensor: the scene's light as three planes (Y, U, V per pixel), sensor noise, and
+//! the YUYV bytes the camera delivers (each pair of pixels shares its mean U and V).
+
+use rand::RngCore;
+use rand_chacha::ChaCha8Rng;
+
+use super::config::NoiseConfig;
+use crate::hw::camera::{FrameError, YuyvImage};
+
+/// Luma and chroma per pixel, row by row, before noise and quantisation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Planes {
+    pub width: u32,
+    pub height: u32,
+    pub y: Vec<f32>,
+    pub u: Vec<f32>,
+    pub v: Vec<f32>,
+}
+
+impl Planes {
+    /// Black everywhere (what a pixel outside the lens's image circle reads).
+    pub fn new(width: u32, height: u32) -> Planes {
+        let pixels = width as usize * height as usize;
+        Planes { width, height, y: vec![16.0; pixels], u: vec![128.0; pixels], v: vec![128.0; pixels] }
+    }
+
+    pub fn set(&mut self, index: usize, colour: [f32; 3]) {
+        if let (Some(y), Some(u), Some(v)) = (self.y.get_mut(index), self.u.get_mut(index), self.v.get_mut(index)) {
+            (*y, *u, *v) = (colour[0], colour[1], colour[2]);
+        }
+    }
+}
+
+/// Standard deviation of the sum of two uniform bytes minus 255: the noise shape drawn below.
+const TRIANGLE_SIGMA: f32 = 104.5;
+
+/// The sensor's noise levels.
+pub struct Sensor {
+    luma: f32,
+    chroma: f32,
+}
+
+fn quantise(value: f32) -> u8 {
+    value.round().clamp(0.0, 255.0) as u8
+}
+
+/// Zero-mean noise of standard deviation `sigma` from 16 random bits (two bytes summed: a
+/// triangular shape, cheap enough for every pixel).
+fn noise(bits: u64, sigma: f32) -> f32 {
+    let (low, high) = ((bits & 0xff) as f32, ((bits >> 8) & 0xff) as f32);
+    (low + high - 255.0) * (sigma / TRIANGLE_SIGMA)
+}
+
+impl Sensor {
+    pub fn new(config: &NoiseConfig) -> Sensor {
+        Sensor { luma: config.luma as f32, chroma: config.chroma as f32 }
+    }
+
+    /// The YUYV image with noise: one 64-bit draw per pixel pair (Y0, Y1, U, V), so a frame of
+    /// a given size always takes the same number of draws.
+    pub fn expose(&self, planes: &Planes, rng: &mut ChaCha8Rng) -> Result<YuyvImage, FrameError> {
+        let pixels = planes.width as usize * planes.height as usize;
+        let mut bytes = Vec::with_capacity(pixels * 2);
+        for pair in 0..pixels / 2 {
+            let (left, right) = (2 * pair, 2 * pair + 1);
+            let bits = rng.next_u64();
+            let value = |plane: &[f32], at: usize| plane.get(at).copied().unwrap_or(0.0);
+            let y0 = value(&planes.y, left) + noise(bits, self.luma);
+            let y1 = value(&planes.y, right) + noise(bits >> 16, self.luma);
+            let u = (value(&planes.u, left) + value(&planes.u, right)) / 2.0 + noise(bits >> 32, self.chroma);
+            let v = (value(&planes.v, left) + value(&planes.v, right)) / 2.0 + noise(bits >> 48, self.chroma);
+            bytes.extend_from_slice(&[quantise(y0), quantise(u), quantise(y1), quantise(v)]);
+        }
+        YuyvImage::from_bytes(planes.width, planes.height, bytes)
+    }
+}
