@@ -4,17 +4,26 @@
 //! Budgets: 1 ms per 320×240 frame, 4 ms per 640×480 (12 fps leaves 83 ms; the 2009 ARM was
 //! about 10× slower than a core of today). Baseline: classifying every pixel of the same frames
 //! through the colour table and nothing else, the cost the subsampled grid avoids.
+//!
+//! The frames are seeded rendered scenes (`rendered_scenes`), so the bench also reports how well
+//! the ball is found: per distance bin the share of frames showing the ball in which it was
+//! found, and the distance error; and the frames without a ball in which one was reported.
 
 use std::hint::black_box;
 use std::time::Instant;
 
 use serde::Serialize;
 
-use super::vision_scenes::bench_frames;
-use crate::hw::camera::{CameraFrame, CameraMount, Lens, LensKind};
-use crate::vision::hand_made::hand_made_table;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+use super::rendered_scenes::{random_scene, TruthScene};
+use crate::hw::camera::CameraFrame;
+use crate::sim::config::SimConfig;
+use crate::sim::render::{Renderer, SceneObject};
 use crate::vision::runs::classify_at;
-use crate::vision::{Vision, VisionConfig};
+use crate::vision::{table_file, Vision, VisionConfig};
+use crate::vocabulary::robot::Generation;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -24,6 +33,27 @@ pub struct Args {
     /// Frames timed per resolution (cycling through the varied scenes).
     #[arg(long, default_value_t = 3000)]
     pub iterations: u32,
+    /// Rendered scenes per resolution.
+    #[arg(long, default_value_t = 300)]
+    pub scenes: u32,
+    /// Seed of the scenes.
+    #[arg(long, default_value_t = 7)]
+    pub seed: u64,
+}
+
+/// How well the ball was found at one range of distances.
+#[derive(Debug, Serialize)]
+pub struct DistanceBin {
+    pub from_m: f64,
+    pub to_m: f64,
+    /// Frames showing at least 2 pixels of the ball, and those in which it was found.
+    pub shown: u32,
+    pub found: u32,
+    pub detection_rate: f64,
+    /// |found distance − true distance| (m): mean and 90th percentile; bearing error (rad) mean.
+    pub distance_error_mean_m: f64,
+    pub distance_error_p90_m: f64,
+    pub bearing_error_mean_rad: f64,
 }
 
 #[derive(Debug, Serialize)]
@@ -40,8 +70,10 @@ pub struct Resolution {
     pub classified_fraction: f64,
     /// Every pixel through the colour table, nothing else (ms per frame, p50).
     pub baseline_every_pixel_ms: f64,
-    /// Frames of the varied scenes in which the ball was found.
-    pub ball_found_fraction: f64,
+    pub ball_by_distance: Vec<DistanceBin>,
+    /// Frames without the ball in view in which a ball was reported.
+    pub frames_without_ball: u32,
+    pub false_balls: u32,
 }
 
 #[derive(Debug, Serialize)]
@@ -68,21 +100,75 @@ fn every_pixel(vision: &Vision, frame: &CameraFrame) -> usize {
     orange
 }
 
-fn measure(width: u32, height: u32, budget_ms: f64, iterations: u32) -> anyhow::Result<Resolution> {
-    let lens = Lens::new(LensKind::Equidistant, width, height, 3.05)?;
-    let vision = Vision::new(VisionConfig::shipped()?, hand_made_table(), lens, CameraMount { height: 0.5 });
-    let frames = bench_frames(&lens, &vision.mount);
-    anyhow::ensure!(!frames.is_empty(), "no bench frames");
-    let mut found = 0u32;
+const BINS: [(f64, f64); 4] = [(0.2, 0.6), (0.6, 1.5), (1.5, 3.0), (3.0, 4.6)];
+
+fn ball_quality(vision: &Vision, scenes: &[TruthScene]) -> anyhow::Result<(Vec<DistanceBin>, u32, u32)> {
+    let mut errors: Vec<Vec<(f64, f64)>> = vec![Vec::new(); BINS.len()];
+    let mut shown = [0u32; BINS.len()];
+    let (mut without, mut false_balls) = (0, 0);
+    for scene in scenes {
+        let (percepts, _) = vision.see(&scene.rendered.frame)?;
+        let visible = scene.rendered.labels.count(SceneObject::Ball) >= 2;
+        match (scene.ball_body, visible) {
+            (Some((x, y)), true) => {
+                let distance = x.hypot(y);
+                let Some(bin) = BINS.iter().position(|(a, b)| distance >= *a && distance < *b) else { continue };
+                shown[bin] += 1;
+                if let Some(ball) = percepts.ball {
+                    let d = (ball.body.x.hypot(ball.body.y) - distance).abs();
+                    let b = crate::world::geometry::normalize_angle(ball.body.y.atan2(ball.body.x) - y.atan2(x)).abs();
+                    errors[bin].push((d, b));
+                }
+            }
+            _ => {
+                without += 1;
+                false_balls += u32::from(percepts.ball.is_some());
+            }
+        }
+    }
+    let bins = BINS
+        .iter()
+        .zip(errors.iter_mut().zip(shown))
+        .map(|(&(from_m, to_m), (errors, shown))| {
+            let found = errors.len() as u32;
+            let mean = |f: &dyn Fn(&(f64, f64)) -> f64| errors.iter().map(f).sum::<f64>() / errors.len().max(1) as f64;
+            let (distance_error_mean_m, bearing_error_mean_rad) = (mean(&|e| e.0), mean(&|e| e.1));
+            let mut distances: Vec<f64> = errors.iter().map(|e| e.0).collect();
+            distances.sort_by(f64::total_cmp);
+            DistanceBin {
+                from_m,
+                to_m,
+                shown,
+                found,
+                detection_rate: f64::from(found) / f64::from(shown.max(1)),
+                distance_error_mean_m,
+                distance_error_p90_m: percentile(&distances, 0.9),
+                bearing_error_mean_rad,
+            }
+        })
+        .collect();
+    Ok((bins, without, false_balls))
+}
+
+fn measure(width: u32, height: u32, budget_ms: f64, args: &Args) -> anyhow::Result<Resolution> {
+    let sim = SimConfig::defaults()?;
+    let renderer = Renderer::with_resolution(Generation::Gen2009, &sim, width, height)?;
+    let config = VisionConfig::shipped()?;
+    let table = table_file::load(&config.colour_table_file(Generation::Gen2009, 1))?;
+    let vision = Vision::new(config, table, *renderer.lens(), renderer.mount());
+    let mut rng = ChaCha8Rng::seed_from_u64(args.seed);
+    let scenes = (0..args.scenes.max(1))
+        .map(|_| random_scene(&renderer, renderer.config(), &mut rng))
+        .collect::<Result<Vec<_>, _>>()?;
+    let frames: Vec<&CameraFrame> = scenes.iter().map(|s| &s.rendered.frame).collect();
     let mut classified = 0usize;
     for frame in &frames {
-        let (percepts, detections) = vision.see(frame)?;
-        found += u32::from(percepts.ball.is_some());
-        classified += detections.pixels_classified;
+        classified += vision.detect(frame)?.pixels_classified;
     }
+    let iterations = args.iterations;
     let mut times = Vec::with_capacity(iterations as usize);
     for i in 0..iterations {
-        let frame = &frames[i as usize % frames.len()];
+        let frame = frames[i as usize % frames.len()];
         let started = Instant::now();
         black_box(vision.see(black_box(frame))?);
         times.push(started.elapsed().as_secs_f64() * 1e3);
@@ -90,13 +176,14 @@ fn measure(width: u32, height: u32, budget_ms: f64, iterations: u32) -> anyhow::
     times.sort_by(f64::total_cmp);
     let mut baseline = Vec::new();
     for i in 0..(iterations / 10).max(10) {
-        let frame = &frames[i as usize % frames.len()];
+        let frame = frames[i as usize % frames.len()];
         let started = Instant::now();
         black_box(every_pixel(&vision, black_box(frame)));
         baseline.push(started.elapsed().as_secs_f64() * 1e3);
     }
     baseline.sort_by(f64::total_cmp);
     let p99 = percentile(&times, 0.99);
+    let (ball_by_distance, frames_without_ball, false_balls) = ball_quality(&vision, &scenes)?;
     Ok(Resolution {
         width,
         height,
@@ -108,7 +195,9 @@ fn measure(width: u32, height: u32, budget_ms: f64, iterations: u32) -> anyhow::
         within_budget: p99 <= budget_ms,
         classified_fraction: classified as f64 / (frames.len() as f64 * f64::from(width) * f64::from(height)),
         baseline_every_pixel_ms: percentile(&baseline, 0.5),
-        ball_found_fraction: f64::from(found) / frames.len() as f64,
+        ball_by_distance,
+        frames_without_ball,
+        false_balls,
     })
 }
 
@@ -118,7 +207,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let pinned_core = core_affinity::get_core_ids()
         .and_then(|cores| cores.last().copied())
         .and_then(|core| core_affinity::set_for_current(core).then_some(core.id));
-    let resolutions = vec![measure(320, 240, 1.0, args.iterations)?, measure(640, 480, 4.0, args.iterations)?];
+    let resolutions = vec![measure(320, 240, 1.0, &args)?, measure(640, 480, 4.0, &args)?];
     let result = VisionBench { pinned_core, resolutions };
     if args.json {
         println!("{}", serde_json::to_string_pretty(&result)?);
@@ -126,7 +215,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         for r in &result.resolutions {
             println!(
                 "{}×{}: p50 {:.3} ms, p99 {:.3} ms per frame (budget {} ms: {}); {:.1} % of the pixels classified; \
-                 baseline every pixel through the table {:.3} ms; ball found in {:.0} % of the scenes",
+                 baseline every pixel through the table {:.3} ms; balls reported in {} of {} frames without one",
                 r.width,
                 r.height,
                 r.p50_ms,
@@ -135,8 +224,22 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                 if r.within_budget { "within" } else { "OVER" },
                 r.classified_fraction * 100.0,
                 r.baseline_every_pixel_ms,
-                r.ball_found_fraction * 100.0
+                r.false_balls,
+                r.frames_without_ball
             );
+            for bin in &r.ball_by_distance {
+                println!(
+                    "  ball {:.1}–{:.1} m: found in {}/{} ({:.0} %), distance error mean {:.3} m, p90 {:.3} m, bearing error mean {:.3} rad",
+                    bin.from_m,
+                    bin.to_m,
+                    bin.found,
+                    bin.shown,
+                    bin.detection_rate * 100.0,
+                    bin.distance_error_mean_m,
+                    bin.distance_error_p90_m,
+                    bin.bearing_error_mean_rad
+                );
+            }
         }
     }
     Ok(())

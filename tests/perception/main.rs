@@ -5,3 +5,4 @@ mod painter;
 mod vision_colour_table;
 mod vision_geometry;
 mod vision_painted;
+mod vision_rendered;

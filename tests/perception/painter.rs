@@ -54,14 +54,16 @@ pub struct Cuboid {
     pub colour: Yuv,
 }
 
+/// A white floor line: from, to (body frame x, y), width.
+pub type FloorLine = ((f64, f64), (f64, f64), f64);
+
 #[derive(Default)]
 pub struct Scene {
     /// Ball centre (body frame, z = its radius) and radius.
     pub ball: Option<(Vector3<f64>, f64)>,
     pub cylinders: Vec<Cylinder>,
     pub boxes: Vec<Cuboid>,
-    /// White floor lines: from, to (body frame x, y), width.
-    pub lines: Vec<((f64, f64), (f64, f64), f64)>,
+    pub lines: Vec<FloorLine>,
 }
 
 pub fn fisheye(width: u32, height: u32) -> Lens {

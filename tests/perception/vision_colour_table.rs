@@ -93,15 +93,17 @@ fn corrupt_table_files_are_refused_with_the_file_and_the_reason() {
 }
 
 #[test]
-fn every_robot_has_a_shipped_table_that_loads() {
+fn every_robot_has_a_shipped_table_that_loads_and_knows_the_rendered_colours() {
     let config = VisionConfig::shipped().unwrap();
+    let colours = csbp::sim::config::SimConfig::defaults().unwrap().render.colours;
     for generation in [Generation::Gen2009, Generation::Gen2008] {
         for number in 1..=3 {
             let file = config.colour_table_file(generation, number);
             let table = table_file::load(&file).unwrap_or_else(|e| panic!("{e}"));
             assert_eq!(table.bits(), ChannelBits::STANDARD);
-            assert_eq!(table.classify_yuv(painter::green()), ColourClass::Field, "{}", file.display());
-            assert_eq!(table.classify_yuv(painter::orange()), ColourClass::Orange, "{}", file.display());
+            for class in ColourClass::ALL {
+                assert_eq!(table.classify_yuv(colours.of(class)), class, "{}: {class:?}", file.display());
+            }
         }
     }
 }
