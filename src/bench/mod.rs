@@ -5,6 +5,7 @@ pub mod hierarchy;
 pub mod match_speed;
 pub mod net;
 pub mod reaction;
+pub mod render;
 pub mod rt;
 pub mod servo;
 pub mod sim_world;

@@ -26,6 +26,8 @@ pub enum Which {
     Net(bench::net::Args),
     /// Fall → first stand-up servo command, real time: event path vs polling chain, p50/p99/max.
     Reaction(bench::reaction::Args),
+    /// Simulated camera: ms per rendered frame p50/p99, 2009 fisheye 320x240 and 640x480, 2008 160x120.
+    Render(bench::render::Args),
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -37,5 +39,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         Which::SimWorld(a) => bench::sim_world::run(a),
         Which::Net(a) => bench::net::run(a),
         Which::Reaction(a) => bench::reaction::run(a),
+        Which::Render(a) => bench::render::run(a),
     }
 }

@@ -22,6 +22,10 @@ pub struct Args {
     /// The serial device of a real servo bus, e.g. /dev/ttyUSB0.
     #[arg(long)]
     pub serial: Option<String>,
+    /// The camera: a V4L2 device such as /dev/video0 (with the `[camera]` settings), or a
+    /// recorded frame file (docs/camera-frames.md). Frames are read and reported in the log.
+    #[arg(long)]
+    pub camera: Option<String>,
     /// Interface for team packets and GameController packets (overrides `network.interface`);
     /// 127.0.0.1 keeps everything on this host (TTL 0).
     #[arg(long)]
@@ -106,5 +110,14 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let keeper = crate::assembly::robot_config::load_team(&team_file)
         .ok()
         .and_then(|team| team.robots.iter().find(|r| r.robot.goal_keeper).map(|r| r.robot.number));
-    robot::run(RobotOptions { config, keeper, body, process, log: args.log, report: args.report, viewer })
+    robot::run(RobotOptions {
+        config,
+        keeper,
+        body,
+        process,
+        log: args.log,
+        report: args.report,
+        viewer,
+        camera: args.camera,
+    })
 }

@@ -9,7 +9,9 @@
 //! * [`report`] — the robot's JSON exit report;
 //! * [`shutdown`] — SIGINT/SIGTERM;
 //! * [`config`] — `[process]` (`configs/defaults/process.toml`);
+//! * [`camera_reader`] — `--camera`: the robot's camera (V4L2 or a frame file) on its thread;
 
+pub mod camera_reader;
 pub mod config;
 pub mod link;
 pub mod remote_body;

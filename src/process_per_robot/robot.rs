@@ -23,6 +23,7 @@ use std::time::Duration;
 use actix::{Actor, AsyncContext, Context};
 use anyhow::Context as _;
 
+use super::camera_reader;
 use super::config::ProcessConfig;
 use super::link::{EngineStatus, Message, RemoteServoBus, RobotKey, MAX_DATAGRAM};
 use super::report::{GetReport, ReportRecorder};
@@ -65,6 +66,8 @@ pub struct RobotOptions {
     pub report: Option<PathBuf>,
     /// Serve this robot's own view in the live viewer on this port of 127.0.0.1 (0: any free port).
     pub viewer: Option<u16>,
+    /// Read frames from this V4L2 device or recorded frame file (`--camera`).
+    pub camera: Option<String>,
 }
 
 /// Runs the robot until SIGINT or SIGTERM.
@@ -100,6 +103,7 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
         return Ok(());
     };
     let body: SharedBody = Rc::new(RefCell::new(Some(body)));
+    let _camera = options.camera.as_deref().map(|spec| camera_reader::start(spec, &config.camera, clock));
     let kick: Rc<Cell<Option<Side>>> = Rc::default();
 
     // The planning stack.

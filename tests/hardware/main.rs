@@ -9,6 +9,7 @@ mod counting_allocator;
 #[path = "../interop/emulator_process.rs"]
 mod emulator_process;
 
+mod hw_camera_file;
 mod hw_dynamixel;
 mod hw_emulator_pty;
 mod hw_interop_python;

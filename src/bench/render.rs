@@ -1,0 +1,120 @@
+//! `csbp bench render`: milliseconds per rendered camera frame (p50/p99) for the 2009 fisheye at
+//! 320×240 and 640×480 and the 2008 pinhole at 160×120, over seeded varied scenes: the viewer
+//! anywhere on the field looking anywhere, the ball, up to five other robots, head and body
+//! turning during the exposure, lighting drawn per scene. One core; target ≤ 2 ms at 320×240.
+
+use std::time::Instant;
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+use crate::clock::Timestamp;
+use crate::hw::camera::HeadJoints;
+use crate::sim::config::SimConfig;
+use crate::sim::field::{AbsolutePose, AbsolutePosition};
+use crate::sim::render::{CameraMotion, CameraView, Lighting, RenderScene, Renderer, SceneBall, SceneRobot};
+use crate::vocabulary::robot::{Generation, TeamColour};
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Print one JSON object.
+    #[arg(long)]
+    pub json: bool,
+    /// Frames per camera (each a different scene).
+    #[arg(long, default_value_t = 300)]
+    pub frames: usize,
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+}
+
+/// The 320×240 target (ms per frame).
+const TARGET_320_MS: f64 = 2.0;
+
+fn percentile(sorted: &[f64], p: f64) -> f64 {
+    if sorted.is_empty() {
+        return f64::NAN;
+    }
+    let rank = ((sorted.len() - 1) as f64 * p).round() as usize;
+    sorted[rank.min(sorted.len() - 1)]
+}
+
+/// A varied scene on the carpet and a view into it.
+fn scene(rng: &mut ChaCha8Rng, sim: &SimConfig) -> (RenderScene, CameraView, Lighting) {
+    let (half_length, half_width) = (sim.field.length / 2.0, sim.field.width / 2.0);
+    let spot = |rng: &mut ChaCha8Rng| {
+        AbsolutePosition::new(rng.gen_range(-half_length..half_length), rng.gen_range(-half_width..half_width))
+    };
+    let body =
+        AbsolutePose { position: spot(rng), heading: rng.gen_range(-std::f64::consts::PI..std::f64::consts::PI) };
+    let ball = SceneBall { position: spot(rng), radius: sim.ball.radius };
+    let robots = (0..rng.gen_range(0..=5))
+        .map(|i| SceneRobot {
+            position: spot(rng),
+            radius: sim.physics.robot_radius,
+            team: if i % 2 == 0 { TeamColour::Blue } else { TeamColour::Red },
+        })
+        .collect();
+    let head = HeadJoints { pan: rng.gen_range(-1.4..1.4), tilt: rng.gen_range(-0.1..0.9) };
+    let motion = CameraMotion {
+        pan_rate: rng.gen_range(-3.0..3.0),
+        tilt_rate: rng.gen_range(-1.0..1.0),
+        turn_rate: rng.gen_range(-1.0..1.0),
+    };
+    let lighting = Lighting::draw(&sim.render.lighting, rng);
+    (RenderScene { ball: Some(ball), robots }, CameraView { body, head, motion }, lighting)
+}
+
+/// (p50, p99, mean) ms per frame for one camera.
+fn measure(renderer: &Renderer, sim: &SimConfig, frames: usize, seed: u64) -> anyhow::Result<(f64, f64, f64)> {
+    let mut scenes = ChaCha8Rng::seed_from_u64(seed);
+    let mut noise = ChaCha8Rng::seed_from_u64(seed ^ 0x9e37_79b9);
+    let mut times = Vec::with_capacity(frames);
+    let mut checksum = 0u64;
+    for _ in 0..frames {
+        let (scene, view, lighting) = scene(&mut scenes, sim);
+        let started = Instant::now();
+        let rendered = renderer.render(&scene, &view, &lighting, Timestamp::ZERO, &mut noise)?;
+        times.push(started.elapsed().as_secs_f64() * 1e3);
+        checksum = checksum.wrapping_add(rendered.frame.image.bytes().iter().map(|&b| u64::from(b)).sum::<u64>());
+    }
+    std::hint::black_box(checksum);
+    let mean = times.iter().sum::<f64>() / times.len().max(1) as f64;
+    times.sort_by(f64::total_cmp);
+    Ok((percentile(&times, 0.5), percentile(&times, 0.99), mean))
+}
+
+pub fn run(args: Args) -> anyhow::Result<()> {
+    let sim = SimConfig::defaults()?;
+    let cameras = [
+        ("gen2009_320x240", Generation::Gen2009, 320, 240),
+        ("gen2009_640x480", Generation::Gen2009, 640, 480),
+        ("gen2008_160x120", Generation::Gen2008, 160, 120),
+    ];
+    let mut results = serde_json::Map::new();
+    let mut lines = Vec::new();
+    for (name, generation, width, height) in cameras {
+        let renderer = Renderer::with_resolution(generation, &sim, width, height)?;
+        // One untimed frame first: page in the ray table.
+        measure(&renderer, &sim, 1, args.seed)?;
+        let (p50, p99, mean) = measure(&renderer, &sim, args.frames.max(1), args.seed)?;
+        results.insert(name.to_string(), serde_json::json!({ "p50_ms": p50, "p99_ms": p99, "mean_ms": mean }));
+        lines.push(format!("{name}: p50 {p50:.3} ms, p99 {p99:.3} ms, mean {mean:.3} ms per frame"));
+    }
+    if args.json {
+        let json = serde_json::json!({
+            "benchmark": "render",
+            "frames_per_camera": args.frames,
+            "seed": args.seed,
+            "cameras": results,
+            "target_320x240_ms": TARGET_320_MS,
+            "baseline": "12 fps leaves 83 ms per frame; target <= 2 ms per 320x240 frame on one core",
+        });
+        println!("{json}");
+    } else {
+        for line in lines {
+            println!("render {line}");
+        }
+        println!("(target <= {TARGET_320_MS} ms per 320x240 frame on one core; 12 fps leaves 83 ms)");
+    }
+    Ok(())
+}
