@@ -214,3 +214,26 @@ fn turning_during_the_exposure_blurs_the_image_but_not_the_labels() {
     let orange = |r: &RenderedFrame| near.clone().filter(|&x| r.frame.image.pixel(x, row).unwrap().v > 105).count();
     assert!(orange(&blurred) > orange(&sharp) + 2, "sharp {} blurred {}", orange(&sharp), orange(&blurred));
 }
+
+#[test]
+fn a_running_worlds_robots_are_rendered_from_their_pose_and_head() {
+    use csbp::clock::Clock;
+    use csbp::sim::headless::Headless;
+    use csbp::sim::render::WorldCameras;
+    let mut headless = Headless::walking(config(), 4, Generation::Gen2009, Clock::start()).unwrap();
+    headless.run_for(1.0);
+    let world = &headless.world;
+    let mut cameras = WorldCameras::new(world).unwrap();
+    let first = cameras.render(world, 0).unwrap().unwrap();
+    let robot = &world.robots[0];
+    assert_eq!(first.frame.head.pan, robot.body.state.head_pan);
+    assert_eq!(first.frame.head.tilt, robot.body.state.head_tilt);
+    assert!(first.labels.count(SceneObject::Carpet) > 1000);
+    // The other robots are in the scene (each robot sees all but itself).
+    let scene = csbp::sim::render::world_cameras::scene_for(world, 0);
+    assert_eq!(scene.robots.len(), world.robots.len() - 1);
+    // A second camera set from the same world draws the same noise: same bytes.
+    let again = WorldCameras::new(world).unwrap().render(world, 0).unwrap().unwrap();
+    assert_eq!(first.frame.image.bytes(), again.frame.image.bytes());
+    assert!(cameras.render(world, world.robots.len()).is_none());
+}

@@ -52,3 +52,25 @@ impl CameraConfig {
         (1000.0 / self.fps.max(0.5)).round() as u64
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn shipped() -> CameraConfig {
+        let layers = crate::config::default_layers().unwrap();
+        layers.section("camera").unwrap()
+    }
+
+    #[test]
+    fn the_shipped_camera_is_valid_and_bad_values_are_named() {
+        let mut v = Validation::default();
+        shipped().validate(&mut v);
+        assert!(v.into_problems().is_empty());
+        let bad = CameraConfig { width: 641, fps: 12.0, white_balance_k: 900, stall_timeout_ms: 20, ..shipped() };
+        let mut v = Validation::default();
+        bad.validate(&mut v);
+        let keys: Vec<String> = v.into_problems().into_iter().map(|p| p.key).collect();
+        assert_eq!(keys, ["width", "white_balance_k", "stall_timeout_ms"]);
+    }
+}
