@@ -38,22 +38,42 @@ pub fn apply(planes: Planes, motion: (f32, f32), max_taps: u32) -> Planes {
         })
         .collect();
     offsets.dedup();
-    let (width, height) = (i64::from(planes.width), i64::from(planes.height));
+    let (width, height) = (planes.width as usize, planes.height as usize);
     let mut out = Planes::new(planes.width, planes.height);
     let weight = 1.0 / offsets.len() as f32;
     for (source, target) in [(&planes.y, &mut out.y), (&planes.u, &mut out.u), (&planes.v, &mut out.v)] {
-        for y in 0..height {
-            for x in 0..width {
-                let mut sum = 0.0;
-                for &(ox, oy) in &offsets {
-                    let (sx, sy) = ((x + ox).clamp(0, width - 1), (y + oy).clamp(0, height - 1));
-                    sum += source.get((sy * width + sx) as usize).copied().unwrap_or(0.0);
-                }
-                if let Some(value) = target.get_mut((y * width + x) as usize) {
-                    *value = sum * weight;
-                }
+        target.iter_mut().for_each(|value| *value = 0.0);
+        // Sum whole shifted rows, one tap at a time: contiguous slices the compiler vectorises.
+        for &(ox, oy) in &offsets {
+            for y in 0..height {
+                let sy = (y as i64 + oy).clamp(0, height as i64 - 1) as usize;
+                let (Some(from), Some(to)) =
+                    (source.get(sy * width..(sy + 1) * width), target.get_mut(y * width..(y + 1) * width))
+                else {
+                    continue;
+                };
+                add_shifted(to, from, ox);
             }
         }
+        target.iter_mut().for_each(|value| *value *= weight);
     }
     out
+}
+
+/// `to[x] += from[clamp(x + shift)]` for a row.
+fn add_shifted(to: &mut [f32], from: &[f32], shift: i64) {
+    let width = to.len().min(from.len());
+    if width == 0 {
+        return;
+    }
+    let (first, last) = (from[0], from[width - 1]);
+    let magnitude = (shift.unsigned_abs() as usize).min(width);
+    if shift >= 0 {
+        let inner = width - magnitude;
+        to[..inner].iter_mut().zip(&from[magnitude..width]).for_each(|(t, f)| *t += f);
+        to[inner..width].iter_mut().for_each(|t| *t += last);
+    } else {
+        to[..magnitude].iter_mut().for_each(|t| *t += first);
+        to[magnitude..width].iter_mut().zip(&from[..width - magnitude]).for_each(|(t, f)| *t += f);
+    }
 }
