@@ -28,6 +28,8 @@ pub enum Which {
     Reaction(bench::reaction::Args),
     /// Colour vision: ms per 320×240 and 640×480 frame on one core, p50/p99, budgets 1 and 4 ms.
     Vision(bench::vision::Args),
+    /// Simulated camera: ms per rendered frame p50/p99, 2009 fisheye 320x240 and 640x480, 2008 160x120.
+    Render(bench::render::Args),
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -40,5 +42,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         Which::Net(a) => bench::net::run(a),
         Which::Reaction(a) => bench::reaction::run(a),
         Which::Vision(a) => bench::vision::run(a),
+        Which::Render(a) => bench::render::run(a),
     }
 }
