@@ -19,9 +19,16 @@ pub struct Args {
     /// The `csbp world` simulating the body, e.g. 127.0.0.1:10040.
     #[arg(long, conflicts_with = "serial")]
     pub world: Option<SocketAddr>,
-    /// The serial device of a real servo bus, e.g. /dev/ttyUSB0.
+    /// The serial device of a real servo bus, e.g. /dev/ttyUSB0. At every start a self-check
+    /// pings every servo and sensor device of the body profile and prints a table (id, name,
+    /// model, firmware, voltage, temperature, status); a missing leg servo or foot sensor stops
+    /// the start, anything else missing is a warning the robot starts with.
     #[arg(long)]
     pub serial: Option<String>,
+    /// Run only the self-check of the body on --serial and exit: 0 when the robot may start,
+    /// non-zero otherwise (a leg servo or a foot sensor does not answer).
+    #[arg(long, requires = "serial")]
+    pub check: bool,
     /// Interface for team packets and GameController packets (overrides `network.interface`);
     /// 127.0.0.1 keeps everything on this host (TTL 0).
     #[arg(long)]
@@ -93,6 +100,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     layers.add_file(&robot_file)?;
     layers.add_text(Path::new("<command line>"), &overrides(&args, &process))?;
     let config = from_layers(&layers)?;
+    if let (true, Some(path)) = (args.check, &args.serial) {
+        return robot::check_only(&config, path);
+    }
     let body = match (args.world, &args.serial) {
         (Some(world), _) => BodyLink::World(world),
         (None, Some(path)) => BodyLink::Serial(path.clone()),

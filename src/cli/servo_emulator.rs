@@ -1,6 +1,9 @@
 //! `csbp servo-emulator`: serves an emulated servo chain of a body profile on a serial line —
 //! a pseudo-terminal it creates (its path printed on stdout, one line) or a given device —
 //! until SIGINT / SIGTERM. The chain advances by wall-clock time (a tool, not a simulation).
+//! `--without` silences devices (to test a robot's self-check), `--script` drives a scripted
+//! body ([`crate::sim::scripted_body`]; docs/servo-emulator.md): what happens to it is printed
+//! on stdout after the path, one line each (`script: …`, `body: …`).
 
 use std::io::Write;
 use std::path::PathBuf;
@@ -10,10 +13,14 @@ use std::time::{Duration, Instant};
 use anyhow::Context;
 
 use crate::hw::bus::emulated::EmulatedChain;
+use crate::hw::bus::emulated_servo::FaultMode;
 use crate::hw::bus::pty::Pty;
 use crate::hw::config::HardwareConfig;
+use crate::hw::motion::{BodyLayout, MotionLibrary};
 use crate::hw::servo::BodyProfile;
 use crate::process_per_robot::shutdown::ShutdownSignals;
+use crate::sim::scripted_body::script::BodyScript;
+use crate::sim::scripted_body::{Happening, ScriptedBody};
 use crate::vocabulary::robot::Generation;
 
 #[derive(Debug, clap::Args)]
@@ -30,6 +37,24 @@ pub struct Args {
     /// Baud rate on a device (default: `hardware.baud_rate`).
     #[arg(long)]
     pub baud: Option<u32>,
+    /// Devices that do not answer (cable off), e.g. `--without 7,112`: any id of the body's
+    /// servos or sensor devices.
+    #[arg(long, value_delimiter = ',')]
+    pub without: Vec<u8>,
+    /// A scripted body: events at seconds after the robot's first bytes on the line, e.g.
+    /// `fall-prone@5,stand@12`. Events: fall-prone, fall-supine, fall-side (the feet unloaded,
+    /// the body tilted a quarter turn; the floor holds both arms when prone, the lower right one
+    /// on the side, and a body on its side rolls onto its back after 1.5 s); stand (from then on
+    /// the body stands up when the robot plays the stand-up motion matching its pose — from
+    /// prone for prone, from supine otherwise — and stays down after any other); push (0.3 s
+    /// leaning 0.3 rad forwards on the toes, no fall). A fall needs a standing body, stand a
+    /// lying one; times never decrease.
+    #[arg(long, value_parser = parse_script)]
+    pub script: Option<BodyScript>,
+}
+
+fn parse_script(text: &str) -> Result<BodyScript, String> {
+    BodyScript::parse(text).map_err(|e| e.to_string())
 }
 
 fn parse_generation_year(text: &str) -> Result<u16, String> {
@@ -101,6 +126,21 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     };
     let mut chain = EmulatedChain::from_profile(&profile);
     let hardware: HardwareConfig = crate::config::default_layers()?.section("hardware")?;
+    for &id in &args.without {
+        chain.set_failed(id, Some(FaultMode::NoAnswer)).map_err(|_| {
+            anyhow::anyhow!("--without {id}: no device with id {id} in the body profile {}", args.profile)
+        })?;
+    }
+    let mut body = match args.script {
+        Some(script) => {
+            let layout = BodyLayout::from_profile(&profile);
+            let motions = MotionLibrary::shipped(&layout).map_err(|e| anyhow::anyhow!("--script: motions: {e}"))?;
+            let body = ScriptedBody::new(script, layout, &motions, &hardware.motion)
+                .map_err(|e| anyhow::anyhow!("--script: {e}"))?;
+            Some(body)
+        }
+        None => None,
+    };
     let baud = args.baud.unwrap_or(hardware.baud_rate);
     let mut line = match &args.device {
         Some(path) => {
@@ -120,18 +160,49 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     std::io::stdout().flush()?;
     install_signal_handlers()?;
     tracing::info!(servos = profile.servo.len(), generation = args.profile, "servo emulator serving");
-    serve(&mut chain, &mut line)
+    serve(&mut chain, body.as_mut(), &mut line)
 }
 
-fn serve(chain: &mut EmulatedChain, line: &mut Line) -> anyhow::Result<()> {
+/// A line on stdout; a reader that has gone away (a test that read only the path) is no error.
+fn say(text: std::fmt::Arguments<'_>) {
+    let mut out = std::io::stdout().lock();
+    let _ = writeln!(out, "{text}");
+    let _ = out.flush();
+}
+
+fn tell(happening: Happening, seconds: f64) {
+    match happening {
+        Happening::Scripted(event) => say(format_args!("script: {seconds:.3} s {}", event.kind.name())),
+        Happening::Rolled(pose) => say(format_args!("body: {seconds:.3} s rolled over, lying {pose:?}")),
+        Happening::StoodUp(motion) => say(format_args!("body: {seconds:.3} s stood up ({})", motion.file_name())),
+        Happening::StayedDown(motion) => {
+            say(format_args!("body: {seconds:.3} s {} played, the body stays down", motion.file_name()))
+        }
+    }
+}
+
+fn serve(chain: &mut EmulatedChain, mut body: Option<&mut ScriptedBody>, line: &mut Line) -> anyhow::Result<()> {
     let mut buffer = [0u8; 512];
     let mut replies = Vec::with_capacity(4096);
+    let mut happenings = Vec::new();
     let mut last = Instant::now();
+    // The script's clock starts with the robot's first bytes.
+    let mut script_start: Option<Instant> = None;
     while !STOP.load(Ordering::SeqCst) {
         let count = line.read_timeout(&mut buffer, Duration::from_millis(5)).context("reading the serial line")?;
         let now = Instant::now();
         chain.step(now - last);
         last = now;
+        if count > 0 && script_start.is_none() {
+            script_start = Some(now);
+        }
+        if let (Some(body), Some(start)) = (body.as_deref_mut(), script_start) {
+            let seconds = (now - start).as_secs_f64();
+            body.step(seconds, chain, &mut happenings);
+            for happening in happenings.drain(..) {
+                tell(happening, seconds);
+            }
+        }
         if count > 0 {
             replies.clear();
             chain.handle(buffer.get(..count).unwrap_or(&[]), &mut replies);

@@ -8,8 +8,10 @@
 //! * [`remote_body`] — the world's side of a remote robot's body;
 //! * [`report`] — the robot's JSON exit report;
 //! * [`shutdown`] — SIGINT/SIGTERM;
+//! * `body_console` — a real robot's body events on stdout;
 //! * [`config`] — `[process]` (`configs/defaults/process.toml`);
 
+mod body_console;
 pub mod config;
 pub mod link;
 pub mod remote_body;

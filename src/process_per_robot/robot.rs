@@ -26,6 +26,7 @@ use anyhow::Context as _;
 use super::config::ProcessConfig;
 use super::link::{EngineStatus, Message, RemoteServoBus, RobotKey, MAX_DATAGRAM};
 use super::report::{GetReport, ReportRecorder};
+pub use super::robot_start::check_only;
 use super::robot_start::{open_log, start_body, start_game_controller, start_team_network};
 use super::shutdown::ShutdownSignals;
 use crate::actors::robot::{Robot, RobotSetup};
@@ -101,6 +102,8 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
     };
     let body: SharedBody = Rc::new(RefCell::new(Some(body)));
     let kick: Rc<Cell<Option<Side>>> = Rc::default();
+    // A real robot tells its operator what its body does (the world's viewer does that otherwise).
+    let console = matches!(options.body, BodyLink::Serial(_));
 
     // The planning stack.
     let model = crate::world::WorldModelHandles::new(identity);
@@ -109,7 +112,7 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
         params: config.planning.clone(),
         clock,
         world: model.view.clone(),
-        body: Box::new(SharedPort { body: body.clone(), kick: kick.clone() }),
+        body: Box::new(SharedPort { body: body.clone(), kick: kick.clone(), console }),
         log: log.clone(),
         seed: wiring::robot_seed(0, identity.team_number, identity.number),
     });
@@ -133,6 +136,7 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
         control: control.clone(),
         key,
         period: options.process.engine_status_period(),
+        console,
     }
     .start();
 
@@ -251,10 +255,14 @@ impl BodyHardware for RemoteHardware {
 struct SharedPort {
     body: SharedBody,
     kick: Rc<Cell<Option<Side>>>,
+    console: bool,
 }
 
 impl BodyPort for SharedPort {
     fn command(&mut self, command: BodyCommand) {
+        if let (true, BodyCommand::PlayStatic(motion)) = (self.console, command) {
+            super::body_console::say(format_args!("body: playing {}", motion.file_name()));
+        }
         if let BodyCommand::DynamicKick(side) = command {
             self.kick.set(Some(side));
         }
@@ -321,6 +329,8 @@ struct BodyPoller {
     control: Option<(Rc<tokio::net::UdpSocket>, SocketAddr)>,
     key: RobotKey,
     period: Duration,
+    /// Body events on stdout (a real robot).
+    console: bool,
 }
 
 impl BodyPoller {
@@ -340,6 +350,9 @@ impl BodyPoller {
             (report.odometry, playing, walking)
         };
         for event in events {
+            if self.console {
+                super::body_console::tell(&event);
+            }
             if let BodyEvent::DynamicKickFinished(_) = event {
                 self.kick.set(None);
             }

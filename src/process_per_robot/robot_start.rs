@@ -15,6 +15,7 @@ use crate::actors::robot::Robot;
 use crate::assembly::robot_config::RobotConfig;
 use crate::assembly::wiring;
 use crate::clock::Clock;
+use crate::hw::bus::self_check::{self, SelfCheck};
 use crate::hw::bus::serial::SerialBus;
 use crate::hw::engine::MotionEngine;
 use crate::hw::motion::{BodyLayout, MotionLibrary};
@@ -86,13 +87,41 @@ pub(super) async fn start_body(
             Ok(Some((body, Some((control, *world, inputs_in)))))
         }
         BodyLink::Serial(path) => {
-            let mut bus = SerialBus::open(path, config.hardware.baud_rate, &config.hardware.servo_bus)?;
-            bus.apply_settings(&layout.ids).map_err(|e| anyhow::anyhow!("{who}: servo bus on {path}: {e}"))?;
+            let mut bus = open_checked_bus(config, path, who)?;
+            let present = check_body(&mut bus, &profile, path)?.present_ids();
+            bus.apply_settings(&present).map_err(|e| anyhow::anyhow!("{who}: servo bus on {path}: {e}"))?;
             let body = RealtimeBody::spawn(engine, BusHardware(bus), rt_options)
                 .with_context(|| format!("{who}: cannot start the real-time thread"))?;
             Ok(Some((body, None)))
         }
     }
+}
+
+/// The serial bus with the servos' status return level and return delay set (broadcast, never
+/// answered), ready for the self-check.
+pub(super) fn open_checked_bus(config: &RobotConfig, path: &str, who: &str) -> anyhow::Result<SerialBus> {
+    let mut bus = SerialBus::open(path, config.hardware.baud_rate, &config.hardware.servo_bus)?;
+    bus.apply_settings(&[]).map_err(|e| anyhow::anyhow!("{who}: servo bus on {path}: {e}"))?;
+    Ok(bus)
+}
+
+/// The self-check of every device of the profile on the bus: the table on stdout, and an error
+/// naming the first required device missing (a leg servo, a foot sensor).
+pub(super) fn check_body(bus: &mut SerialBus, profile: &BodyProfile, path: &str) -> anyhow::Result<SelfCheck> {
+    let check = SelfCheck::run(bus, &self_check::expected_devices(profile));
+    println!("self-check of the body on {path} (profile {}):\n{}", u16::from(profile.generation), check.table());
+    check.verdict().with_context(|| format!("servo bus on {path}"))?;
+    Ok(check)
+}
+
+/// `csbp robot --check`: only the self-check of the body on `path`. `Ok` when the robot may
+/// start; the error names the first required device missing.
+pub fn check_only(config: &RobotConfig, path: &str) -> anyhow::Result<()> {
+    let who = format!("robot {} of team {}", config.identity().number, config.team.name);
+    let profile =
+        BodyProfile::shipped(config.identity().generation).map_err(|e| anyhow::anyhow!("{who}: body profile: {e}"))?;
+    let mut bus = open_checked_bus(config, path, &who)?;
+    check_body(&mut bus, &profile, path).map(|_| ())
 }
 
 /// Team communication over real multicast (the baseline `naive` plays without it), with the

@@ -64,6 +64,7 @@ pub mod config;
 pub mod emulated;
 pub mod emulated_servo;
 pub mod pty;
+pub mod self_check;
 pub mod serial;
 pub mod transaction;
 

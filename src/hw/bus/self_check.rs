@@ -1,0 +1,398 @@
+//! The start-up self-check of a robot's bus: every device the body profile declares (servos and
+//! sensor devices) is pinged and its identity and health read — model number, firmware
+//! version, supply voltage and, for servos, temperature — before the real-time loop starts.
+//!
+//! A robot without a leg servo cannot walk and one without a foot sensor cannot tell that it
+//! fell: either stops the start ([`SelfCheck::verdict`]). Anything else missing or odd (an arm
+//! servo silent, a wrong model, error bits such as overheating) is a warning the robot starts
+//! with, since the body degrades around it (R-MOT-9).
+//!
+//! The check speaks only [`ServoBus`], so it runs the same against a serial line and an
+//! in-process [`super::emulated::EmulatedChain`].
+
+use std::fmt::Write as _;
+
+use super::{BusError, ServoBus};
+use crate::hw::dynamixel::ErrorBits;
+use crate::hw::servo::control_table::address;
+use crate::hw::servo::model::ServoModel;
+use crate::hw::servo::profile::{BodyProfile, Limb};
+use crate::vocabulary::body::Side;
+
+/// What a device on the bus is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DeviceKind {
+    Servo {
+        model: ServoModel,
+        limb: Limb,
+    },
+    /// A foot pressure module (four cells and the centre of pressure).
+    FootSensor(Side),
+    /// The IMU sub-controller (gyroscope and accelerometer).
+    Imu,
+}
+
+/// Where a sensor device keeps its supply voltage (0.1 V units), per the devices' tables
+/// (protocol notes §3); servos keep it at [`address::PRESENT_VOLTAGE`].
+pub const FOOT_SENSOR_VOLTAGE: u8 = 42;
+pub const IMU_VOLTAGE: u8 = 50;
+
+/// One device the profile declares.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ExpectedDevice {
+    pub id: u8,
+    pub name: String,
+    pub kind: DeviceKind,
+}
+
+impl ExpectedDevice {
+    /// Without it the robot must not start: a leg servo (no walk, no stand-up) or a foot
+    /// sensor (no fall detection, no standing check).
+    pub fn required(&self) -> bool {
+        match self.kind {
+            DeviceKind::Servo { limb, .. } => limb.is_leg(),
+            DeviceKind::FootSensor(_) => true,
+            DeviceKind::Imu => false,
+        }
+    }
+
+    /// What the device is, for a person: "RX-64 servo of the left leg".
+    pub fn what(&self) -> String {
+        match self.kind {
+            DeviceKind::Servo { model, limb } => format!("{} servo of the {}", model.name(), limb_words(limb)),
+            DeviceKind::FootSensor(Side::Left) => "left foot pressure module".into(),
+            DeviceKind::FootSensor(Side::Right) => "right foot pressure module".into(),
+            DeviceKind::Imu => "IMU".into(),
+        }
+    }
+
+    /// The model column when nothing was read: what the profile expects.
+    fn expected_model(&self) -> String {
+        match self.kind {
+            DeviceKind::Servo { model, .. } => model.name().into(),
+            DeviceKind::FootSensor(_) => "foot".into(),
+            DeviceKind::Imu => "IMU".into(),
+        }
+    }
+}
+
+fn limb_words(limb: Limb) -> &'static str {
+    match limb {
+        Limb::Head => "head",
+        Limb::Torso => "torso",
+        Limb::LeftArm => "left arm",
+        Limb::RightArm => "right arm",
+        Limb::LeftLeg => "left leg",
+        Limb::RightLeg => "right leg",
+    }
+}
+
+/// Every servo of the profile, in bus order.
+pub fn profile_servos(profile: &BodyProfile) -> Vec<ExpectedDevice> {
+    profile
+        .servo
+        .iter()
+        .map(|s| ExpectedDevice {
+            id: s.id,
+            name: s.name.clone(),
+            kind: DeviceKind::Servo { model: s.model, limb: s.limb },
+        })
+        .collect()
+}
+
+/// Every device the profile declares: its servos in bus order, then its sensor devices.
+pub fn expected_devices(profile: &BodyProfile) -> Vec<ExpectedDevice> {
+    profile_servos(profile)
+}
+
+/// How a device answered.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DeviceStatus {
+    Ok,
+    /// No answer to PING (after the bus's retries).
+    Missing,
+    /// It answers, with another model number than the profile's.
+    WrongModel {
+        found: u16,
+    },
+    /// It answers with error bits set (overheating, input voltage, …).
+    Errors(ErrorBits),
+    /// It answers PING, but a READ failed.
+    Unreadable(BusError),
+}
+
+/// One row of the table.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct DeviceRow {
+    pub device: ExpectedDevice,
+    pub model: Option<u16>,
+    pub firmware: Option<u8>,
+    /// 0.1 V units.
+    pub voltage: Option<u8>,
+    /// °C (servos only).
+    pub temperature: Option<u8>,
+    pub status: DeviceStatus,
+}
+
+impl DeviceRow {
+    /// The device does not stop the start.
+    pub fn acceptable(&self) -> bool {
+        !self.device.required() || !matches!(self.status, DeviceStatus::Missing | DeviceStatus::Unreadable(_))
+    }
+
+    fn status_text(&self) -> String {
+        let severity = if self.acceptable() { "warning" } else { "FAILED" };
+        match self.status {
+            DeviceStatus::Ok => "ok".into(),
+            DeviceStatus::Missing => format!("{severity}: no answer"),
+            DeviceStatus::WrongModel { found } => {
+                let name = ServoModel::from_model_number(found).map(ServoModel::name).unwrap_or("unknown");
+                format!("warning: model {found} ({name}), the profile says {}", self.device.expected_model())
+            }
+            DeviceStatus::Errors(bits) => format!("warning: {bits}"),
+            DeviceStatus::Unreadable(error) => format!("{severity}: {error}"),
+        }
+    }
+}
+
+/// The check's result: one row per device, in the order checked.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct SelfCheck {
+    pub rows: Vec<DeviceRow>,
+}
+
+/// The start is refused: the first device that must be there and is not.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("self-check failed: {count} required device(s) missing; first: id {id} ({name}, {what}): {reason}")]
+pub struct SelfCheckFailed {
+    pub id: u8,
+    pub name: String,
+    pub what: String,
+    pub reason: String,
+    pub count: usize,
+}
+
+impl SelfCheck {
+    /// Pings and reads every device in `devices`, in order.
+    pub fn run(bus: &mut dyn ServoBus, devices: &[ExpectedDevice]) -> SelfCheck {
+        SelfCheck { rows: devices.iter().map(|device| check_device(bus, device)).collect() }
+    }
+
+    /// Every required device answered: the robot may start.
+    pub fn may_start(&self) -> bool {
+        self.rows.iter().all(DeviceRow::acceptable)
+    }
+
+    /// `Ok` when the robot may start, else the first required device missing.
+    pub fn verdict(&self) -> Result<(), SelfCheckFailed> {
+        let failed: Vec<&DeviceRow> = self.rows.iter().filter(|row| !row.acceptable()).collect();
+        match failed.first() {
+            None => Ok(()),
+            Some(row) => Err(SelfCheckFailed {
+                id: row.device.id,
+                name: row.device.name.clone(),
+                what: row.device.what(),
+                reason: match row.status {
+                    DeviceStatus::Unreadable(error) => error.to_string(),
+                    _ => "no answer".into(),
+                },
+                count: failed.len(),
+            }),
+        }
+    }
+
+    /// The ids that answered (the real-time loop's settings go to these).
+    pub fn present_ids(&self) -> Vec<u8> {
+        self.rows.iter().filter(|row| row.status != DeviceStatus::Missing).map(|row| row.device.id).collect()
+    }
+
+    /// Rows with anything but `ok`.
+    pub fn warnings(&self) -> usize {
+        self.rows.iter().filter(|row| row.acceptable() && row.status != DeviceStatus::Ok).count()
+    }
+
+    /// The table for the console: id, name, model, firmware, voltage, temperature, status.
+    pub fn table(&self) -> String {
+        let mut text = String::new();
+        let _ = writeln!(
+            text,
+            "{:>3}  {:<22} {:<6} {:>8} {:>8} {:>6}  status",
+            "id", "name", "model", "firmware", "voltage", "temp"
+        );
+        for row in &self.rows {
+            let model = match (row.model, row.device.kind) {
+                (Some(number), DeviceKind::Servo { .. }) => {
+                    ServoModel::from_model_number(number).map(|m| m.name().to_string()).unwrap_or(number.to_string())
+                }
+                (Some(number), _) => number.to_string(),
+                (None, _) => "-".into(),
+            };
+            let firmware = row.firmware.map(|f| f.to_string()).unwrap_or("-".into());
+            let voltage = row.voltage.map(|v| format!("{:.1} V", f64::from(v) / 10.0)).unwrap_or("-".into());
+            let temperature = row.temperature.map(|t| format!("{t} °C")).unwrap_or("-".into());
+            let _ = writeln!(
+                text,
+                "{:>3}  {:<22} {:<6} {:>8} {:>8} {:>6}  {}",
+                row.device.id,
+                row.device.name,
+                model,
+                firmware,
+                voltage,
+                temperature,
+                row.status_text()
+            );
+        }
+        let answered = self.rows.iter().filter(|row| row.status != DeviceStatus::Missing).count();
+        let _ = write!(
+            text,
+            "{answered} of {} devices answered, {} warning(s): {}",
+            self.rows.len(),
+            self.warnings(),
+            if self.may_start() { "the robot may start" } else { "the robot must not start" }
+        );
+        text
+    }
+}
+
+/// PING, then model and firmware (one READ of 3 bytes from address 0), then voltage (and, for a
+/// servo, temperature: one READ of 2 bytes from address 42).
+fn check_device(bus: &mut dyn ServoBus, device: &ExpectedDevice) -> DeviceRow {
+    let mut row = DeviceRow {
+        device: device.clone(),
+        model: None,
+        firmware: None,
+        voltage: None,
+        temperature: None,
+        status: DeviceStatus::Ok,
+    };
+    let mut errors = ErrorBits::NONE;
+    // Error bits are the device's news, not a failed read: the data came all the same.
+    let mut note = |result: Result<(), BusError>| match result {
+        Ok(()) => Ok(()),
+        Err(BusError::ServoError { errors: bits, .. }) => {
+            errors = ErrorBits(errors.0 | bits.0);
+            Ok(())
+        }
+        Err(error) => Err(error),
+    };
+    if let Err(error) = note(bus.ping(device.id)) {
+        row.status = match error {
+            BusError::NoAnswer { .. } => DeviceStatus::Missing,
+            other => DeviceStatus::Unreadable(other),
+        };
+        return row;
+    }
+    let mut identity = [0u8; 3];
+    if let Err(error) = note(bus.read(device.id, address::MODEL_NUMBER, &mut identity)) {
+        row.status = DeviceStatus::Unreadable(error);
+        return row;
+    }
+    let [low, high, firmware] = identity;
+    let model = u16::from_le_bytes([low, high]);
+    row.model = Some(model);
+    row.firmware = Some(firmware);
+    let health = match device.kind {
+        DeviceKind::Servo { .. } => {
+            let mut bytes = [0u8; 2];
+            note(bus.read(device.id, address::PRESENT_VOLTAGE, &mut bytes)).map(|()| (bytes[0], Some(bytes[1])))
+        }
+        DeviceKind::FootSensor(_) | DeviceKind::Imu => {
+            let at = if device.kind == DeviceKind::Imu { IMU_VOLTAGE } else { FOOT_SENSOR_VOLTAGE };
+            let mut byte = [0u8; 1];
+            note(bus.read(device.id, at, &mut byte)).map(|()| (byte[0], None))
+        }
+    };
+    match health {
+        Ok((voltage, temperature)) => {
+            row.voltage = Some(voltage);
+            row.temperature = temperature;
+        }
+        Err(error) => {
+            row.status = DeviceStatus::Unreadable(error);
+            return row;
+        }
+    }
+    row.status = match device.kind {
+        DeviceKind::Servo { model: expected, .. } if model != expected.model_number() => {
+            DeviceStatus::WrongModel { found: model }
+        }
+        _ if !errors.is_empty() => DeviceStatus::Errors(errors),
+        _ => DeviceStatus::Ok,
+    };
+    row
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::hw::bus::emulated::EmulatedChain;
+    use crate::hw::bus::emulated_servo::FaultMode;
+    use crate::vocabulary::robot::Generation;
+
+    fn body() -> (BodyProfile, EmulatedChain) {
+        let profile = BodyProfile::shipped(Generation::Gen2009).unwrap_or_else(|e| panic!("{e}"));
+        let chain = EmulatedChain::from_profile(&profile);
+        (profile, chain)
+    }
+
+    #[test]
+    fn a_complete_body_passes_with_a_row_per_servo_read_from_its_table() {
+        let (profile, mut chain) = body();
+        let check = SelfCheck::run(&mut chain, &profile_servos(&profile));
+        assert_eq!(check.rows.len(), profile.servo.len());
+        assert!(check.may_start(), "{}", check.table());
+        assert_eq!(check.verdict(), Ok(()));
+        for (row, spec) in check.rows.iter().zip(&profile.servo) {
+            let servo = chain.servo(spec.id).unwrap_or_else(|| panic!("servo {}", spec.id));
+            assert_eq!(row.status, DeviceStatus::Ok, "{}", spec.name);
+            assert_eq!(row.model, Some(spec.model.model_number()));
+            assert_eq!(row.firmware, Some(servo.byte(address::FIRMWARE_VERSION)));
+            assert_eq!(row.voltage, Some(servo.byte(address::PRESENT_VOLTAGE)));
+            assert_eq!(row.temperature, Some(servo.byte(address::PRESENT_TEMPERATURE)));
+        }
+        let table = check.table();
+        assert!(table.contains("left_upper_knee") && table.contains("RX-64"), "{table}");
+        assert!(table.contains("the robot may start"), "{table}");
+    }
+
+    #[test]
+    fn a_silent_leg_servo_stops_the_start_naming_its_id_and_limb() {
+        let (profile, mut chain) = body();
+        let Some(knee) = profile.servo.iter().find(|s| s.name == "left_upper_knee") else { panic!("no knee") };
+        chain.set_failed(knee.id, Some(FaultMode::NoAnswer)).unwrap_or_else(|e| panic!("{e}"));
+        let check = SelfCheck::run(&mut chain, &profile_servos(&profile));
+        assert!(!check.may_start());
+        let failed = check.verdict().err().unwrap_or_else(|| panic!("the check passed"));
+        assert_eq!(failed.id, knee.id);
+        let message = failed.to_string();
+        assert!(message.contains(&format!("id {}", knee.id)) && message.contains("left leg"), "{message}");
+        assert!(check.table().contains("FAILED: no answer"), "{}", check.table());
+        assert!(!check.present_ids().contains(&knee.id));
+    }
+
+    #[test]
+    fn a_silent_arm_servo_or_an_overheating_one_is_a_warning_the_robot_starts_with() {
+        let (profile, mut chain) = body();
+        let Some(arm) = profile.servo.iter().find(|s| s.limb == Limb::LeftArm) else { panic!("no arm") };
+        let Some(leg) = profile.servo.iter().find(|s| s.limb == Limb::RightLeg) else { panic!("no leg") };
+        chain.set_failed(arm.id, Some(FaultMode::NoAnswer)).unwrap_or_else(|e| panic!("{e}"));
+        chain.set_failed(leg.id, Some(FaultMode::Overheating)).unwrap_or_else(|e| panic!("{e}"));
+        let check = SelfCheck::run(&mut chain, &profile_servos(&profile));
+        assert!(check.may_start(), "{}", check.table());
+        assert_eq!(check.warnings(), 2, "{}", check.table());
+        let row = |id: u8| check.rows.iter().find(|r| r.device.id == id).unwrap_or_else(|| panic!("row {id}"));
+        assert_eq!(row(arm.id).status, DeviceStatus::Missing);
+        assert!(matches!(row(leg.id).status, DeviceStatus::Errors(bits) if bits.overheating()));
+        assert!(check.table().contains("warning: no answer"), "{}", check.table());
+    }
+
+    #[test]
+    fn a_servo_of_another_model_is_reported() {
+        let (mut profile, mut chain) = body();
+        let Some(first) = profile.servo.first_mut() else { panic!("no servo") };
+        first.model = ServoModel::Ax12;
+        let check = SelfCheck::run(&mut chain, &profile_servos(&profile));
+        assert_eq!(check.rows.first().map(|r| r.status), Some(DeviceStatus::WrongModel { found: 28 }));
+        assert!(check.table().contains("model 28 (RX-28), the profile says AX-12"), "{}", check.table());
+    }
+}
