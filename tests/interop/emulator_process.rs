@@ -1,13 +1,21 @@
 //! Starts `csbp servo-emulator` as a child process and reads the pty path it prints; stops it
-//! with SIGTERM. Shared by the pty tests (included with `#[path]`).
+//! with SIGTERM. Its later lines (a scripted body's `script: …` / `body: …`) arrive on
+//! [`EmulatorProcess::lines`], each with the instant it was read. Shared by the pty tests
+//! (included with `#[path]`).
+
+// Each test binary that includes this uses a part of it.
+#![allow(dead_code)]
 
 use std::io::{BufRead, BufReader};
 use std::process::{Child, Command, ExitStatus, Stdio};
+use std::sync::mpsc::{channel, Receiver};
 use std::time::{Duration, Instant};
 
 pub struct EmulatorProcess {
     child: Child,
     pub path: String,
+    /// The emulator's stdout after the path, line by line, stamped when read.
+    pub lines: Receiver<(Instant, String)>,
 }
 
 impl EmulatorProcess {
@@ -27,13 +35,22 @@ impl EmulatorProcess {
             .unwrap_or_else(|e| panic!("cannot start csbp servo-emulator: {e}"));
         let Some(stdout) = child.stdout.take() else { panic!("no stdout of the emulator") };
         let mut line = String::new();
-        let read = BufReader::new(stdout).read_line(&mut line);
+        let mut reader = BufReader::new(stdout);
+        let read = reader.read_line(&mut line);
         let path = line.trim().to_string();
         if read.is_err() || !path.starts_with("/dev/") {
             let _ = child.kill();
             panic!("the emulator printed {line:?} ({read:?}) instead of the path of its line");
         }
-        EmulatorProcess { child, path }
+        let (sender, lines) = channel();
+        std::thread::spawn(move || {
+            for line in reader.lines().map_while(Result::ok) {
+                if sender.send((Instant::now(), line)).is_err() {
+                    break;
+                }
+            }
+        });
+        EmulatorProcess { child, path, lines }
     }
 
     /// SIGTERM, then waits (at most 5 s) for the exit.

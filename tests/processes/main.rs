@@ -7,11 +7,14 @@
 // Shared helpers.
 #[path = "../browser/mod.rs"]
 mod browser;
+#[path = "../interop/emulator_process.rs"]
+mod emulator_process;
 mod ports;
 
 mod assets_anywhere;
 mod closed_pipe;
 mod process_match;
 mod process_standup;
+mod robot_self_check;
 mod robot_startup_error;
 mod viewer_processes;
