@@ -5,5 +5,6 @@ pub mod dynamixel;
 pub mod engine;
 pub mod motion;
 pub mod realtime;
+pub mod sensors;
 pub mod servo;
 pub mod walk;

@@ -14,4 +14,5 @@ mod hw_emulator_pty;
 mod hw_interop_python;
 mod hw_motion;
 mod hw_realtime;
+mod hw_sensors;
 mod hw_walk;

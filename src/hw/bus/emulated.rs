@@ -5,7 +5,11 @@
 //! * [`ServoBus`] is implemented in process through the same bytes (encode → handle → decode);
 //! * time only advances through [`EmulatedChain::step`]: the simulator owns the clock;
 //! * physics and faults: [`EmulatedChain::set_blocked`], [`EmulatedChain::set_external_load`],
-//!   [`EmulatedChain::set_failed`], [`EmulatedChain::set_present_position`].
+//!   [`EmulatedChain::set_failed`], [`EmulatedChain::set_present_position`];
+//! * sensor devices (foot pressure modules, IMU; [`super::emulated_sensor`]): added with
+//!   [`EmulatedChain::add_sensors`] or [`EmulatedChain::for_body`], their readings set with
+//!   [`EmulatedChain::set_foot_reading`] and [`EmulatedChain::set_imu_reading`], silenced or
+//!   corrupted with [`EmulatedChain::set_failed`] like a servo.
 //!
 //! Servo-side rules (protocol notes §2): broadcast instructions are executed and never
 //! answered; the status return level of each servo decides what it answers; a damaged
@@ -25,9 +29,11 @@ use crate::hw::servo::control_table::address;
 use crate::hw::servo::model::ServoModel;
 use crate::hw::servo::BodyProfile;
 
+use super::emulated_sensor::EmulatedSensor;
 use super::emulated_servo::{EmulatedServo, FaultMode};
 use super::transaction::{status_from, BusStatistics, Link, Transactor};
 use super::{BusError, ServoBus, ServoState};
+use crate::hw::sensors::{FootReading, ImuReading, SensorSpec};
 
 /// Most reads one read cycle sends at once (the engine's most servos).
 const CYCLE_READS: usize = 32;
@@ -76,10 +82,85 @@ impl IdIndex {
     }
 }
 
-/// The servos of the chain (the servo side of the line).
+/// What a device on the line does with an instruction: a servo or a sensor device.
+trait Device {
+    fn id(&self) -> u8;
+    fn fault(&self) -> Option<FaultMode>;
+    fn status_return_level(&self) -> u8;
+    fn persistent_errors(&self) -> ErrorBits;
+    fn read(&self, address: u8, length: u8) -> Result<&[u8], ErrorBits>;
+    fn write(&mut self, address: u8, data: &[u8]) -> Result<(), ErrorBits>;
+    fn reg_write(&mut self, address: u8, data: &[u8]) -> Result<(), ErrorBits>;
+    fn action(&mut self) -> Result<(), ErrorBits>;
+    fn reset(&mut self);
+}
+
+impl Device for EmulatedServo {
+    fn id(&self) -> u8 {
+        EmulatedServo::id(self)
+    }
+    fn fault(&self) -> Option<FaultMode> {
+        EmulatedServo::fault(self)
+    }
+    fn status_return_level(&self) -> u8 {
+        EmulatedServo::status_return_level(self)
+    }
+    fn persistent_errors(&self) -> ErrorBits {
+        EmulatedServo::persistent_errors(self)
+    }
+    fn read(&self, address: u8, length: u8) -> Result<&[u8], ErrorBits> {
+        EmulatedServo::read(self, address, length)
+    }
+    fn write(&mut self, address: u8, data: &[u8]) -> Result<(), ErrorBits> {
+        EmulatedServo::write(self, address, data)
+    }
+    fn reg_write(&mut self, address: u8, data: &[u8]) -> Result<(), ErrorBits> {
+        EmulatedServo::reg_write(self, address, data)
+    }
+    fn action(&mut self) -> Result<(), ErrorBits> {
+        EmulatedServo::action(self)
+    }
+    fn reset(&mut self) {
+        EmulatedServo::reset(self)
+    }
+}
+
+impl Device for EmulatedSensor {
+    fn id(&self) -> u8 {
+        EmulatedSensor::id(self)
+    }
+    fn fault(&self) -> Option<FaultMode> {
+        EmulatedSensor::fault(self)
+    }
+    fn status_return_level(&self) -> u8 {
+        EmulatedSensor::status_return_level(self)
+    }
+    fn persistent_errors(&self) -> ErrorBits {
+        EmulatedSensor::persistent_errors(self)
+    }
+    fn read(&self, address: u8, length: u8) -> Result<&[u8], ErrorBits> {
+        EmulatedSensor::read(self, address, length)
+    }
+    fn write(&mut self, address: u8, data: &[u8]) -> Result<(), ErrorBits> {
+        EmulatedSensor::write(self, address, data)
+    }
+    // A sensor device has no registered write.
+    fn reg_write(&mut self, _address: u8, _data: &[u8]) -> Result<(), ErrorBits> {
+        Err(ErrorBits(ErrorBits::INSTRUCTION))
+    }
+    fn action(&mut self) -> Result<(), ErrorBits> {
+        Err(ErrorBits(ErrorBits::INSTRUCTION))
+    }
+    fn reset(&mut self) {
+        EmulatedSensor::reset(self)
+    }
+}
+
+/// The devices of the chain (the servo side of the line): servos, then sensor devices.
 #[derive(Debug, Clone)]
 struct Servos {
     list: Vec<EmulatedServo>,
+    sensors: Vec<EmulatedSensor>,
     ids: IdIndex,
     /// The status packet being answered (reused: no 259-byte buffer per instruction).
     packet: PacketBuffer,
@@ -87,7 +168,12 @@ struct Servos {
 
 impl Servos {
     fn new(list: Vec<EmulatedServo>) -> Self {
-        Self { list, ids: IdIndex { slots: [NO_SERVO; 256], valid: false }, packet: PacketBuffer::new() }
+        Self {
+            list,
+            sensors: Vec::new(),
+            ids: IdIndex { slots: [NO_SERVO; 256], valid: false },
+            packet: PacketBuffer::new(),
+        }
     }
 
     fn find(&mut self, id: u8) -> Option<&mut EmulatedServo> {
@@ -143,11 +229,16 @@ impl Servos {
                 for servo in self.list.iter_mut().filter(|s| s.fault() != Some(FaultMode::NoAnswer)) {
                     let _unanswered = apply(servo, &parsed);
                 }
+                for sensor in self.sensors.iter_mut().filter(|s| s.fault() != Some(FaultMode::NoAnswer)) {
+                    let _unanswered = apply(sensor, &parsed);
+                }
             }
             parsed => {
-                let Self { list, ids, packet } = self;
+                let Self { list, sensors, ids, packet } = self;
                 if let Some(servo) = ids.find(list, id) {
                     answer(servo, &parsed, packet, replies);
+                } else if let Some(sensor) = sensors.iter_mut().find(|s| s.id() == id) {
+                    answer(sensor, &parsed, packet, replies);
                 }
             }
         }
@@ -155,21 +246,29 @@ impl Servos {
 
     /// A damaged instruction for `id`: the servo answers with the checksum bit.
     fn damaged(&mut self, id: u8, replies: &mut Vec<u8>) {
-        let Some(servo) = self.find(id) else { return };
-        if servo.fault() == Some(FaultMode::NoAnswer) || servo.status_return_level() == 0 {
-            return;
-        }
-        let errors = ErrorBits(ErrorBits::CHECKSUM | servo.persistent_errors().0);
-        let mut packet = PacketBuffer::new();
-        if encode_status(id, errors, &[], &mut packet).is_ok() {
-            push_reply(&packet, servo.fault() == Some(FaultMode::CorruptChecksum), replies);
+        if let Some(servo) = self.find(id) {
+            damaged_answer(servo, id, replies);
+        } else if let Some(sensor) = self.sensors.iter_mut().find(|s| s.id() == id) {
+            damaged_answer(sensor, id, replies);
         }
     }
 }
 
+/// A device's answer to a damaged instruction: the checksum bit.
+fn damaged_answer<D: Device>(device: &mut D, id: u8, replies: &mut Vec<u8>) {
+    if device.fault() == Some(FaultMode::NoAnswer) || device.status_return_level() == 0 {
+        return;
+    }
+    let errors = ErrorBits(ErrorBits::CHECKSUM | device.persistent_errors().0);
+    let mut packet = PacketBuffer::new();
+    if encode_status(id, errors, &[], &mut packet).is_ok() {
+        push_reply(&packet, device.fault() == Some(FaultMode::CorruptChecksum), replies);
+    }
+}
+
 /// An instruction addressed to one servo: executed, and answered as its level says.
-fn answer(
-    servo: &mut EmulatedServo,
+fn answer<D: Device>(
+    servo: &mut D,
     parsed: &Result<Instruction<'_>, InstructionError>,
     packet: &mut PacketBuffer,
     replies: &mut Vec<u8>,
@@ -201,8 +300,8 @@ fn answer(
 }
 
 /// Executes an instruction on one servo: the error bits it causes and, for READ, what to send.
-fn apply(
-    servo: &mut EmulatedServo,
+fn apply<D: Device>(
+    servo: &mut D,
     parsed: &Result<Instruction<'_>, InstructionError>,
 ) -> (ErrorBits, Option<(u8, u8)>) {
     let outcome = match parsed {
@@ -262,10 +361,25 @@ impl EmulatedChain {
         }
     }
 
-    /// The chain of a body profile, each servo's angle limits set to its joint range and its
-    /// goal and present position at the centre of that range.
-    pub fn from_profile(profile: &BodyProfile) -> Self {
+    /// The servos of a body profile and its sensor devices, all factory-set (the servos at
+    /// the centre position 512).
+    pub fn for_body(profile: &BodyProfile) -> Self {
         let mut chain = Self::new(&profile.chain());
+        chain.add_sensors(&profile.sensor);
+        chain
+    }
+
+    /// Adds sensor devices (foot pressure modules, IMU) to the chain, factory-set at their ids.
+    pub fn add_sensors(&mut self, sensors: &[SensorSpec]) {
+        for spec in sensors {
+            self.servos.sensors.push(EmulatedSensor::new(spec.kind, spec.id));
+        }
+    }
+
+    /// The chain of a body profile with its sensor devices, each servo's angle limits set to
+    /// its joint range and its goal and present position at the centre of that range.
+    pub fn from_profile(profile: &BodyProfile) -> Self {
+        let mut chain = Self::for_body(profile);
         for spec in &profile.servo {
             if let Some(servo) = chain.servos.find(spec.id) {
                 let centre = spec.min_position / 2 + spec.max_position / 2;
@@ -325,9 +439,44 @@ impl EmulatedChain {
         Ok(())
     }
 
-    /// Injects a fault; `None` repairs the servo.
+    /// Injects a fault into a servo or a sensor device; `None` repairs it.
     pub fn set_failed(&mut self, id: u8, fault: Option<FaultMode>) -> Result<(), UnknownServo> {
+        if let Some(sensor) = self.sensor_mut(id) {
+            sensor.set_fault(fault);
+            return Ok(());
+        }
         self.servo_mut(id)?.set_fault(fault);
+        Ok(())
+    }
+
+    /// The sensor device at `id`.
+    pub fn sensor(&self, id: u8) -> Option<&EmulatedSensor> {
+        self.servos.sensors.iter().find(|s| s.id() == id)
+    }
+
+    /// Every sensor device, in the order added.
+    pub fn sensors(&self) -> impl Iterator<Item = &EmulatedSensor> {
+        self.servos.sensors.iter()
+    }
+
+    fn sensor_mut(&mut self, id: u8) -> Option<&mut EmulatedSensor> {
+        self.servos.sensors.iter_mut().find(|s| s.id() == id)
+    }
+
+    /// What the foot module at `id` measures from now on: its four cells (mN) and centre of
+    /// pressure. An id that is no foot module on the chain is an error.
+    pub fn set_foot_reading(&mut self, id: u8, reading: FootReading) -> Result<(), UnknownServo> {
+        let sensor = self.sensor_mut(id).filter(|s| s.kind().is_foot()).ok_or(UnknownServo(id))?;
+        sensor.set_foot(reading);
+        Ok(())
+    }
+
+    /// What the IMU at `id` measures from now on: angular rate (rad/s) and specific force
+    /// (m/s²) in the body frame, and the supply voltage (0.1 V); see [`ImuReading::from_physical`].
+    pub fn set_imu_reading(&mut self, id: u8, reading: ImuReading) -> Result<(), UnknownServo> {
+        let sensor =
+            self.sensor_mut(id).filter(|s| s.kind() == crate::hw::sensors::SensorKind::Imu).ok_or(UnknownServo(id))?;
+        sensor.set_imu(reading);
         Ok(())
     }
 

@@ -62,6 +62,7 @@ macro_rules! servo_bus_via_transact {
 
 pub mod config;
 pub mod emulated;
+pub mod emulated_sensor;
 pub mod emulated_servo;
 pub mod pty;
 pub mod serial;

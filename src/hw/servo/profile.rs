@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use super::model::{ServoModel, POSITION_MAX};
 use crate::config::{ConfigError, Layers, Validation};
+use crate::hw::sensors::{SensorKind, SensorSpec};
 use crate::vocabulary::robot::Generation;
 
 /// Where a servo sits; the walk needs its legs, a fault elsewhere lets it go on.
@@ -55,6 +56,9 @@ pub struct BodyProfile {
     pub generation: Generation,
     /// The servos in bus order.
     pub servo: Vec<ServoSpec>,
+    /// The sensor devices on the same bus (none: the body senses through its servos only).
+    #[serde(default)]
+    pub sensor: Vec<SensorSpec>,
 }
 
 const SHIPPED_2009: (&str, &str) = ("configs/bodies/2009.toml", include_str!("../../../configs/bodies/2009.toml"));
@@ -112,6 +116,23 @@ impl BodyProfile {
                 &format!("min_position below max_position ({} ≥ {})", servo.min_position, servo.max_position),
             );
         }
+        let mut kinds = BTreeSet::new();
+        for (index, sensor) in self.sensor.iter().enumerate() {
+            let key = format!("sensor[{index}].id");
+            v.range(&key, sensor.id, 0, 253);
+            v.rule(
+                &key,
+                ids.insert(sensor.id),
+                &format!("an id no servo or sensor uses already (id {} repeats)", sensor.id),
+            );
+            v.rule(
+                &format!("sensor[{index}].kind"),
+                kinds.insert(sensor.kind),
+                &format!("one {} device per body", sensor.kind.name()),
+            );
+        }
+        let feet = self.sensor.iter().filter(|s| s.kind.is_foot()).count();
+        v.rule("sensor", feet != 1, "both foot pressure modules or none (a body with one foot module only)");
         let count = |model| self.servo.iter().filter(|s| s.model == model).count();
         let upper_models_ok = |model| self.servo.iter().filter(|s| !s.limb.is_leg()).all(|s| s.model == model);
         let leg_models_ok = |model| self.servo.iter().filter(|s| s.limb.is_leg()).all(|s| s.model == model);
@@ -145,6 +166,11 @@ impl BodyProfile {
     /// Bus ids in profile order.
     pub fn ids(&self) -> impl Iterator<Item = u8> + '_ {
         self.servo.iter().map(|s| s.id)
+    }
+
+    /// The sensor device of a kind, if the body has one.
+    pub fn sensor_of(&self, kind: SensorKind) -> Option<&SensorSpec> {
+        self.sensor.iter().find(|s| s.kind == kind)
     }
 
     /// (id, model) of every servo, for an emulated chain.
