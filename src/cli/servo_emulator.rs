@@ -131,16 +131,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             anyhow::anyhow!("--without {id}: no device with id {id} in the body profile {}", args.profile)
         })?;
     }
-    let mut body = match args.script {
-        Some(script) => {
-            let layout = BodyLayout::from_profile(&profile);
-            let motions = MotionLibrary::shipped(&layout).map_err(|e| anyhow::anyhow!("--script: motions: {e}"))?;
-            let body = ScriptedBody::new(script, layout, &motions, &hardware.motion)
-                .map_err(|e| anyhow::anyhow!("--script: {e}"))?;
-            Some(body)
-        }
-        None => None,
-    };
+    // Without a script the body stands: its feet carry it, it leans nowhere.
+    let layout = BodyLayout::from_profile(&profile);
+    let motions = MotionLibrary::shipped(&layout).map_err(|e| anyhow::anyhow!("motions of the body: {e}"))?;
+    let mut body = ScriptedBody::new(args.script.unwrap_or_default(), layout, &motions, &hardware.motion)
+        .map_err(|e| anyhow::anyhow!("the scripted body: {e}"))?;
+    body.feel(&mut chain);
     let baud = args.baud.unwrap_or(hardware.baud_rate);
     let mut line = match &args.device {
         Some(path) => {
@@ -160,7 +156,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     std::io::stdout().flush()?;
     install_signal_handlers()?;
     tracing::info!(servos = profile.servo.len(), generation = args.profile, "servo emulator serving");
-    serve(&mut chain, body.as_mut(), &mut line)
+    serve(&mut chain, &mut body, &mut line)
 }
 
 /// A line on stdout; a reader that has gone away (a test that read only the path) is no error.
@@ -181,7 +177,7 @@ fn tell(happening: Happening, seconds: f64) {
     }
 }
 
-fn serve(chain: &mut EmulatedChain, mut body: Option<&mut ScriptedBody>, line: &mut Line) -> anyhow::Result<()> {
+fn serve(chain: &mut EmulatedChain, body: &mut ScriptedBody, line: &mut Line) -> anyhow::Result<()> {
     let mut buffer = [0u8; 512];
     let mut replies = Vec::with_capacity(4096);
     let mut happenings = Vec::new();
@@ -196,7 +192,7 @@ fn serve(chain: &mut EmulatedChain, mut body: Option<&mut ScriptedBody>, line: &
         if count > 0 && script_start.is_none() {
             script_start = Some(now);
         }
-        if let (Some(body), Some(start)) = (body.as_deref_mut(), script_start) {
+        if let Some(start) = script_start {
             let seconds = (now - start).as_secs_f64();
             body.step(seconds, chain, &mut happenings);
             for happening in happenings.drain(..) {

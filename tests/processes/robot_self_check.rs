@@ -42,7 +42,21 @@ fn a_complete_body_passes_the_check_with_a_row_per_device() {
         assert!(line.contains(&spec.name) && line.contains(spec.model.name()), "{line}");
         assert!(line.contains(" V ") && line.contains("°C") && line.trim_end().ends_with("ok"), "{line}");
     }
-    assert!(table.contains("the robot may start"), "{table}");
+    for (id, name) in [(111, "right_foot_pressure"), (112, "left_foot_pressure")] {
+        let line = row(&table, id);
+        assert!(line.contains(name) && line.contains("foot") && line.trim_end().ends_with("ok"), "{line}");
+    }
+    assert!(table.contains("23 of 23 devices answered") && table.contains("the robot may start"), "{table}");
+}
+
+#[test]
+fn a_silent_foot_sensor_fails_the_check_naming_it() {
+    let emulator = EmulatorProcess::start_with(&["--profile", "2009", "--without", "112"]);
+    let output = check(&emulator);
+    let (table, error) = (text(&output.stdout), text(&output.stderr));
+    assert!(!output.status.success(), "{table}");
+    assert!(row(&table, 112).contains("FAILED: no answer"), "{table}");
+    assert!(error.contains("id 112 (left_foot_pressure, left foot pressure module)"), "{error}");
 }
 
 #[test]

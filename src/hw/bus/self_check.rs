@@ -14,10 +14,10 @@ use std::fmt::Write as _;
 
 use super::{BusError, ServoBus};
 use crate::hw::dynamixel::ErrorBits;
+use crate::hw::sensors::SensorKind;
 use crate::hw::servo::control_table::address;
 use crate::hw::servo::model::ServoModel;
 use crate::hw::servo::profile::{BodyProfile, Limb};
-use crate::vocabulary::body::Side;
 
 /// What a device on the bus is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -26,15 +26,12 @@ pub enum DeviceKind {
         model: ServoModel,
         limb: Limb,
     },
-    /// A foot pressure module (four cells and the centre of pressure).
-    FootSensor(Side),
-    /// The IMU sub-controller (gyroscope and accelerometer).
-    Imu,
+    /// A foot pressure module or the IMU sub-controller.
+    Sensor(SensorKind),
 }
 
-/// Where a sensor device keeps its supply voltage (0.1 V units), per the devices' tables
-/// (protocol notes §3); servos keep it at [`address::PRESENT_VOLTAGE`].
-pub const FOOT_SENSOR_VOLTAGE: u8 = 42;
+/// Where the IMU keeps its supply voltage (0.1 V units; protocol notes §3). Servos keep theirs
+/// at [`address::PRESENT_VOLTAGE`]; a foot module has none.
 pub const IMU_VOLTAGE: u8 = 50;
 
 /// One device the profile declares.
@@ -51,8 +48,7 @@ impl ExpectedDevice {
     pub fn required(&self) -> bool {
         match self.kind {
             DeviceKind::Servo { limb, .. } => limb.is_leg(),
-            DeviceKind::FootSensor(_) => true,
-            DeviceKind::Imu => false,
+            DeviceKind::Sensor(kind) => kind.is_foot(),
         }
     }
 
@@ -60,18 +56,29 @@ impl ExpectedDevice {
     pub fn what(&self) -> String {
         match self.kind {
             DeviceKind::Servo { model, limb } => format!("{} servo of the {}", model.name(), limb_words(limb)),
-            DeviceKind::FootSensor(Side::Left) => "left foot pressure module".into(),
-            DeviceKind::FootSensor(Side::Right) => "right foot pressure module".into(),
-            DeviceKind::Imu => "IMU".into(),
+            DeviceKind::Sensor(kind) if kind.is_foot() => format!("{} module", kind.name()),
+            DeviceKind::Sensor(kind) => kind.name().into(),
         }
     }
 
-    /// The model column when nothing was read: what the profile expects.
-    fn expected_model(&self) -> String {
+    /// The model number the profile expects at address 0.
+    fn expected_model_number(&self) -> u16 {
         match self.kind {
-            DeviceKind::Servo { model, .. } => model.name().into(),
-            DeviceKind::FootSensor(_) => "foot".into(),
-            DeviceKind::Imu => "IMU".into(),
+            DeviceKind::Servo { model, .. } => model.model_number(),
+            DeviceKind::Sensor(kind) => kind.model_number(),
+        }
+    }
+
+    /// A model number's name for the table.
+    fn model_name(&self, number: u16) -> String {
+        match self.kind {
+            DeviceKind::Servo { .. } => {
+                ServoModel::from_model_number(number).map(|m| m.name().to_string()).unwrap_or(number.to_string())
+            }
+            DeviceKind::Sensor(kind) if number == kind.model_number() => {
+                if kind.is_foot() { "foot" } else { "IMU" }.into()
+            }
+            DeviceKind::Sensor(_) => number.to_string(),
         }
     }
 }
@@ -102,7 +109,20 @@ pub fn profile_servos(profile: &BodyProfile) -> Vec<ExpectedDevice> {
 
 /// Every device the profile declares: its servos in bus order, then its sensor devices.
 pub fn expected_devices(profile: &BodyProfile) -> Vec<ExpectedDevice> {
-    profile_servos(profile)
+    let mut devices = profile_servos(profile);
+    devices.extend(profile.sensor.iter().map(|sensor| {
+        ExpectedDevice {
+            id: sensor.id,
+            name: match sensor.kind {
+                SensorKind::RightFoot => "right_foot_pressure",
+                SensorKind::LeftFoot => "left_foot_pressure",
+                SensorKind::Imu => "imu",
+            }
+            .into(),
+            kind: DeviceKind::Sensor(sensor.kind),
+        }
+    }));
+    devices
 }
 
 /// How a device answered.
@@ -145,10 +165,11 @@ impl DeviceRow {
         match self.status {
             DeviceStatus::Ok => "ok".into(),
             DeviceStatus::Missing => format!("{severity}: no answer"),
-            DeviceStatus::WrongModel { found } => {
-                let name = ServoModel::from_model_number(found).map(ServoModel::name).unwrap_or("unknown");
-                format!("warning: model {found} ({name}), the profile says {}", self.device.expected_model())
-            }
+            DeviceStatus::WrongModel { found } => format!(
+                "warning: model {found} ({}), the profile says {}",
+                self.device.model_name(found),
+                self.device.model_name(self.device.expected_model_number())
+            ),
             DeviceStatus::Errors(bits) => format!("warning: {bits}"),
             DeviceStatus::Unreadable(error) => format!("{severity}: {error}"),
         }
@@ -220,13 +241,7 @@ impl SelfCheck {
             "id", "name", "model", "firmware", "voltage", "temp"
         );
         for row in &self.rows {
-            let model = match (row.model, row.device.kind) {
-                (Some(number), DeviceKind::Servo { .. }) => {
-                    ServoModel::from_model_number(number).map(|m| m.name().to_string()).unwrap_or(number.to_string())
-                }
-                (Some(number), _) => number.to_string(),
-                (None, _) => "-".into(),
-            };
+            let model = row.model.map(|number| row.device.model_name(number)).unwrap_or("-".into());
             let firmware = row.firmware.map(|f| f.to_string()).unwrap_or("-".into());
             let voltage = row.voltage.map(|v| format!("{:.1} V", f64::from(v) / 10.0)).unwrap_or("-".into());
             let temperature = row.temperature.map(|t| format!("{t} °C")).unwrap_or("-".into());
@@ -254,8 +269,8 @@ impl SelfCheck {
     }
 }
 
-/// PING, then model and firmware (one READ of 3 bytes from address 0), then voltage (and, for a
-/// servo, temperature: one READ of 2 bytes from address 42).
+/// PING, then model and firmware (one READ of 3 bytes from address 0), then a servo's voltage
+/// and temperature (one READ of 2 bytes from address 42) or the IMU's voltage.
 fn check_device(bus: &mut dyn ServoBus, device: &ExpectedDevice) -> DeviceRow {
     let mut row = DeviceRow {
         device: device.clone(),
@@ -294,17 +309,17 @@ fn check_device(bus: &mut dyn ServoBus, device: &ExpectedDevice) -> DeviceRow {
     let health = match device.kind {
         DeviceKind::Servo { .. } => {
             let mut bytes = [0u8; 2];
-            note(bus.read(device.id, address::PRESENT_VOLTAGE, &mut bytes)).map(|()| (bytes[0], Some(bytes[1])))
+            note(bus.read(device.id, address::PRESENT_VOLTAGE, &mut bytes)).map(|()| (Some(bytes[0]), Some(bytes[1])))
         }
-        DeviceKind::FootSensor(_) | DeviceKind::Imu => {
-            let at = if device.kind == DeviceKind::Imu { IMU_VOLTAGE } else { FOOT_SENSOR_VOLTAGE };
+        DeviceKind::Sensor(SensorKind::Imu) => {
             let mut byte = [0u8; 1];
-            note(bus.read(device.id, at, &mut byte)).map(|()| (byte[0], None))
+            note(bus.read(device.id, IMU_VOLTAGE, &mut byte)).map(|()| (Some(byte[0]), None))
         }
+        DeviceKind::Sensor(_) => Ok((None, None)),
     };
     match health {
         Ok((voltage, temperature)) => {
-            row.voltage = Some(voltage);
+            row.voltage = voltage;
             row.temperature = temperature;
         }
         Err(error) => {
@@ -312,10 +327,8 @@ fn check_device(bus: &mut dyn ServoBus, device: &ExpectedDevice) -> DeviceRow {
             return row;
         }
     }
-    row.status = match device.kind {
-        DeviceKind::Servo { model: expected, .. } if model != expected.model_number() => {
-            DeviceStatus::WrongModel { found: model }
-        }
+    row.status = match device.expected_model_number() {
+        expected if model != expected => DeviceStatus::WrongModel { found: model },
         _ if !errors.is_empty() => DeviceStatus::Errors(errors),
         _ => DeviceStatus::Ok,
     };
@@ -368,6 +381,25 @@ mod tests {
         assert!(message.contains(&format!("id {}", knee.id)) && message.contains("left leg"), "{message}");
         assert!(check.table().contains("FAILED: no answer"), "{}", check.table());
         assert!(!check.present_ids().contains(&knee.id));
+    }
+
+    #[test]
+    fn the_foot_modules_are_checked_and_a_silent_one_stops_the_start() {
+        let (profile, mut chain) = body();
+        let devices = expected_devices(&profile);
+        assert_eq!(devices.len(), profile.servo.len() + 2);
+        let complete = SelfCheck::run(&mut chain, &devices);
+        assert!(complete.may_start(), "{}", complete.table());
+        let row = |check: &SelfCheck, id: u8| {
+            check.rows.iter().find(|r| r.device.id == id).cloned().unwrap_or_else(|| panic!("row {id}"))
+        };
+        let left = row(&complete, 112);
+        assert_eq!((left.status, left.model), (DeviceStatus::Ok, Some(SensorKind::LeftFoot.model_number())));
+        chain.set_failed(112, Some(FaultMode::NoAnswer)).unwrap_or_else(|e| panic!("{e}"));
+        let check = SelfCheck::run(&mut chain, &devices);
+        let failed = check.verdict().err().unwrap_or_else(|| panic!("the check passed"));
+        assert_eq!(failed.id, 112);
+        assert!(failed.to_string().contains("id 112 (left_foot_pressure, left foot pressure module)"), "{failed}");
     }
 
     #[test]

@@ -24,6 +24,8 @@ pub mod stand_up_watch;
 
 use crate::hw::bus::emulated::EmulatedChain;
 use crate::hw::motion::{BodyLayout, MotionConfig, MotionLibrary};
+use crate::hw::sensors::imu::GRAVITY;
+use crate::hw::sensors::{BodyVector, FootReading, ImuReading, SensorKind};
 use crate::sim::servo_readback::ARM_BLOCK_MARGIN;
 use crate::vocabulary::body::{LyingPose, StaticMotion};
 
@@ -37,6 +39,11 @@ pub const PUSH_S: f64 = 0.3;
 /// How far a push leans the body forwards (radians; below the fall detector's limit).
 pub const PUSH_TILT: f64 = 0.3;
 
+/// The body's weight (newtons; a 2009 robot of about 3.5 kg), shared by the feet standing.
+pub const BODY_WEIGHT_N: f64 = 34.0;
+/// The IMU's supply voltage, 0.1 V.
+const IMU_VOLTAGE: u8 = 120;
+
 /// What the body's sensors feel now.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sensation {
@@ -47,6 +54,32 @@ pub struct Sensation {
     /// Lean, radians: pitch positive forwards, roll positive to the left.
     pub pitch: f64,
     pub roll: f64,
+}
+
+impl Sensation {
+    /// One foot's module: half the weight, split toes (cells 1, 2) and heel (cells 3, 4).
+    pub fn foot(&self) -> FootReading {
+        if !self.feet_loaded {
+            return FootReading { cells_mn: [0; 4], centre: None };
+        }
+        let half_mn = BODY_WEIGHT_N / 2.0 * 1000.0;
+        let toes = (half_mn * self.toes_share / 2.0).round().clamp(0.0, f64::from(u16::MAX)) as u16;
+        let heel = (half_mn * (1.0 - self.toes_share) / 2.0).round().clamp(0.0, f64::from(u16::MAX)) as u16;
+        let along = (self.toes_share * 254.0).round().clamp(0.0, 254.0) as u8;
+        FootReading { cells_mn: [toes, toes, heel, heel], centre: Some((along, 127)) }
+    }
+
+    /// The IMU at rest in this lean: the accelerometer feels the floor's push (gravity's
+    /// opposite) in the body frame, the gyroscope nothing.
+    pub fn imu(&self) -> ImuReading {
+        let (pitch, roll) = (self.pitch, self.roll);
+        let force = BodyVector {
+            x: -GRAVITY * pitch.sin(),
+            y: -GRAVITY * roll.sin() * pitch.cos(),
+            z: GRAVITY * pitch.cos() * roll.cos(),
+        };
+        ImuReading::from_physical(BodyVector::default(), force, IMU_VOLTAGE)
+    }
 }
 
 /// What happened to the body in a step (the emulator prints it).
@@ -141,6 +174,21 @@ impl ScriptedBody {
             }
         }
         self.block_arms(chain);
+        self.feel(chain);
+    }
+
+    /// The sensor devices on the chain report what the body feels (also before the script's
+    /// clock starts).
+    pub fn feel(&self, chain: &mut EmulatedChain) {
+        let sensation = self.sensation();
+        let devices: Vec<(SensorKind, u8)> = chain.sensors().map(|s| (s.kind(), s.id())).collect();
+        for (kind, id) in devices {
+            // The ids come from the chain itself.
+            let _ = match kind {
+                SensorKind::Imu => chain.set_imu_reading(id, sensation.imu()),
+                SensorKind::LeftFoot | SensorKind::RightFoot => chain.set_foot_reading(id, sensation.foot()),
+            };
+        }
     }
 
     /// What the sensors feel now.
@@ -284,6 +332,25 @@ mod tests {
         setup.play(StaticMotion::StandUpFromProne, 7.0, &mut out);
         assert_eq!(out, [Happening::StoodUp(StaticMotion::StandUpFromProne)]);
         assert!(setup.body.sensation().feet_loaded && setup.body.lying().is_none());
+    }
+
+    #[test]
+    fn the_foot_modules_carry_a_standing_body_and_nothing_of_a_lying_one() {
+        let mut setup = setup("fall-supine@1");
+        let mut out = Vec::new();
+        setup.body.feel(&mut setup.chain);
+        let load = |chain: &EmulatedChain, id: u8| chain.sensor(id).map(|s| s.foot().total_newtons()).unwrap_or(-1.0);
+        for id in [111, 112] {
+            assert!((load(&setup.chain, id) - BODY_WEIGHT_N / 2.0).abs() < 0.01, "foot {id}");
+        }
+        setup.body.step(1.0, &mut setup.chain, &mut out);
+        for id in [111, 112] {
+            assert_eq!(load(&setup.chain, id), 0.0, "foot {id}");
+            assert_eq!(setup.chain.sensor(id).and_then(|s| s.foot().centre), None);
+        }
+        // Lying on its back: the floor pushes along the body's back (−x is down).
+        let force = setup.body.sensation().imu().acceleration();
+        assert!(force.x > 9.0 && force.z.abs() < 0.2, "{force:?}");
     }
 
     #[test]
