@@ -1,6 +1,7 @@
 //! Benchmarks behind `csbp bench …`. Each prints numbers with the baseline they compare to.
 
 pub mod core;
+pub mod fall_pty;
 pub mod hierarchy;
 pub mod match_speed;
 pub mod net;

@@ -26,6 +26,8 @@ pub enum Which {
     Net(bench::net::Args),
     /// Fall → first stand-up servo command, real time: event path vs polling chain, p50/p99/max.
     Reaction(bench::reaction::Args),
+    /// A scripted fall on the servo emulator's pty → the robot process's Fallen, real time, p50/p99.
+    FallPty(bench::fall_pty::Args),
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -37,5 +39,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         Which::SimWorld(a) => bench::sim_world::run(a),
         Which::Net(a) => bench::net::run(a),
         Which::Reaction(a) => bench::reaction::run(a),
+        Which::FallPty(a) => bench::fall_pty::run(a),
     }
 }
