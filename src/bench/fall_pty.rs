@@ -54,6 +54,19 @@ fn forward(reader: impl BufRead + Send + 'static, source: Source, to: Sender<(In
     });
 }
 
+/// A UDP port the OS assigned, held (shareable, as the robot binds its ports) while the bench
+/// runs: the robot's team and GameController ports, no other program can take them meanwhile.
+fn held_port() -> anyhow::Result<(std::net::UdpSocket, String)> {
+    use socket2::{Domain, Protocol, Socket, Type};
+    let socket = Socket::new(Domain::IPV4, Type::DGRAM, Some(Protocol::UDP))?;
+    socket.set_reuse_address(true)?;
+    socket.set_reuse_port(true)?;
+    socket.bind(&std::net::SocketAddr::from((std::net::Ipv4Addr::LOCALHOST, 0)).into())?;
+    let socket: std::net::UdpSocket = socket.into();
+    let port = socket.local_addr()?.port().to_string();
+    Ok((socket, port))
+}
+
 /// Kills the child processes when the bench ends, however it ends.
 struct Children(Vec<Child>);
 
@@ -98,9 +111,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     forward(reader, Source::Emulator, sender.clone());
     children.0.push(emulator);
 
+    let ports = [held_port()?, held_port()?, held_port()?];
     let mut robot = Command::new(&exe)
         .args(["robot", "--config", &args.config, "--serial", &path, "--group-interface", "127.0.0.1"])
-        .args(["--team-port", "0", "--gc-port", "0", "--gc-return-port", "0"])
+        .args(["--team-port", &ports[0].1, "--gc-port", &ports[1].1, "--gc-return-port", &ports[2].1])
         .stdin(Stdio::null())
         .stdout(Stdio::piped())
         .stderr(Stdio::inherit())
