@@ -136,6 +136,10 @@ impl Robot {
         if let BodyEvent::ServoFault(_) = event {
             self.role.do_send(Notify(Trigger::Body(event)));
         }
+        // A sensor device failed: the strategy raises the operator alarm (R-EXT-2's alarm).
+        if let BodyEvent::SensorFault(_) = event {
+            self.strategy.do_send(Notify(Trigger::Body(event)));
+        }
         self.motion.do_send(BodyEventMessage(event));
     }
 

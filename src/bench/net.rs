@@ -62,6 +62,7 @@ fn typical_body() -> PacketBody {
         our_kick_off: Some(true),
         team_colour: TeamColour::Blue,
         fallen: false,
+        sensor_fault: false,
         penalised: false,
         benched: false,
         captain: None,

@@ -28,7 +28,6 @@ use crate::hw::realtime::timing::{now_ns, LatenessRecord};
 use crate::hw::realtime::wake::WakeMargin;
 use crate::hw::realtime::{EmulatedHardware, RealtimeBody, RealtimeOptions};
 use crate::hw::servo::profile::BodyProfile;
-use crate::hw::walk::{BodyInputs, FeetPressure, FootPressure};
 use crate::vocabulary::body::{BodyCommand, BodyPort, StaticMotion, WalkRequest};
 use crate::vocabulary::robot::Generation;
 
@@ -154,12 +153,9 @@ fn walking_engine(hardware: &HardwareConfig) -> anyhow::Result<(MotionEngine, Em
     let layout = BodyLayout::from_profile(&profile);
     let library = MotionLibrary::shipped(&layout)?;
     let engine = MotionEngine::new(&profile, hardware, library, None)?;
-    Ok((engine, EmulatedChain::new(&profile.chain())))
-}
-
-fn feet() -> BodyInputs {
-    let foot = FootPressure { front: 7.0, back: 7.0 };
-    BodyInputs { feet: Some(FeetPressure { left: foot, right: foot }), tilt: None }
+    let mut chain = EmulatedChain::for_body(&profile);
+    chain.set_feet_standing(14.0);
+    Ok((engine, chain))
 }
 
 const WALK: WalkRequest = WalkRequest { forward: 0.1, sideways: 0.02, rotation: 0.1, inertia: 0.2 };
@@ -286,7 +282,7 @@ fn realtime_run(
     options.rate_hz = rate_hz;
     options.record_lateness = (seconds * f64::from(rate_hz)) as usize + 1_000;
     options.shutdown_timeout_s = 0.0;
-    let mut body = RealtimeBody::spawn(engine, EmulatedHardware { chain, inputs: feet() }, options)?;
+    let mut body = RealtimeBody::spawn(engine, EmulatedHardware { chain }, options)?;
     body.command(BodyCommand::PlayStatic(StaticMotion::Idle));
     body.command(BodyCommand::Walk(WALK));
     std::thread::sleep(Duration::from_secs_f64(seconds));
@@ -300,7 +296,6 @@ fn tokio_run(hardware: &HardwareConfig, rate_hz: u32, seconds: f64) -> anyhow::R
     let cycles = (seconds * f64::from(rate_hz)) as u64;
     let runtime = tokio::runtime::Builder::new_current_thread().enable_time().build()?;
     let mut record = LatenessRecord::with_capacity(cycles as usize + 1);
-    let inputs = feet();
     engine.command(BodyCommand::PlayStatic(StaticMotion::Idle));
     engine.command(BodyCommand::Walk(WALK));
     runtime.block_on(async {
@@ -310,7 +305,7 @@ fn tokio_run(hardware: &HardwareConfig, rate_hz: u32, seconds: f64) -> anyhow::R
             let deadline = interval.tick().await;
             let lateness = tokio::time::Instant::now().saturating_duration_since(deadline);
             record.record(lateness.as_nanos() as u64);
-            let _report = engine.cycle(period.as_secs_f64(), &mut chain, &inputs);
+            let _report = engine.cycle(period.as_secs_f64(), &mut chain);
             chain.step(period);
         }
     });

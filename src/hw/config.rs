@@ -23,6 +23,8 @@ pub struct HardwareConfig {
     pub motion: crate::hw::motion::MotionConfig,
     /// `[hardware.realtime]`: the real-time thread.
     pub realtime: crate::hw::realtime::RealtimeConfig,
+    /// `[hardware.sensors]`: the sensor devices' drivers.
+    pub sensors: crate::hw::sensors::SensorConfig,
 }
 
 impl HardwareConfig {
@@ -35,5 +37,6 @@ impl HardwareConfig {
         self.fall.validate(v);
         self.motion.validate(v);
         self.realtime.validate(v);
+        self.sensors.validate(v);
     }
 }

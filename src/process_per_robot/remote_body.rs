@@ -25,8 +25,7 @@ use crate::hw::config::HardwareConfig;
 use crate::hw::engine::MotionEngine;
 use crate::hw::motion::{BodyLayout, MotionLibrary};
 use crate::hw::servo::profile::BodyProfile;
-use crate::hw::walk::fall::BodyInputs;
-use crate::sim::hardware::{HardwareState, IntendedOdometry, SimulatedHardware};
+use crate::sim::hardware::{HardwareState, IntendedOdometry, SensorReadings, SimulatedHardware};
 use crate::sim::servo_readback::ServoReadback;
 use crate::vocabulary::body::{BodyCommand, BodyEvent, StaticMotion};
 use crate::vocabulary::robot::Generation;
@@ -40,8 +39,6 @@ pub struct RemoteSlot {
     /// The robot has said Hello at least once.
     pub welcomed: bool,
     pub engine: EngineStatus,
-    /// The raw sensors of the last body cycle, sent with the processed ones.
-    pub inputs: BodyInputs,
     /// Bus datagrams served.
     pub bus_requests: u64,
 }
@@ -82,11 +79,10 @@ impl RemoteBody {
         let readback = ServoReadback::new(kinematics.layout().clone(), &config)?;
         let slot = Rc::new(RefCell::new(RemoteSlot {
             key,
-            chain: EmulatedChain::new(&profile.chain()),
+            chain: EmulatedChain::for_body(&profile),
             address: None,
             welcomed: false,
             engine: EngineStatus::default(),
-            inputs: BodyInputs::default(),
             bus_requests: 0,
         }));
         Ok((RemoteBody { slot: slot.clone(), kinematics, readback, playing: None }, slot))
@@ -106,11 +102,15 @@ impl SimulatedHardware for RemoteBody {
         // queued into the world's body port of a remote robot.
     }
 
-    fn cycle(&mut self, dt: f64, inputs: &BodyInputs, events: &mut Vec<BodyEvent>) -> HardwareState {
+    fn feel(&mut self, readings: &SensorReadings) {
+        // The robot's engine reads them over the tunnelled bus, from the world's chain.
+        self.readback.feel(&mut self.slot.borrow_mut().chain, readings);
+    }
+
+    fn cycle(&mut self, dt: f64, events: &mut Vec<BodyEvent>) -> HardwareState {
         // The servos move for dt towards the goals the robot's engine wrote.
         let mut slot = self.slot.borrow_mut();
         slot.chain.step(Duration::from_secs_f64(dt.max(0.0)));
-        slot.inputs = *inputs;
         self.readback.read_chain(&slot.chain);
         let engine = slot.engine;
         drop(slot);
@@ -136,6 +136,14 @@ impl SimulatedHardware for RemoteBody {
         for &id in &self.readback.layout().ids {
             let _ = slot.chain.set_failed(id, fault);
         }
+        let sensors: Vec<u8> = slot.chain.sensors().map(|s| s.id()).collect();
+        for id in sensors {
+            let _ = slot.chain.set_failed(id, fault);
+        }
+    }
+
+    fn corrupt_device(&mut self, device_id: u8) {
+        let _ = self.slot.borrow_mut().chain.set_failed(device_id, Some(FaultMode::CorruptChecksum));
     }
 
     fn fail_servo(&mut self, servo_id: u8) {

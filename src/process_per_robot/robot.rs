@@ -35,12 +35,11 @@ use crate::clock::Clock;
 use crate::hw::bus::ServoBus;
 use crate::hw::engine::EngineMode;
 use crate::hw::realtime::{BodyHardware, RealtimeBody};
-use crate::hw::walk::fall::BodyInputs;
 use crate::net::game_controller::link::GetGameControllerCounters;
 use crate::net::team::GetCounters;
 use crate::vocabulary::body::{BodyCommand, BodyEvent, BodyPort, Side};
-use crate::world::PerceptionWriter;
 use crate::world::WorldChange;
+use crate::world::{BodySensors, PerceptionWriter};
 
 /// Where the body is.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -117,16 +116,17 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
     // The world's side: sensors and frames in, the engine's intentions out.
     let mut tasks = Vec::new();
     let control = match world_link {
-        Some((control, world, inputs_in)) => {
+        Some((control, world)) => {
             let control = Rc::new(control);
             let perception =
-                Perception { writer: model.perception, old_weight: config.planning.position_filter_old_weight };
-            tasks.push(actix_rt::spawn(receive_world(control.clone(), inputs_in, perception, robot.clone(), clock)));
+                Perception { writer: model.perception.clone(), old_weight: config.planning.position_filter_old_weight };
+            tasks.push(actix_rt::spawn(receive_world(control.clone(), perception, robot.clone(), clock)));
             Some((control, world))
         }
         None => None,
     };
     let _poller = BodyPoller {
+        sensors: model.perception,
         body: body.clone(),
         kick,
         robot: robot.clone(),
@@ -230,19 +230,15 @@ pub(super) async fn connect(
     }
 }
 
-/// The real-time thread's hardware under the world: the bus over the link, the sensors the
-/// world sent last (a triple buffer: the thread never waits).
+/// The real-time thread's hardware under the world: the bus over the link, with the body's
+/// sensor devices on it (the world's chain holds them, like the servos).
 pub(super) struct RemoteHardware {
     pub(super) bus: RemoteServoBus,
-    pub(super) inputs: triple_buffer::Output<BodyInputs>,
 }
 
 impl BodyHardware for RemoteHardware {
     fn bus(&mut self) -> &mut dyn ServoBus {
         &mut self.bus
-    }
-    fn sense(&mut self, inputs: &mut BodyInputs) {
-        *inputs = *self.inputs.read();
     }
 }
 
@@ -269,15 +265,9 @@ struct Perception {
     old_weight: f64,
 }
 
-/// Reads the world's datagrams on the control socket: sensors (to the engine and the world
-/// model) and camera frames (to the world model, and the levels are told).
-async fn receive_world(
-    socket: Rc<tokio::net::UdpSocket>,
-    mut inputs: triple_buffer::Input<BodyInputs>,
-    perception: Perception,
-    robot: Robot,
-    clock: Clock,
-) {
+/// Reads the world's datagrams on the control socket: camera frames (to the world model, and
+/// the levels are told).
+async fn receive_world(socket: Rc<tokio::net::UdpSocket>, perception: Perception, robot: Robot, clock: Clock) {
     let mut buffer = vec![0u8; MAX_DATAGRAM];
     let mut malformed = 0u64;
     loop {
@@ -290,10 +280,6 @@ async fn receive_world(
             }
         };
         match Message::decode(buffer.get(..length).unwrap_or(&[])) {
-            Ok(Message::Sensors { inputs: raw, sensors }) => {
-                inputs.write(raw);
-                perception.writer.sensors(sensors);
-            }
             Ok(Message::Frame(mut percepts)) => {
                 // The world stamps frames with its match time; this robot's clock is its own
                 // (started with the process). The image was taken just now, on loopback.
@@ -312,9 +298,11 @@ async fn receive_world(
     }
 }
 
-/// Polls the real-time thread: its body events go to the robot, and (under the world) what
-/// the engine does goes to the world.
+/// Polls the real-time thread: its body events go to the robot, what the engine sensed to the
+/// world model (fallen, foot pressure, sensor faults: from the robot's own sensor devices),
+/// and (under the world) what the engine does goes to the world.
 struct BodyPoller {
+    sensors: PerceptionWriter,
     body: SharedBody,
     kick: Rc<Cell<Option<Side>>>,
     robot: Robot,
@@ -331,6 +319,14 @@ impl BodyPoller {
             let Some(body) = guard.as_mut() else { return };
             body.drain_events(|event| events.push(event));
             let report = body.state();
+            let feet = report.sensors.feet.unwrap_or_default();
+            self.sensors.sensors(BodySensors {
+                head_pan: report.head.0,
+                head_tilt: report.head.1,
+                foot_pressure: [feet.left.total(), feet.right.total()],
+                fallen: report.fallen(),
+                sensor_fault: report.sensors.fault,
+            });
             let walking =
                 matches!(report.mode, EngineMode::Walking | EngineMode::Stopping | EngineMode::EnteringStance);
             let playing = match report.mode {

@@ -20,16 +20,15 @@ use crate::hw::engine::MotionEngine;
 use crate::hw::motion::{BodyLayout, MotionLibrary};
 use crate::hw::realtime::{BusHardware, RealtimeBody, RealtimeOptions};
 use crate::hw::servo::profile::BodyProfile;
-use crate::hw::walk::fall::BodyInputs;
 use crate::log::EventLog;
 use crate::net::auth::production_first_sequence;
 use crate::net::game_controller::link::{bind_configured, GameControllerLink};
 use crate::net::transport::{MulticastEndpoint, MulticastSettings};
 use crate::vocabulary::robot::StrategyChoice;
 
-/// The world link of a robot under `csbp world`: the control socket, the world's address and
-/// where the world's sensor readings go to the real-time thread.
-pub(super) type WorldConnection = (tokio::net::UdpSocket, SocketAddr, triple_buffer::Input<BodyInputs>);
+/// The world link of a robot under `csbp world`: the control socket and the world's address.
+/// (The body's sensors are read over the tunnelled bus, like on a real robot.)
+pub(super) type WorldConnection = (tokio::net::UdpSocket, SocketAddr);
 
 /// The robot's team side: the team communication actor (none for `naive`), the task delivering
 /// multicast packets to it, and the captain's plan in captain mode.
@@ -80,10 +79,9 @@ pub(super) async fn start_body(
                 config.hardware.servo_bus.retries,
                 config.hardware.servo_bus.status_return_level,
             );
-            let (inputs_in, inputs_out) = triple_buffer::triple_buffer(&BodyInputs::default());
-            let body = RealtimeBody::spawn(engine, RemoteHardware { bus, inputs: inputs_out }, rt_options)
+            let body = RealtimeBody::spawn(engine, RemoteHardware { bus }, rt_options)
                 .with_context(|| format!("{who}: cannot start the real-time thread"))?;
-            Ok(Some((body, Some((control, *world, inputs_in)))))
+            Ok(Some((body, Some((control, *world)))))
         }
         BodyLink::Serial(path) => {
             let mut bus = SerialBus::open(path, config.hardware.baud_rate, &config.hardware.servo_bus)?;

@@ -119,9 +119,9 @@ impl RobotAttachment for RemoteAttachment {
     fn camera_frame(&mut self, percepts: Percepts) {
         self.send(&Message::Frame(percepts));
     }
-    fn body_sensors(&mut self, sensors: BodySensors) {
-        let inputs = self.slot.borrow().inputs;
-        self.send(&Message::Sensors { inputs, sensors });
+    fn body_sensors(&mut self, _sensors: BodySensors) {
+        // A robot process reads its sensor devices over the tunnelled bus and makes its body
+        // sensors itself; the world tells it nothing of its body.
     }
     fn game_controller(&mut self, bytes: &[u8]) {
         *self.game_controller.borrow_mut() = Some(bytes.to_vec());
@@ -345,10 +345,6 @@ fn handle(slots: &BTreeMap<RobotKey, SharedSlot>, message: Message, from: Socket
             None
         }
         // World → robot messages sent to the world are ignored.
-        Message::Welcome(_)
-        | Message::Unknown(_)
-        | Message::BusReply { .. }
-        | Message::Sensors { .. }
-        | Message::Frame(_) => None,
+        Message::Welcome(_) | Message::Unknown(_) | Message::BusReply { .. } | Message::Frame(_) => None,
     }
 }

@@ -20,7 +20,8 @@ use rand_chacha::ChaCha8Rng;
 use super::config::PhysicsConfig;
 use super::field::AbsolutePose;
 use super::hardware::{FootPoint, HardwareState, SimulatedHardware};
-use crate::hw::walk::fall::{BodyInputs, FeetPressure, FootPressure, Tilt};
+use super::sensors::{BodyLoad, SensorModel};
+use crate::hw::walk::fall::Tilt;
 use crate::vocabulary::body::{BodyCommand, BodyEvent, BodyPort, LyingPose, StaticMotion};
 
 /// How the body is on the floor.
@@ -108,7 +109,8 @@ pub struct SimBody {
     pub distance_walked: f64,
     /// Accumulated intended path length (m), the walk's own odometry.
     pub distance_intended: f64,
-    pub inputs: BodyInputs,
+    /// What the robot's sensor devices read of this body (written into its devices).
+    pub sensors: Option<SensorModel>,
     /// Events of the last cycle (hardware → Motion level).
     pub events: Vec<BodyEvent>,
     arms_blocked: (bool, bool),
@@ -130,7 +132,7 @@ impl SimBody {
             window: [0.0; 7],
             distance_walked: 0.0,
             distance_intended: 0.0,
-            inputs: BodyInputs::default(),
+            sensors: None,
             events: Vec::new(),
             arms_blocked: (false, false),
             foot_advance: (0.0, 0.0),
@@ -208,19 +210,15 @@ impl SimBody {
         }
     }
 
-    /// The body sensors for this cycle, from the posture and the feet.
-    fn sense(&self) -> BodyInputs {
-        let split = |total: f64, toes: f64| FootPressure { front: total * toes, back: total * (1.0 - toes) };
-        let (feet, tilt) = match self.posture {
+    /// The physical load and tilt of the body now, for its sensor devices.
+    pub fn load(&self) -> BodyLoad {
+        let w = self.weight;
+        match self.posture {
             Posture::Standing => {
                 let (l, r) = (self.state.left_foot.z, self.state.right_foot.z);
                 // The lower sole carries the weight; within 5 mm both share it.
                 let share_left = (0.5 + (r - l) / 0.01).clamp(0.0, 1.0);
-                let w = self.weight;
-                (
-                    FeetPressure { left: split(w * share_left, 0.5), right: split(w * (1.0 - share_left), 0.5) },
-                    Tilt::default(),
-                )
+                BodyLoad { feet: [w * share_left, w * (1.0 - share_left)], toes: 0.5, tilt: Tilt::default(), weight: w }
             }
             Posture::Falling { pose, remaining } => {
                 let lean = (0.3 - remaining).max(0.0) / 0.3 * 1.2;
@@ -229,13 +227,12 @@ impl SimBody {
                     LyingPose::Supine => (0.05, Tilt { pitch: -lean, roll: 0.0 }),
                     LyingPose::Side => (0.5, Tilt { pitch: 0.0, roll: lean }),
                 };
-                let w = self.weight * (remaining / 0.3).clamp(0.0, 1.0);
-                (FeetPressure { left: split(w / 2.0, toes), right: split(w / 2.0, toes) }, tilt)
+                let on_feet = w * (remaining / 0.3).clamp(0.0, 1.0);
+                BodyLoad { feet: [on_feet / 2.0, on_feet / 2.0], toes, tilt, weight: w }
             }
-            Posture::Lying { pose, .. } => (FeetPressure::default(), lying_tilt(pose)),
-            Posture::Off => (FeetPressure::default(), lying_tilt(LyingPose::Prone)),
-        };
-        BodyInputs { feet: Some(feet), tilt: Some(tilt) }
+            Posture::Lying { pose, .. } => BodyLoad { feet: [0.0; 2], toes: 0.5, tilt: lying_tilt(pose), weight: w },
+            Posture::Off => BodyLoad { feet: [0.0; 2], toes: 0.5, tilt: lying_tilt(LyingPose::Prone), weight: w },
+        }
     }
 
     /// One body cycle: commands in, hardware cycle, floor contact, posture. Returns the
@@ -244,9 +241,13 @@ impl SimBody {
         for command in self.commands.drain() {
             self.hardware.command(command);
         }
-        self.inputs = self.sense();
+        let load = self.load();
+        if let Some(model) = self.sensors.as_mut() {
+            let readings = model.read(&load, dt);
+            self.hardware.feel(&readings);
+        }
         self.events.clear();
-        self.state = self.hardware.cycle(dt, &self.inputs, &mut self.events);
+        self.state = self.hardware.cycle(dt, &mut self.events);
         // Slip draws are made every cycle, whatever the posture (fixed draw order).
         let slip = (rng.sample::<f64, _>(rand_distr::StandardNormal), rng.sample::<f64, _>(rand_distr::StandardNormal));
         let slip_turn: f64 = rng.sample(rand_distr::StandardNormal);

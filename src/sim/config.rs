@@ -75,7 +75,7 @@ pub struct PhysicsConfig {
 impl PhysicsConfig {
     pub fn weight(&self, generation: Generation) -> f64 {
         match generation {
-            Generation::Gen2009 => self.weight_2009,
+            Generation::Gen2009 | Generation::Gen2010 => self.weight_2009,
             Generation::Gen2008 => self.weight_2008,
         }
     }
@@ -111,7 +111,7 @@ pub struct PerceptionConfig {
 impl PerceptionConfig {
     pub fn camera(&self, generation: Generation) -> &CameraConfig {
         match generation {
-            Generation::Gen2009 => &self.gen2009,
+            Generation::Gen2009 | Generation::Gen2010 => &self.gen2009,
             Generation::Gen2008 => &self.gen2008,
         }
     }
@@ -195,10 +195,11 @@ pub struct SimConfig {
     pub sim_network: SimNetworkConfig,
     pub invariants: InvariantConfig,
     pub faults: FaultConfig,
+    pub sensors: super::sensors::SimSensorConfig,
 }
 
 /// The simulation defaults compiled into the binary, with the path they are known by in errors.
-pub const SIM_DEFAULTS: [(&str, &str); 8] = [
+pub const SIM_DEFAULTS: [(&str, &str); 9] = [
     ("configs/sim/field.toml", include_str!("../../configs/sim/field.toml")),
     ("configs/sim/ball.toml", include_str!("../../configs/sim/ball.toml")),
     ("configs/sim/physics.toml", include_str!("../../configs/sim/physics.toml")),
@@ -207,6 +208,7 @@ pub const SIM_DEFAULTS: [(&str, &str); 8] = [
     ("configs/sim/network.toml", include_str!("../../configs/sim/network.toml")),
     ("configs/sim/invariants.toml", include_str!("../../configs/sim/invariants.toml")),
     ("configs/sim/faults.toml", include_str!("../../configs/sim/faults.toml")),
+    ("configs/sim/sensors.toml", include_str!("../../configs/sim/sensors.toml")),
 ];
 
 impl SimConfig {
@@ -242,7 +244,7 @@ impl SimConfig {
     fn from_layers(layers: &Layers) -> Result<SimConfig, ConfigError> {
         let config: SimConfig = layers.section("")?;
         type Check<'a> = (&'a str, &'a dyn Fn(&mut Validation));
-        let checks: [Check; 9] = [
+        let checks: [Check; 10] = [
             ("field", &|v| config.field.validate(v)),
             ("ball", &|v| config.ball.validate(v)),
             ("physics", &|v| config.physics.validate(v)),
@@ -252,6 +254,7 @@ impl SimConfig {
             ("referee", &|v| config.referee.validate(v)),
             ("sim_network", &|v| config.sim_network.validate(v)),
             ("invariants", &|v| config.invariants.validate(v)),
+            ("sensors", &|v| config.sensors.validate(v)),
         ];
         for (key, check) in checks {
             let mut v = Validation::default();

@@ -5,7 +5,7 @@
 
 use std::time::Duration;
 
-use super::hardware::{HardwareState, IntendedOdometry, SimulatedHardware};
+use super::hardware::{HardwareState, IntendedOdometry, SensedBody, SensorReadings, SimulatedHardware};
 use super::servo_readback::ServoReadback;
 use crate::hw::bus::emulated::EmulatedChain;
 use crate::hw::bus::emulated_servo::FaultMode;
@@ -13,7 +13,6 @@ use crate::hw::config::HardwareConfig;
 use crate::hw::engine::{EngineMode, MotionEngine};
 use crate::hw::motion::{BodyLayout, MotionLibrary};
 use crate::hw::servo::profile::BodyProfile;
-use crate::hw::walk::fall::BodyInputs;
 use crate::vocabulary::body::{BodyCommand, BodyEvent, Side};
 use crate::vocabulary::robot::Generation;
 
@@ -44,7 +43,7 @@ impl EngineBody {
         let parts = (profile.clone(), config.clone(), motions.clone());
         let engine = MotionEngine::new(profile, config, motions, None).map_err(|e| e.to_string())?;
         let readback = ServoReadback::new(engine.layout().clone(), config)?;
-        let chain = EmulatedChain::new(&profile.chain());
+        let chain = EmulatedChain::for_body(profile);
         Ok(EngineBody { engine, parts, chain, readback, dynamic_kick: None })
     }
 
@@ -65,11 +64,15 @@ impl SimulatedHardware for EngineBody {
         self.engine.command(command);
     }
 
-    fn cycle(&mut self, dt: f64, inputs: &BodyInputs, events: &mut Vec<BodyEvent>) -> HardwareState {
-        // The servos move for dt towards the goals of the last cycle, then the engine reads them
-        // back and writes the next goals: one bus transaction.
+    fn feel(&mut self, readings: &SensorReadings) {
+        self.readback.feel(&mut self.chain, readings);
+    }
+
+    fn cycle(&mut self, dt: f64, events: &mut Vec<BodyEvent>) -> HardwareState {
+        // The servos move for dt towards the goals of the last cycle, then the engine reads its
+        // sensors and the servos back and writes the next goals: one bus transaction.
         self.chain.step(Duration::from_secs_f64(dt.max(0.0)));
-        let report = self.engine.cycle(dt, &mut self.chain, inputs);
+        let report = self.engine.cycle(dt, &mut self.chain);
         for event in report.events.iter() {
             if let BodyEvent::DynamicKickFinished(_) = event {
                 self.dynamic_kick = None;
@@ -78,6 +81,12 @@ impl SimulatedHardware for EngineBody {
         }
         self.readback.read_report(report.servos());
         let odometry = report.odometry;
+        let feet = report.sensors.feet.unwrap_or_default();
+        let sensed = SensedBody {
+            fallen: report.fallen(),
+            foot_pressure: [feet.left.total(), feet.right.total()],
+            sensor_fault: report.sensors.fault,
+        };
         let playing = match report.mode {
             EngineMode::Static(motion) => Some(motion),
             _ => None,
@@ -86,7 +95,9 @@ impl SimulatedHardware for EngineBody {
             self.dynamic_kick = None;
         }
         let intended = IntendedOdometry { forward: odometry.forward, left: odometry.left, turn: odometry.turn };
-        self.readback.state(&self.engine, intended, playing, self.dynamic_kick)
+        let mut state = self.readback.state(&self.engine, intended, playing, self.dynamic_kick);
+        state.sensed = Some(sensed);
+        state
     }
 
     fn set_arms_blocked(&mut self, left: bool, right: bool) {
@@ -96,6 +107,10 @@ impl SimulatedHardware for EngineBody {
     fn set_powered(&mut self, powered: bool) {
         let fault = (!powered).then_some(FaultMode::NoAnswer);
         for id in self.readback.layout().ids.clone() {
+            let _ = self.chain.set_failed(id, fault);
+        }
+        let sensors: Vec<u8> = self.chain.sensors().map(|s| s.id()).collect();
+        for id in sensors {
             let _ = self.chain.set_failed(id, fault);
         }
         if powered {
@@ -111,5 +126,9 @@ impl SimulatedHardware for EngineBody {
     fn fail_servo(&mut self, servo_id: u8) {
         // An id the body does not have is no servo to fail.
         let _ = self.chain.set_failed(servo_id, Some(FaultMode::NoAnswer));
+    }
+
+    fn corrupt_device(&mut self, device_id: u8) {
+        let _ = self.chain.set_failed(device_id, Some(FaultMode::CorruptChecksum));
     }
 }

@@ -13,6 +13,9 @@
 //! | `loss:0.3@60` | packet-loss rate 0.3 for every packet from 60 s on |
 //! | `partition:1,2\|3@100-160` | no packets between robots {1,2} and {3} of each team (prefix `blue:` for one team) |
 //! | `servo:blue:2:14@90` | servo id 14 of blue 2 stops answering at 90 s |
+//! | `sensor:blue:2:112:silent@30` | blue 2's sensor device 112 (left foot) stops answering |
+//! | `sensor:blue:2:200:damaged@30` | its device 200 (IMU) answers with wrong checksums |
+//! | `sensor:blue:2:111:stuck3@30` | cell 3 of its device 111 (right foot) sticks at its value |
 
 use serde::{Deserialize, Serialize};
 
@@ -77,6 +80,23 @@ pub enum FaultKind {
         robot: RobotRef,
         servo_id: u8,
     },
+    /// A sensor device (foot pressure module, IMU) fails.
+    Sensor {
+        robot: RobotRef,
+        device_id: u8,
+        fault: SensorFault,
+    },
+}
+
+/// How a sensor device fails.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum SensorFault {
+    /// It stops answering (cable off; an IMU absent).
+    Silent,
+    /// Its answers arrive with a wrong checksum.
+    Damaged,
+    /// One cell (1–4) of a foot module keeps the value it has.
+    StuckCell(u8),
 }
 
 /// The hardest push a fault may give (m/s).
@@ -173,9 +193,31 @@ impl FaultSpec {
                 }
                 FaultKind::Servo { robot, servo_id }
             }
+            "sensor" => {
+                no_range("sensor")?;
+                let usage = || format!("fault `{text}`: expected `sensor:<team>:<robot>:<device id>:<silent|damaged|stuck<cell>>@<time>`");
+                if args.len() != 4 {
+                    return Err(usage());
+                }
+                let robot = parse_robot(text, &args[..2], 2)?;
+                let device_id: u8 = args[2]
+                    .parse()
+                    .ok()
+                    .filter(|&id| id <= 253)
+                    .ok_or_else(|| format!("fault `{text}`: device id `{}` is not 0..=253", args[2]))?;
+                let fault = match args[3] {
+                    "silent" => SensorFault::Silent,
+                    "damaged" => SensorFault::Damaged,
+                    stuck => match stuck.strip_prefix("stuck").and_then(|c| c.parse::<u8>().ok()) {
+                        Some(cell @ 1..=4) => SensorFault::StuckCell(cell),
+                        _ => return Err(usage()),
+                    },
+                };
+                FaultKind::Sensor { robot, device_id, fault }
+            }
             other => {
                 return Err(format!(
-                "fault `{text}`: unknown kind `{other}` (expected kill, revive, push, blind, loss, partition, servo)"
+                "fault `{text}`: unknown kind `{other}` (expected kill, revive, push, blind, loss, partition, servo, sensor)"
             ))
             }
         };

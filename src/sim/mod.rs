@@ -30,6 +30,7 @@ pub mod network;
 pub mod perception;
 pub mod referee;
 pub mod run;
+pub mod sensors;
 pub mod servo_readback;
 pub mod tick;
 pub mod transport;

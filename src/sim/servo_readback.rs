@@ -8,7 +8,7 @@
 //! * the floor's hold on the arms: a blocked arm-test servo cannot move forwards more than
 //!   [`ARM_BLOCK_MARGIN`] from where it was when the floor caught it.
 
-use super::hardware::{FootPoint, HardwareState, IntendedOdometry};
+use super::hardware::{FootPoint, HardwareState, IntendedOdometry, SensorReadings};
 use crate::hw::bus::emulated::EmulatedChain;
 use crate::hw::config::HardwareConfig;
 use crate::hw::engine::{MotionEngine, ServoReport};
@@ -59,6 +59,24 @@ impl ServoReadback {
 
     pub fn layout(&self) -> &BodyLayout {
         &self.layout
+    }
+
+    /// Writes the world's sensor readings into a chain: the foot modules and the IMU it has,
+    /// and the ankle pitch servos' external load.
+    pub fn feel(&self, chain: &mut EmulatedChain, readings: &SensorReadings) {
+        use crate::hw::sensors::foot_pressure::{LEFT_FOOT_ID, RIGHT_FOOT_ID};
+        // A body without a device has nothing to read it (the hooks refuse unknown ids).
+        let _ = chain.set_foot_reading(LEFT_FOOT_ID, readings.left_foot);
+        let _ = chain.set_foot_reading(RIGHT_FOOT_ID, readings.right_foot);
+        let _ = chain.set_imu_reading(crate::hw::sensors::imu::IMU_ID, readings.imu);
+        for (name, load) in
+            [("left_ankle_pitch", readings.ankle_loads[0]), ("right_ankle_pitch", readings.ankle_loads[1])]
+        {
+            if let Some(&id) = self.layout.index_of(name).and_then(|index| self.layout.ids.get(index)) {
+                // The servo holds against the external load: its present load is the opposite.
+                let _ = chain.set_external_load(id, -load);
+            }
+        }
     }
 
     /// The present positions of the last read, in profile order.
@@ -146,6 +164,7 @@ impl ServoReadback {
             playing,
             dynamic_kick,
             leg_load: self.leg_load(),
+            sensed: None,
         }
     }
 

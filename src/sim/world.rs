@@ -28,6 +28,7 @@ use super::metrics::{GoalRecord, MatchResult, RobotMetrics};
 use super::network::{EndpointId, SimNetwork};
 use super::perception::Camera;
 use super::referee::Referee;
+use super::sensors::SensorModel;
 use super::transport::SimPacketSink;
 use crate::clock::Clock;
 use crate::log::{EventKind, EventLog};
@@ -198,14 +199,16 @@ impl World {
         let team = team.min(1);
         let index = self.robots.len();
         let pose: AbsolutePose = self.end_of(team).pose_to_absolute(start);
-        let body = SimBody::new(hardware, pose, self.config.physics.weight(identity.generation));
+        let mut body = SimBody::new(hardware, pose, self.config.physics.weight(identity.generation));
         let endpoint = self.network.borrow_mut().join(identity.team_number, identity.number);
         let camera = Camera::new(self.config.perception.camera(identity.generation));
         let localisation = match identity.generation {
-            Generation::Gen2009 => Some(Localisation::new(&self.config.localisation)),
+            Generation::Gen2009 | Generation::Gen2010 => Some(Localisation::new(&self.config.localisation)),
             Generation::Gen2008 => None,
         };
         let seed = self.seed.wrapping_mul(0x9e37_79b9_7f4a_7c15).wrapping_add(index as u64 + 1);
+        // The sensor readings draw from their own generator: the world's draws stay as they were.
+        body.sensors = Some(SensorModel::new(self.config.sensors.clone(), seed ^ 0x5e45_0125));
         let handles = RobotHandles {
             index: RobotIndex(index),
             body_port: body.port(),

@@ -116,6 +116,24 @@ pub enum ServoFaultKind {
     Instruction,
 }
 
+/// A sensor device's fault (foot pressure module, IMU), as the engine's drivers judged it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum SensorFaultKind {
+    /// The device stopped answering (or was never there).
+    NoAnswer,
+    /// Its answers arrive damaged.
+    BadChecksum,
+    /// One pressure cell (1–4) no longer changes while the others do.
+    StuckCell { cell: u8 },
+}
+
+/// A sensor fault: which device (its bus id) and what.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct SensorFaultReport {
+    pub device_id: u8,
+    pub kind: SensorFaultKind,
+}
+
 /// What the body tells the Motion level.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub enum BodyEvent {
@@ -131,6 +149,8 @@ pub enum BodyEvent {
     /// Both feet carry the robot's weight again (foot-sensor check after a stand-up).
     Standing,
     ServoFault(ServoFaultReport),
+    /// A sensor device failed; the engine degrades (to the ankle servos or the IMU alone).
+    SensorFault(SensorFaultReport),
 }
 
 /// The Motion level's handle on the body.

@@ -10,6 +10,19 @@ pub enum Generation {
     Gen2008,
     /// 21 servos, ~180° camera at 12 fps, self-localisation.
     Gen2009,
+    /// The 2009 body with the gyroscope the thesis plans (R-EXT-4): an IMU on the servo bus.
+    /// Everything else plays as 2009.
+    Gen2010,
+}
+
+impl Generation {
+    /// The generation whose body, motions, walk and camera this one has: 2010 plays as 2009.
+    pub fn body(self) -> Generation {
+        match self {
+            Generation::Gen2008 => Generation::Gen2008,
+            Generation::Gen2009 | Generation::Gen2010 => Generation::Gen2009,
+        }
+    }
 }
 
 impl TryFrom<u16> for Generation {
@@ -18,7 +31,8 @@ impl TryFrom<u16> for Generation {
         match year {
             2008 => Ok(Generation::Gen2008),
             2009 => Ok(Generation::Gen2009),
-            other => Err(format!("generation {other} is not a known profile, expected 2008 or 2009")),
+            2010 => Ok(Generation::Gen2010),
+            other => Err(format!("generation {other} is not a known profile, expected 2008, 2009 or 2010")),
         }
     }
 }
@@ -28,6 +42,7 @@ impl From<Generation> for u16 {
         match g {
             Generation::Gen2008 => 2008,
             Generation::Gen2009 => 2009,
+            Generation::Gen2010 => 2010,
         }
     }
 }

@@ -90,6 +90,7 @@ impl WorldView {
 }
 
 /// Write access of the perception side: camera percepts and body sensors.
+#[derive(Clone)]
 pub struct PerceptionWriter(Shared);
 
 impl PerceptionWriter {

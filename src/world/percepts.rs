@@ -86,4 +86,7 @@ pub struct BodySensors {
     pub foot_pressure: [f64; 2],
     /// The robot is lying on the floor (as detected by the real-time loop).
     pub fallen: bool,
+    /// A sensor device of the body has a fault (the engine runs degraded).
+    #[serde(default)]
+    pub sensor_fault: bool,
 }

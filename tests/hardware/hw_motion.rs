@@ -129,7 +129,7 @@ fn text_round_trip_and_edit_keep_the_file_readable() {
 fn player_speeds_make_each_step_end_on_time() {
     let (profile, layout) = body(Generation::Gen2009);
     let library = library(&layout);
-    let mut chain = EmulatedChain::new(&profile.chain());
+    let mut chain = EmulatedChain::for_body(&profile);
     let _ = chain.write(0xFE, 24, &[1]);
     let offsets = Offsets::zero(&layout);
     let Some(motion) = library.get(StaticMotion::StandUpFromProne) else { panic!("motion") };
@@ -197,7 +197,11 @@ fn player_speeds_make_each_step_end_on_time() {
 fn run(engine: &mut MotionEngine, chain: &mut EmulatedChain, cycles: usize, events: &mut Vec<BodyEvent>) {
     let dt = 0.01;
     for _ in 0..cycles {
-        let report = engine.cycle(dt, chain, &BodyInputs::default());
+        // Standing on both feet: no fall while the motions play.
+        let foot = csbp::hw::walk::FootPressure { front: 7.0, back: 7.0 };
+        let standing = BodyInputs { feet: Some(csbp::hw::walk::FeetPressure { left: foot, right: foot }), tilt: None };
+        crate::feel::feel(engine, chain, &standing);
+        let report = engine.cycle(dt, chain);
         events.extend(report.events.iter());
         chain.step(Duration::from_secs_f64(dt));
     }
@@ -209,7 +213,7 @@ fn a_static_motion_cannot_be_interrupted() {
     let library = library(&layout);
     let kick = library.get(StaticMotion::KickLeft).map(|m| m.duration_s()).unwrap_or(0.0);
     let mut engine = MotionEngine::new(&profile, &hardware(), library, None).unwrap_or_else(|e| panic!("{e}"));
-    let mut chain = EmulatedChain::new(&profile.chain());
+    let mut chain = EmulatedChain::for_body(&profile);
     let mut events = Vec::new();
     run(&mut engine, &mut chain, 2, &mut events);
     engine.command(BodyCommand::PlayStatic(StaticMotion::KickLeft));
@@ -237,7 +241,7 @@ fn raise_arms_tells_free_arms_from_blocked_ones() {
         let (profile, layout) = body(Generation::Gen2009);
         let library = library(&layout);
         let mut engine = MotionEngine::new(&profile, &hardware(), library, None).unwrap_or_else(|e| panic!("{e}"));
-        let mut chain = EmulatedChain::new(&profile.chain());
+        let mut chain = EmulatedChain::for_body(&profile);
         let mut events = Vec::new();
         run(&mut engine, &mut chain, 2, &mut events);
         if blocked {
@@ -268,7 +272,7 @@ fn the_2008_body_plays_its_motions_too() {
     let library = library(&layout);
     let idle = library.get(StaticMotion::Idle).map(|m| m.duration_s()).unwrap_or(0.0);
     let mut engine = MotionEngine::new(&profile, &hardware(), library, None).unwrap_or_else(|e| panic!("{e}"));
-    let mut chain = EmulatedChain::new(&profile.chain());
+    let mut chain = EmulatedChain::for_body(&profile);
     let mut events = Vec::new();
     run(&mut engine, &mut chain, 2, &mut events);
     engine.command(BodyCommand::PlayStatic(StaticMotion::Idle));

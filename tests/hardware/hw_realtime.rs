@@ -39,11 +39,9 @@ fn the_real_time_loop_runs_the_engine_at_200_hz() {
     let library = MotionLibrary::shipped(&layout).unwrap_or_else(|e| panic!("{e}"));
     let raise = library.get(StaticMotion::RaiseArms).map(|m| m.duration_s()).unwrap_or(0.0);
     let engine = MotionEngine::new(&profile, &hardware, library, None).unwrap_or_else(|e| panic!("{e}"));
-    let foot = FootPressure { front: 7.0, back: 7.0 };
-    let emulated = EmulatedHardware {
-        chain: EmulatedChain::new(&profile.chain()),
-        inputs: BodyInputs { feet: Some(FeetPressure { left: foot, right: foot }), tilt: None },
-    };
+    let mut chain = EmulatedChain::for_body(&profile);
+    chain.set_feet_standing(14.0);
+    let emulated = EmulatedHardware { chain };
     let mut options = RealtimeOptions::from_config(&hardware);
     options.rate_hz = 200;
     options.record_lateness = 10_000;
@@ -87,7 +85,7 @@ fn an_engine_cycle_allocates_nothing() {
     let layout = BodyLayout::from_profile(&profile);
     let library = MotionLibrary::shipped(&layout).unwrap_or_else(|e| panic!("{e}"));
     let mut engine = MotionEngine::new(&profile, &hardware, library, None).unwrap_or_else(|e| panic!("{e}"));
-    let mut chain = EmulatedChain::new(&profile.chain());
+    let mut chain = EmulatedChain::for_body(&profile);
     let foot = FootPressure { front: 7.0, back: 7.0 };
     let standing = BodyInputs { feet: Some(FeetPressure { left: foot, right: foot }), tilt: None };
     let air = BodyInputs { feet: Some(FeetPressure::default()), tilt: None };
@@ -99,8 +97,9 @@ fn an_engine_cycle_allocates_nothing() {
     let mut cycle = |engine: &mut MotionEngine, chain: &mut EmulatedChain, inputs: &BodyInputs, n: usize| {
         let mut inside = 0;
         for _ in 0..n {
+            crate::feel::feel(engine, chain, inputs);
             let before = allocations();
-            let report = engine.cycle(0.01, chain, inputs);
+            let report = engine.cycle(0.01, chain);
             events += report.events.len();
             inside += allocations() - before;
             chain.step(dt);

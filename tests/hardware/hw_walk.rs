@@ -29,7 +29,7 @@ fn engine(generation: Generation) -> (MotionEngine, EmulatedChain, BodyLayout) {
     let layout = BodyLayout::from_profile(&profile);
     let library = MotionLibrary::shipped(&layout).unwrap_or_else(|e| panic!("{e}"));
     let engine = MotionEngine::new(&profile, &hardware(), library, None).unwrap_or_else(|e| panic!("{e}"));
-    (engine, EmulatedChain::new(&profile.chain()), layout)
+    (engine, EmulatedChain::for_body(&profile), layout)
 }
 
 const DT: f64 = 0.01;
@@ -42,7 +42,8 @@ fn standing() -> BodyInputs {
 fn run(engine: &mut MotionEngine, chain: &mut EmulatedChain, cycles: usize, inputs: &BodyInputs) -> Vec<BodyEvent> {
     let mut events = Vec::new();
     for _ in 0..cycles {
-        events.extend(engine.cycle(DT, chain, inputs).events.iter());
+        crate::feel::feel(engine, chain, inputs);
+        events.extend(engine.cycle(DT, chain).events.iter());
         chain.step(Duration::from_secs_f64(DT));
     }
     events
@@ -191,7 +192,7 @@ fn start_while_walking_does_not_restart_the_gait() {
     // The faster speed takes effect: odometry per cycle grows within two steps.
     let mut travelled = 0.0;
     for _ in 0..100 {
-        travelled += engine.cycle(DT, &mut chain, &standing()).odometry.forward;
+        travelled += engine.cycle(DT, &mut chain).odometry.forward;
         chain.step(Duration::from_secs_f64(DT));
     }
     assert!(travelled > 0.15, "1 s at 0.2 m/s, travelled {travelled}");
@@ -217,7 +218,7 @@ fn stop_settles_to_a_stable_stand() {
         run(&mut engine, &mut chain, 10, &standing());
         let later: Vec<u16> = engine.last_report().servos().iter().map(|s| s.goal).collect();
         assert_eq!(goals, later, "{generation:?}: the stand holds still");
-        let odometry = engine.cycle(DT, &mut chain, &standing()).odometry;
+        let odometry = engine.cycle(DT, &mut chain).odometry;
         assert_eq!((odometry.forward, odometry.left, odometry.turn), (0.0, 0.0, 0.0));
         // A stop while standing is answered at once (a behavior waiting for it never hangs).
         engine.command(BodyCommand::StopWalk);
@@ -285,9 +286,10 @@ fn feet_without_weight_are_a_fall_then_a_controlled_fall_then_fallen() {
 
 #[test]
 fn a_tilt_beyond_the_limit_is_a_fall_in_its_direction() {
-    let (mut engine, mut chain, _) = walking(Generation::Gen2009, 0.0);
+    // The 2010 body's IMU: the accelerometer says the body leans back, the filter follows.
+    let (mut engine, mut chain, _) = walking(Generation::Gen2010, 0.0);
     let back = BodyInputs { feet: standing().feet, tilt: Some(Tilt { pitch: -0.9, roll: 0.1 }) };
-    let events = run(&mut engine, &mut chain, 80, &back);
+    let events = run(&mut engine, &mut chain, 150, &back);
     assert_eq!(events, vec![BodyEvent::Fallen(LyingPose::Supine)]);
 }
 
@@ -302,13 +304,13 @@ fn dynamic_kick_and_ortho_dribble_are_walk_functions() {
     run(&mut engine, &mut chain, 60, &standing());
     let mut left = 0.0;
     for _ in 0..100 {
-        left += engine.cycle(DT, &mut chain, &standing()).odometry.left;
+        left += engine.cycle(DT, &mut chain).odometry.left;
         chain.step(Duration::from_secs_f64(DT));
     }
     assert!(left > 0.05, "ortho-dribble walks sideways: {left}");
     // The head moves independently of the walk and is clamped to the league maximum.
     engine.command(BodyCommand::Head { pan: 3.0, tilt: 0.2 });
-    let report = *engine.cycle(DT, &mut chain, &standing());
+    let report = *engine.cycle(DT, &mut chain);
     assert_eq!(report.head, (hardware().head.max_pan, 0.2));
     assert_eq!(report.mode, EngineMode::Walking);
 }

@@ -8,6 +8,7 @@
 mod counting_allocator;
 #[path = "../interop/emulator_process.rs"]
 mod emulator_process;
+mod feel;
 
 mod hw_dynamixel;
 mod hw_emulator_pty;

@@ -92,6 +92,7 @@ fn largest_body() -> PacketBody {
         our_kick_off: Some(false),
         team_colour: TeamColour::Red,
         fallen: true,
+        sensor_fault: true,
         penalised: true,
         benched: true,
         captain: Some(CaptainData {
@@ -175,6 +176,7 @@ fn arbitrary_body() -> impl Strategy<Value = PacketBody> {
             our_kick_off: kick,
             team_colour: if flags[3] { TeamColour::Red } else { TeamColour::Blue },
             fallen: flags[0],
+            sensor_fault: flags[0] && flags[2],
             penalised: flags[1],
             benched: flags[2],
             captain: captain.map(|(term, epoch, captain, roles)| CaptainData { term, epoch, captain, roles }),

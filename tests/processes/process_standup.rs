@@ -2,8 +2,9 @@
 //! in lockstep in one test process: the world (`sim::world::World`) holds the robot's body as a
 //! `RemoteBody`; the robot's `MotionEngine` drives it over the world link's bytes (every bus
 //! transaction is a `Bus` datagram encoded, decoded and served by `RemoteSlot::serve_bus`, the
-//! answer a `BusReply` the same way), reads the `BodyInputs` the world sends back with its
-//! `Sensors`, and tells the world what it plays as an `EngineStatus`, as `process::robot` does.
+//! answer a `BusReply` the same way) — its foot pressure modules included, which the world's
+//! chain holds and the world's physics sets — and tells the world what it plays as an
+//! `EngineStatus`, as `process::robot` does. The world sends the robot nothing of its body.
 //! A stand-in for the Motion level plays the StandUp behavior's sequence (idle position, arm
 //! test, the stand-up motion the arm test points to, arm test again after a failed attempt).
 //!
@@ -125,11 +126,10 @@ impl RobotProcess {
         }
     }
 
-    /// One real-time cycle: the inputs the world sent last, the engine on the bus, the status
-    /// to the world (what `process::robot::BodyPoller` sends), the events to the Motion level.
+    /// One real-time cycle: the engine on the bus (sensor devices and servos), the status to
+    /// the world (what `process::robot::BodyPoller` sends), the events to the Motion level.
     fn cycle(&mut self, dt: f64) {
-        let inputs = self.slot.borrow().inputs;
-        let report = self.engine.cycle(dt, &mut self.bus, &inputs);
+        let report = self.engine.cycle(dt, &mut self.bus);
         let playing = match report.mode {
             EngineMode::Static(motion) => Some(motion),
             _ => None,

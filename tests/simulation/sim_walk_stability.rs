@@ -3,12 +3,11 @@
 //! that goes the normal way (body port → motion engine → filter → gait) out of that corner.
 
 use csbp::clock::Clock;
-use csbp::hw::walk::BodyInputs;
 use csbp::log::EventLog;
 use csbp::sim::attachment::SharedRecorder;
 use csbp::sim::config::SimConfig;
 use csbp::sim::engine_body::EngineBody;
-use csbp::sim::hardware::{HardwareState, IntendedOdometry, SimulatedHardware};
+use csbp::sim::hardware::{HardwareState, IntendedOdometry, SensorReadings, SimulatedHardware};
 use csbp::sim::world::{TeamInfo, World};
 use csbp::vocabulary::body::{BodyCommand, BodyEvent, BodyPort, WalkRequest};
 use csbp::vocabulary::robot::{Generation, RobotIdentity, TeamColour};
@@ -23,7 +22,8 @@ struct RawWalk {
 
 impl SimulatedHardware for RawWalk {
     fn command(&mut self, _command: BodyCommand) {}
-    fn cycle(&mut self, dt: f64, _inputs: &BodyInputs, _events: &mut Vec<BodyEvent>) -> HardwareState {
+    fn feel(&mut self, _readings: &SensorReadings) {}
+    fn cycle(&mut self, dt: f64, _events: &mut Vec<BodyEvent>) -> HardwareState {
         HardwareState {
             intended: IntendedOdometry { forward: 0.0, left: self.sideways * dt, turn: self.rotation * dt },
             ..HardwareState::default()
@@ -32,6 +32,7 @@ impl SimulatedHardware for RawWalk {
     fn set_arms_blocked(&mut self, _left: bool, _right: bool) {}
     fn set_powered(&mut self, _powered: bool) {}
     fn fail_servo(&mut self, _servo_id: u8) {}
+    fn corrupt_device(&mut self, _device_id: u8) {}
 }
 
 fn world() -> World {

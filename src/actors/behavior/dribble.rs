@@ -110,7 +110,7 @@ impl Dribble {
         let generation = ctx.me().generation;
         // Sub-scenario table.
         self.mode = match (self.mode, ahead, generation) {
-            (Mode::Frontal, Some(o), Generation::Gen2009) => {
+            (Mode::Frontal, Some(o), Generation::Gen2009 | Generation::Gen2010) => {
                 self.clear_frames = 0;
                 let side = if o.y >= 0.0 { Side::Right } else { Side::Left };
                 self.legs.play(ctx, Box::new(OrthoDribble::new(side)));

@@ -135,7 +135,7 @@ pub fn scan_pattern(generation: Generation, params: &BehaviorParams, current_pan
     let scan = &params.find_ball;
     let pans = columns(lens.fov_horizontal * (1.0 - scan.overlap), &params.head, current_pan);
     match generation {
-        Generation::Gen2009 => pans.into_iter().map(|pan| (pan, scan.scan_tilt_2009)).collect(),
+        Generation::Gen2009 | Generation::Gen2010 => pans.into_iter().map(|pan| (pan, scan.scan_tilt_2009)).collect(),
         Generation::Gen2008 => {
             // Tilt levels from near to far, at most one vertical step apart.
             let (near, far) = (scan.scan_tilt_near_2008, scan.scan_tilt_far_2008);

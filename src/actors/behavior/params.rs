@@ -47,7 +47,7 @@ pub struct CameraParams {
 impl CameraParams {
     pub fn lens(&self, generation: Generation) -> Lens {
         match generation {
-            Generation::Gen2009 => self.gen2009,
+            Generation::Gen2009 | Generation::Gen2010 => self.gen2009,
             Generation::Gen2008 => self.gen2008,
         }
     }

@@ -76,7 +76,7 @@ impl SearchBall {
             if !pattern.is_empty() {
                 self.column = (self.column + 1) % pattern.len();
                 let (pan, tilt) = pattern[self.column];
-                let tilt = if generation == Generation::Gen2009 { params.head.walk_tilt } else { tilt };
+                let tilt = if generation.body() == Generation::Gen2009 { params.head.walk_tilt } else { tilt };
                 ctx.motion().head(pan, tilt);
             }
         }
@@ -175,7 +175,7 @@ impl SearchBall {
         let params = &ctx.params().behavior;
         self.sweep_head(ctx, params);
         match ctx.me().generation {
-            Generation::Gen2009 => self.global(ctx, params),
+            Generation::Gen2009 | Generation::Gen2010 => self.global(ctx, params),
             Generation::Gen2008 => self.by_goals(ctx, params),
         }
     }

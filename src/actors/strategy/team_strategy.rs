@@ -16,6 +16,9 @@
 //! | 4 | PLAYING, captain mode, a fresh plan names this robot (R-EXT-1) | the captain's role |
 //! | 5 | PLAYING | the strategy's tree: R-STR-6, R-STR-7, or a baseline |
 //!
+//! A sensor fault of the body (a foot module or the IMU silent, damaged answers, a stuck cell)
+//! raises an operator alarm too, once per fault; the robot plays on degraded.
+//!
 //! Benching (R-EXT-2) raises an operator alarm: an error-level log and a
 //! [`MatchEvent::Alarm`]; the packets carry the benched flag (role id Benched), so teammates
 //! leave the robot out. The operator brings it back with its switchStrategy (R-ARCH-5): a
@@ -40,6 +43,7 @@ use crate::actors::playability::{JudgeHandle, PlayabilityParams};
 use crate::actors::role::{role_judged, Library};
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use crate::log::MatchEvent;
+use crate::vocabulary::body::{BodyEvent, SensorFaultReport};
 use crate::vocabulary::ids::Level;
 use crate::vocabulary::ids::{RoleId, StrategyId};
 use crate::vocabulary::status::{Detail, Unplayability};
@@ -157,6 +161,18 @@ impl TeamStrategy {
             _ => return,
         };
         ctx.log().record_match(ctx.now(), me.team_number, me.number, reason);
+    }
+
+    /// A sensor device of this robot failed: the operator is alarmed (the robot plays on,
+    /// its engine degraded to the sensors left; the team packet carries the fault).
+    fn sensor_alarm(&mut self, report: SensorFaultReport, ctx: &Ctx<Strategy>) {
+        let me = ctx.me();
+        let reason = format!(
+            "robot {} of team {} sensor fault: device {} {:?} (fall detection degraded)",
+            me.number, me.team_number, report.device_id, report.kind
+        );
+        tracing::error!(robot = me.number, team = me.team_number, "{reason}");
+        ctx.log().record_match(ctx.now(), me.team_number, me.number, MatchEvent::Alarm { reason });
     }
 
     /// What this strategy remembers (for viewers and tests).
@@ -322,6 +338,9 @@ impl Scenario<Strategy> for TeamStrategy {
             if update.from == Level::Role {
                 self.judged(update.report.detail, ctx);
             }
+        }
+        if let Trigger::Body(BodyEvent::SensorFault(report)) = trigger {
+            self.sensor_alarm(report, ctx);
         }
         self.evaluate(ctx);
         Progress::Running

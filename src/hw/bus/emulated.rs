@@ -471,6 +471,17 @@ impl EmulatedChain {
         Ok(())
     }
 
+    /// Both foot modules (ids 111 and 112, if on the chain) measure `newtons` per foot, evenly
+    /// over their four cells, centred: a robot standing still (tests, benches, the emulator).
+    pub fn set_feet_standing(&mut self, newtons: f64) {
+        let cell = (newtons.max(0.0) * 250.0).round().min(f64::from(u16::MAX)) as u16;
+        let centre = (cell > 0).then_some((127, 127));
+        let reading = FootReading { cells_mn: [cell; 4], centre };
+        for id in [crate::hw::sensors::foot_pressure::RIGHT_FOOT_ID, crate::hw::sensors::foot_pressure::LEFT_FOOT_ID] {
+            let _ = self.set_foot_reading(id, reading);
+        }
+    }
+
     /// What the IMU at `id` measures from now on: angular rate (rad/s) and specific force
     /// (m/s²) in the body frame, and the supply voltage (0.1 V); see [`ImuReading::from_physical`].
     pub fn set_imu_reading(&mut self, id: u8, reading: ImuReading) -> Result<(), UnknownServo> {

@@ -1,4 +1,5 @@
-//! The engine's bus I/O: torque, and the read of every servo's present state with its faults.
+//! The engine's bus I/O: the sensor devices' reads, torque, and the read of every servo's
+//! present state with its faults.
 
 use super::*;
 
@@ -8,6 +9,24 @@ pub(super) fn fault_kind(error: &BusError) -> Option<ServoFaultKind> {
 }
 
 impl MotionEngine {
+    /// This cycle's sensor reads. Without working foot modules (the 2008 body, or a module
+    /// silent) the feet come from the ankle pitch servos' load as last read (seed §4.1.3).
+    pub(super) fn sense(&mut self, bus: &mut dyn ServoBus, dt: f64) -> BodyInputs {
+        let events = &mut self.report.events;
+        let mut inputs = self.sensors.read(bus, dt, |report| events.push(BodyEvent::SensorFault(report)));
+        if inputs.feet.is_none() {
+            let load = |leg: &LegServos| self.present.get(leg.ankle_pitch).map_or(0, |s| s.load);
+            inputs.feet = Some(crate::hw::sensors::driver::feet_from_ankle_loads(
+                [load(&self.legs[0]), load(&self.legs[1])],
+                self.config.fall.ankle_load_standing,
+                self.config.fall.foot_loaded_n,
+                f64::from(TORQUE_MAX),
+            ));
+        }
+        self.inputs = inputs;
+        inputs
+    }
+
     /// Torque limits that changed since they were last sent: one SYNC_WRITE.
     pub(super) fn send_torque(&mut self, bus: &mut dyn ServoBus) {
         if self.torque == self.torque_sent {

@@ -66,10 +66,8 @@ impl MotionEngine {
             self.check = Check::None;
             return;
         }
-        let standing = match inputs.both_feet_loaded(&self.config.fall) {
-            Some(loaded) => loaded,
-            None => self.ankles_loaded(),
-        };
+        // The feet as sensed: the foot modules, or the ankle servos without them.
+        let standing = inputs.both_feet_loaded(&self.config.fall).unwrap_or(false);
         if standing {
             self.check = Check::None;
             self.mode = EngineMode::Ready;
@@ -81,16 +79,5 @@ impl MotionEngine {
         } else {
             self.check = Check::Standing { elapsed: elapsed + dt, pose };
         }
-    }
-
-    /// Without foot sensors (2008): both ankle pitch servos carry load (seed §4.1.3).
-    pub(super) fn ankles_loaded(&self) -> bool {
-        let threshold = self.config.fall.ankle_load_standing * f64::from(TORQUE_MAX);
-        self.legs.iter().all(|leg| {
-            self.present
-                .get(leg.ankle_pitch)
-                .map(|s| f64::from(s.load.unsigned_abs() as u16) >= threshold)
-                .unwrap_or(false)
-        })
     }
 }

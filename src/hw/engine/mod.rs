@@ -42,6 +42,7 @@ use crate::hw::bus::{BusError, GoalCommand, ServoBus, ServoState, MAX_GOALS_PER_
 use crate::hw::config::HardwareConfig;
 use crate::hw::dynamixel::BROADCAST_ID;
 use crate::hw::motion::{BodyLayout, MotionLibrary, MotionPlayer, Offsets, PlayerProgress};
+use crate::hw::sensors::SensorDrivers;
 use crate::hw::servo::control_table::address;
 use crate::hw::servo::model::{
     ceil_up, steps_per_second_to_speed_units, POSITION_RANGE_DEGREES, SPEED_MAX, TORQUE_MAX,
@@ -56,6 +57,7 @@ use crate::vocabulary::body::{
     ArmTestResult, BodyCommand, BodyEvent, LyingPose, ServoFaultKind, ServoFaultReport, Side, StaticMotion, WalkRequest,
 };
 use crate::vocabulary::robot::Generation;
+pub use report::SensorState;
 
 /// The sensor inputs of a cycle, re-exported where the engine's callers look for them.
 pub use crate::hw::walk::{BodyInputs, FeetPressure, FootPressure, Tilt};
@@ -115,6 +117,10 @@ pub struct MotionEngine {
     gait: Gait,
     head: HeadTarget,
     fall: FallDetector,
+    /// The foot pressure modules and the IMU on the bus, read every cycle.
+    sensors: SensorDrivers,
+    /// What the sensors said this cycle (the feet from the ankle servos without foot modules).
+    inputs: BodyInputs,
     player: MotionPlayer,
     mode: EngineMode,
     request: WalkRequest,
@@ -208,6 +214,8 @@ impl MotionEngine {
             gait: Gait::new(),
             head: HeadTarget::default(),
             fall: FallDetector::new(),
+            sensors: SensorDrivers::new(&profile.sensor, &config.sensors),
+            inputs: BodyInputs::default(),
             player: MotionPlayer::new(),
             mode: EngineMode::Ready,
             request: WalkRequest::default(),
@@ -292,14 +300,17 @@ impl MotionEngine {
         }
     }
 
-    /// One cycle of `dt` seconds with ONE bus transaction; `inputs` are the body's sensors.
-    pub fn cycle(&mut self, dt: f64, bus: &mut dyn ServoBus, inputs: &BodyInputs) -> &CycleReport {
+    /// One cycle of `dt` seconds with ONE bus transaction: the sensor devices' reads, the
+    /// goals' SYNC_WRITE, the servos' reads.
+    pub fn cycle(&mut self, dt: f64, bus: &mut dyn ServoBus) -> &CycleReport {
         self.cycles += 1;
         self.report.events = self.queued;
         self.queued.clear();
         self.report.odometry = Odometry::default();
         self.report.write_error = None;
         let dt = if dt.is_finite() { dt.max(0.0) } else { 0.0 };
+        let inputs = self.sense(bus, dt);
+        let inputs = &inputs;
         self.last_tilt = inputs.tilt;
         if !self.initialised {
             // First cycle: learn where the servos are, hold them there, then switch torque on.

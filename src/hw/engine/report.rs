@@ -51,6 +51,21 @@ impl EventList {
     }
 }
 
+/// What the sensors said in one cycle, as the engine used it.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+pub struct SensorState {
+    /// The feet's pressure (from the foot modules, or the ankle servos without them).
+    pub feet: Option<FeetPressure>,
+    /// The tilt (IMU), if the body has one and it answers.
+    pub tilt: Option<Tilt>,
+    /// Each foot (left, right) carries weight: the walk's foot contacts.
+    pub contact: [bool; 2],
+    /// Some sensor device has a fault now (the engine runs degraded).
+    pub fault: bool,
+    /// The foot modules answer (false: the feet come from the ankle servos).
+    pub foot_modules: bool,
+}
+
 /// What one cycle did: the events, the intended odometry and the servos' state.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CycleReport {
@@ -70,6 +85,8 @@ pub struct CycleReport {
     pub servo_count: usize,
     /// The SYNC_WRITE of this cycle failed (the reads still ran).
     pub write_error: Option<BusError>,
+    /// The sensors of this cycle.
+    pub sensors: SensorState,
 }
 
 impl CycleReport {
@@ -85,11 +102,18 @@ impl CycleReport {
             servos: [ServoReport::default(); MAX_SERVOS],
             servo_count: 0,
             write_error: None,
+            sensors: SensorState::default(),
         }
     }
 
     pub fn servos(&self) -> &[ServoReport] {
         self.servos.get(..self.servo_count).unwrap_or(&[])
+    }
+
+    /// The robot is down (falling in a controlled way, or lying): what it tells its world
+    /// model and its teammates.
+    pub fn fallen(&self) -> bool {
+        matches!(self.mode, EngineMode::Falling(_) | EngineMode::Lying(_))
     }
 }
 
@@ -100,6 +124,14 @@ impl MotionEngine {
         self.report.walk_speed = self.filter.current();
         self.report.phase = self.gait.phase();
         self.report.head = (self.head.pan, self.head.tilt);
+        let loaded = self.config.fall.foot_loaded_n;
+        self.report.sensors = SensorState {
+            feet: self.inputs.feet,
+            tilt: self.inputs.tilt,
+            contact: self.inputs.feet.map_or([false; 2], |f| [f.left.total() >= loaded, f.right.total() >= loaded]),
+            fault: self.sensors.faulty(),
+            foot_modules: self.sensors.has_feet() && self.inputs.feet.is_some() && self.sensors.feet_answering(),
+        };
         for (index, slot) in self.report.servos.iter_mut().enumerate().take(self.layout.len()) {
             slot.goal = self.goals.get(index).map(|g| g.position).unwrap_or(0);
             slot.present = self.present.get(index).copied().unwrap_or_default();

@@ -32,7 +32,7 @@ impl BodyLayout {
     /// The layout of a body profile (a mirrored servo turns the other way).
     pub fn from_profile(body: &BodyProfile) -> BodyLayout {
         BodyLayout {
-            profile: u16::from(body.generation),
+            profile: u16::from(body.generation.body()),
             names: body.servo.iter().map(|s| s.name.clone()).collect(),
             ids: body.servo.iter().map(|s| s.id).collect(),
             models: body.servo.iter().map(|s| s.model).collect(),

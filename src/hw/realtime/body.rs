@@ -10,8 +10,8 @@
 //! The loop: wait for the absolute deadline (sleep, then spin the adaptive wake-up margin of
 //! [`super::wake`]: `spin_us` plus how late the OS wakes the thread, within
 //! `spin_budget_percent` of the period), take the
-//! queued commands, read the sensors, run ONE engine cycle (one bus transaction), publish. It
-//! allocates nothing, takes no lock and sends no actix message.
+//! queued commands, run ONE engine cycle (one bus transaction: the sensor devices, the goals,
+//! the servos), publish. It allocates nothing, takes no lock and sends no actix message.
 
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::Arc;
@@ -22,26 +22,21 @@ use crate::hw::bus::emulated::EmulatedChain;
 use crate::hw::bus::ServoBus;
 use crate::hw::config::HardwareConfig;
 use crate::hw::engine::{CycleReport, MotionEngine};
-use crate::hw::walk::BodyInputs;
 use crate::vocabulary::body::{BodyCommand, BodyEvent, BodyPort};
 
 use super::thread::{current_core, prepare_current_thread, ThreadSetup};
 use super::timing::{now_ns, LatenessRecord};
 use super::wake::WakeMargin;
 
-/// What the real-time thread drives: a servo bus, the body's sensors, and (for an emulated
-/// chain run in real time) the servos' physics.
+/// What the real-time thread drives: a servo bus with the body's sensor devices on it, and
+/// (for an emulated chain run in real time) the servos' physics.
 pub trait BodyHardware: Send + 'static {
     fn bus(&mut self) -> &mut dyn ServoBus;
-    /// Fills in the sensors (foot pressure, tilt) for this cycle; the default has none.
-    fn sense(&mut self, inputs: &mut BodyInputs) {
-        *inputs = BodyInputs::default();
-    }
     /// Called after each cycle with the cycle's period (emulated servos move on).
     fn advance(&mut self, _dt: Duration) {}
 }
 
-/// A real bus (the serial line) with no extra sensors.
+/// A real bus (the serial line); the sensor devices are on it.
 pub struct BusHardware<B: ServoBus + Send + 'static>(pub B);
 
 impl<B: ServoBus + Send + 'static> BodyHardware for BusHardware<B> {
@@ -50,18 +45,14 @@ impl<B: ServoBus + Send + 'static> BodyHardware for BusHardware<B> {
     }
 }
 
-/// The emulated chain in real time, with fixed sensor readings.
+/// The emulated chain in real time (its sensor devices read what their hooks set).
 pub struct EmulatedHardware {
     pub chain: EmulatedChain,
-    pub inputs: BodyInputs,
 }
 
 impl BodyHardware for EmulatedHardware {
     fn bus(&mut self) -> &mut dyn ServoBus {
         &mut self.chain
-    }
-    fn sense(&mut self, inputs: &mut BodyInputs) {
-        *inputs = self.inputs;
     }
     fn advance(&mut self, dt: Duration) {
         self.chain.step(dt);
@@ -248,7 +239,6 @@ impl<H: BodyHardware> Loop<H> {
         let period_ns = 1_000_000_000 / u64::from(self.options.rate_hz.max(1));
         let dt = Duration::from_nanos(period_ns);
         let mut margin = WakeMargin::new(period_ns, self.options.spin_us, self.options.spin_budget_percent);
-        let mut inputs = BodyInputs::default();
         let started = now_ns();
         let mut deadline = started + period_ns;
         let mut stopping_since: Option<u64> = None;
@@ -271,8 +261,7 @@ impl<H: BodyHardware> Loop<H> {
                     break;
                 }
             }
-            self.hardware.sense(&mut inputs);
-            let report = *self.engine.cycle(dt.as_secs_f64(), self.hardware.bus(), &inputs);
+            let report = *self.engine.cycle(dt.as_secs_f64(), self.hardware.bus());
             self.hardware.advance(dt);
             for event in report.events.iter() {
                 if self.event_tx.push(event).is_err() {

@@ -89,7 +89,6 @@ mod tests {
     use crate::hw::motion::{BodyLayout, MotionLibrary};
     use crate::hw::realtime::{EmulatedHardware, RealtimeBody, RealtimeOptions};
     use crate::hw::servo::profile::BodyProfile;
-    use crate::hw::walk::BodyInputs;
     use crate::vocabulary::robot::Generation;
 
     /// The real-time thread says what the OS granted: the core it is pinned to (and it runs
@@ -102,11 +101,10 @@ mod tests {
         let profile = BodyProfile::shipped(Generation::Gen2009).unwrap_or_else(|e| panic!("{e}"));
         let library = MotionLibrary::shipped(&BodyLayout::from_profile(&profile)).unwrap_or_else(|e| panic!("{e}"));
         let engine = MotionEngine::new(&profile, &hardware, library, None).unwrap_or_else(|e| panic!("{e}"));
-        let chain = EmulatedChain::new(&profile.chain());
+        let chain = EmulatedChain::for_body(&profile);
         let mut options = RealtimeOptions::from_config(&hardware);
         options.shutdown_timeout_s = 0.0;
-        let body = RealtimeBody::spawn(engine, EmulatedHardware { chain, inputs: BodyInputs::default() }, options)
-            .unwrap_or_else(|e| panic!("{e}"));
+        let body = RealtimeBody::spawn(engine, EmulatedHardware { chain }, options).unwrap_or_else(|e| panic!("{e}"));
         std::thread::sleep(std::time::Duration::from_millis(100));
         let stats = body.shutdown();
         let setup = stats.setup;

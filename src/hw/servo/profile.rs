@@ -62,6 +62,7 @@ pub struct BodyProfile {
 }
 
 const SHIPPED_2009: (&str, &str) = ("configs/bodies/2009.toml", include_str!("../../../configs/bodies/2009.toml"));
+const SHIPPED_2010: (&str, &str) = ("configs/bodies/2010.toml", include_str!("../../../configs/bodies/2010.toml"));
 const SHIPPED_2008: (&str, &str) = ("configs/bodies/2008.toml", include_str!("../../../configs/bodies/2008.toml"));
 
 impl BodyProfile {
@@ -69,6 +70,7 @@ impl BodyProfile {
     pub fn shipped(generation: Generation) -> Result<BodyProfile, ConfigError> {
         let (label, text) = match generation {
             Generation::Gen2009 => SHIPPED_2009,
+            Generation::Gen2010 => SHIPPED_2010,
             Generation::Gen2008 => SHIPPED_2008,
         };
         Self::parse(Path::new(label), text)
@@ -132,13 +134,20 @@ impl BodyProfile {
             );
         }
         let feet = self.sensor.iter().filter(|s| s.kind.is_foot()).count();
+        if self.generation == Generation::Gen2010 {
+            v.rule(
+                "sensor",
+                self.sensor_of(SensorKind::Imu).is_some(),
+                "an IMU for 2010 (the 2009 body plus the gyroscope)",
+            );
+        }
         v.rule("sensor", feet != 1, "both foot pressure modules or none (a body with one foot module only)");
         let count = |model| self.servo.iter().filter(|s| s.model == model).count();
         let upper_models_ok = |model| self.servo.iter().filter(|s| !s.limb.is_leg()).all(|s| s.model == model);
         let leg_models_ok = |model| self.servo.iter().filter(|s| s.limb.is_leg()).all(|s| s.model == model);
         match self.generation {
             // 21 servos: 7 RX-28 in the upper body, 14 RX-64 in the legs (double knees).
-            Generation::Gen2009 => {
+            Generation::Gen2009 | Generation::Gen2010 => {
                 v.rule("servo", self.servo.len() == 21, &format!("21 servos for 2009, found {}", self.servo.len()));
                 v.rule("servo", count(ServoModel::Rx28) == 7, "7 RX-28 servos for 2009");
                 v.rule("servo", count(ServoModel::Rx64) == 14, "14 RX-64 servos for 2009");

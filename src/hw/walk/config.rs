@@ -29,7 +29,7 @@ impl WalkConfig {
 
     pub fn gait(&self, generation: Generation) -> &GaitParameters {
         match generation {
-            Generation::Gen2009 => &self.gen2009,
+            Generation::Gen2009 | Generation::Gen2010 => &self.gen2009,
             Generation::Gen2008 => &self.gen2008,
         }
     }

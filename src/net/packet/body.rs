@@ -36,6 +36,8 @@ pub struct PacketBody {
     pub our_kick_off: Option<bool>,
     pub team_colour: TeamColour,
     pub fallen: bool,
+    /// A sensor device of the sender's body has a fault (its fall detection runs degraded).
+    pub sensor_fault: bool,
     pub penalised: bool,
     pub benched: bool,
     pub captain: Option<CaptainData>,
@@ -54,6 +56,7 @@ impl PacketBody {
             our_kick_off: None,
             team_colour,
             fallen: false,
+            sensor_fault: false,
             penalised: false,
             benched: false,
             captain: None,

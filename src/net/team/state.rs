@@ -27,6 +27,7 @@ pub fn body_from_world(
         our_kick_off: world.game.our_kick_off,
         team_colour,
         fallen: world.sensors.fallen,
+        sensor_fault: world.sensors.sensor_fault,
         penalised: world.game.penalised,
         benched: ids.role == Some(RoleId::Benched),
         captain,

@@ -6,14 +6,13 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::hw::walk::fall::BodyInputs;
 use crate::vocabulary::body::{Side, StaticMotion};
-use crate::world::{BodySensors, Percepts};
+use crate::world::Percepts;
 
 /// The first bytes of every datagram.
 pub const MAGIC: [u8; 4] = *b"CSBW";
 /// The protocol version this build speaks.
-pub const VERSION: u8 = 1;
+pub const VERSION: u8 = 2;
 /// The largest datagram either side reads whole.
 pub const MAX_DATAGRAM: usize = 16 * 1024;
 
@@ -54,9 +53,6 @@ pub enum Message {
     BusReply { robot: RobotKey, bytes: Vec<u8> },
     /// Robot → world, every engine cycle the robot observes.
     Engine { robot: RobotKey, status: EngineStatus },
-    /// World → robot, every body cycle: the body's raw sensors (foot pressure, tilt) for the
-    /// engine and the processed sensors for the world model.
-    Sensors { inputs: BodyInputs, sensors: BodySensors },
     /// World → robot: one camera frame's percepts.
     Frame(Percepts),
     /// Robot → world: the robot process is ending.
@@ -113,14 +109,13 @@ impl Message {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::hw::walk::fall::{FeetPressure, FootPressure, Tilt};
 
     const KEY: RobotKey = RobotKey { team: 11, robot: 2 };
 
     #[test]
     fn hello_is_byte_exact() {
         // magic, version 1, variant 0 (u32 LE), team 11, robot 2.
-        let expected = [b'C', b'S', b'B', b'W', 1, 0, 0, 0, 0, 11, 2];
+        let expected = [b'C', b'S', b'B', b'W', 2, 0, 0, 0, 0, 11, 2];
         assert_eq!(Message::Hello(KEY).encode().unwrap(), expected);
         assert_eq!(Message::decode(&expected).unwrap(), Message::Hello(KEY));
     }
@@ -130,7 +125,7 @@ mod tests {
         // A PING of servo 1 (FF FF 01 02 01 FB) for robot 11/2: variant 3, key, u64 length 6, bytes.
         let ping = vec![0xFF, 0xFF, 0x01, 0x02, 0x01, 0xFB];
         let message = Message::Bus { robot: KEY, bytes: ping.clone() };
-        let mut expected = vec![b'C', b'S', b'B', b'W', 1, 3, 0, 0, 0, 11, 2, 6, 0, 0, 0, 0, 0, 0, 0];
+        let mut expected = vec![b'C', b'S', b'B', b'W', 2, 3, 0, 0, 0, 11, 2, 6, 0, 0, 0, 0, 0, 0, 0];
         expected.extend_from_slice(&ping);
         assert_eq!(message.encode().unwrap(), expected);
         assert_eq!(Message::decode(&expected).unwrap(), message);
@@ -138,14 +133,6 @@ mod tests {
 
     #[test]
     fn every_message_round_trips() {
-        let inputs = BodyInputs {
-            feet: Some(FeetPressure {
-                left: FootPressure { front: 3.0, back: 4.5 },
-                right: FootPressure { front: 0.0, back: 1.0 },
-            }),
-            tilt: Some(Tilt { pitch: 0.1, roll: -0.2 }),
-        };
-        let sensors = BodySensors { head_pan: 0.3, head_tilt: 0.4, foot_pressure: [7.5, 1.0], fallen: true };
         let status = EngineStatus {
             forward: 0.01,
             left: -0.002,
@@ -160,7 +147,6 @@ mod tests {
             Message::Bus { robot: KEY, bytes: vec![1, 2, 3] },
             Message::BusReply { robot: KEY, bytes: vec![] },
             Message::Engine { robot: KEY, status },
-            Message::Sensors { inputs, sensors },
             Message::Frame(Percepts::default()),
             Message::Bye(KEY),
         ];
@@ -174,13 +160,13 @@ mod tests {
     fn foreign_datagrams_are_rejected_with_a_reason() {
         assert_eq!(Message::decode(b"CSB"), Err(LinkError::Short(3)));
         assert_eq!(Message::decode(b"XSBW\x01\0\0\0\0\x0b\x02"), Err(LinkError::Magic));
-        assert_eq!(Message::decode(b"CSBW\x02\0\0\0\0\x0b\x02"), Err(LinkError::Version(2)));
+        assert_eq!(Message::decode(b"CSBW\x01\0\0\0\0\x0b\x02"), Err(LinkError::Version(1)));
         // Unknown variant, truncated body, trailing bytes.
-        assert!(matches!(Message::decode(b"CSBW\x01\x63\0\0\0"), Err(LinkError::Body(_))));
-        assert!(matches!(Message::decode(b"CSBW\x01\0\0\0\0\x0b"), Err(LinkError::Body(_))));
-        assert!(matches!(Message::decode(b"CSBW\x01\0\0\0\0\x0b\x02\x00"), Err(LinkError::Body(_))));
+        assert!(matches!(Message::decode(b"CSBW\x02\x63\0\0\0"), Err(LinkError::Body(_))));
+        assert!(matches!(Message::decode(b"CSBW\x02\0\0\0\0\x0b"), Err(LinkError::Body(_))));
+        assert!(matches!(Message::decode(b"CSBW\x02\0\0\0\0\x0b\x02\x00"), Err(LinkError::Body(_))));
         // A Bus message claiming a huge length does not allocate it.
-        let huge = [b'C', b'S', b'B', b'W', 1, 3, 0, 0, 0, 11, 2, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0x7F];
+        let huge = [b'C', b'S', b'B', b'W', 2, 3, 0, 0, 0, 11, 2, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0x7F];
         assert!(matches!(Message::decode(&huge), Err(LinkError::Body(_))));
     }
 

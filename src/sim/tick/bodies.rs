@@ -58,13 +58,17 @@ impl World {
                     for event in robot.body.events.iter().copied() {
                         attachment.body_event(event);
                     }
-                    let feet = robot.body.inputs.feet.unwrap_or_default();
-                    attachment.body_sensors(BodySensors {
-                        head_pan: robot.body.state.head_pan,
-                        head_tilt: robot.body.state.head_tilt,
-                        foot_pressure: [feet.left.total(), feet.right.total()],
-                        fallen: robot.body.down(),
-                    });
+                    // What the robot's own engine concluded from its sensors (a robot whose
+                    // engine runs in its own process makes these there).
+                    if let Some(sensed) = robot.body.state.sensed {
+                        attachment.body_sensors(BodySensors {
+                            head_pan: robot.body.state.head_pan,
+                            head_tilt: robot.body.state.head_tilt,
+                            foot_pressure: sensed.foot_pressure,
+                            fallen: sensed.fallen,
+                            sensor_fault: sensed.sensor_fault,
+                        });
+                    }
                 }
             }
         }

@@ -1,6 +1,7 @@
 //! Faults injected on schedule (kill, revive, push, blind, loss, partition, servo faults).
 
 use super::*;
+use crate::sim::faults::SensorFault;
 
 impl World {
     pub(super) fn apply_faults(&mut self, now_ms: u64) {
@@ -54,6 +55,20 @@ impl World {
                 FaultKind::Servo { robot, servo_id } => {
                     if let Some(i) = find(self, robot) {
                         self.robots[i].body.hardware.fail_servo(servo_id);
+                    }
+                }
+                FaultKind::Sensor { robot, device_id, fault } => {
+                    if let Some(i) = find(self, robot) {
+                        let body = &mut self.robots[i].body;
+                        match fault {
+                            SensorFault::Silent => body.hardware.fail_servo(device_id),
+                            SensorFault::Damaged => body.hardware.corrupt_device(device_id),
+                            SensorFault::StuckCell(cell) => {
+                                if let Some(model) = body.sensors.as_mut() {
+                                    model.stick(device_id, cell);
+                                }
+                            }
+                        }
                     }
                 }
             }
