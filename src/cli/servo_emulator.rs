@@ -192,18 +192,19 @@ fn serve(chain: &mut EmulatedChain, body: &mut ScriptedBody, line: &mut Line) ->
         if count > 0 && script_start.is_none() {
             script_start = Some(now);
         }
-        if let Some(start) = script_start {
-            let seconds = (now - start).as_secs_f64();
-            body.step(seconds, chain, &mut happenings);
-            for happening in happenings.drain(..) {
-                tell(happening, seconds);
-            }
-        }
         if count > 0 {
             replies.clear();
             chain.handle(buffer.get(..count).unwrap_or(&[]), &mut replies);
             if !replies.is_empty() {
                 line.write_all(&replies).context("writing the serial line")?;
+            }
+        }
+        // After the answer: the robot waits for that, the body can wait a moment.
+        if let Some(start) = script_start {
+            let seconds = (now - start).as_secs_f64();
+            body.step(seconds, chain, &mut happenings);
+            for happening in happenings.drain(..) {
+                tell(happening, seconds);
             }
         }
     }

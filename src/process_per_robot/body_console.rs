@@ -14,7 +14,7 @@ pub(super) fn say(text: std::fmt::Arguments<'_>) {
 }
 
 /// The body events an operator cares about: falls, the arm test, standing, motions ended,
-/// servo faults (the walk's own events are left out).
+/// servo and sensor faults (the walk's own events are left out).
 pub(super) fn tell(event: &BodyEvent) {
     match event {
         BodyEvent::Fallen(pose) => say(format_args!("body: fallen {pose:?}")),
@@ -26,6 +26,9 @@ pub(super) fn tell(event: &BodyEvent) {
         BodyEvent::Standing => say(format_args!("body: standing")),
         BodyEvent::MotionFinished(motion) => say(format_args!("body: finished {}", motion.file_name())),
         BodyEvent::ServoFault(fault) => say(format_args!("body: servo {} fault {:?}", fault.servo_id, fault.kind)),
+        BodyEvent::SensorFault(fault) => {
+            say(format_args!("body: sensor device {} fault {:?}", fault.device_id, fault.kind))
+        }
         BodyEvent::WalkStopped | BodyEvent::DynamicKickFinished(_) => {}
     }
 }

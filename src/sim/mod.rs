@@ -31,6 +31,7 @@ pub mod perception;
 pub mod referee;
 pub mod run;
 pub mod scripted_body;
+pub mod sensors;
 pub mod servo_readback;
 pub mod tick;
 pub mod transport;
