@@ -153,6 +153,8 @@ fn collect(lines: &Receiver<(Instant, Source, String)>, falls: u32, spacing: f64
 }
 
 fn report(mut samples: Vec<f64>, hardware: &HardwareConfig, falls: u32) {
+    let each: Vec<String> = samples.iter().map(|s| format!("{:.0}", s * 1000.0)).collect();
+    println!("each fall, in script order (ms): {}", each.join(", "));
     samples.sort_by(f64::total_cmp);
     let at = |p: f64| {
         let index = ((samples.len() as f64 - 1.0) * p).round() as usize;
