@@ -25,7 +25,8 @@ use crate::vocabulary::robot::Generation;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Body profile: 2009 (21 servos) or 2008 (18 servos).
+    /// Body profile: 2009 (21 servos, two foot pressure modules), 2010 (the 2009 body with an IMU)
+    /// or 2008 (18 servos).
     #[arg(long, default_value_t = 2009, value_parser = parse_generation_year)]
     pub profile: u16,
     /// A body profile file instead of the shipped one.
@@ -58,7 +59,7 @@ fn parse_script(text: &str) -> Result<BodyScript, String> {
 }
 
 fn parse_generation_year(text: &str) -> Result<u16, String> {
-    let year: u16 = text.parse().map_err(|_| format!("{text:?} is not a year (2008 or 2009)"))?;
+    let year: u16 = text.parse().map_err(|_| format!("{text:?} is not a year (2008, 2009 or 2010)"))?;
     Generation::try_from(year)?;
     Ok(year)
 }

@@ -403,6 +403,21 @@ mod tests {
     }
 
     #[test]
+    fn the_imu_of_the_2010_body_reports_its_voltage_and_a_silent_one_is_a_warning() {
+        let profile = BodyProfile::shipped(Generation::Gen2010).unwrap_or_else(|e| panic!("{e}"));
+        let mut chain = EmulatedChain::from_profile(&profile);
+        let devices = expected_devices(&profile);
+        let check = SelfCheck::run(&mut chain, &devices);
+        let imu = check.rows.iter().find(|r| r.device.kind == DeviceKind::Sensor(SensorKind::Imu));
+        let imu = imu.unwrap_or_else(|| panic!("no IMU row in\n{}", check.table()));
+        assert_eq!((imu.status, imu.voltage), (DeviceStatus::Ok, Some(120)), "{}", check.table());
+        chain.set_failed(imu.device.id, Some(FaultMode::NoAnswer)).unwrap_or_else(|e| panic!("{e}"));
+        let silent = SelfCheck::run(&mut chain, &devices);
+        assert!(silent.may_start(), "{}", silent.table());
+        assert_eq!(silent.warnings(), 1, "{}", silent.table());
+    }
+
+    #[test]
     fn a_silent_arm_servo_or_an_overheating_one_is_a_warning_the_robot_starts_with() {
         let (profile, mut chain) = body();
         let Some(arm) = profile.servo.iter().find(|s| s.limb == Limb::LeftArm) else { panic!("no arm") };
