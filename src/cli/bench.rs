@@ -30,6 +30,8 @@ pub enum Which {
     Vision(bench::vision::Args),
     /// Simulated camera: ms per rendered frame p50/p99, 2009 fisheye 320x240 and 640x480, 2008 160x120.
     Render(bench::render::Args),
+    /// A scripted fall on the servo emulator's pty → the robot process's Fallen, real time, p50/p99.
+    FallPty(bench::fall_pty::Args),
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -43,5 +45,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         Which::Reaction(a) => bench::reaction::run(a),
         Which::Vision(a) => bench::vision::run(a),
         Which::Render(a) => bench::render::run(a),
+        Which::FallPty(a) => bench::fall_pty::run(a),
     }
 }

@@ -8,9 +8,11 @@
 //! * [`remote_body`] — the world's side of a remote robot's body;
 //! * [`report`] — the robot's JSON exit report;
 //! * [`shutdown`] — SIGINT/SIGTERM;
+//! * `body_console` — a real robot's body events on stdout;
 //! * [`config`] — `[process]` (`configs/defaults/process.toml`);
 //! * [`camera_reader`] — `--camera`: the robot's camera (V4L2 or a frame file) on its thread;
 
+mod body_console;
 pub mod camera_reader;
 pub mod config;
 pub mod link;

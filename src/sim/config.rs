@@ -75,7 +75,7 @@ pub struct PhysicsConfig {
 impl PhysicsConfig {
     pub fn weight(&self, generation: Generation) -> f64 {
         match generation {
-            Generation::Gen2009 => self.weight_2009,
+            Generation::Gen2009 | Generation::Gen2010 => self.weight_2009,
             Generation::Gen2008 => self.weight_2008,
         }
     }
@@ -111,7 +111,7 @@ pub struct PerceptionConfig {
 impl PerceptionConfig {
     pub fn camera(&self, generation: Generation) -> &CameraConfig {
         match generation {
-            Generation::Gen2009 => &self.gen2009,
+            Generation::Gen2009 | Generation::Gen2010 => &self.gen2009,
             Generation::Gen2008 => &self.gen2008,
         }
     }
@@ -196,10 +196,11 @@ pub struct SimConfig {
     pub invariants: InvariantConfig,
     pub faults: FaultConfig,
     pub render: super::render::RenderConfig,
+    pub sensors: super::sensors::SimSensorConfig,
 }
 
 /// The simulation defaults compiled into the binary, with the path they are known by in errors.
-pub const SIM_DEFAULTS: [(&str, &str); 9] = [
+pub const SIM_DEFAULTS: [(&str, &str); 10] = [
     ("configs/sim/field.toml", include_str!("../../configs/sim/field.toml")),
     ("configs/sim/ball.toml", include_str!("../../configs/sim/ball.toml")),
     ("configs/sim/physics.toml", include_str!("../../configs/sim/physics.toml")),
@@ -209,6 +210,7 @@ pub const SIM_DEFAULTS: [(&str, &str); 9] = [
     ("configs/sim/invariants.toml", include_str!("../../configs/sim/invariants.toml")),
     ("configs/sim/faults.toml", include_str!("../../configs/sim/faults.toml")),
     ("configs/sim/render.toml", include_str!("../../configs/sim/render.toml")),
+    ("configs/sim/sensors.toml", include_str!("../../configs/sim/sensors.toml")),
 ];
 
 impl SimConfig {
@@ -244,7 +246,7 @@ impl SimConfig {
     fn from_layers(layers: &Layers) -> Result<SimConfig, ConfigError> {
         let config: SimConfig = layers.section("")?;
         type Check<'a> = (&'a str, &'a dyn Fn(&mut Validation));
-        let checks: [Check; 10] = [
+        let checks: [Check; 11] = [
             ("field", &|v| config.field.validate(v)),
             ("ball", &|v| config.ball.validate(v)),
             ("physics", &|v| config.physics.validate(v)),
@@ -255,6 +257,7 @@ impl SimConfig {
             ("sim_network", &|v| config.sim_network.validate(v)),
             ("invariants", &|v| config.invariants.validate(v)),
             ("render", &|v| config.render.validate(v)),
+            ("sensors", &|v| config.sensors.validate(v)),
         ];
         for (key, check) in checks {
             let mut v = Validation::default();

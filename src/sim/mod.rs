@@ -31,6 +31,8 @@ pub mod perception;
 pub mod referee;
 pub mod render;
 pub mod run;
+pub mod scripted_body;
+pub mod sensors;
 pub mod servo_readback;
 pub mod tick;
 pub mod transport;

@@ -95,7 +95,7 @@ impl VisionConfig {
     /// The colour table file of one robot.
     pub fn colour_table_file(&self, generation: Generation, number: u8) -> PathBuf {
         let generation = match generation {
-            Generation::Gen2009 => "2009",
+            Generation::Gen2009 | Generation::Gen2010 => "2009",
             Generation::Gen2008 => "2008",
         };
         self.colour_tables.join(generation).join(format!("robot{number}.ctab"))

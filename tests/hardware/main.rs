@@ -8,6 +8,7 @@
 mod counting_allocator;
 #[path = "../interop/emulator_process.rs"]
 mod emulator_process;
+mod feel;
 
 mod hw_camera_file;
 mod hw_dynamixel;
@@ -15,4 +16,5 @@ mod hw_emulator_pty;
 mod hw_interop_python;
 mod hw_motion;
 mod hw_realtime;
+mod hw_sensors;
 mod hw_walk;

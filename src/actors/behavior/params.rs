@@ -82,7 +82,7 @@ impl Validate for CameraParams {
 impl CameraParams {
     pub fn lens(&self, generation: Generation) -> LensAngles {
         match generation {
-            Generation::Gen2009 => self.gen2009,
+            Generation::Gen2009 | Generation::Gen2010 => self.gen2009,
             Generation::Gen2008 => self.gen2008,
         }
     }

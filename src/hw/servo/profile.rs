@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use super::model::{ServoModel, POSITION_MAX};
 use crate::config::{ConfigError, Layers, Validation};
+use crate::hw::sensors::{SensorKind, SensorSpec};
 use crate::vocabulary::robot::Generation;
 
 /// Where a servo sits; the walk needs its legs, a fault elsewhere lets it go on.
@@ -55,9 +56,13 @@ pub struct BodyProfile {
     pub generation: Generation,
     /// The servos in bus order.
     pub servo: Vec<ServoSpec>,
+    /// The sensor devices on the same bus (none: the body senses through its servos only).
+    #[serde(default)]
+    pub sensor: Vec<SensorSpec>,
 }
 
 const SHIPPED_2009: (&str, &str) = ("configs/bodies/2009.toml", include_str!("../../../configs/bodies/2009.toml"));
+const SHIPPED_2010: (&str, &str) = ("configs/bodies/2010.toml", include_str!("../../../configs/bodies/2010.toml"));
 const SHIPPED_2008: (&str, &str) = ("configs/bodies/2008.toml", include_str!("../../../configs/bodies/2008.toml"));
 
 impl BodyProfile {
@@ -65,6 +70,7 @@ impl BodyProfile {
     pub fn shipped(generation: Generation) -> Result<BodyProfile, ConfigError> {
         let (label, text) = match generation {
             Generation::Gen2009 => SHIPPED_2009,
+            Generation::Gen2010 => SHIPPED_2010,
             Generation::Gen2008 => SHIPPED_2008,
         };
         Self::parse(Path::new(label), text)
@@ -112,12 +118,36 @@ impl BodyProfile {
                 &format!("min_position below max_position ({} ≥ {})", servo.min_position, servo.max_position),
             );
         }
+        let mut kinds = BTreeSet::new();
+        for (index, sensor) in self.sensor.iter().enumerate() {
+            let key = format!("sensor[{index}].id");
+            v.range(&key, sensor.id, 0, 253);
+            v.rule(
+                &key,
+                ids.insert(sensor.id),
+                &format!("an id no servo or sensor uses already (id {} repeats)", sensor.id),
+            );
+            v.rule(
+                &format!("sensor[{index}].kind"),
+                kinds.insert(sensor.kind),
+                &format!("one {} device per body", sensor.kind.name()),
+            );
+        }
+        let feet = self.sensor.iter().filter(|s| s.kind.is_foot()).count();
+        if self.generation == Generation::Gen2010 {
+            v.rule(
+                "sensor",
+                self.sensor_of(SensorKind::Imu).is_some(),
+                "an IMU for 2010 (the 2009 body plus the gyroscope)",
+            );
+        }
+        v.rule("sensor", feet != 1, "both foot pressure modules or none (a body with one foot module only)");
         let count = |model| self.servo.iter().filter(|s| s.model == model).count();
         let upper_models_ok = |model| self.servo.iter().filter(|s| !s.limb.is_leg()).all(|s| s.model == model);
         let leg_models_ok = |model| self.servo.iter().filter(|s| s.limb.is_leg()).all(|s| s.model == model);
         match self.generation {
             // 21 servos: 7 RX-28 in the upper body, 14 RX-64 in the legs (double knees).
-            Generation::Gen2009 => {
+            Generation::Gen2009 | Generation::Gen2010 => {
                 v.rule("servo", self.servo.len() == 21, &format!("21 servos for 2009, found {}", self.servo.len()));
                 v.rule("servo", count(ServoModel::Rx28) == 7, "7 RX-28 servos for 2009");
                 v.rule("servo", count(ServoModel::Rx64) == 14, "14 RX-64 servos for 2009");
@@ -145,6 +175,11 @@ impl BodyProfile {
     /// Bus ids in profile order.
     pub fn ids(&self) -> impl Iterator<Item = u8> + '_ {
         self.servo.iter().map(|s| s.id)
+    }
+
+    /// The sensor device of a kind, if the body has one.
+    pub fn sensor_of(&self, kind: SensorKind) -> Option<&SensorSpec> {
+        self.sensor.iter().find(|s| s.kind == kind)
     }
 
     /// (id, model) of every servo, for an emulated chain.

@@ -96,7 +96,7 @@ pub struct RenderConfig {
 impl RenderConfig {
     pub fn profile(&self, generation: Generation) -> &ImageProfile {
         match generation {
-            Generation::Gen2009 => &self.gen2009,
+            Generation::Gen2009 | Generation::Gen2010 => &self.gen2009,
             Generation::Gen2008 => &self.gen2008,
         }
     }

@@ -52,7 +52,7 @@ impl WorldCameras {
 
     pub fn renderer(&self, generation: Generation) -> &Renderer {
         match generation {
-            Generation::Gen2009 => &self.gen2009,
+            Generation::Gen2009 | Generation::Gen2010 => &self.gen2009,
             Generation::Gen2008 => &self.gen2008,
         }
     }
