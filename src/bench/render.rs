@@ -2,6 +2,8 @@
 //! 320×240 and 640×480 and the 2008 pinhole at 160×120, over seeded varied scenes: the viewer
 //! anywhere on the field looking anywhere, the ball, up to five other robots, head and body
 //! turning during the exposure, lighting drawn per scene. One core; target ≤ 2 ms at 320×240.
+//! The times are the rendering thread's CPU time (what one core spends, also on a loaded
+//! machine), with the wall clock beside them.
 
 use std::time::Instant;
 
@@ -29,6 +31,17 @@ pub struct Args {
 
 /// The 320×240 target (ms per frame).
 const TARGET_320_MS: f64 = 2.0;
+
+/// This thread's CPU time (s): what one core spent on it, whatever else the machine runs.
+fn thread_cpu_seconds() -> f64 {
+    let mut time = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    // SAFETY: `time` is a live timespec the call writes; the clock id is a constant of libc.
+    let result = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut time) };
+    if result != 0 {
+        return f64::NAN;
+    }
+    time.tv_sec as f64 + time.tv_nsec as f64 * 1e-9
+}
 
 fn percentile(sorted: &[f64], p: f64) -> f64 {
     if sorted.is_empty() {
@@ -64,23 +77,35 @@ fn scene(rng: &mut ChaCha8Rng, sim: &SimConfig) -> (RenderScene, CameraView, Lig
     (RenderScene { ball: Some(ball), robots }, CameraView { body, head, motion }, lighting)
 }
 
-/// (p50, p99, mean) ms per frame for one camera.
-fn measure(renderer: &Renderer, sim: &SimConfig, frames: usize, seed: u64) -> anyhow::Result<(f64, f64, f64)> {
+/// Per frame: wall ms and this thread's CPU ms.
+struct Times {
+    wall: Vec<f64>,
+    cpu: Vec<f64>,
+}
+
+/// (p50, p99, mean) of milliseconds.
+fn summary(mut times: Vec<f64>) -> (f64, f64, f64) {
+    let mean = times.iter().sum::<f64>() / times.len().max(1) as f64;
+    times.sort_by(f64::total_cmp);
+    (percentile(&times, 0.5), percentile(&times, 0.99), mean)
+}
+
+/// Milliseconds per frame for one camera.
+fn measure(renderer: &Renderer, sim: &SimConfig, frames: usize, seed: u64) -> anyhow::Result<Times> {
     let mut scenes = ChaCha8Rng::seed_from_u64(seed);
     let mut noise = ChaCha8Rng::seed_from_u64(seed ^ 0x9e37_79b9);
-    let mut times = Vec::with_capacity(frames);
+    let mut times = Times { wall: Vec::with_capacity(frames), cpu: Vec::with_capacity(frames) };
     let mut checksum = 0u64;
     for _ in 0..frames {
         let (scene, view, lighting) = scene(&mut scenes, sim);
-        let started = Instant::now();
+        let (started, cpu_started) = (Instant::now(), thread_cpu_seconds());
         let rendered = renderer.render(&scene, &view, &lighting, Timestamp::ZERO, &mut noise)?;
-        times.push(started.elapsed().as_secs_f64() * 1e3);
+        times.cpu.push((thread_cpu_seconds() - cpu_started) * 1e3);
+        times.wall.push(started.elapsed().as_secs_f64() * 1e3);
         checksum = checksum.wrapping_add(rendered.frame.image.bytes().iter().map(|&b| u64::from(b)).sum::<u64>());
     }
     std::hint::black_box(checksum);
-    let mean = times.iter().sum::<f64>() / times.len().max(1) as f64;
-    times.sort_by(f64::total_cmp);
-    Ok((percentile(&times, 0.5), percentile(&times, 0.99), mean))
+    Ok(times)
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -96,9 +121,20 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         let renderer = Renderer::with_resolution(generation, &sim, width, height)?;
         // One untimed frame first: page in the ray table.
         measure(&renderer, &sim, 1, args.seed)?;
-        let (p50, p99, mean) = measure(&renderer, &sim, args.frames.max(1), args.seed)?;
-        results.insert(name.to_string(), serde_json::json!({ "p50_ms": p50, "p99_ms": p99, "mean_ms": mean }));
-        lines.push(format!("{name}: p50 {p50:.3} ms, p99 {p99:.3} ms, mean {mean:.3} ms per frame"));
+        let times = measure(&renderer, &sim, args.frames.max(1), args.seed)?;
+        let (p50, p99, mean) = summary(times.cpu);
+        let (wall_p50, wall_p99, _) = summary(times.wall);
+        results.insert(
+            name.to_string(),
+            serde_json::json!({
+                "p50_ms": p50, "p99_ms": p99, "mean_ms": mean,
+                "wall_p50_ms": wall_p50, "wall_p99_ms": wall_p99,
+            }),
+        );
+        lines.push(format!(
+            "{name}: p50 {p50:.3} ms, p99 {p99:.3} ms, mean {mean:.3} ms of CPU per frame \
+             (wall clock p50 {wall_p50:.3}, p99 {wall_p99:.3} ms)"
+        ));
     }
     if args.json {
         let json = serde_json::json!({
@@ -107,6 +143,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             "seed": args.seed,
             "cameras": results,
             "target_320x240_ms": TARGET_320_MS,
+            "times": "p50/p99/mean are the rendering thread's CPU time (one core), wall_* the wall clock",
             "baseline": "12 fps leaves 83 ms per frame; target <= 2 ms per 320x240 frame on one core",
         });
         println!("{json}");

@@ -40,8 +40,9 @@ pub struct Sensor {
     chroma: f32,
 }
 
+/// To the nearest byte (adding a half and truncating: no call into libm per pixel).
 fn quantise(value: f32) -> u8 {
-    value.round().clamp(0.0, 255.0) as u8
+    (value.clamp(0.0, 255.0) + 0.5) as u8
 }
 
 /// Zero-mean noise of standard deviation `sigma` from 16 random bits (two bytes summed: a
