@@ -111,3 +111,33 @@ pub fn start(spec: &str, config: &CameraConfig, clock: Clock) -> CameraReader {
     }
     reader
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::hw::camera::{CameraFrame, FrameFileWriter, HeadJoints, Yuv, YuyvImage};
+
+    fn config() -> CameraConfig {
+        crate::config::default_layers().unwrap().section("camera").unwrap()
+    }
+
+    #[test]
+    fn a_file_is_read_as_a_recording_and_a_foreign_file_is_refused_by_name() {
+        let directory = std::env::temp_dir();
+        let recording = directory.join(format!("csbp-camera-reader-{}.frames", std::process::id()));
+        let mut writer = FrameFileWriter::create(&recording).unwrap();
+        let image = YuyvImage::filled(4, 2, Yuv { y: 1, u: 2, v: 3 }).unwrap();
+        let frame = CameraFrame { exposure: crate::clock::Timestamp::ZERO, image, head: HeadJoints::default() };
+        writer.write_frame(&frame).unwrap();
+        writer.flush().unwrap();
+        drop(writer);
+        let spec = recording.display().to_string();
+        let mut source = open_source(&spec, &config(), Clock::start(), HeadReadback::default()).unwrap();
+        assert_eq!(source.next_frame().unwrap(), Some(frame));
+        assert_eq!(source.next_frame().unwrap(), None);
+        std::fs::write(&recording, b"not frames").unwrap();
+        let error = open_source(&spec, &config(), Clock::start(), HeadReadback::default()).err().unwrap();
+        assert!(error.contains(&spec) && error.contains("CSBPCAM1"), "{error}");
+        std::fs::remove_file(&recording).unwrap();
+    }
+}
