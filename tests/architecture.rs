@@ -226,6 +226,67 @@ fn every_import_points_down_the_layers() {
     assert!(refused.is_empty(), "{} edges against docs/architecture.md:\n{}", refused.len(), refused.join("\n"));
 }
 
+/// No oracle: the modules that make up a robot — everything below `sim` by the layer rule, and
+/// above it the planning stack, the assembly and the robot process — never name the simulator's
+/// ground truth of a body (its posture, the world's robots). What a robot knows of its body it
+/// reads from its own sensor devices through its engine; the simulator reaches it only through
+/// `sim::attachment::RobotAttachment` (and the emulated bus).
+#[test]
+fn no_robot_side_module_reaches_the_simulators_ground_truth() {
+    let src = root().join("src");
+    let mut files = Vec::new();
+    for dir in ["actors", "assembly"] {
+        files.extend(sources(&src.join(dir)));
+    }
+    files.extend(
+        sources(&src.join("process_per_robot"))
+            .into_iter()
+            .filter(|f| f.file_name().and_then(|n| n.to_str()).is_some_and(|n| n.starts_with("robot"))),
+    );
+    assert!(files.len() > 20, "the robot side's files: {files:?}");
+    let mut reached = Vec::new();
+    for file in &files {
+        let text = fs::read_to_string(file).unwrap_or_else(|e| panic!("{}: {e}", file.display()));
+        let code = code_only(&text);
+        for (module, line) in crate_paths(&code) {
+            let path_line = code.lines().nth(line.saturating_sub(1)).unwrap_or("");
+            let allowed = path_line.contains("sim::attachment");
+            if module == "sim" && !allowed {
+                reached.push(format!("{}:{line}: {}", file.display(), path_line.trim()));
+            }
+        }
+        for word in ["Posture", "SimBody", "ground_truth", ".posture"] {
+            if let Some(line) = code.lines().position(|l| l.contains(word)) {
+                reached.push(format!("{}:{}: names `{word}`", file.display(), line + 1));
+            }
+        }
+    }
+    assert!(reached.is_empty(), "robot-side code reaching the simulator's truth:\n{}", reached.join("\n"));
+    // And the simulator hands a robot no body state of its own making: the body sensors it
+    // delivers are built from what the robot's engine sensed, never from the posture, and the
+    // world link carries no body readings at all.
+    let mut oracles = Vec::new();
+    for file in sources(&src.join("sim")).into_iter().chain(sources(&src.join("process_per_robot"))) {
+        let code = code_only(&fs::read_to_string(&file).unwrap_or_else(|e| panic!("{}: {e}", file.display())));
+        let mut rest = code.as_str();
+        while let Some(start) = rest.find("BodySensors {") {
+            let built = &rest[start..];
+            let end = built.find('}').unwrap_or(built.len());
+            let fields = &built[..end];
+            for truth in ["down()", "standing()", "posture", "inputs", "load()"] {
+                if fields.contains(truth) {
+                    oracles.push(format!("{}: BodySensors built from `{truth}`", file.display()));
+                }
+            }
+            rest = &built[end..];
+        }
+        if file.ends_with("link/message.rs") && (code.contains("BodySensors") || code.contains("BodyInputs")) {
+            oracles.push(format!("{}: the world link carries body readings", file.display()));
+        }
+    }
+    assert!(oracles.is_empty(), "{}", oracles.join("\n"));
+}
+
 #[test]
 fn every_top_level_module_is_in_the_layer_table() {
     let layers = layers();

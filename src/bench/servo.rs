@@ -9,6 +9,9 @@
 //!   8N1) plus the servos' return delay per answer, and the highest loop rate the bus allows —
 //!   with the full read cycle every cycle, and with reads spread round-robin. Baseline: the
 //!   factory return delay (500 µs).
+//! * Sensors: the bus time the sensor devices add per cycle (one READ each: 10 bytes from each
+//!   foot module, 13 from the IMU), beside the cycle without them: 2009 (two foot modules) and
+//!   2010 (plus the IMU).
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -199,6 +202,20 @@ pub fn run(args: Args) -> anyhow::Result<()> {
 
     let return_delay = f64::from(hardware.servo_bus.return_delay_us);
     let wire = Wire::new(hardware.baud_rate, return_delay, sync_bytes.len());
+    // One READ per sensor device: request 8 bytes, answer 6 + the data.
+    let byte_us = 10.0 * 1e6 / f64::from(hardware.baud_rate);
+    let sensor_read_us = |data: usize| (READ_REQUEST_BYTES + 6 + data) as f64 * byte_us + return_delay;
+    let feet_us = 2.0 * sensor_read_us(crate::hw::sensors::foot_pressure::READ_LENGTH);
+    let imu_us = sensor_read_us(crate::hw::sensors::imu::READ_LENGTH);
+    let cycle_2009 = wire.cycle_us(n) + feet_us;
+    let cycle_2010 = cycle_2009 + imu_us;
+    // The two foot reads through the in-process chain, as the engine's driver sends them.
+    let mut foot_bytes = [0u8; crate::hw::sensors::foot_pressure::READ_LENGTH];
+    let sensor_cycle = time_us(chain_iterations, |_| {
+        for id in [111, 112] {
+            black_box(chain.read(id, crate::hw::sensors::foot_pressure::FIRST_ADDRESS, &mut foot_bytes).ok());
+        }
+    });
     let factory = Wire::new(hardware.baud_rate, FACTORY_RETURN_DELAY_US, sync_bytes.len());
     let loop_rate = f64::from(hardware.loop_rate_hz);
 
@@ -233,6 +250,16 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                 "loop_rate_hz": loop_rate,
                 "reads_per_cycle_at_200_hz": wire.reads_that_fit(200.0),
             },
+            "sensors": {
+                "foot_reads_us": feet_us,
+                "imu_read_us": imu_us,
+                "cycle_us_without_sensors": wire.cycle_us(n),
+                "cycle_us_2009_feet": cycle_2009,
+                "cycle_us_2010_feet_and_imu": cycle_2010,
+                "max_loop_rate_hz_2009": 1e6 / cycle_2009,
+                "max_loop_rate_hz_2010": 1e6 / cycle_2010,
+                "emulated_foot_reads_us": sensor_cycle,
+            },
             "baseline_factory_return_delay": {
                 "return_delay_us": FACTORY_RETURN_DELAY_US,
                 "cycle_us": factory.cycle_us(n),
@@ -261,6 +288,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             wire.max_rate_hz(1),
             wire.reads_that_fit(loop_rate),
             wire.reads_that_fit(200.0)
+        );
+        println!(
+            "  sensors: 2 foot READs +{feet_us:.0} µs, IMU READ +{imu_us:.0} µs; cycle {:.0} µs without (before) | {cycle_2009:.0} µs 2009 | {cycle_2010:.0} µs 2010; highest loop rate {:.0} | {:.0} | {:.0} Hz; in process {sensor_cycle:.3} µs for the foot reads",
+            wire.cycle_us(n),
+            wire.max_rate_hz(n),
+            1e6 / cycle_2009,
+            1e6 / cycle_2010
         );
         println!(
             "  baseline factory return delay 500 µs: cycle {:.0} µs, {:.0} Hz",

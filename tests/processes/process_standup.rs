@@ -272,3 +272,20 @@ fn every_failed_remote_stand_up_is_drawn_again_and_the_robot_gets_up_in_the_end(
     assert!(metrics.failed_standups >= 1, "with p = 0.5 some attempt fails: {metrics:?}");
     assert!(world.robots[0].body.standing());
 }
+
+#[test]
+fn a_remote_robot_reads_its_feet_over_the_link_and_falls_back_to_its_ankles_when_one_goes_silent() {
+    use csbp::vocabulary::body::{SensorFaultKind, SensorFaultReport};
+    let faults = ["sensor:blue:1:112:silent@1", "push:blue:1@3"];
+    let (mut world, mut robot) = remote_robot(&landing(true, 1.0), &faults);
+    run(&mut world, &mut robot, 0.9);
+    assert!(robot.engine.last_report().sensors.foot_modules, "both foot modules answer over the link");
+    assert!(robot.engine.last_report().sensors.feet.is_some_and(|f| f.left.total() > 5.0 && f.right.total() > 5.0));
+    run(&mut world, &mut robot, 1.5);
+    let silent = BodyEvent::SensorFault(SensorFaultReport { device_id: 112, kind: SensorFaultKind::NoAnswer });
+    assert_eq!(robot.events.iter().filter(|e| **e == silent).count(), 1, "events: {:?}", robot.events);
+    assert!(!robot.events.iter().any(|e| matches!(e, BodyEvent::Fallen(_))), "no false fall: {:?}", robot.events);
+    run(&mut world, &mut robot, 3.0);
+    assert!(world.robots[0].body.down());
+    assert!(robot.events.iter().any(|e| matches!(e, BodyEvent::Fallen(_))), "felt by the ankles: {:?}", robot.events);
+}

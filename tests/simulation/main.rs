@@ -15,6 +15,7 @@ mod sim_faults;
 mod sim_network;
 mod sim_perception;
 mod sim_referee;
+mod sim_sensors;
 mod sim_standup;
 mod sim_walk_stability;
 mod sim_walking;

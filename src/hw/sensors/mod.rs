@@ -8,7 +8,7 @@
 //!   turned into the engine's [`crate::hw::walk::BodyInputs`];
 //! * [`health`]: sensor faults (silent, damaged answers, a stuck cell), raised once each;
 //! * [`tilt`]: the body's tilt from the gyro and the accelerometer;
-//! * [`config`]: `[hardware.sensors]`;
+//! * [`config`]: the `[hardware.sensors]` section;
 //! * the emulated devices are [`crate::hw::bus::emulated_sensor`], on the emulated chain.
 
 pub mod config;
