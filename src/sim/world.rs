@@ -208,7 +208,11 @@ impl World {
         };
         let seed = self.seed.wrapping_mul(0x9e37_79b9_7f4a_7c15).wrapping_add(index as u64 + 1);
         // The sensor readings draw from their own generator: the world's draws stay as they were.
-        body.sensors = Some(SensorModel::new(self.config.sensors.clone(), seed ^ 0x5e45_0125));
+        let mut sensors = SensorModel::new(self.config.sensors.clone(), seed ^ 0x5e45_0125);
+        // The devices read the standing body before the robot's first cycle (a robot process
+        // may read them before the world's first tick).
+        body.hardware.feel(&sensors.read(&body.load(), 0.0));
+        body.sensors = Some(sensors);
         let handles = RobotHandles {
             index: RobotIndex(index),
             body_port: body.port(),

@@ -28,6 +28,8 @@ pub fn feel(engine: &MotionEngine, chain: &mut EmulatedChain, inputs: &BodyInput
             let sign = if foot.front >= foot.back { 1.0 } else { -1.0 };
             let _ = chain.set_external_load(id, -sign * (foot.total() / 40.0).min(1.0));
         }
+        // The servos' present load shows an external load after a step of their physics.
+        chain.step(std::time::Duration::from_millis(1));
     }
     let tilt = inputs.tilt.unwrap_or_default();
     let force = BodyVector {

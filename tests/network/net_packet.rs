@@ -130,7 +130,8 @@ fn a_sealed_packet_opens_to_the_same_content() {
 fn an_empty_body_is_small() {
     let body = PacketBody::empty(TeamColour::Blue, GoalColour::Yellow);
     let bytes = Sealer::new(1, 1, 0, auth()).seal(&body).expect("encodes");
-    assert!(bytes.len() < 45, "{} bytes", bytes.len());
+    // 45 with the sensor-fault flag (one byte more than before it).
+    assert!(bytes.len() <= 45, "{} bytes", bytes.len());
 }
 
 #[test]

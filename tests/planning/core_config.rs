@@ -122,10 +122,10 @@ fn an_out_of_range_value_names_the_range() {
 
 #[test]
 fn a_bad_enumeration_value_is_explained() {
-    let (error, text, dir) = error_of(TEAM, &ROBOT.replace("2009", "2010"), "generation");
+    let (error, text, dir) = error_of(TEAM, &ROBOT.replace("2009", "2011"), "generation");
     assert!(matches!(error, ConfigError::WrongType { .. }), "{text}");
     assert_names(&text, &dir.join("robot1.toml"), "robot.generation");
-    assert!(text.contains("2008 or 2009"), "{text}");
+    assert!(text.contains("2008, 2009 or 2010"), "{text}");
 }
 
 #[test]

@@ -321,6 +321,19 @@ impl MotionEngine {
             }
             let _broadcast = bus.write(BROADCAST_ID, address::TORQUE_ENABLE, &[1]);
             self.initialised = true;
+            // Booted lying (powered on again on the floor): the feet carry nothing. The robot
+            // knows at once, as it would after a fall, instead of standing for a detection time.
+            // Only foot modules can tell at boot: the ankle servos' torque is off until now, and
+            // a servo without torque carries no load.
+            if self.sensors.has_feet()
+                && self.sensors.feet_answering()
+                && inputs.both_feet_loaded(&self.config.fall) == Some(false)
+                && inputs.feet.is_some_and(|f| f.left.total() + f.right.total() < self.config.fall.foot_loaded_n)
+            {
+                let pose = self.guess_pose();
+                self.mode = EngineMode::Lying(pose);
+                self.report.events.push(BodyEvent::Fallen(pose));
+            }
             self.finish_report();
             return &self.report;
         }
