@@ -5,6 +5,7 @@
 //! * [`net`]: team packets over UDP multicast, teammate proxies, GameController;
 //! * [`sim`]: the simulated KidSize world;
 //! * [`world`]: the per-robot world model every level reads;
+//! * [`localisation`]: self-localisation from odometry and percepts;
 //! * [`config`], [`clock`], [`log`]: configuration, the one clock, the event log;
 //! * [`assets`]: the `configs/` files built into the binary and the asset directory.
 
@@ -17,6 +18,7 @@ pub mod cli;
 pub mod clock;
 pub mod config;
 pub mod hw;
+pub mod localisation;
 pub mod log;
 pub mod net;
 pub mod process_per_robot;

@@ -5,8 +5,10 @@
 //! * [`robot_config`]: `RobotConfig` (every subsystem's section) and the team loader;
 //! * [`wiring`]: the parts both kinds of robot wire alike (team communication, GameController,
 //!   captain);
+//! * [`localisation_side`]: the perception side with the self-localisation;
 //! * [`stack_attachment`]: a planning stack attached to a simulated body.
 
+pub mod localisation_side;
 pub mod robot_config;
 pub mod stack_attachment;
 pub mod wiring;

@@ -10,6 +10,7 @@ use crate::actors::params::PlanningParams;
 use crate::actors::playability::PlayabilityParams;
 use crate::config::{default_layers, ConfigError, Layers, Validation};
 use crate::hw::config::HardwareConfig;
+use crate::localisation::LocalisationParams;
 use crate::net::config::NetworkConfig;
 use crate::vocabulary::robot::{Generation, RobotIdentity, StrategyChoice, TeamColour};
 
@@ -52,6 +53,8 @@ pub struct RobotConfig {
     pub captain: CaptainParams,
     /// R-EXT-2: when a role judges its robot unable to play.
     pub playability: PlayabilityParams,
+    /// Self-localisation (2009 profile).
+    pub localisation: LocalisationParams,
 }
 
 impl RobotConfig {
@@ -100,6 +103,9 @@ pub fn from_layers(layers: &Layers) -> Result<RobotConfig, ConfigError> {
     let mut v = Validation::default();
     config.playability.validate(&mut v);
     layers.check("playability", v)?;
+    let mut v = Validation::default();
+    config.localisation.validate(&mut v);
+    layers.check("localisation", v)?;
     Ok(config)
 }
 

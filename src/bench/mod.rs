@@ -2,6 +2,7 @@
 
 pub mod core;
 pub mod hierarchy;
+pub mod localisation;
 pub mod match_speed;
 pub mod net;
 pub mod reaction;

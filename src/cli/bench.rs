@@ -26,6 +26,8 @@ pub enum Which {
     Net(bench::net::Args),
     /// Fall → first stand-up servo command, real time: event path vs polling chain, p50/p99/max.
     Reaction(bench::reaction::Args),
+    /// Self-localisation: µs per update (odometry + one frame of percepts) p50/p99 by particle count.
+    Localisation(bench::localisation::Args),
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -37,5 +39,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         Which::SimWorld(a) => bench::sim_world::run(a),
         Which::Net(a) => bench::net::run(a),
         Which::Reaction(a) => bench::reaction::run(a),
+        Which::Localisation(a) => bench::localisation::run(a),
     }
 }

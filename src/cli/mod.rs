@@ -4,6 +4,7 @@
 use clap::{Parser, Subcommand};
 
 pub mod bench;
+pub mod calibrate;
 pub mod motion;
 pub mod replay;
 pub mod report;
@@ -32,6 +33,8 @@ pub enum Command {
     Motion(motion::Args),
     /// Benchmarks, printed as numbers with their baselines.
     Bench(bench::Args),
+    /// Fit a simulator model to the robot's own perception (`calibrate localisation`).
+    Calibrate(calibrate::Args),
     /// Play one simulated match in virtual time (both teams in this process).
     Sim(sim::Args),
     /// Play N seeded matches in parallel and compare the teams (goal difference, coordination).
@@ -58,6 +61,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Some(Command::Motion(args)) => motion::run(args),
         Some(Command::Bench(args)) => bench::run(args),
+        Some(Command::Calibrate(args)) => calibrate::run(args),
         Some(Command::Sim(args)) => sim::run(args),
         Some(Command::Tournament(args)) => tournament::run(args),
         Some(Command::ServoEmulator(args)) => servo_emulator::run(args),

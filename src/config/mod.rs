@@ -21,11 +21,12 @@ pub use error::{ConfigError, Validation};
 pub use layers::Layers;
 
 /// The defaults compiled into the binary, with the path they are known by in errors.
-pub const DEFAULTS: [(&str, &str); 4] = [
+pub const DEFAULTS: [(&str, &str); 5] = [
     ("configs/defaults/planning.toml", include_str!("../../configs/defaults/planning.toml")),
     ("configs/defaults/hardware.toml", include_str!("../../configs/defaults/hardware.toml")),
     ("configs/defaults/network.toml", include_str!("../../configs/defaults/network.toml")),
     ("configs/defaults/captain.toml", include_str!("../../configs/defaults/captain.toml")),
+    ("configs/defaults/localisation.toml", include_str!("../../configs/defaults/localisation.toml")),
 ];
 
 /// The defaults layer alone.

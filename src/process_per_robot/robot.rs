@@ -29,6 +29,7 @@ use super::report::{GetReport, ReportRecorder};
 use super::robot_start::{open_log, start_body, start_game_controller, start_team_network};
 use super::shutdown::ShutdownSignals;
 use crate::actors::robot::{Robot, RobotSetup};
+use crate::assembly::localisation_side::{localiser_for, LocalisingPerception};
 use crate::assembly::robot_config::RobotConfig;
 use crate::assembly::wiring;
 use crate::clock::Clock;
@@ -39,7 +40,6 @@ use crate::hw::walk::fall::BodyInputs;
 use crate::net::game_controller::link::GetGameControllerCounters;
 use crate::net::team::GetCounters;
 use crate::vocabulary::body::{BodyCommand, BodyEvent, BodyPort, Side};
-use crate::world::PerceptionWriter;
 use crate::world::WorldChange;
 
 /// Where the body is.
@@ -119,8 +119,11 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
     let control = match world_link {
         Some((control, world, inputs_in)) => {
             let control = Rc::new(control);
-            let perception =
-                Perception { writer: model.perception, old_weight: config.planning.position_filter_old_weight };
+            let perception = LocalisingPerception {
+                writer: model.perception,
+                localiser: localiser_for(config, wiring::robot_seed(0, identity.team_number, identity.number)),
+                old_weight: config.planning.position_filter_old_weight,
+            };
             tasks.push(actix_rt::spawn(receive_world(control.clone(), inputs_in, perception, robot.clone(), clock)));
             Some((control, world))
         }
@@ -264,17 +267,12 @@ impl BodyPort for SharedPort {
     }
 }
 
-struct Perception {
-    writer: PerceptionWriter,
-    old_weight: f64,
-}
-
 /// Reads the world's datagrams on the control socket: sensors (to the engine and the world
 /// model) and camera frames (to the world model, and the levels are told).
 async fn receive_world(
     socket: Rc<tokio::net::UdpSocket>,
     mut inputs: triple_buffer::Input<BodyInputs>,
-    perception: Perception,
+    mut perception: LocalisingPerception,
     robot: Robot,
     clock: Clock,
 ) {
@@ -292,13 +290,14 @@ async fn receive_world(
         match Message::decode(buffer.get(..length).unwrap_or(&[])) {
             Ok(Message::Sensors { inputs: raw, sensors }) => {
                 inputs.write(raw);
-                perception.writer.sensors(sensors);
+                // Falls reach the localisation through the sensors' fallen flag.
+                perception.sensors(sensors, clock.now());
             }
             Ok(Message::Frame(mut percepts)) => {
                 // The world stamps frames with its match time; this robot's clock is its own
                 // (started with the process). The image was taken just now, on loopback.
                 percepts.frame_time = clock.now();
-                perception.writer.frame(percepts, perception.old_weight);
+                perception.frame(percepts);
                 robot.world_changed(WorldChange::Percepts);
             }
             Ok(_) => {}

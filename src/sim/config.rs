@@ -117,16 +117,29 @@ impl PerceptionConfig {
     }
 }
 
-/// `[localisation]`: the 2009 self-localisation's errors.
+/// Where a 2009 robot's pose comes from in the simulator.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum PoseSource {
+    /// The robot's own filter: the frames carry no pose (as on a real robot).
+    Filter,
+    /// The pose model: the true pose with the noise and jumps below, in every frame (fast).
+    Model,
+}
+
+/// `[localisation]`: where the 2009 pose comes from, and the pose model's errors.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct LocalisationConfig {
+    pub pose: PoseSource,
     pub position_noise: f64,
     pub heading_noise: f64,
     pub jump_probability: f64,
     pub jump_distance: f64,
     pub jump_heading: f64,
     pub jump_frames: u32,
+    /// Fitting the model: an error at least this large (m) is a jump, below it noise.
+    pub jump_threshold: f64,
 }
 
 /// `[referee]`: game timing and the rules the referee applies.
@@ -360,6 +373,7 @@ impl LocalisationConfig {
         v.range("jump_distance", self.jump_distance, 0.0, 10.0);
         v.range("jump_heading", self.jump_heading, 0.0, std::f64::consts::PI);
         v.range("jump_frames", self.jump_frames, 0, 10_000);
+        v.range("jump_threshold", self.jump_threshold, 0.05, 10.0);
     }
 }
 

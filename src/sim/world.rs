@@ -18,7 +18,7 @@ use rand_chacha::ChaCha8Rng;
 use super::attachment::RobotAttachment;
 use super::ball::Ball;
 use super::body::{SimBody, SimBodyPort};
-use super::config::SimConfig;
+use super::config::{PoseSource, SimConfig};
 use super::faults::{FaultSpec, TeamRef};
 use super::field::{AbsolutePose, AbsolutePosition, Field, TeamEnd};
 use super::hardware::SimulatedHardware;
@@ -78,6 +78,8 @@ pub struct SimRobot {
     /// (`physics.velocity_smoothing_s`): what the walk-instability rule judges.
     pub(super) walk_rates: (f64, f64),
     pub(super) down_since_ms: Option<u64>,
+    /// The walk's intended odometry integrated since the start (what the body sensors carry).
+    pub(super) odometry: crate::world::odometry::Odometry,
     pub metrics: RobotMetrics,
 }
 
@@ -202,7 +204,10 @@ impl World {
         let endpoint = self.network.borrow_mut().join(identity.team_number, identity.number);
         let camera = Camera::new(self.config.perception.camera(identity.generation));
         let localisation = match identity.generation {
-            Generation::Gen2009 => Some(Localisation::new(&self.config.localisation)),
+            Generation::Gen2009 if self.config.localisation.pose == PoseSource::Model => {
+                Some(Localisation::new(&self.config.localisation))
+            }
+            Generation::Gen2009 => None,
             Generation::Gen2008 => None,
         };
         let seed = self.seed.wrapping_mul(0x9e37_79b9_7f4a_7c15).wrapping_add(index as u64 + 1);
@@ -229,6 +234,7 @@ impl World {
             kicked_in_this_motion: false,
             walk_rates: (0.0, 0.0),
             down_since_ms: None,
+            odometry: Default::default(),
             metrics: RobotMetrics { team: identity.team_number, number: identity.number, ..RobotMetrics::default() },
         });
         handles

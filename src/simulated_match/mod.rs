@@ -1,5 +1,7 @@
 //! Whole matches in one process: assembling both teams with the simulator, metrics, tournaments.
 pub mod live;
+pub mod localisation_calibration;
+pub mod localisation_errors;
 pub mod match_args;
 pub mod metrics;
 pub mod play;

@@ -14,6 +14,7 @@ use serde::Serialize;
 
 use super::metrics::{self, Metrics};
 use crate::actors::robot::{Robot, RobotSetup};
+use crate::assembly::localisation_side::{localiser_for, LocalisingPerception};
 use crate::assembly::robot_config::{RobotConfig, TeamConfig};
 use crate::assembly::stack_attachment::StackAttachment;
 use crate::assembly::wiring;
@@ -217,8 +218,12 @@ fn add_robot(
         handles.index,
         Box::new(StackAttachment {
             robot: robot.clone(),
-            perception: model.perception,
-            old_weight: config.planning.position_filter_old_weight,
+            perception: LocalisingPerception {
+                writer: model.perception,
+                localiser: localiser_for(config, wiring::robot_seed(seed, identity.team_number, identity.number)),
+                old_weight: config.planning.position_filter_old_weight,
+            },
+            clock,
             team_inbox,
             game_controller,
         }),

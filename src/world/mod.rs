@@ -12,9 +12,11 @@
 //! The world model lives on the robot's arbiter (one thread) and is shared by `Rc<RefCell<_>>`:
 //! reads are free, and there is no lock.
 
+pub mod belief;
 pub mod change;
 pub mod game_state;
 pub mod geometry;
+pub mod odometry;
 pub mod percepts;
 pub mod teammates;
 
@@ -22,6 +24,7 @@ use std::cell::{Ref, RefCell};
 use std::collections::BTreeMap;
 use std::rc::Rc;
 
+pub use belief::{FieldObjects, PoseBelief, PoseCertainty};
 pub use change::{WorldChange, WorldChanged};
 pub use game_state::{GamePhase, GameState};
 pub use geometry::{BodyPosition, FieldPosition, Pose};
@@ -48,6 +51,11 @@ pub struct WorldModel {
     pub percepts: Percepts,
     pub sensors: BodySensors,
     pub own_ball: OwnBall,
+    /// The self-localisation's belief (None: no filter runs, as in the 2008 profile, or the
+    /// pose came from the simulator's pose model).
+    pub belief: Option<PoseBelief>,
+    /// The objects of the last frame and the team ball in the field frame.
+    pub field_objects: FieldObjects,
     /// Teammates by robot number (a `BTreeMap`, so iteration order is deterministic).
     pub teammates: BTreeMap<u8, TeammateState>,
     pub game: GameState,
@@ -60,6 +68,8 @@ impl WorldModel {
             percepts: Percepts::default(),
             sensors: BodySensors::default(),
             own_ball: OwnBall::default(),
+            belief: None,
+            field_objects: FieldObjects::default(),
             teammates: BTreeMap::new(),
             game: GameState::default(),
         }
@@ -118,6 +128,20 @@ impl PerceptionWriter {
 
     pub fn sensors(&self, sensors: BodySensors) {
         self.0.borrow_mut().sensors = sensors;
+    }
+
+    /// Stores the self-localisation's belief and the frame's objects placed by it (written
+    /// before [`PerceptionWriter::frame`] of the same frame).
+    pub fn localised(&self, belief: Option<PoseBelief>, objects: FieldObjects) {
+        let mut world = self.0.borrow_mut();
+        world.belief = belief;
+        world.field_objects = objects;
+    }
+
+    /// The world model as it is (the perception side computes the team ball from the
+    /// teammates the network side wrote).
+    pub fn read(&self) -> Ref<'_, WorldModel> {
+        self.0.borrow()
     }
 }
 

@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::geometry::{BodyPosition, Pose};
+use super::odometry::Odometry;
 use crate::clock::Timestamp;
 
 /// A point in the image, normalised: (0, 0) is the image centre, ±1 the image borders
@@ -86,4 +87,7 @@ pub struct BodySensors {
     pub foot_pressure: [f64; 2],
     /// The robot is lying on the floor (as detected by the real-time loop).
     pub fallen: bool,
+    /// The walk's intended odometry, integrated since the body started.
+    #[serde(default)]
+    pub odometry: Odometry,
 }

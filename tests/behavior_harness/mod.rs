@@ -259,6 +259,7 @@ impl Kinematics {
             head_tilt: self.head_tilt,
             foot_pressure: [20.0, 20.0],
             fallen: false,
+            ..BodySensors::default()
         });
         frame(robot, self.percepts());
     }

@@ -1,2 +1,7 @@
 //! Perception from the robot's own senses: colour vision on camera images, self-localisation.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
+
+mod localisation_calibration;
+mod localisation_game;
+mod localisation_harness;
+mod localisation_tracking;

@@ -145,7 +145,13 @@ mod tests {
             }),
             tilt: Some(Tilt { pitch: 0.1, roll: -0.2 }),
         };
-        let sensors = BodySensors { head_pan: 0.3, head_tilt: 0.4, foot_pressure: [7.5, 1.0], fallen: true };
+        let sensors = BodySensors {
+            head_pan: 0.3,
+            head_tilt: 0.4,
+            foot_pressure: [7.5, 1.0],
+            fallen: true,
+            ..BodySensors::default()
+        };
         let status = EngineStatus {
             forward: 0.01,
             left: -0.002,

@@ -2,6 +2,7 @@
 //! physically (falls, stand-ups, pick-ups).
 
 use super::*;
+use crate::world::odometry::OdometryStep;
 
 impl World {
     pub(super) fn start_fall(&mut self, index: usize, cause: FallCause) {
@@ -53,6 +54,12 @@ impl World {
                 self.physical(index, change, now_ms);
             }
             let robot = &mut self.robots[index];
+            let intended = robot.body.state.intended;
+            robot.odometry = robot.odometry.step(OdometryStep {
+                forward: intended.forward,
+                left: intended.left,
+                turn: intended.turn,
+            });
             if robot.powered {
                 if let Some(attachment) = robot.attachment.as_mut() {
                     for event in robot.body.events.iter().copied() {
@@ -64,6 +71,7 @@ impl World {
                         head_tilt: robot.body.state.head_tilt,
                         foot_pressure: [feet.left.total(), feet.right.total()],
                         fallen: robot.body.down(),
+                        odometry: robot.odometry,
                     });
                 }
             }

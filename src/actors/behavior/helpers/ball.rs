@@ -67,8 +67,15 @@ pub fn own_ball(world: &WorldModel, now: Timestamp, params: &BallParams) -> Opti
     None
 }
 
-/// The freshest ball a live teammate shares (ties to the lower robot number, deterministic).
+/// The team ball: the localisation's fusion of the own and the teammates' balls when the
+/// robot's own filter runs (`WorldModel::field_objects`); otherwise the freshest ball a live
+/// teammate shares (ties to the lower robot number, deterministic).
 pub fn team_ball(world: &WorldModel, now: Timestamp, params: &BallParams) -> Option<FieldPosition> {
+    if world.belief.is_some() {
+        if let Some(fused) = world.field_objects.team_ball {
+            return Some(fused);
+        }
+    }
     world
         .alive_teammates()
         .filter(|mate| !mate.fallen)

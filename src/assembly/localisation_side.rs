@@ -1,0 +1,66 @@
+//! The robot's self-localisation put together from its configuration, and run where the
+//! percepts enter its world model: a camera frame that carries no pose (a real robot's, or the
+//! simulator's with `pose = "filter"`) gets the filter's; one that carries a pose (the
+//! simulator's pose model, `pose = "model"`) keeps it and the filter rests.
+
+use crate::clock::Timestamp;
+use crate::localisation::game_knowledge::GamePlaces;
+use crate::localisation::Localiser;
+use crate::vocabulary::body::BodyEvent;
+use crate::vocabulary::robot::Generation;
+use crate::world::{BodySensors, PerceptionWriter, Percepts};
+
+use super::robot_config::RobotConfig;
+
+/// The localiser of a robot (the 2009 profile; the 2008 profile has none, as the seed says).
+/// `seed`: the robot's seed (`wiring::robot_seed`).
+pub fn localiser_for(config: &RobotConfig, seed: u64) -> Option<Localiser> {
+    let identity = config.identity();
+    if identity.generation != Generation::Gen2009 {
+        return None;
+    }
+    let role = &config.planning.role;
+    let keeper = identity.goal_keeper.then_some(role.keeper_position);
+    let params = &config.localisation;
+    let places =
+        GamePlaces::for_robot(&params.game, identity.number, keeper, &role.kick_off_ours, &role.kick_off_theirs);
+    Some(Localiser::new(params, places, seed ^ params.seed))
+}
+
+/// The perception side of a robot with its localiser: what the body and the camera deliver,
+/// into the world model.
+pub struct LocalisingPerception {
+    pub writer: PerceptionWriter,
+    pub localiser: Option<Localiser>,
+    /// `planning.position_filter_old_weight` (R-BEH-11).
+    pub old_weight: f64,
+}
+
+impl LocalisingPerception {
+    pub fn frame(&mut self, mut percepts: Percepts) {
+        if percepts.localisation.is_none() {
+            if let Some(localiser) = self.localiser.as_mut() {
+                let localised = {
+                    let world = self.writer.read();
+                    localiser.frame(&percepts, &world)
+                };
+                percepts.localisation = localised.pose();
+                self.writer.localised(localised.belief, localised.objects);
+            }
+        }
+        self.writer.frame(percepts, self.old_weight);
+    }
+
+    pub fn sensors(&mut self, sensors: BodySensors, now: Timestamp) {
+        if let Some(localiser) = self.localiser.as_mut() {
+            localiser.body_sensors(&sensors, now);
+        }
+        self.writer.sensors(sensors);
+    }
+
+    pub fn body_event(&mut self, event: BodyEvent) {
+        if let Some(localiser) = self.localiser.as_mut() {
+            localiser.body_event(event);
+        }
+    }
+}

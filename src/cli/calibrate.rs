@@ -1,0 +1,82 @@
+//! `csbp calibrate …`: fitting a simulator model to what the robot's own perception achieves.
+
+use clap::Subcommand;
+
+use crate::sim::config::PoseSource;
+use crate::simulated_match::localisation_calibration::{as_toml, fit};
+use crate::simulated_match::localisation_errors::measure;
+use crate::simulated_match::match_args::MatchArgs;
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(subcommand)]
+    pub which: Which,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Which {
+    /// Plays seeded matches with the localisation filter in the loop, measures its pose errors
+    /// against the truth and fits the pose model (`[localisation]` of configs/sim/perception.toml).
+    Localisation(LocalisationArgs),
+}
+
+#[derive(Debug, clap::Args)]
+pub struct LocalisationArgs {
+    #[command(flatten)]
+    pub game: MatchArgs,
+    /// Matches to play (seeds seed, seed + 1, …).
+    #[arg(long, default_value_t = 1)]
+    pub matches: u64,
+    /// Print JSON instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+pub fn run(args: Args) -> anyhow::Result<()> {
+    match args.which {
+        Which::Localisation(a) => localisation(a),
+    }
+}
+
+fn localisation(args: LocalisationArgs) -> anyhow::Result<()> {
+    let mut samples = Vec::new();
+    let mut shipped = None;
+    for k in 0..args.matches.max(1) {
+        let game = MatchArgs { seed: args.game.seed + k, ..args.game.clone() };
+        let mut setup = game.build(None)?;
+        shipped.get_or_insert_with(|| setup.sim.localisation.clone());
+        setup.sim.localisation.pose = PoseSource::Filter;
+        let measured = measure(&setup)?;
+        // Robots of different matches are different robots.
+        let offset = k as usize * 100;
+        samples.extend(measured.samples.into_iter().map(|mut s| {
+            s.robot += offset;
+            s
+        }));
+    }
+    let shipped = shipped.ok_or_else(|| anyhow::anyhow!("no match was played"))?;
+    let fitted = fit(&samples, &shipped);
+    if args.json {
+        let json = serde_json::json!({ "fit": fitted, "shipped": shipped, "matches": args.matches.max(1) });
+        println!("{}", serde_json::to_string_pretty(&json)?);
+        return Ok(());
+    }
+    let s = &fitted.summary;
+    println!(
+        "localisation filter in {} match(es), {} samples (one per robot and camera frame)",
+        args.matches.max(1),
+        s.samples
+    );
+    println!(
+        "  position error p50 {:.3} m, p95 {:.3} m; heading error p50 {:.3} rad, p95 {:.3} rad; no pose published {:.1} %",
+        s.position_p50_m,
+        s.position_p95_m,
+        s.heading_p50_rad,
+        s.heading_p95_rad,
+        100.0 * s.unpublished_share
+    );
+    println!("  jumps (error >= {} m): {}", shipped.jump_threshold, fitted.jumps);
+    println!("fitted [localisation] (configs/sim/perception.toml):\n{}", as_toml(&fitted.model));
+    println!("shipped:\n{}", as_toml(&shipped));
+    Ok(())
+}

@@ -1,0 +1,34 @@
+//! Self-localisation: where the robot is on the field, from what it senses — the walk's
+//! odometry and the camera's goals and poles (the coloured goals break the field's symmetry) —
+//! and what the rules of the game say (GameController states, penalties, falls, pick-ups).
+//! Monte-Carlo localisation with sensor resetting; its inputs are the world model's
+//! [`crate::world::Percepts`] and [`crate::world::BodySensors`], whoever produces them (the
+//! simulator's camera model or a vision on camera images).
+//!
+//! * [`config`]: `[localisation]`, every tunable;
+//! * [`map`]: the landmarks in the filter's map frame, and the team frame it publishes in;
+//! * [`observation`], [`input_check`]: the percepts the filter uses, checked and counted;
+//! * [`particle`], [`motion_update`], [`measurement_update`], [`resampling`],
+//!   [`sensor_reset`], [`estimate`]: the filter's parts; [`filter`]: the filter;
+//! * [`game_knowledge`]: resets from the game state and the body;
+//! * [`team_ball`]: the own and the teammates' balls fused;
+//! * [`localiser`]: all of it as the robot's perception side runs it.
+
+pub mod config;
+pub mod estimate;
+pub mod filter;
+pub mod game_knowledge;
+pub mod input_check;
+pub mod localiser;
+pub mod map;
+pub mod measurement_update;
+pub mod motion_update;
+pub mod observation;
+pub mod particle;
+pub mod resampling;
+pub mod sensor_reset;
+pub mod team_ball;
+
+pub use config::LocalisationParams;
+pub use filter::MonteCarloFilter;
+pub use localiser::{Localised, Localiser};
