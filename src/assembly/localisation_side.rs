@@ -1,7 +1,7 @@
 //! The robot's self-localisation put together from its configuration, and run where the
 //! percepts enter its world model: a camera frame that carries no pose (a real robot's, or the
 //! simulator's with `pose = "filter"`) gets the filter's; one that carries a pose (the
-//! simulator's pose model, `pose = "model"`) keeps it and the filter rests.
+//! simulator's pose model, `pose = "model"`) keeps it, and the filter is switched off.
 
 use crate::clock::Timestamp;
 use crate::localisation::game_knowledge::GamePlaces;
@@ -38,7 +38,11 @@ pub struct LocalisingPerception {
 
 impl LocalisingPerception {
     pub fn frame(&mut self, mut percepts: Percepts) {
-        if percepts.localisation.is_none() {
+        if percepts.localisation.is_some() {
+            // The simulator's pose model: its frames without a pose (a blind camera, a robot
+            // off the field) carry none on purpose, and the filter stays off for good.
+            self.localiser = None;
+        } else {
             if let Some(localiser) = self.localiser.as_mut() {
                 let localised = {
                     let world = self.writer.read();

@@ -64,6 +64,7 @@ pub struct EstimateParams {
     pub localised_sigma: f64,
     pub published_sigma: f64,
     pub ambiguity_share: f64,
+    pub unseen_lost_s: f64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -155,6 +156,7 @@ impl LocalisationParams {
         v.range("estimate.published_sigma", e.published_sigma, 0.01, 10.0);
         v.rule("estimate.published_sigma", e.published_sigma >= e.localised_sigma, "at least localised_sigma");
         v.range("estimate.ambiguity_share", e.ambiguity_share, 0.0, 1.0);
+        v.range("estimate.unseen_lost_s", e.unseen_lost_s, 0.1, 600.0);
         let g = &self.game;
         v.rule("game.initial_poses", !g.initial_poses.is_empty(), "at least one pose");
         let inside = |p: &ConfiguredPose| {

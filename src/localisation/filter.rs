@@ -54,6 +54,8 @@ pub struct MonteCarloFilter {
     /// The last reset by game knowledge put the robot in a known half, which the percepts
     /// (colour-blind) may be unable to tell; scattering forgets it.
     half_known: bool,
+    /// When the camera last saw a landmark (None: not yet).
+    landmark_seen_at: Option<crate::clock::Timestamp>,
     pub rejected: Rejections,
     pub resets: ResetCounts,
 }
@@ -70,6 +72,7 @@ impl MonteCarloFilter {
             estimate: None,
             mirror_evidence: 0.0,
             half_known: false,
+            landmark_seen_at: None,
             rejected: Rejections::default(),
             resets: ResetCounts::default(),
         };
@@ -171,6 +174,15 @@ impl MonteCarloFilter {
                 };
                 let ratio = (fit(e.pose.mirrored()) / fit(e.pose).max(f64::MIN_POSITIVE)).min(1.0);
                 self.mirror_evidence += self.params.reset.fast_rate * (ratio - self.mirror_evidence);
+            }
+            if !observations.is_empty() {
+                self.landmark_seen_at = Some(percepts.frame_time);
+            }
+            // A camera that sees no landmark for long (broken, covered): odometry alone is
+            // not a pose to act on.
+            let unseen = self.landmark_seen_at.map(|at| percepts.frame_time.since(at).as_secs_f64());
+            if unseen.is_some_and(|s| s > self.params.estimate.unseen_lost_s) {
+                e.certainty = PoseCertainty::Lost;
             }
             // The percepts cannot tell the estimate from its mirror, and nothing else did.
             if !self.half_known && self.mirror_evidence >= self.params.estimate.ambiguity_share {

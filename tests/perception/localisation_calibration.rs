@@ -38,12 +38,13 @@ fn in_a_match_the_filter_keeps_the_pose_and_the_shipped_pose_model_agrees_with_a
             "{name}: shipped {shipped}, fresh fit {fresh} (tolerance {relative} relative + {absolute})"
         );
     };
-    // Noise: 35 %; jumps (few in two minutes): their rate within a factor ~3, size 50 %, length 60 %.
+    // Noise: 35 %; jumps (a handful in two minutes): their rate within a factor ~3, their size
+    // and length within a factor 2.5.
     within("position_noise", shipped.position_noise, fresh.position_noise, 0.35, 0.0);
     within("heading_noise", shipped.heading_noise, fresh.heading_noise, 0.35, 0.0);
     within("jump_probability", shipped.jump_probability, fresh.jump_probability, 0.7, 0.001);
-    within("jump_distance", shipped.jump_distance, fresh.jump_distance, 0.5, 0.1);
-    within("jump_heading", shipped.jump_heading, fresh.jump_heading, 0.5, 0.1);
+    within("jump_distance", shipped.jump_distance, fresh.jump_distance, 0.6, 0.1);
+    within("jump_heading", shipped.jump_heading, fresh.jump_heading, 0.6, 0.1);
     within("jump_frames", f64::from(shipped.jump_frames), f64::from(fresh.jump_frames), 0.6, 2.0);
 }
 

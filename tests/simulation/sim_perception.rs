@@ -71,11 +71,24 @@ fn measured_positions_are_noisier_far_away() {
 
 #[test]
 fn profiles_differ_in_rate_lens_and_localisation() {
-    let config = config();
+    let mut config = config();
+    // The pose model: 2009 frames carry the modelled pose (with the filter, the default, no
+    // frame carries one: the robot localises itself).
+    config.localisation.pose = csbp::sim::config::PoseSource::Model;
     let (c9, c8) = (config.perception.camera(Generation::Gen2009), config.perception.camera(Generation::Gen2008));
     assert_eq!((c9.fps, c8.fps), (12.0, 8.0));
     assert!(c9.fov_horizontal > 2.9 && (c8.fov_horizontal - 80f64.to_radians()).abs() < 0.01);
     // In a world: 2009 frames carry a localisation, 2008 frames none; 12 vs 8 frames a second.
+    // With the filter, 2009 frames carry none either.
+    let mut filtered = config.clone();
+    filtered.localisation.pose = csbp::sim::config::PoseSource::Filter;
+    let mut h = csbp::sim::headless::Headless::walking(filtered, 4, Generation::Gen2009, csbp::clock::Clock::start())
+        .unwrap_or_else(|e| panic!("{e}"));
+    for r in &h.recorders {
+        r.0.borrow_mut().counts_only = false;
+    }
+    h.run_for(2.0);
+    assert!(h.recorders[0].0.borrow().frames.iter().all(|f| f.localisation.is_none()));
     for (generation, fps, localised) in [(Generation::Gen2009, 12, true), (Generation::Gen2008, 8, false)] {
         let mut h = csbp::sim::headless::Headless::walking(config.clone(), 4, generation, csbp::clock::Clock::start())
             .unwrap_or_else(|e| panic!("{e}"));
