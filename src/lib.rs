@@ -6,6 +6,7 @@
 //! * [`vision`]: colour vision, camera frames to percepts;
 //! * [`sim`]: the simulated KidSize world;
 //! * [`world`]: the per-robot world model every level reads;
+//! * [`localisation`]: self-localisation from odometry and percepts;
 //! * [`config`], [`clock`], [`log`]: configuration, the one clock, the event log;
 //! * [`assets`]: the `configs/` files built into the binary and the asset directory.
 
@@ -18,6 +19,7 @@ pub mod cli;
 pub mod clock;
 pub mod config;
 pub mod hw;
+pub mod localisation;
 pub mod log;
 pub mod net;
 pub mod process_per_robot;

@@ -11,6 +11,7 @@ use crate::actors::playability::PlayabilityParams;
 use crate::config::{default_layers, ConfigError, Layers, Validate, Validation};
 use crate::hw::camera::CameraConfig;
 use crate::hw::config::HardwareConfig;
+use crate::localisation::LocalisationParams;
 use crate::net::config::NetworkConfig;
 use crate::vocabulary::robot::{Generation, RobotIdentity, StrategyChoice, TeamColour};
 
@@ -55,6 +56,8 @@ pub struct RobotConfig {
     pub playability: PlayabilityParams,
     /// The camera (device, resolution, rate, exposure, white balance).
     pub camera: CameraConfig,
+    /// Self-localisation (2009 profile).
+    pub localisation: LocalisationParams,
 }
 
 impl RobotConfig {
@@ -106,6 +109,9 @@ pub fn from_layers(layers: &Layers) -> Result<RobotConfig, ConfigError> {
     let mut v = Validation::default();
     config.camera.validate(&mut v);
     layers.check("camera", v)?;
+    let mut v = Validation::default();
+    config.localisation.validate(&mut v);
+    layers.check("localisation", v)?;
     Ok(config)
 }
 

@@ -3,6 +3,7 @@
 pub mod core;
 pub mod fall_pty;
 pub mod hierarchy;
+pub mod localisation;
 pub mod match_speed;
 pub mod net;
 pub mod reaction;

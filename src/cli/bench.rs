@@ -32,6 +32,8 @@ pub enum Which {
     Render(bench::render::Args),
     /// A scripted fall on the servo emulator's pty → the robot process's Fallen, real time, p50/p99.
     FallPty(bench::fall_pty::Args),
+    /// Self-localisation: µs per update (odometry + one frame of percepts) p50/p99 by particle count.
+    Localisation(bench::localisation::Args),
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -46,5 +48,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         Which::Vision(a) => bench::vision::run(a),
         Which::Render(a) => bench::render::run(a),
         Which::FallPty(a) => bench::fall_pty::run(a),
+        Which::Localisation(a) => bench::localisation::run(a),
     }
 }

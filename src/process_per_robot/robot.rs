@@ -31,6 +31,7 @@ pub use super::robot_start::check_only;
 use super::robot_start::{open_log, start_body, start_game_controller, start_team_network};
 use super::shutdown::ShutdownSignals;
 use crate::actors::robot::{Robot, RobotSetup};
+use crate::assembly::localisation_side::{localiser_for, LocalisingPerception};
 use crate::assembly::robot_config::RobotConfig;
 use crate::assembly::wiring;
 use crate::clock::Clock;
@@ -40,8 +41,8 @@ use crate::hw::realtime::{BodyHardware, RealtimeBody};
 use crate::net::game_controller::link::GetGameControllerCounters;
 use crate::net::team::GetCounters;
 use crate::vocabulary::body::{BodyCommand, BodyEvent, BodyPort, Side};
+use crate::world::BodySensors;
 use crate::world::WorldChange;
-use crate::world::{BodySensors, PerceptionWriter};
 
 /// Where the body is.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -120,20 +121,27 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
         seed: wiring::robot_seed(0, identity.team_number, identity.number),
     });
 
-    // The world's side: sensors and frames in, the engine's intentions out.
+    // The perception side: frames and the engine's sensing into the world model, through the
+    // robot's own localisation.
+    let perception = Rc::new(RefCell::new(LocalisingPerception {
+        writer: model.perception,
+        localiser: localiser_for(config, wiring::robot_seed(0, identity.team_number, identity.number)),
+        old_weight: config.planning.position_filter_old_weight,
+    }));
+
+    // The world's side: frames in, the engine's intentions out.
     let mut tasks = Vec::new();
     let control = match world_link {
         Some((control, world)) => {
             let control = Rc::new(control);
-            let perception =
-                Perception { writer: model.perception.clone(), old_weight: config.planning.position_filter_old_weight };
-            tasks.push(actix_rt::spawn(receive_world(control.clone(), perception, robot.clone(), clock)));
+            tasks.push(actix_rt::spawn(receive_world(control.clone(), perception.clone(), robot.clone(), clock)));
             Some((control, world))
         }
         None => None,
     };
     let _poller = BodyPoller {
-        sensors: model.perception,
+        perception,
+        clock,
         body: body.clone(),
         kick,
         robot: robot.clone(),
@@ -272,14 +280,14 @@ impl BodyPort for SharedPort {
     }
 }
 
-struct Perception {
-    writer: PerceptionWriter,
-    old_weight: f64,
-}
-
-/// Reads the world's datagrams on the control socket: camera frames (to the world model, and
-/// the levels are told).
-async fn receive_world(socket: Rc<tokio::net::UdpSocket>, perception: Perception, robot: Robot, clock: Clock) {
+/// Reads the world's datagrams on the control socket: camera frames (to the world model
+/// through the localisation, and the levels are told).
+async fn receive_world(
+    socket: Rc<tokio::net::UdpSocket>,
+    perception: Rc<RefCell<LocalisingPerception>>,
+    robot: Robot,
+    clock: Clock,
+) {
     let mut buffer = vec![0u8; MAX_DATAGRAM];
     let mut malformed = 0u64;
     loop {
@@ -296,7 +304,7 @@ async fn receive_world(socket: Rc<tokio::net::UdpSocket>, perception: Perception
                 // The world stamps frames with its match time; this robot's clock is its own
                 // (started with the process). The image was taken just now, on loopback.
                 percepts.frame_time = clock.now();
-                perception.writer.frame(percepts, perception.old_weight);
+                perception.borrow_mut().frame(percepts);
                 robot.world_changed(WorldChange::Percepts);
             }
             Ok(_) => {}
@@ -314,7 +322,8 @@ async fn receive_world(socket: Rc<tokio::net::UdpSocket>, perception: Perception
 /// world model (fallen, foot pressure, sensor faults: from the robot's own sensor devices),
 /// and (under the world) what the engine does goes to the world.
 struct BodyPoller {
-    sensors: PerceptionWriter,
+    perception: Rc<RefCell<LocalisingPerception>>,
+    clock: Clock,
     body: SharedBody,
     kick: Rc<Cell<Option<Side>>>,
     robot: Robot,
@@ -334,13 +343,15 @@ impl BodyPoller {
             body.drain_events(|event| events.push(event));
             let report = body.state();
             let feet = report.sensors.feet.unwrap_or_default();
-            self.sensors.sensors(BodySensors {
+            let sensed = BodySensors {
                 head_pan: report.head.0,
                 head_tilt: report.head.1,
                 foot_pressure: [feet.left.total(), feet.right.total()],
                 fallen: report.fallen(),
                 sensor_fault: report.sensors.fault,
-            });
+                odometry: report.travelled,
+            };
+            self.perception.borrow_mut().sensors(sensed, self.clock.now());
             let walking =
                 matches!(report.mode, EngineMode::Walking | EngineMode::Stopping | EngineMode::EnteringStance);
             let playing = match report.mode {
@@ -356,6 +367,7 @@ impl BodyPoller {
             if let BodyEvent::DynamicKickFinished(_) = event {
                 self.kick.set(None);
             }
+            self.perception.borrow_mut().body_event(event);
             self.robot.body_event(event);
         }
         let (odometry, playing, walking) = status;

@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::geometry::{BodyPosition, Pose};
+use super::odometry::Odometry;
 use crate::clock::Timestamp;
 
 /// A point in the image, normalised: (0, 0) is the image centre, ±1 the image borders
@@ -89,4 +90,7 @@ pub struct BodySensors {
     /// A sensor device of the body has a fault (the engine runs degraded).
     #[serde(default)]
     pub sensor_fault: bool,
+    /// The walk's intended odometry, integrated since the body started.
+    #[serde(default)]
+    pub odometry: Odometry,
 }

@@ -263,6 +263,7 @@ impl Kinematics {
             foot_pressure: [20.0, 20.0],
             fallen: false,
             sensor_fault: false,
+            ..BodySensors::default()
         });
         frame(robot, self.percepts());
     }

@@ -75,6 +75,9 @@ pub struct CycleReport {
     pub events: EventList,
     /// Body displacement the walk intended in this cycle (body frame).
     pub odometry: Odometry,
+    /// The intended displacement integrated since the engine started (a reader that polls
+    /// the reports now and then takes the difference of two readings and loses no cycle).
+    pub travelled: crate::world::odometry::Odometry,
     /// The filtered walk speed.
     pub walk_speed: WalkSpeed,
     pub phase: Option<GaitPhase>,
@@ -96,6 +99,7 @@ impl CycleReport {
             mode: EngineMode::Ready,
             events: EventList::default(),
             odometry: Odometry::default(),
+            travelled: crate::world::odometry::Odometry::default(),
             walk_speed: WalkSpeed::ZERO,
             phase: None,
             head: (0.0, 0.0),
@@ -121,6 +125,12 @@ impl MotionEngine {
     pub(super) fn finish_report(&mut self) {
         self.report.cycle = self.cycles;
         self.report.mode = self.mode;
+        let step = self.report.odometry;
+        self.report.travelled = self.report.travelled.step(crate::world::odometry::OdometryStep {
+            forward: step.forward,
+            left: step.left,
+            turn: step.turn,
+        });
         self.report.walk_speed = self.filter.current();
         self.report.phase = self.gait.phase();
         self.report.head = (self.head.pan, self.head.tilt);
