@@ -5,8 +5,10 @@
 //! * [`robot_config`]: `RobotConfig` (every subsystem's section) and the team loader;
 //! * [`wiring`]: the parts both kinds of robot wire alike (team communication, GameController,
 //!   captain);
-//! * [`stack_attachment`]: a planning stack attached to a simulated body.
+//! * [`stack_attachment`]: a planning stack attached to a simulated body;
+//! * [`robot_vision`]: a simulated robot's own vision when it perceives from rendered pixels.
 
 pub mod robot_config;
+pub mod robot_vision;
 pub mod stack_attachment;
 pub mod wiring;

@@ -1,12 +1,15 @@
 //! How a full planning stack is attached to a simulated body: the simulator delivers what a
 //! real robot would receive ([`RobotAttachment`]), and this attachment hands it to the robot's
 //! levels, its perception writer, its team-communication actor and its GameController receiver.
+//! A robot that perceives from pixels runs its own [`Vision`] here on each camera frame and
+//! writes the percepts where the model's percepts go.
 
 use actix::Recipient;
 
 use crate::actors::robot::Robot;
 use crate::net::transport::IncomingPacket;
-use crate::sim::attachment::RobotAttachment;
+use crate::sim::attachment::{CameraImage, RobotAttachment};
+use crate::vision::Vision;
 use crate::vocabulary::body::BodyEvent;
 use crate::world::{BodySensors, PerceptionWriter, Percepts, WorldChange};
 
@@ -24,6 +27,8 @@ pub struct StackAttachment {
     pub old_weight: f64,
     pub team_inbox: Option<Recipient<IncomingPacket>>,
     pub game_controller: GameControllerParser,
+    /// The robot's vision (perception mode `rendered`; None: it receives model percepts).
+    pub vision: Option<Vision>,
 }
 
 impl RobotAttachment for StackAttachment {
@@ -34,6 +39,21 @@ impl RobotAttachment for StackAttachment {
     fn camera_frame(&mut self, percepts: Percepts) {
         self.perception.frame(percepts, self.old_weight);
         self.robot.world_changed(WorldChange::Percepts);
+    }
+
+    fn camera_image(&mut self, image: CameraImage) {
+        let Some(vision) = &self.vision else {
+            tracing::warn!(robot = self.robot.identity().number, "a camera frame but no vision: frame dropped");
+            return;
+        };
+        match vision.see(&image.frame) {
+            Ok((mut percepts, _)) => {
+                percepts.localisation = image.pose_oracle;
+                self.camera_frame(percepts);
+            }
+            // A frame the vision cannot read: the robot keeps what it saw last and plays on.
+            Err(error) => tracing::warn!(%error, robot = self.robot.identity().number, "camera frame not read"),
+        }
     }
 
     fn body_sensors(&mut self, sensors: BodySensors) {

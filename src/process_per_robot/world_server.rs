@@ -119,6 +119,9 @@ impl RobotAttachment for RemoteAttachment {
     fn camera_frame(&mut self, percepts: Percepts) {
         self.send(&Message::Frame(percepts));
     }
+    fn camera_image(&mut self, _image: crate::sim::attachment::CameraImage) {
+        // Refused at start (`serve`): the link carries percepts only.
+    }
     fn body_sensors(&mut self, sensors: BodySensors) {
         let inputs = self.slot.borrow().inputs;
         self.send(&Message::Sensors { inputs, sensors });
@@ -159,6 +162,12 @@ async fn serve(options: WorldOptions) -> anyhow::Result<()> {
             TeamColour::Red => TeamColour::Blue,
         },
     });
+    // The world link carries percepts, not whole frames: a robot process cannot see pixels yet.
+    anyhow::ensure!(
+        options.sim.perception.mode == crate::sim::perception_mode::PerceptionMode::Model,
+        "perception.mode = \"{}\": csbp world serves only \"model\" percepts (the link carries no camera frames)",
+        options.sim.perception.mode
+    );
     let mut world = World::new(options.sim.clone(), options.seed, home, away, clock, log.clone(), &[])
         .map_err(|e| anyhow::anyhow!("the simulation cannot start: {e}"))?;
 

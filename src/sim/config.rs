@@ -104,6 +104,8 @@ pub struct CameraConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PerceptionConfig {
+    /// `perception.mode`: analytic percepts or rendered frames read by the robot's vision.
+    pub mode: super::perception_mode::PerceptionMode,
     pub gen2009: CameraConfig,
     pub gen2008: CameraConfig,
 }

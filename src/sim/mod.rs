@@ -28,6 +28,7 @@ pub mod localisation;
 pub mod metrics;
 pub mod network;
 pub mod perception;
+pub mod perception_mode;
 pub mod referee;
 pub mod render;
 pub mod run;

@@ -27,6 +27,7 @@ use super::localisation::Localisation;
 use super::metrics::{GoalRecord, MatchResult, RobotMetrics};
 use super::network::{EndpointId, SimNetwork};
 use super::perception::Camera;
+use super::perception_mode::PerceptionMode;
 use super::referee::Referee;
 use super::transport::SimPacketSink;
 use crate::clock::Clock;
@@ -110,6 +111,8 @@ pub struct World {
     /// Pairs of robots (world indices) in contact in the last tick: a collision may make them
     /// fall only when the contact starts.
     pub(super) contacts: std::collections::BTreeSet<(usize, usize)>,
+    /// The robots' rendered cameras (perception mode `rendered`; None in mode `model`).
+    pub(super) cameras: Option<super::render::WorldCameras>,
 }
 
 impl World {
@@ -150,7 +153,7 @@ impl World {
         let referee =
             Referee::new(&config.referee, &config.field, (home.number, home.colour), (away.number, away.colour));
         let dt_ms = (1000 / config.physics.body_cycle_hz.max(1)) as u64;
-        Ok(World {
+        let mut world = World {
             field,
             ball: Ball::at(AbsolutePosition::new(0.0, 0.0)),
             ball_in_play: true,
@@ -173,8 +176,15 @@ impl World {
             teams: [home, away],
             over: false,
             contacts: std::collections::BTreeSet::new(),
+            cameras: None,
             config,
-        })
+        };
+        if world.config.perception.mode == PerceptionMode::Rendered {
+            let cameras = super::render::WorldCameras::new(&world)
+                .map_err(|e| format!("perception.mode = \"rendered\": the camera lens: {e}"))?;
+            world.cameras = Some(cameras);
+        }
+        Ok(world)
     }
 
     /// The body cycle period (ms).

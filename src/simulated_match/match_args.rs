@@ -5,6 +5,7 @@ use std::path::PathBuf;
 
 use super::play::MatchSetup;
 use super::setup::{self, MatchOptions};
+use crate::sim::perception_mode::PerceptionMode;
 
 #[derive(Debug, Clone, clap::Args)]
 pub struct MatchArgs {
@@ -26,6 +27,10 @@ pub struct MatchArgs {
     /// Extra simulation parameter files (over configs/sim/*.toml).
     #[arg(long = "sim-config")]
     pub sim_configs: Vec<PathBuf>,
+    /// How the robots perceive: `model` (analytic percepts) or `rendered` (each robot's vision
+    /// on rendered camera frames). Default: `perception.mode` of the simulation files (model).
+    #[arg(long)]
+    pub perception: Option<PerceptionMode>,
 }
 
 impl Default for MatchArgs {
@@ -37,6 +42,7 @@ impl Default for MatchArgs {
             duration: None,
             faults: Vec::new(),
             sim_configs: Vec::new(),
+            perception: None,
         }
     }
 }
@@ -50,6 +56,7 @@ impl MatchArgs {
             faults: self.faults.clone(),
             sim_files: self.sim_configs.clone(),
             log_file,
+            perception: self.perception,
         };
         setup::build(&self.home, &self.away, &options)
     }

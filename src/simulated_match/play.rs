@@ -15,6 +15,7 @@ use serde::Serialize;
 use super::metrics::{self, Metrics};
 use crate::actors::robot::{Robot, RobotSetup};
 use crate::assembly::robot_config::{RobotConfig, TeamConfig};
+use crate::assembly::robot_vision::load_vision;
 use crate::assembly::stack_attachment::StackAttachment;
 use crate::assembly::wiring;
 use crate::clock::Clock;
@@ -24,6 +25,7 @@ use crate::sim::config::SimConfig;
 use crate::sim::engine_body::EngineBody;
 use crate::sim::faults::FaultSpec;
 use crate::sim::metrics::MatchResult;
+use crate::sim::perception_mode::PerceptionMode;
 use crate::sim::world::{default_start_pose, TeamInfo, World};
 use crate::world::WorldChange;
 use crate::world::WorldView;
@@ -42,6 +44,9 @@ pub struct MatchSetup {
     pub log_file: Option<PathBuf>,
     /// Hand the decoded event log back in the outcome (scenario tests read it).
     pub keep_events: bool,
+    /// The robots' vision parameters in perception mode `rendered` (None: the shipped
+    /// `configs/vision/vision.toml`, whose colour tables each robot loads at start).
+    pub vision_file: Option<PathBuf>,
 }
 
 /// What a match produced.
@@ -126,7 +131,7 @@ async fn play_on_arbiter(
     for (side, team) in [&setup.home, &setup.away].into_iter().enumerate() {
         let keeper = team.robots.iter().find(|r| r.robot.goal_keeper).map(|r| r.robot.number);
         for config in &team.robots {
-            let (robot, view) = add_robot(&mut world, side, config, keeper, clock, &log, setup.seed)?;
+            let (robot, view) = add_robot(&mut world, side, config, keeper, clock, &log, setup)?;
             robots.push(robot);
             views.push(view);
         }
@@ -163,9 +168,20 @@ fn add_robot(
     keeper: Option<u8>,
     clock: Clock,
     log: &EventLog,
-    seed: u64,
+    setup: &MatchSetup,
 ) -> anyhow::Result<(Robot, WorldView)> {
+    let seed = setup.seed;
     let identity = config.identity();
+    // The robot's own vision when it perceives from pixels, loaded before anything starts: a
+    // missing or corrupt colour table stops the match here, naming the file.
+    let vision = match setup.sim.perception.mode {
+        PerceptionMode::Model => None,
+        PerceptionMode::Rendered => {
+            Some(load_vision(identity, &setup.sim, setup.vision_file.as_deref()).map_err(|e| {
+                anyhow::anyhow!("robot {} of team {}: vision: {e:#}", identity.number, config.team.name)
+            })?)
+        }
+    };
     let hardware = EngineBody::shipped(identity.generation)
         .map_err(|e| anyhow::anyhow!("robot {} of team {}: body: {e}", identity.number, config.team.name))?;
     let start = default_start_pose(identity.number, identity.goal_keeper);
@@ -221,6 +237,7 @@ fn add_robot(
             old_weight: config.planning.position_filter_old_weight,
             team_inbox,
             game_controller,
+            vision,
         }),
     );
     robot.operator().switch_strategy(wiring::strategy_for_robot(config, captain_plan));

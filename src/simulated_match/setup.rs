@@ -9,6 +9,7 @@ use super::play::MatchSetup;
 use crate::assembly::robot_config::{load_team, TeamConfig};
 use crate::sim::config::SimConfig;
 use crate::sim::faults::FaultSpec;
+use crate::sim::perception_mode::PerceptionMode;
 use crate::vocabulary::robot::TeamColour;
 
 /// The default home team of the main job.
@@ -57,6 +58,8 @@ pub struct MatchOptions {
     pub faults: Vec<String>,
     pub sim_files: Vec<PathBuf>,
     pub log_file: Option<PathBuf>,
+    /// `--perception`: overrides `perception.mode` of the simulation files.
+    pub perception: Option<PerceptionMode>,
 }
 
 pub fn build(home: &Path, away: &Path, options: &MatchOptions) -> anyhow::Result<MatchSetup> {
@@ -67,6 +70,9 @@ pub fn build(home: &Path, away: &Path, options: &MatchOptions) -> anyhow::Result
     if let Some(duration) = options.duration_s {
         anyhow::ensure!(duration.is_finite() && duration >= 10.0, "--duration {duration}: at least 10 seconds");
         sim.referee.half_duration_s = duration / 2.0;
+    }
+    if let Some(mode) = options.perception {
+        sim.perception.mode = mode;
     }
     let faults = options
         .faults
@@ -87,5 +93,6 @@ pub fn build(home: &Path, away: &Path, options: &MatchOptions) -> anyhow::Result
         limit: None::<Duration>,
         log_file: options.log_file.clone(),
         keep_events: false,
+        vision_file: None,
     })
 }

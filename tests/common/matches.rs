@@ -52,6 +52,7 @@ pub fn play_scripted(
         faults,
         limit: limit.map(Duration::from_secs_f64),
         log_file: None,
+        vision_file: None,
         keep_events: true,
     };
     play(&setup).unwrap_or_else(|e| panic!("the match runs: {e:#}"))

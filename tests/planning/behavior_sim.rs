@@ -40,6 +40,7 @@ impl RobotAttachment for Stack {
         self.world.perception.frame(percepts, 0.1);
         self.robot.world_changed(WorldChange::Percepts);
     }
+    fn camera_image(&mut self, _image: csbp::sim::attachment::CameraImage) {}
     fn body_sensors(&mut self, sensors: BodySensors) {
         self.world.perception.sensors(sensors);
     }

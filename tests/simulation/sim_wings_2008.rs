@@ -27,6 +27,7 @@ fn the_2008_wings_walk_while_they_support() -> anyhow::Result<()> {
         faults: Vec::new(),
         limit: Some(Duration::from_secs(100)),
         log_file: None,
+        vision_file: None,
         keep_events: true,
     };
     // Every 100 ms: (time, robot number, x, y) of each 2008 robot.

@@ -1,9 +1,15 @@
-//! Camera frames: each robot's percepts at its camera's rate.
+//! Camera frames: at each robot's camera rate, its percepts (perception mode `model`) or its
+//! rendered frame (mode `rendered`; the analytic percepts are then not computed at all).
 
 use super::*;
+use crate::sim::attachment::CameraImage;
 
 impl World {
     pub(super) fn camera_frames(&mut self, now_ms: u64) {
+        if self.cameras.is_some() {
+            self.rendered_frames(now_ms);
+            return;
+        }
         let radius = self.config.physics.robot_radius;
         let positions: Vec<Option<AbsolutePosition>> =
             self.robots.iter().map(|r| (!r.removed).then_some(r.body.pose.position)).collect();
@@ -51,5 +57,42 @@ impl World {
                 attachment.camera_frame(percepts);
             }
         }
+    }
+}
+
+impl World {
+    /// Mode `rendered`: each due robot's camera frame as pixels. A blind camera, a robot off the
+    /// field and one lying on the floor deliver no frame (the renderer knows only an upright
+    /// camera); the robot keeps what it saw last, as with a camera that stops delivering.
+    fn rendered_frames(&mut self, now_ms: u64) {
+        let Some(mut cameras) = self.cameras.take() else { return };
+        for index in 0..self.robots.len() {
+            let robot = &mut self.robots[index];
+            if robot.next_frame_ms > now_ms {
+                continue;
+            }
+            robot.next_frame_ms += robot.camera.frame_period_ms();
+            let blind = robot.blind_until.is_some_and(|until| now_ms < until);
+            if !robot.powered || blind || robot.removed || robot.body.down() || robot.attachment.is_none() {
+                continue;
+            }
+            let rendered = match cameras.render(self, index) {
+                Some(Ok(rendered)) => rendered,
+                Some(Err(error)) => {
+                    tracing::warn!(%error, robot = index, "camera frame not rendered");
+                    continue;
+                }
+                None => continue,
+            };
+            let end = self.end_of(self.robots[index].team);
+            let robot = &mut self.robots[index];
+            let pose = robot.body.pose;
+            let pose_oracle = robot.localisation.as_mut().map(|l| l.estimate(pose, end, &mut robot.rng));
+            robot.metrics.frames += 1;
+            if let Some(attachment) = robot.attachment.as_mut() {
+                attachment.camera_image(CameraImage { frame: rendered.frame, pose_oracle });
+            }
+        }
+        self.cameras = Some(cameras);
     }
 }
