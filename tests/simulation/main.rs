@@ -14,6 +14,7 @@ mod sim_ball;
 mod sim_faults;
 mod sim_network;
 mod sim_perception;
+mod sim_perception_modes;
 mod sim_referee;
 mod sim_render;
 mod sim_standup;
