@@ -97,7 +97,7 @@ fn a_corrupt_colour_table_stops_a_rendered_match_at_start_naming_the_file() {
     std::fs::write(&vision_file, vision).unwrap();
     let mut setup = one_striker(PerceptionMode::Rendered, 10.0);
     setup.vision_file = Some(vision_file);
-    let error = format!("{:#}", play(&setup).err().expect("the match must not start"));
+    let error = format!("{:#}", play(&setup).map(|_| ()).expect_err("the match must not start"));
     assert!(error.contains(&table.display().to_string()) && error.contains("refused"), "{error}");
     // The same setup in model mode needs no table.
     setup.sim.perception.mode = PerceptionMode::Model;

@@ -17,6 +17,9 @@ use csbp::vocabulary::ids::BehaviorId;
 /// Team number of `configs/two_wings_2008`.
 const TEAM_2008: u8 = 15;
 
+/// (time ms, robot number, x, y) of one 2008 robot.
+type Sample = (u64, u8, f64, f64);
+
 #[test]
 fn the_2008_wings_walk_while_they_support() -> anyhow::Result<()> {
     let setup = MatchSetup {
@@ -31,7 +34,7 @@ fn the_2008_wings_walk_while_they_support() -> anyhow::Result<()> {
         keep_events: true,
     };
     // Every 100 ms: (time, robot number, x, y) of each 2008 robot.
-    let samples: Rc<RefCell<Vec<(u64, u8, f64, f64)>>> = Rc::default();
+    let samples: Rc<RefCell<Vec<Sample>>> = Rc::default();
     let recorded = Rc::clone(&samples);
     let outcome = play_live(
         &setup,
