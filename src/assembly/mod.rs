@@ -6,9 +6,11 @@
 //! * [`wiring`]: the parts both kinds of robot wire alike (team communication, GameController,
 //!   captain);
 //! * [`localisation_side`]: the perception side with the self-localisation;
-//! * [`stack_attachment`]: a planning stack attached to a simulated body.
+//! * [`stack_attachment`]: a planning stack attached to a simulated body;
+//! * [`robot_vision`]: a simulated robot's own vision when it perceives from rendered pixels.
 
 pub mod localisation_side;
 pub mod robot_config;
+pub mod robot_vision;
 pub mod stack_attachment;
 pub mod wiring;
