@@ -178,7 +178,10 @@ fn add_robot(
     let vision = match setup.sim.perception.mode {
         PerceptionMode::Model => None,
         PerceptionMode::Rendered => {
-            Some(load_vision(identity, &setup.sim, setup.vision_file.as_deref()).map_err(|e| {
+            // The camera's calibration: the simulated camera's lens and mount.
+            let camera = crate::sim::render::Renderer::for_profile(identity.generation, &setup.sim)?;
+            let (lens, mount) = (*camera.lens(), camera.mount());
+            Some(load_vision(identity, lens, mount, setup.vision_file.as_deref()).map_err(|e| {
                 anyhow::anyhow!("robot {} of team {}: vision: {e:#}", identity.number, config.team.name)
             })?)
         }
