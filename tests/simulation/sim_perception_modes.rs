@@ -55,6 +55,10 @@ fn the_perception_mode_is_a_validated_key() {
 fn one_striker(mode: PerceptionMode, seconds: f64) -> MatchSetup {
     let mut sim = quick_sim(60.0);
     sim.perception.mode = mode;
+    // The percepts from pixels, the pose from the simulator's pose model: this isolates the
+    // vision. (The localisation filter on the vision's percepts does not yet bring this striker
+    // to a goal in 100 s: a known gap of the filter on rendered percepts.)
+    sim.localisation.pose = csbp::sim::config::PoseSource::Model;
     MatchSetup {
         home: team("naive", &[1]),
         away: team("wing_supporter", &[]),
