@@ -2,8 +2,8 @@
 
 use super::plan::{BehaviorLibrary, BehaviorPlan, Library};
 use crate::actors::behavior::{
-    ApproachBall, ChaseBall, DefendGoal, Dribble, FindBall, GoToPosition, HoldSpot, Kick, SearchBall, Stand, StandUp,
-    SupportFront, SupportSide,
+    ApproachBall, ChaseBall, DefendGoal, Dribble, FindBall, GoToPosition, HoldSpot, Kick, SearchBall, StandAndWatch,
+    StandUp, SupportFront, SupportSide,
 };
 use crate::actors::levels::Behavior;
 use crate::actors::scenario::Scenario;
@@ -31,7 +31,7 @@ impl BehaviorLibrary for StandardBehaviors {
             BehaviorPlan::SupportFront => Box::new(SupportFront::new()),
             BehaviorPlan::GoToPosition { target, heading } => Box::new(GoToPosition::new(target, heading)),
             BehaviorPlan::DefendGoal => Box::new(DefendGoal::new()),
-            BehaviorPlan::Stand => Box::new(Stand::new()),
+            BehaviorPlan::Stand => Box::new(StandAndWatch::new()),
             BehaviorPlan::ChaseBall => Box::new(ChaseBall::new()),
             BehaviorPlan::HoldSpot { spot } => Box::new(HoldSpot::new(spot)),
         }

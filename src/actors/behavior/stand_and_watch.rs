@@ -1,6 +1,7 @@
-//! Stand (behavior): stop walking and stand still — the game is not playing, the robot is
-//! penalised or benched. The head keeps watching the ball (or looks ahead). It runs until the
-//! role switches it; it ends only with Fallen.
+//! StandAndWatch (the behavior with id `Stand`; the motion level's `Stand` is what it switches
+//! to): stop walking and stand still — the game is not playing, the robot is penalised or
+//! benched. The head keeps watching the ball (or looks ahead). It runs until the role switches
+//! it; it ends only with Fallen.
 //!
 //! | trigger | reaction |
 //! |---|---|
@@ -16,24 +17,24 @@ use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
 use crate::vocabulary::ids::BehaviorId;
 use crate::vocabulary::status::{Report, Status};
 
-pub struct Stand {
+pub struct StandAndWatch {
     legs: Legs,
     looking_ahead: bool,
 }
 
-impl Stand {
+impl StandAndWatch {
     pub fn new() -> Self {
-        Stand { legs: Legs::Unknown, looking_ahead: false }
+        StandAndWatch { legs: Legs::Unknown, looking_ahead: false }
     }
 }
 
-impl Default for Stand {
+impl Default for StandAndWatch {
     fn default() -> Self {
         Self::new()
     }
 }
 
-impl Scenario<Behavior> for Stand {
+impl Scenario<Behavior> for StandAndWatch {
     fn id(&self) -> BehaviorId {
         BehaviorId::Stand
     }
