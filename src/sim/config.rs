@@ -2,6 +2,9 @@
 //!
 //! Every tunable of the simulated world is a named key there: field, ball, physics, perception
 //! per generation, localisation noise, referee timing, network impairments, invariants, faults.
+//!
+//! One file on purpose: the list of sections, their compiled-in defaults and the checks that
+//! run on load must change together; each section's own struct and rules live beside it.
 
 use std::path::Path;
 

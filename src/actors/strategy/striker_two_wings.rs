@@ -5,7 +5,7 @@
 //! the ball; a robot returning to play joins as a wing — SupportSide's id negotiation gives it
 //! the free side.
 //!
-//! (The decision table is short; most of this file is its tests.)
+//! (One file on purpose: the decision table is short; most of this file is its tests.)
 
 use super::params::StrategyParams;
 use super::rules::{

@@ -9,6 +9,9 @@
 //!
 //! The check speaks only [`ServoBus`], so it runs the same against a serial line and an
 //! in-process [`super::emulated::EmulatedChain`].
+//!
+//! One file on purpose: the check, its table and its verdict are read together; a third of the
+//! file is its tests against an in-process chain.
 
 use std::fmt::Write as _;
 
@@ -269,6 +272,9 @@ impl SelfCheck {
     }
 }
 
+/// How often a device that does not answer is pinged before it counts as missing.
+const PING_ATTEMPTS: usize = 3;
+
 /// PING, then model and firmware (one READ of 3 bytes from address 0), then a servo's voltage
 /// and temperature (one READ of 2 bytes from address 42) or the IMU's voltage.
 fn check_device(bus: &mut dyn ServoBus, device: &ExpectedDevice) -> DeviceRow {
@@ -290,7 +296,16 @@ fn check_device(bus: &mut dyn ServoBus, device: &ExpectedDevice) -> DeviceRow {
         }
         Err(error) => Err(error),
     };
-    if let Err(error) = note(bus.ping(device.id)) {
+    // A single lost answer (a busy line, a late reply) must not stop a start: a device counts as
+    // silent only when it stays silent through every attempt.
+    let mut pinged = note(bus.ping(device.id));
+    for _ in 1..PING_ATTEMPTS {
+        if !matches!(pinged, Err(BusError::NoAnswer { .. })) {
+            break;
+        }
+        pinged = note(bus.ping(device.id));
+    }
+    if let Err(error) = pinged {
         row.status = match error {
             BusError::NoAnswer { .. } => DeviceStatus::Missing,
             other => DeviceStatus::Unreadable(other),

@@ -47,6 +47,9 @@
 //! is itself preferred stands as candidate (term + 1); a candidate wins on a majority or tries
 //! again after `election_timeout`; a captain steps down when penalised, when a preferred robot
 //! has been alive for `takeover_delay`, or when its lease has lapsed for `follower_timeout`.
+//!
+//! One file on purpose: the transitions above are one state machine, read against the tables;
+//! each mode's state is in `mode.rs`, the timing in `timing.rs`.
 
 mod mode;
 mod timing;
