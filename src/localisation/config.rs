@@ -121,62 +121,83 @@ impl LocalisationParams {
     }
 
     pub fn validate(&self, v: &mut Validation) {
-        v.range("particles", self.particles, 10, 10_000);
+        crate::check_range!(v, self.particles, 10, 10_000);
         let m = &self.map;
-        v.range("map.half_length", m.half_length, 0.5, 50.0);
-        v.range("map.half_width", m.half_width, 0.5, 50.0);
-        v.range("map.border", m.border, 0.0, 5.0);
-        v.range("map.pole_distance", m.pole_distance, 0.5, 60.0);
+        v.within("map", |v| {
+            crate::check_range!(v, m.half_length, 0.5, 50.0);
+            crate::check_range!(v, m.half_width, 0.5, 50.0);
+            crate::check_range!(v, m.border, 0.0, 5.0);
+            crate::check_range!(v, m.pole_distance, 0.5, 60.0);
+        });
         let o = &self.motion;
-        v.range("motion.translation_noise", o.translation_noise, 0.0, 2.0);
-        v.range("motion.rotation_noise", o.rotation_noise, 0.0, 2.0);
-        v.range("motion.translation_jitter", o.translation_jitter, 0.0, 0.5);
-        v.range("motion.rotation_jitter", o.rotation_jitter, 0.0, 0.5);
-        v.range("motion.max_translation", o.max_translation, 0.01, 5.0);
-        v.range("motion.max_rotation", o.max_rotation, 0.01, 6.3);
+        v.within("motion", |v| {
+            crate::check_range!(v, o.translation_noise, 0.0, 2.0);
+            crate::check_range!(v, o.rotation_noise, 0.0, 2.0);
+            crate::check_range!(v, o.translation_jitter, 0.0, 0.5);
+            crate::check_range!(v, o.rotation_jitter, 0.0, 0.5);
+            crate::check_range!(v, o.max_translation, 0.01, 5.0);
+            crate::check_range!(v, o.max_rotation, 0.01, 6.3);
+        });
         let s = &self.measurement;
-        v.range("measurement.noise_base", s.noise_base, 0.001, 2.0);
-        v.range("measurement.noise_per_metre", s.noise_per_metre, 0.0, 2.0);
-        v.range("measurement.outlier_weight", s.outlier_weight, 0.0, 1.0);
-        v.range("measurement.min_distance", s.min_distance, 0.0, 5.0);
-        v.range("measurement.max_distance", s.max_distance, 0.5, 100.0);
-        v.rule("measurement.max_distance", s.max_distance > s.min_distance, "more than min_distance");
+        v.within("measurement", |v| {
+            crate::check_range!(v, s.noise_base, 0.001, 2.0);
+            crate::check_range!(v, s.noise_per_metre, 0.0, 2.0);
+            crate::check_range!(v, s.outlier_weight, 0.0, 1.0);
+            crate::check_range!(v, s.min_distance, 0.0, 5.0);
+            crate::check_range!(v, s.max_distance, 0.5, 100.0);
+            crate::check_rule!(v, s.max_distance, s.max_distance > s.min_distance, "more than min_distance");
+        });
         let r = &self.reset;
-        v.range("reset.slow_rate", r.slow_rate, 0.0001, 1.0);
-        v.range("reset.fast_rate", r.fast_rate, 0.0001, 1.0);
-        v.rule("reset.fast_rate", r.fast_rate > r.slow_rate, "faster than slow_rate");
-        v.range("reset.max_share", r.max_share, 0.0, 1.0);
-        v.range("reset.position_noise", r.position_noise, 0.0, 2.0);
-        v.range("reset.heading_noise", r.heading_noise, 0.0, 3.2);
+        v.within("reset", |v| {
+            crate::check_range!(v, r.slow_rate, 0.0001, 1.0);
+            crate::check_range!(v, r.fast_rate, 0.0001, 1.0);
+            crate::check_rule!(v, r.fast_rate, r.fast_rate > r.slow_rate, "faster than slow_rate");
+            crate::check_range!(v, r.max_share, 0.0, 1.0);
+            crate::check_range!(v, r.position_noise, 0.0, 2.0);
+            crate::check_range!(v, r.heading_noise, 0.0, 3.2);
+        });
         let e = &self.estimate;
-        v.range("estimate.cluster_radius", e.cluster_radius, 0.05, 5.0);
-        v.range("estimate.cluster_heading", e.cluster_heading, 0.05, 3.2);
-        v.range("estimate.min_cluster_share", e.min_cluster_share, 0.0, 1.0);
-        v.range("estimate.localised_sigma", e.localised_sigma, 0.01, 10.0);
-        v.range("estimate.published_sigma", e.published_sigma, 0.01, 10.0);
-        v.rule("estimate.published_sigma", e.published_sigma >= e.localised_sigma, "at least localised_sigma");
-        v.range("estimate.ambiguity_share", e.ambiguity_share, 0.0, 1.0);
-        v.range("estimate.unseen_lost_s", e.unseen_lost_s, 0.1, 600.0);
+        v.within("estimate", |v| {
+            crate::check_range!(v, e.cluster_radius, 0.05, 5.0);
+            crate::check_range!(v, e.cluster_heading, 0.05, 3.2);
+            crate::check_range!(v, e.min_cluster_share, 0.0, 1.0);
+            crate::check_range!(v, e.localised_sigma, 0.01, 10.0);
+            crate::check_range!(v, e.published_sigma, 0.01, 10.0);
+            crate::check_rule!(
+                v,
+                e.published_sigma,
+                e.published_sigma >= e.localised_sigma,
+                "at least localised_sigma"
+            );
+            crate::check_range!(v, e.ambiguity_share, 0.0, 1.0);
+            crate::check_range!(v, e.unseen_lost_s, 0.1, 600.0);
+        });
         let g = &self.game;
-        v.rule("game.initial_poses", !g.initial_poses.is_empty(), "at least one pose");
+        v.within("game", |v| {
+            crate::check_rule!(v, g.initial_poses, !g.initial_poses.is_empty(), "at least one pose");
+        });
         let inside = |p: &ConfiguredPose| {
             p.x.abs() <= m.half_length + m.border && p.y.abs() <= m.half_width + m.border && p.heading.is_finite()
         };
-        v.rule("game.initial_poses", g.initial_poses.iter().all(inside), "poses on the carpet");
-        v.rule("game.keeper_initial_pose", inside(&g.keeper_initial_pose), "a pose on the carpet");
-        v.range("game.placement_share", g.placement_share, 0.0, 1.0);
-        v.range("game.placement_position_sigma", g.placement_position_sigma, 0.0, 2.0);
-        v.range("game.placement_heading_sigma", g.placement_heading_sigma, 0.0, 3.2);
-        v.range("game.kick_off_share", g.kick_off_share, 0.0, 1.0);
-        v.range("game.penalty_return_x", g.penalty_return_x, -m.half_length, m.half_length);
-        v.range("game.fall_position_sigma", g.fall_position_sigma, 0.0, 5.0);
-        v.range("game.fall_heading_sigma", g.fall_heading_sigma, 0.0, 3.2);
-        v.range("game.lifted_pressure_n", g.lifted_pressure_n, 0.0, 100.0);
-        v.range("game.lifted_s", g.lifted_s, 0.0, 60.0);
+        v.within("game", |v| {
+            crate::check_rule!(v, g.initial_poses, g.initial_poses.iter().all(inside), "poses on the carpet");
+            crate::check_rule!(v, g.keeper_initial_pose, inside(&g.keeper_initial_pose), "a pose on the carpet");
+            crate::check_range!(v, g.placement_share, 0.0, 1.0);
+            crate::check_range!(v, g.placement_position_sigma, 0.0, 2.0);
+            crate::check_range!(v, g.placement_heading_sigma, 0.0, 3.2);
+            crate::check_range!(v, g.kick_off_share, 0.0, 1.0);
+            crate::check_range!(v, g.penalty_return_x, -m.half_length, m.half_length);
+            crate::check_range!(v, g.fall_position_sigma, 0.0, 5.0);
+            crate::check_range!(v, g.fall_heading_sigma, 0.0, 3.2);
+            crate::check_range!(v, g.lifted_pressure_n, 0.0, 100.0);
+            crate::check_range!(v, g.lifted_s, 0.0, 60.0);
+        });
         let t = &self.team_ball;
-        v.range("team_ball.max_age_s", t.max_age_s, 0.0, 60.0);
-        v.range("team_ball.agreement_m", t.agreement_m, 0.0, 20.0);
-        v.range("team_ball.age_scale_s", t.age_scale_s, 0.01, 60.0);
+        v.within("team_ball", |v| {
+            crate::check_range!(v, t.max_age_s, 0.0, 60.0);
+            crate::check_range!(v, t.agreement_m, 0.0, 20.0);
+            crate::check_range!(v, t.age_scale_s, 0.01, 60.0);
+        });
     }
 }
 
