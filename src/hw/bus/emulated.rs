@@ -16,8 +16,10 @@
 //! instruction addressed to a servo is answered with the checksum bit; an unknown or
 //! malformed instruction with the instruction bit.
 //!
-//! One file on purpose: every servo-side rule of protocol 1.0 (broadcast, status return level,
-//! bulk and sync instructions, resynchronisation) in one place, read against the protocol notes.
+//! One file on purpose: every device-side rule of protocol 1.0 (broadcast, status return level,
+//! bulk and sync instructions, resynchronisation, the order servos and sensor devices answer in)
+//! in one place, read against the protocol notes; the devices themselves are in
+//! `emulated_servo.rs` and `emulated_sensor.rs`.
 
 use std::time::Duration;
 
