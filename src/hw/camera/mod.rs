@@ -5,10 +5,12 @@
 //! The same types serve the real camera, a recorded frame sequence and the simulator's renderer,
 //! so the vision cannot tell them apart.
 
+pub mod calibration;
 pub mod colour_class;
 pub mod config;
 pub mod frame;
 pub mod frame_file;
+pub mod frame_header;
 pub mod image;
 pub mod lens;
 pub mod mount;
@@ -16,10 +18,12 @@ pub mod source;
 #[cfg(target_os = "linux")]
 pub mod v4l2;
 
+pub use calibration::CameraCalibration;
 pub use colour_class::ColourClass;
 pub use config::CameraConfig;
 pub use frame::{CameraFrame, HeadJoints};
 pub use frame_file::{FrameFileReader, FrameFileWriter};
+pub use frame_header::FrameHeader;
 pub use image::{FrameError, Yuv, YuyvImage};
 pub use lens::{Lens, LensError, LensKind, PixelPoint};
 pub use mount::{BodyVector, CameraMount, CameraRay};
