@@ -39,6 +39,10 @@ pub struct Args {
     /// Write the JSON summary here on exit (it is printed on stdout too).
     #[arg(long)]
     pub report: Option<PathBuf>,
+    /// A fault scheduled in the world, as for `csbp sim` (repeatable), e.g. `blind:blue:1@3-5`
+    /// or `push:blue:1@4`.
+    #[arg(long = "fault")]
+    pub faults: Vec<String>,
     /// Watch the match in the live viewer (a web page on 127.0.0.1; prints `viewer: <url>`):
     /// ground truth and what the robots announce in their team packets; kill, revive and push.
     #[arg(long)]
@@ -70,7 +74,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         }
         None => (load_team(&resolve(&args.home))?, None),
     };
+    let faults = args
+        .faults
+        .iter()
+        .map(|spec| crate::sim::faults::FaultSpec::parse(spec).map_err(|e| anyhow::anyhow!("--fault {spec}: {e}")))
+        .collect::<anyhow::Result<Vec<_>>>()?;
     world_server::run(WorldOptions {
+        faults,
         sim,
         home,
         away,

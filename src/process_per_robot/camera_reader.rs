@@ -1,16 +1,49 @@
-//! `csbp robot --camera DEV_OR_FILE`: the robot's camera on its own thread. A regular file is
-//! read as a recorded frame sequence (`docs/camera-frames.md`), anything else is opened as a
-//! V4L2 device with the robot's `[camera]` settings. Frames are counted and reported in the log;
-//! a damaged frame or a silent camera is one warning naming the source, the frame and what was
-//! expected, and the reader goes on (the device is reopened). The vision that will turn the
-//! frames into percepts is not part of this reader.
+//! The robot's camera on its own thread, with the robot's vision: `csbp robot --camera
+//! DEV_OR_FILE` (a regular file is read as a recorded frame sequence, `docs/camera-frames.md`,
+//! anything else is opened as a V4L2 device with the robot's `[camera]` settings), or under
+//! `csbp world` in perception mode `rendered` the world's frame stream (`docs/frame-stream.md`).
+//!
+//! Each frame goes through the vision on this thread; the percepts go to the robot's actix side
+//! as [`CameraNews`]. A camera that fails — a damaged frame, a stream that stalls, a device that
+//! vanished — is one [`CameraNews::Lost`] naming the source and what was expected (the alarm),
+//! and the reader goes on; the first good frame after it is [`CameraNews::Back`].
 
+use std::net::SocketAddr;
 use std::path::Path;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
+
+use serde::Serialize;
+use tokio::sync::mpsc::UnboundedSender;
 
 use crate::clock::Clock;
-use crate::hw::camera::{CameraConfig, FrameFileReader, FrameSource, HeadReadback};
+use crate::hw::camera::{CameraCalibration, CameraConfig, CameraFrame, FrameFileReader, FrameSource, HeadReadback};
+use crate::net::frame_stream::{StreamSettings, WorldFrameStream};
+use crate::vision::Vision;
+use crate::world::Percepts;
+
+/// Where the frames come from.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum CameraSpec {
+    /// `--camera`: a V4L2 device or a recorded frame file.
+    Local(String),
+    /// The frame stream of the world at this address, for this robot (team, robot).
+    World { address: SocketAddr, team: u8, robot: u8 },
+}
+
+/// What the camera thread tells the robot.
+#[derive(Debug, Clone, PartialEq)]
+pub enum CameraNews {
+    /// The vision's percepts of one frame. `restamp`: the frame's exposure is not on this
+    /// robot's clock (a recording, the world's match time): it is taken as exposed on arrival.
+    Seen { percepts: Percepts, restamp: bool },
+    /// The camera failed (the first error after good frames): the alarm's text.
+    Lost(String),
+    /// Frames come again after a failure (the source's name).
+    Back(String),
+    /// The source has no more frames (a recording ended, a world without pixels).
+    Ended(String),
+}
 
 /// Frames and errors so far, shared with the reader thread.
 #[derive(Debug, Default)]
@@ -19,11 +52,26 @@ pub struct CameraCounters {
     pub errors: AtomicU64,
 }
 
+/// What the robot's report says of its camera.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct CameraReport {
+    /// Frames the camera delivered.
+    pub frames: u64,
+    /// Frames that could not be delivered (damaged, stalled, no device).
+    pub errors: u64,
+    /// Frames the vision made percepts of, and those in which it saw the ball.
+    pub percepts: u64,
+    pub ball_sightings: u64,
+    /// Camera alarms raised, and the times the frames came back after one.
+    pub alarms: u64,
+    pub resumed: u64,
+}
+
 /// The running reader; stops when dropped.
 pub struct CameraReader {
     stop: Arc<AtomicBool>,
     pub counters: Arc<CameraCounters>,
-    /// The latest head angles the frames are stamped with.
+    /// The latest head angles the frames of a V4L2 camera are stamped with.
     pub head: HeadReadback,
 }
 
@@ -33,21 +81,50 @@ impl Drop for CameraReader {
     }
 }
 
-/// The frame source `spec` names: a recording for a regular file, else a V4L2 device.
+/// The robot's vision with the camera calibration it follows: the lens is made for each frame
+/// size and for the latest calibration the source handed over.
+pub struct CameraVision {
+    vision: Vision,
+    calibration: Arc<Mutex<Option<CameraCalibration>>>,
+    applied: Option<(CameraCalibration, u32, u32)>,
+}
+
+impl CameraVision {
+    pub fn new(vision: Vision, calibration: CameraCalibration) -> CameraVision {
+        CameraVision { vision, calibration: Arc::new(Mutex::new(Some(calibration))), applied: None }
+    }
+
+    /// The percepts of `frame`.
+    pub fn see(&mut self, frame: &CameraFrame) -> Result<Percepts, String> {
+        let calibration = self.calibration.lock().ok().and_then(|c| *c);
+        let (width, height) = (frame.image.width(), frame.image.height());
+        if let Some(calibration) = calibration {
+            if self.applied != Some((calibration, width, height)) {
+                self.vision.lens = calibration.lens_for(width, height).map_err(|e| format!("camera lens: {e}"))?;
+                self.vision.mount = calibration.mount;
+                self.applied = Some((calibration, width, height));
+            }
+        }
+        self.vision.see(frame).map(|(percepts, _)| percepts).map_err(|e| e.to_string())
+    }
+}
+
+/// The frame source `spec` names: a recording for a regular file, else a V4L2 device. The flag
+/// says whether its frames need a new time stamp (a recording's are from when it was recorded).
 pub fn open_source(
     spec: &str,
     config: &CameraConfig,
     clock: Clock,
     head: HeadReadback,
-) -> Result<Box<dyn FrameSource>, String> {
+) -> Result<(Box<dyn FrameSource>, bool), String> {
     if Path::new(spec).is_file() {
         return FrameFileReader::open(Path::new(spec))
-            .map(|r| Box::new(r) as Box<dyn FrameSource>)
+            .map(|r| (Box::new(r) as Box<dyn FrameSource>, true))
             .map_err(|e| e.to_string());
     }
     #[cfg(target_os = "linux")]
     {
-        Ok(Box::new(crate::hw::camera::v4l2::V4l2Camera::new(config, Some(spec), clock, head)))
+        Ok((Box::new(crate::hw::camera::v4l2::V4l2Camera::new(config, Some(spec), clock, head)), false))
     }
     #[cfg(not(target_os = "linux"))]
     {
@@ -56,55 +133,45 @@ pub fn open_source(
     }
 }
 
-/// Starts reading `spec` on a thread of its own.
-pub fn start(spec: &str, config: &CameraConfig, clock: Clock) -> CameraReader {
+/// What the camera thread is started with.
+pub struct CameraSetup {
+    pub spec: CameraSpec,
+    pub config: CameraConfig,
+    pub clock: Clock,
+    pub stream: StreamSettings,
+    /// None: frames are counted, nothing is seen.
+    pub vision: Option<CameraVision>,
+    pub news: UnboundedSender<CameraNews>,
+}
+
+/// Starts reading on a thread of its own.
+pub fn start(setup: CameraSetup) -> CameraReader {
     let stop = Arc::new(AtomicBool::new(false));
     let counters = Arc::new(CameraCounters::default());
     let head = HeadReadback::default();
     let reader = CameraReader { stop: stop.clone(), counters: counters.clone(), head: head.clone() };
-    let (spec, config) = (spec.to_string(), config.clone());
     let spawned = std::thread::Builder::new().name("camera".into()).spawn(move || {
+        let CameraSetup { spec, config, clock, stream, mut vision, news } = setup;
         // A V4L2 device's mapped buffers stay on this thread: it is opened here.
-        let mut source = match open_source(&spec, &config, clock, head) {
-            Ok(source) => source,
-            Err(message) => {
-                tracing::error!("{message}; the robot plays on without its camera");
-                counters.errors.fetch_add(1, Ordering::Relaxed);
-                return;
-            }
-        };
-        tracing::info!(camera = %source.name(), "camera: reading frames");
-        while !stop.load(Ordering::Relaxed) {
-            match source.next_frame() {
-                Ok(Some(frame)) => {
-                    let frames = counters.frames.fetch_add(1, Ordering::Relaxed) + 1;
-                    if frames == 1 || frames % 100 == 0 {
-                        tracing::info!(
-                            camera = %source.name(),
-                            "camera: {frames} frames, the last {}×{} exposed at {:.3} s, head pan {:.3} tilt {:.3}",
-                            frame.image.width(),
-                            frame.image.height(),
-                            frame.exposure.as_secs_f64(),
-                            frame.head.pan,
-                            frame.head.tilt
-                        );
-                    }
-                }
-                Ok(None) => {
-                    tracing::info!(
-                        camera = %source.name(),
-                        "camera: the recording ended after {} frames ({} damaged)",
-                        counters.frames.load(Ordering::Relaxed),
-                        counters.errors.load(Ordering::Relaxed)
-                    );
+        let (source, restamp) = match spec {
+            CameraSpec::Local(spec) => match open_source(&spec, &config, clock, head) {
+                Ok(opened) => opened,
+                Err(message) => {
+                    counters.errors.fetch_add(1, Ordering::Relaxed);
+                    let _ = news.send(CameraNews::Lost(format!("{message}; the robot plays on without its camera")));
                     return;
                 }
-                Err(error) => {
-                    counters.errors.fetch_add(1, Ordering::Relaxed);
-                    tracing::warn!("{error}");
+            },
+            CameraSpec::World { address, team, robot } => {
+                let source = WorldFrameStream::new(address, team, robot, stream);
+                // The world's welcome carries the calibration of the camera it renders with.
+                if let Some(vision) = vision.as_mut() {
+                    vision.calibration = source.calibration();
                 }
+                (Box::new(source) as Box<dyn FrameSource>, true)
             }
-        }
+        };
+        read(source, restamp, vision, &news, &counters, &stop);
     });
     if let Err(e) = spawned {
         tracing::error!("camera: cannot start the camera thread: {e}");
@@ -112,10 +179,71 @@ pub fn start(spec: &str, config: &CameraConfig, clock: Clock) -> CameraReader {
     reader
 }
 
+/// The camera thread's loop: frames through the vision, failures as one alarm until frames
+/// come back.
+fn read(
+    mut source: Box<dyn FrameSource>,
+    restamp: bool,
+    mut vision: Option<CameraVision>,
+    news: &UnboundedSender<CameraNews>,
+    counters: &CameraCounters,
+    stop: &AtomicBool,
+) {
+    tracing::info!(camera = %source.name(), "camera: reading frames");
+    let mut failing = false;
+    while !stop.load(Ordering::Relaxed) {
+        match source.next_frame() {
+            Ok(Some(frame)) => {
+                let frames = counters.frames.fetch_add(1, Ordering::Relaxed) + 1;
+                if failing {
+                    failing = false;
+                    let _ = news.send(CameraNews::Back(source.name().to_string()));
+                }
+                if frames == 1 || frames % 100 == 0 {
+                    tracing::info!(
+                        camera = %source.name(),
+                        "camera: {frames} frames, the last {}×{} exposed at {:.3} s, head pan {:.3} tilt {:.3}",
+                        frame.image.width(),
+                        frame.image.height(),
+                        frame.exposure.as_secs_f64(),
+                        frame.head.pan,
+                        frame.head.tilt
+                    );
+                }
+                let Some(vision) = vision.as_mut() else { continue };
+                match vision.see(&frame) {
+                    Ok(percepts) => {
+                        let _ = news.send(CameraNews::Seen { percepts, restamp });
+                    }
+                    Err(error) => tracing::warn!(camera = %source.name(), "camera frame not read: {error}"),
+                }
+            }
+            Ok(None) => {
+                let _ = news.send(CameraNews::Ended(format!(
+                    "camera {}: no more frames after {} ({} damaged)",
+                    source.name(),
+                    counters.frames.load(Ordering::Relaxed),
+                    counters.errors.load(Ordering::Relaxed)
+                )));
+                return;
+            }
+            Err(error) => {
+                counters.errors.fetch_add(1, Ordering::Relaxed);
+                if failing {
+                    tracing::debug!("{error}");
+                } else {
+                    failing = true;
+                    let _ = news.send(CameraNews::Lost(error.to_string()));
+                }
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::hw::camera::{CameraFrame, FrameFileWriter, HeadJoints, Yuv, YuyvImage};
+    use crate::hw::camera::{FrameFileWriter, HeadJoints, Yuv, YuyvImage};
 
     fn config() -> CameraConfig {
         crate::config::default_layers().unwrap().section("camera").unwrap()
@@ -132,7 +260,8 @@ mod tests {
         writer.flush().unwrap();
         drop(writer);
         let spec = recording.display().to_string();
-        let mut source = open_source(&spec, &config(), Clock::start(), HeadReadback::default()).unwrap();
+        let (mut source, restamp) = open_source(&spec, &config(), Clock::start(), HeadReadback::default()).unwrap();
+        assert!(restamp, "a recording's times are not the robot's");
         assert_eq!(source.next_frame().unwrap(), Some(frame));
         assert_eq!(source.next_frame().unwrap(), None);
         std::fs::write(&recording, b"not frames").unwrap();

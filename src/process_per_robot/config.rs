@@ -21,6 +21,9 @@ pub struct ProcessConfig {
     pub report_period_ms: f64,
     pub wait_for_robots_s: f64,
     pub gamecontroller_group: String,
+    pub frame_write_timeout_ms: f64,
+    pub frame_stall_timeout_ms: f64,
+    pub frame_reconnect_interval_ms: f64,
 }
 
 impl ProcessConfig {
@@ -45,6 +48,9 @@ impl ProcessConfig {
         v.range("engine_status_period_ms", self.engine_status_period_ms, 1.0, 1000.0);
         v.range("report_period_ms", self.report_period_ms, 1.0, 10_000.0);
         v.range("wait_for_robots_s", self.wait_for_robots_s, 0.0, 3600.0);
+        v.range("frame_write_timeout_ms", self.frame_write_timeout_ms, 1.0, 60_000.0);
+        v.range("frame_stall_timeout_ms", self.frame_stall_timeout_ms, 10.0, 60_000.0);
+        v.range("frame_reconnect_interval_ms", self.frame_reconnect_interval_ms, 1.0, 60_000.0);
         v.rule(
             "gamecontroller_group",
             self.gamecontroller_group.parse::<std::net::Ipv4Addr>().is_ok_and(|a| a.is_multicast()),
@@ -69,6 +75,16 @@ impl ProcessConfig {
     }
     pub fn wait_for_robots(&self) -> Duration {
         Duration::from_secs_f64(self.wait_for_robots_s)
+    }
+    pub fn frame_write_timeout(&self) -> Duration {
+        Duration::from_secs_f64(self.frame_write_timeout_ms / 1000.0)
+    }
+    /// How a robot waits for its frames.
+    pub fn frame_stream(&self) -> crate::net::frame_stream::StreamSettings {
+        crate::net::frame_stream::StreamSettings {
+            stall_timeout: Duration::from_secs_f64(self.frame_stall_timeout_ms / 1000.0),
+            reconnect_interval: Duration::from_secs_f64(self.frame_reconnect_interval_ms / 1000.0),
+        }
     }
 }
 

@@ -10,6 +10,7 @@
 //! * [`shutdown`] — SIGINT/SIGTERM;
 //! * `body_console` — a real robot's body events on stdout;
 //! * [`config`] — `[process]` (`configs/defaults/process.toml`);
+//! * [`simulated_camera`] — the simulated camera's calibration (the frame stream's welcome);
 //! * [`camera_reader`] — `--camera`: the robot's camera (V4L2 or a frame file) on its thread;
 
 mod body_console;
@@ -21,4 +22,5 @@ pub mod report;
 pub mod robot;
 mod robot_start;
 pub mod shutdown;
+pub mod simulated_camera;
 pub mod world_server;

@@ -41,6 +41,11 @@ pub struct RobotReport {
     pub team_packets: Option<PacketCounters>,
     /// What happened to the GameController packets, and the return messages sent.
     pub game_controller: GameControllerCounters,
+    /// Falls the robot's engine detected from its sensors, and stand-up motions it began.
+    pub falls_detected: u64,
+    pub stand_ups_started: u64,
+    /// Its camera and vision; None without a camera.
+    pub camera: Option<super::camera_reader::CameraReport>,
 }
 
 /// Returns the report so far.

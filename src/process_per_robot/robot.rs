@@ -4,10 +4,12 @@
 //! servo bus:
 //!
 //! * under `csbp world` ([`BodyLink::World`]) the bus is the world link
-//!   ([`RemoteServoBus`]: Dynamixel bytes to the world's emulated chain) and the sensors and
-//!   camera percepts arrive from the world; the robot tells the world what its engine intends
-//!   ([`EngineStatus`]) for the world's physics;
-//! * on a real robot ([`BodyLink::Serial`]) the bus is the serial line.
+//!   ([`RemoteServoBus`]: Dynamixel bytes to the world's emulated chain, the sensor devices
+//!   on it too); the camera is the world's frame stream in perception mode `rendered` (pixels,
+//!   which the robot's own vision reads), or the world's percepts in mode `model`; the robot
+//!   tells the world what its engine intends ([`EngineStatus`]) for the world's physics;
+//! * on a real robot ([`BodyLink::Serial`]) the bus is the serial line and the camera the one
+//!   `--camera` names, its frames stamped with the head angles measured by the head servos.
 //!
 //! The same assembly as the in-process match (`arena::play::add_robot`), over real sockets:
 //! the team side and the GameController receiver come from [`crate::assembly::wiring`], shared by both.
@@ -23,7 +25,7 @@ use std::time::Duration;
 use actix::{Actor, AsyncContext, Context};
 use anyhow::Context as _;
 
-use super::camera_reader;
+use super::camera_reader::{self, CameraNews, CameraReport, CameraSetup, CameraSpec, CameraVision};
 use super::config::ProcessConfig;
 use super::link::{EngineStatus, Message, RemoteServoBus, RobotKey, MAX_DATAGRAM};
 use super::report::{GetReport, ReportRecorder};
@@ -36,11 +38,13 @@ use crate::assembly::robot_config::RobotConfig;
 use crate::assembly::wiring;
 use crate::clock::Clock;
 use crate::hw::bus::ServoBus;
+use crate::hw::camera::{HeadJoints, HeadReadback};
 use crate::hw::engine::EngineMode;
+use crate::log::{EventLog, MatchEvent};
 use crate::hw::realtime::{BodyHardware, RealtimeBody};
 use crate::net::game_controller::link::GetGameControllerCounters;
 use crate::net::team::GetCounters;
-use crate::vocabulary::body::{BodyCommand, BodyEvent, BodyPort, Side};
+use crate::vocabulary::body::{BodyCommand, BodyEvent, BodyPort, Side, StaticMotion};
 use crate::world::BodySensors;
 use crate::world::WorldChange;
 
@@ -104,8 +108,8 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
         return Ok(());
     };
     let body: SharedBody = Rc::new(RefCell::new(Some(body)));
-    let _camera = options.camera.as_deref().map(|spec| camera_reader::start(spec, &config.camera, clock));
     let kick: Rc<Cell<Option<Side>>> = Rc::default();
+    let counts: Rc<RefCell<ProcessCounts>> = Rc::default();
     // A real robot tells its operator what its body does (the world's viewer does that otherwise).
     let console = matches!(options.body, BodyLink::Serial(_));
 
@@ -116,7 +120,7 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
         params: config.planning.clone(),
         clock,
         world: model.view.clone(),
-        body: Box::new(SharedPort { body: body.clone(), kick: kick.clone(), console }),
+        body: Box::new(SharedPort { body: body.clone(), kick: kick.clone(), console, counts: counts.clone() }),
         log: log.clone(),
         seed: wiring::robot_seed(0, identity.team_number, identity.number),
     });
@@ -139,7 +143,40 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
         }
         None => None,
     };
+    // The camera: `--camera`, or the world's frame stream; the robot's own vision on its frames.
+    let camera_spec = match (&options.camera, &options.body) {
+        (Some(spec), _) => Some(CameraSpec::Local(spec.clone())),
+        (None, BodyLink::World(address)) => {
+            Some(CameraSpec::World { address: *address, team: key.team, robot: key.robot })
+        }
+        (None, BodyLink::Serial(_)) => None,
+    };
+    let camera = match camera_spec {
+        Some(spec) => {
+            let (news, inbox) = tokio::sync::mpsc::unbounded_channel();
+            let reader = camera_reader::start(CameraSetup {
+                spec,
+                config: config.camera.clone(),
+                clock,
+                stream: options.process.frame_stream(),
+                vision: Some(robot_vision(config, &who)?),
+                news,
+            });
+            tasks.push(actix_rt::spawn(receive_camera(CameraSide {
+                inbox,
+                perception: perception.clone(),
+                robot: robot.clone(),
+                clock,
+                log: log.clone(),
+                key,
+                counts: counts.clone(),
+            })));
+            Some(reader)
+        }
+        None => None,
+    };
     let _poller = BodyPoller {
+        head: camera.as_ref().map(|reader| reader.head.clone()),
         perception,
         clock,
         body: body.clone(),
@@ -149,6 +186,7 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
         key,
         period: options.process.engine_status_period(),
         console,
+        counts: counts.clone(),
     }
     .start();
 
@@ -183,6 +221,17 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
     let mut report = recorder.send(GetReport).await.unwrap_or_default();
     report.body_cycles = stats.cycles;
     report.body_overruns = stats.overruns;
+    {
+        let counts = counts.borrow();
+        report.falls_detected = counts.falls;
+        report.stand_ups_started = counts.stand_ups;
+        if let Some(reader) = &camera {
+            let mut camera = counts.camera;
+            camera.frames = reader.counters.frames.load(std::sync::atomic::Ordering::Relaxed);
+            camera.errors = reader.counters.errors.load(std::sync::atomic::Ordering::Relaxed);
+            report.camera = Some(camera);
+        }
+    }
     if let Some(comm) = &team.comm {
         report.team_packets = comm.send(GetCounters).await.ok();
     }
@@ -258,16 +307,29 @@ impl BodyHardware for RemoteHardware {
     }
 }
 
+/// What the process counts for its report: falls its engine detected, stand-ups it began, and
+/// what its camera side saw.
+#[derive(Debug, Default)]
+struct ProcessCounts {
+    falls: u64,
+    stand_ups: u64,
+    camera: CameraReport,
+}
+
 /// The Motion level's body port: into the real-time thread's command queue. Remembers a
 /// dynamic kick for the engine status (the world's ball physics needs the kicking foot).
 struct SharedPort {
     body: SharedBody,
     kick: Rc<Cell<Option<Side>>>,
     console: bool,
+    counts: Rc<RefCell<ProcessCounts>>,
 }
 
 impl BodyPort for SharedPort {
     fn command(&mut self, command: BodyCommand) {
+        if let BodyCommand::PlayStatic(StaticMotion::StandUpFromProne | StaticMotion::StandUpFromSupine) = command {
+            self.counts.borrow_mut().stand_ups += 1;
+        }
         if let (true, BodyCommand::PlayStatic(motion)) = (self.console, command) {
             super::body_console::say(format_args!("body: playing {}", motion.file_name()));
         }
@@ -318,10 +380,76 @@ async fn receive_world(
     }
 }
 
+/// The robot's vision for its camera: the shipped vision parameters and the robot's colour
+/// table (a missing or corrupt table stops the start, naming the file), with the shipped
+/// simulated camera's calibration until the camera hands over its own.
+fn robot_vision(config: &RobotConfig, who: &str) -> anyhow::Result<CameraVision> {
+    let identity = config.identity();
+    let calibration = super::simulated_camera::shipped_calibration(identity.generation)?;
+    let lens = calibration
+        .lens_for(config.camera.width, config.camera.height)
+        .map_err(|e| anyhow::anyhow!("{who}: camera lens: {e}"))?;
+    let vision = crate::assembly::robot_vision::load_vision(identity, lens, calibration.mount, None)
+        .map_err(|e| anyhow::anyhow!("{who}: vision: {e:#}"))?;
+    Ok(CameraVision::new(vision, calibration))
+}
+
+/// The actix side of the camera: its news into the world model and the alarms.
+struct CameraSide {
+    inbox: tokio::sync::mpsc::UnboundedReceiver<CameraNews>,
+    perception: Rc<RefCell<LocalisingPerception>>,
+    robot: Robot,
+    clock: Clock,
+    log: EventLog,
+    key: RobotKey,
+    counts: Rc<RefCell<ProcessCounts>>,
+}
+
+/// Percepts from the robot's own vision go where the world's percepts would (through the
+/// localisation, and the levels are told). A camera that fails raises the operator alarm
+/// (R-EXT-2's, in the event log and on stderr) once, and clears it when frames come back; the
+/// robot plays on meanwhile with its other senses (its last estimate, its teammates' ball).
+async fn receive_camera(mut side: CameraSide) {
+    let who = format!("robot {} of team {}", side.key.robot, side.key.team);
+    while let Some(news) = side.inbox.recv().await {
+        let now = side.clock.now();
+        match news {
+            CameraNews::Seen { mut percepts, restamp } => {
+                if restamp {
+                    percepts.frame_time = now;
+                }
+                {
+                    let mut counts = side.counts.borrow_mut();
+                    counts.camera.percepts += 1;
+                    counts.camera.ball_sightings += u64::from(percepts.ball.is_some());
+                }
+                side.perception.borrow_mut().frame(percepts);
+                side.robot.world_changed(WorldChange::Percepts);
+            }
+            CameraNews::Lost(error) => {
+                side.counts.borrow_mut().camera.alarms += 1;
+                let reason = format!("{who} camera alarm: {error}; playing on without the camera");
+                tracing::error!("{reason}");
+                side.log.record_match(now, side.key.team, side.key.robot, MatchEvent::Alarm { reason });
+            }
+            CameraNews::Back(source) => {
+                side.counts.borrow_mut().camera.resumed += 1;
+                let reason = format!("{who} camera: frames from {source} again");
+                tracing::warn!("{reason}");
+                side.log.record_match(now, side.key.team, side.key.robot, MatchEvent::AlarmCleared { reason });
+            }
+            CameraNews::Ended(message) => tracing::info!("{who}: {message}"),
+        }
+    }
+}
+
 /// Polls the real-time thread: its body events go to the robot, what the engine sensed to the
-/// world model (fallen, foot pressure, sensor faults: from the robot's own sensor devices),
-/// and (under the world) what the engine does goes to the world.
+/// world model (fallen, foot pressure, sensor faults: from the robot's own sensor devices; the
+/// head angles the head servos measured), and (under the world) what the engine does goes to
+/// the world.
 struct BodyPoller {
+    /// The camera's stamp of the head angles at exposure (a V4L2 camera reads it).
+    head: Option<HeadReadback>,
     perception: Rc<RefCell<LocalisingPerception>>,
     clock: Clock,
     body: SharedBody,
@@ -332,6 +460,7 @@ struct BodyPoller {
     period: Duration,
     /// Body events on stdout (a real robot).
     console: bool,
+    counts: Rc<RefCell<ProcessCounts>>,
 }
 
 impl BodyPoller {
@@ -343,9 +472,13 @@ impl BodyPoller {
             body.drain_events(|event| events.push(event));
             let report = body.state();
             let feet = report.sensors.feet.unwrap_or_default();
+            let (head_pan, head_tilt) = report.head_present;
+            if let Some(head) = &self.head {
+                head.set(HeadJoints { pan: head_pan, tilt: head_tilt });
+            }
             let sensed = BodySensors {
-                head_pan: report.head.0,
-                head_tilt: report.head.1,
+                head_pan,
+                head_tilt,
                 foot_pressure: [feet.left.total(), feet.right.total()],
                 fallen: report.fallen(),
                 sensor_fault: report.sensors.fault,
@@ -361,6 +494,9 @@ impl BodyPoller {
             (report.odometry, playing, walking)
         };
         for event in events {
+            if let BodyEvent::Fallen(_) = event {
+                self.counts.borrow_mut().falls += 1;
+            }
             if self.console {
                 super::body_console::tell(&event);
             }

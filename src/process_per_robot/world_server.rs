@@ -5,8 +5,10 @@
 //! * Each robot's body is a [`RemoteBody`]: its emulated servo chain stays here and is served
 //!   over the world link (`Bus` datagrams in, `BusReply` out, between ticks); the robot's
 //!   engine intentions arrive as `Engine` datagrams.
-//! * What a real robot would receive from its body and camera (`Sensors`, `Frame`) goes to the
-//!   robot's control address; GameController packets (HL data version 12, the referee's bytes)
+//! * What a real robot would receive from its camera goes to the robot: in perception mode
+//!   `model` a `Frame` of percepts to its control address; in mode `rendered` the rendered
+//!   image over the frame stream (`net::frame_stream`, TCP on the world link's port), and the
+//!   robot's own vision makes the percepts. GameController packets (HL data version 12, the referee's bytes)
 //!   go to a multicast group on the loopback interface, which every robot process joins.
 //! * Team packets do not pass through here: the robots talk over real multicast.
 //!
@@ -32,6 +34,7 @@ use super::shutdown::ShutdownSignals;
 use crate::assembly::robot_config::TeamConfig;
 use crate::clock::Clock;
 use crate::log::EventLog;
+use crate::net::frame_stream::{self, FeedCounters, FrameFeed};
 use crate::net::transport::IncomingPacket;
 use crate::sim::attachment::RobotAttachment;
 use crate::sim::config::SimConfig;
@@ -54,6 +57,8 @@ pub struct WorldOptions {
     pub process: ProcessConfig,
     pub log: Option<PathBuf>,
     pub report: Option<PathBuf>,
+    /// Faults scheduled in the world (`--fault`, as `csbp sim --fault`).
+    pub faults: Vec<crate::sim::faults::FaultSpec>,
     /// Serve the live viewer on this port of 127.0.0.1 (0: any free port), hearing the teams'
     /// packets where the robots send them.
     pub viewer: Option<(u16, crate::viewer::world_source::TeamListen)>,
@@ -67,6 +72,8 @@ pub struct RobotSummary {
     /// Said Hello (and was welcomed) at some time.
     pub connected: bool,
     pub bus_requests: u64,
+    /// Its camera frames on the frame stream (perception mode `rendered`).
+    pub frames: FeedCounters,
 }
 
 /// What the world prints (one JSON line on stdout) and writes to `--report` when it ends.
@@ -95,6 +102,8 @@ struct RemoteAttachment {
     socket: Sender,
     /// The latest GameController packet, sent once per tick to the group.
     game_controller: Rc<RefCell<Option<Vec<u8>>>>,
+    /// The robot's frame stream.
+    frames: Rc<FrameFeed>,
 }
 
 impl RemoteAttachment {
@@ -119,8 +128,9 @@ impl RobotAttachment for RemoteAttachment {
     fn camera_frame(&mut self, percepts: Percepts) {
         self.send(&Message::Frame(percepts));
     }
-    fn camera_image(&mut self, _image: crate::sim::attachment::CameraImage) {
-        // Refused at start (`serve`): the link carries percepts only.
+    fn camera_image(&mut self, image: crate::sim::attachment::CameraImage) {
+        // Pixels only: the simulator's pose model stays here, the robot localises itself.
+        self.frames.publish(&image.frame);
     }
     fn body_sensors(&mut self, _sensors: BodySensors) {
         // A robot process reads its sensor devices over the tunnelled bus and makes its body
@@ -162,13 +172,8 @@ async fn serve(options: WorldOptions) -> anyhow::Result<()> {
             TeamColour::Red => TeamColour::Blue,
         },
     });
-    // The world link carries percepts, not whole frames: a robot process cannot see pixels yet.
-    anyhow::ensure!(
-        options.sim.perception.mode == crate::sim::perception_mode::PerceptionMode::Model,
-        "perception.mode = \"{}\": csbp world serves only \"model\" percepts (the link carries no camera frames)",
-        options.sim.perception.mode
-    );
-    let mut world = World::new(options.sim.clone(), options.seed, home, away, clock, log.clone(), &[])
+    let rendered = options.sim.perception.mode == crate::sim::perception_mode::PerceptionMode::Rendered;
+    let mut world = World::new(options.sim.clone(), options.seed, home, away, clock, log.clone(), &options.faults)
         .map_err(|e| anyhow::anyhow!("the simulation cannot start: {e}"))?;
 
     let link = std::net::UdpSocket::bind(SocketAddr::V4(SocketAddrV4::new(Ipv4Addr::LOCALHOST, options.port)))
@@ -177,6 +182,10 @@ async fn serve(options: WorldOptions) -> anyhow::Result<()> {
     let sender: Sender = Rc::new(link.try_clone()?);
     let link = tokio::net::UdpSocket::from_std(link)?;
     let address = link.local_addr()?;
+    // The frame stream listens on the same port number, over TCP.
+    let frame_listener = tokio::net::TcpListener::bind(address)
+        .await
+        .with_context(|| format!("cannot bind the frame stream on tcp://{address}"))?;
     let group: Ipv4Addr = options
         .process
         .gamecontroller_group
@@ -187,6 +196,7 @@ async fn serve(options: WorldOptions) -> anyhow::Result<()> {
     let outbox: Rc<RefCell<Option<Vec<u8>>>> = Rc::default();
 
     let mut slots: BTreeMap<RobotKey, SharedSlot> = BTreeMap::new();
+    let mut feeds: BTreeMap<(u8, u8), Rc<FrameFeed>> = BTreeMap::new();
     let teams: Vec<&TeamConfig> = std::iter::once(&options.home).chain(options.away.as_ref()).collect();
     for (side, team) in teams.iter().enumerate() {
         for config in &team.robots {
@@ -196,19 +206,33 @@ async fn serve(options: WorldOptions) -> anyhow::Result<()> {
                 .map_err(|e| anyhow::anyhow!("robot {} of team {}: body: {e}", identity.number, config.team.name))?;
             let start = default_start_pose(identity.number, identity.goal_keeper);
             let handles = world.add_robot(side, identity, Box::new(body), start);
+            let camera = rendered.then(|| super::simulated_camera::calibration(identity.generation, &options.sim));
+            let frames = FrameFeed::new(camera);
+            feeds.insert((key.team, key.robot), frames.clone());
             world.attach(
                 handles.index,
                 Box::new(RemoteAttachment {
                     slot: slot.clone(),
                     socket: sender.clone(),
                     game_controller: outbox.clone(),
+                    frames,
                 }),
             );
             slots.insert(key, slot);
         }
     }
+    let feeds = Rc::new(feeds);
+    let _frame_server = actix_rt::spawn(frame_stream::feed::serve(
+        frame_listener,
+        feeds.clone(),
+        options.process.frame_write_timeout(),
+    ));
     // The line the test harness and operators wait for.
-    println!("world listening on {address}, GameController to {gc_destination}, {} robots", slots.len());
+    println!(
+        "world listening on {address}, GameController to {gc_destination}, {} robots, {}",
+        slots.len(),
+        if rendered { format!("camera frames on tcp://{address}") } else { "model percepts".to_string() }
+    );
     tracing::info!(%address, robots = slots.len(), "world listening");
     let mut viewer = match options.viewer {
         Some((port, listen)) => Some(crate::viewer::world_source::WorldViewer::start(port, &world, &teams, listen)?),
@@ -305,6 +329,7 @@ async fn serve(options: WorldOptions) -> anyhow::Result<()> {
                     robot: key.robot,
                     connected: slot.welcomed,
                     bus_requests: slot.bus_requests,
+                    frames: feeds.get(&(key.team, key.robot)).map(|f| f.counters()).unwrap_or_default(),
                 }
             })
             .collect(),

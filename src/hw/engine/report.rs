@@ -83,6 +83,9 @@ pub struct CycleReport {
     pub phase: Option<GaitPhase>,
     /// Head target (pan, tilt) in radians.
     pub head: (f64, f64),
+    /// Head (pan, tilt) in radians where the head servos are: their present positions as last
+    /// read (what a camera frame is stamped with; the target leads it while the head turns).
+    pub head_present: (f64, f64),
     /// Servos in profile order; `servo_count` are valid.
     pub servos: [ServoReport; MAX_SERVOS],
     pub servo_count: usize,
@@ -103,6 +106,7 @@ impl CycleReport {
             walk_speed: WalkSpeed::ZERO,
             phase: None,
             head: (0.0, 0.0),
+            head_present: (0.0, 0.0),
             servos: [ServoReport::default(); MAX_SERVOS],
             servo_count: 0,
             write_error: None,
@@ -134,6 +138,21 @@ impl MotionEngine {
         self.report.walk_speed = self.filter.current();
         self.report.phase = self.gait.phase();
         self.report.head = (self.head.pan, self.head.tilt);
+        // A head servo that did not answer this cycle has no present position to trust (it may
+        // never have answered): its target stands in.
+        let present = |servo: Option<usize>| {
+            servo.and_then(|servo| {
+                if self.faults.get(servo).copied().flatten().is_some() {
+                    return None;
+                }
+                let position = self.present.get(servo)?.position;
+                Some(self.layout.angle_of(servo, position, self.offsets.of(servo)))
+            })
+        };
+        self.report.head_present = (
+            present(self.head_servos.0).unwrap_or(self.head.pan),
+            present(self.head_servos.1).unwrap_or(self.head.tilt),
+        );
         let loaded = self.config.fall.foot_loaded_n;
         self.report.sensors = SensorState {
             feet: self.inputs.feet,
