@@ -26,7 +26,9 @@ pub struct Args {
     #[arg(long)]
     pub serial: Option<String>,
     /// The camera: a V4L2 device such as /dev/video0 (with the `[camera]` settings), or a
-    /// recorded frame file (docs/camera-frames.md). Frames are read and reported in the log.
+    /// recorded frame file (docs/camera-frames.md). The robot's vision makes its percepts from
+    /// them. Under `--world` in perception mode `rendered` the world's frame stream is the camera
+    /// without this option.
     #[arg(long)]
     pub camera: Option<String>,
     /// Run only the self-check of the body on --serial and exit: 0 when the robot may start,

@@ -17,6 +17,10 @@ pub struct TeammateState {
     pub ball: Option<FieldPosition>,
     pub ball_age_ms: u32,
     pub fallen: bool,
+    /// One of its sensor devices has failed: it plays on degraded (its fall detection on the
+    /// sensors left), as its packets announce.
+    #[serde(default)]
+    pub sensor_fault: bool,
     pub penalised: bool,
     pub benched: bool,
     /// When its last valid packet arrived.

@@ -15,6 +15,7 @@ fn mate(robot: u8, role: RoleId, behavior: BehaviorId, lost: bool, penalised: bo
         ball: None,
         ball_age_ms: 0,
         fallen: false,
+        sensor_fault: false,
         penalised,
         benched: false,
         heard_at: Timestamp::ZERO,

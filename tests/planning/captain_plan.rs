@@ -76,6 +76,7 @@ fn world_of(number: u8, clock: Clock) -> WorldModelHandles {
             ball: Some(ball),
             ball_age_ms: 100,
             fallen: false,
+            sensor_fault: false,
             penalised: false,
             benched: false,
             heard_at: clock.now(),

@@ -13,6 +13,7 @@ mod ports;
 
 mod assets_anywhere;
 mod closed_pipe;
+mod process_camera;
 mod process_match;
 mod process_standup;
 mod robot_scripted_fall;

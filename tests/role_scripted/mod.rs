@@ -292,6 +292,7 @@ impl Team {
                     ball: None,
                     ball_age_ms: 0,
                     fallen,
+                    sensor_fault: false,
                     penalised,
                     benched: false,
                     heard_at: now,

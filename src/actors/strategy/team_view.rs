@@ -122,6 +122,7 @@ mod tests {
             ball: None,
             ball_age_ms: 0,
             fallen: false,
+            sensor_fault: false,
             penalised: false,
             benched: false,
             heard_at: Timestamp::ZERO,

@@ -19,8 +19,8 @@ pub enum FrameProblem {
     NoHeader { offset: u64, skipped: u64 },
     #[error("bad header: {0}")]
     BadHeader(String),
-    #[error("no frame for {waited_ms} ms (expected one every {period_ms} ms); reopening")]
-    Stalled { waited_ms: u64, period_ms: u64 },
+    #[error("no frame for {waited_ms} ms (expected one every {period_ms} ms){}", if *reopening { "; reopening" } else { "" })]
+    Stalled { waited_ms: u64, period_ms: u64, reopening: bool },
     #[error("{0}")]
     Device(String),
 }

@@ -153,6 +153,7 @@ impl WorldFrameStream {
         FrameProblem::Stalled {
             waited_ms: self.settings.stall_timeout.as_millis() as u64,
             period_ms: self.frame_period_ms,
+            reopening: false,
         }
     }
 
@@ -280,7 +281,10 @@ mod tests {
         assert_eq!(stream.next_frame().unwrap(), Some(frame(10)));
         assert_eq!(stream.calibration().lock().unwrap().unwrap(), welcome().calibration);
         let stalled = stream.next_frame().unwrap_err();
-        assert!(matches!(stalled.problem, FrameProblem::Stalled { waited_ms: 80, period_ms: 50 }), "{stalled}");
+        assert!(
+            matches!(stalled.problem, FrameProblem::Stalled { waited_ms: 80, period_ms: 50, reopening: false }),
+            "{stalled}"
+        );
         assert!(stalled.to_string().contains(&format!("tcp://{address}")), "{stalled}");
         // The pause was longer than the stall timeout; the next frame is read on the same stream.
         let mut next = stream.next_frame();

@@ -44,9 +44,31 @@ pub fn teammate_from_packet(packet: &TeamPacket, heard_at: Timestamp, lost: bool
         ball: body.ball.map(FieldCm::to_field),
         ball_age_ms: u32::from(body.ball_age_ms),
         fallen: body.fallen,
+        sensor_fault: body.sensor_fault,
         penalised: body.penalised,
         benched: body.benched,
         heard_at,
         lost,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::net::packet::PacketHeader;
+    use crate::world::percepts::GoalColour;
+
+    #[test]
+    fn a_teammate_announcing_a_sensor_fault_is_known_to_have_one() {
+        let header = PacketHeader { team: 12, robot: 2, sequence: 7 };
+        let healthy = PacketBody::empty(TeamColour::Red, GoalColour::Yellow);
+        let faulty = PacketBody { sensor_fault: true, ..healthy };
+        // Through the wire format, as a teammate's packet arrives.
+        for (body, expected) in [(healthy, false), (faulty, true)] {
+            let bytes = crate::net::packet::frame::encode_unsigned(&header, &body).unwrap();
+            let decoded = crate::net::packet::frame::decode_body(&bytes[13..]).unwrap();
+            let mate = teammate_from_packet(&TeamPacket { header, body: decoded }, Timestamp::ZERO, false);
+            assert_eq!(mate.sensor_fault, expected);
+        }
     }
 }

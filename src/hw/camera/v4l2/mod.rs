@@ -221,7 +221,9 @@ impl V4l2Camera {
         let timeout = PollTimeout::try_from(Duration::from_millis(waited_ms)).unwrap_or(PollTimeout::MAX);
         let mut fds = [PollFd::new(stream.file.as_fd(), PollFlags::POLLIN)];
         match poll(&mut fds, timeout) {
-            Ok(0) => return Err(FrameProblem::Stalled { waited_ms, period_ms: self.config.period_ms() }),
+            Ok(0) => {
+                return Err(FrameProblem::Stalled { waited_ms, period_ms: self.config.period_ms(), reopening: true })
+            }
             Ok(_) => {}
             Err(e) => return Err(problem("waiting for a frame", e)),
         }
