@@ -269,4 +269,83 @@ mod tests {
         assert!(error.contains(&spec) && error.contains("CSBPCAM1"), "{error}");
         std::fs::remove_file(&recording).unwrap();
     }
+
+    /// A rendered frame of the 2009 camera with the ball 1 m straight ahead.
+    fn ball_ahead() -> CameraFrame {
+        use crate::sim::field::AbsolutePose;
+        use crate::sim::render::{CameraMotion, CameraView, Lighting, RenderScene, Renderer, SceneBall};
+        use rand::SeedableRng;
+        let sim = crate::sim::config::SimConfig::defaults().unwrap();
+        let renderer = Renderer::for_profile(crate::vocabulary::robot::Generation::Gen2009, &sim).unwrap();
+        let body = AbsolutePose::new(-1.0, 0.0, 0.0);
+        let scene = RenderScene {
+            ball: Some(SceneBall { position: body.body_to_absolute(1.0, 0.0), radius: 0.04 }),
+            robots: vec![],
+        };
+        let view = CameraView { body, head: HeadJoints { pan: 0.0, tilt: 0.4 }, motion: CameraMotion::default() };
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        renderer.render(&scene, &view, &Lighting::NEUTRAL, crate::clock::Timestamp::ZERO, &mut rng).unwrap().frame
+    }
+
+    #[test]
+    fn a_recording_goes_through_the_vision_and_a_damaged_frame_is_one_alarm_cleared_by_the_next() {
+        use crate::hw::camera::frame_file::FILE_MAGIC;
+        use crate::hw::camera::FrameHeader;
+        let frame = ball_ahead();
+        let pixels = frame.image.bytes();
+        let mut bytes = FILE_MAGIC.to_vec();
+        bytes.extend_from_slice(&FrameHeader::encode(&frame));
+        bytes.extend_from_slice(pixels);
+        // A frame ten bytes short of its size.
+        let mut short = FrameHeader::encode(&frame);
+        short[40..44].copy_from_slice(&(pixels.len() as u32 - 10).to_le_bytes());
+        bytes.extend_from_slice(&short);
+        bytes.extend_from_slice(&pixels[10..]);
+        bytes.extend_from_slice(&FrameHeader::encode(&frame));
+        bytes.extend_from_slice(pixels);
+        let recording = std::env::temp_dir().join(format!("csbp-camera-vision-{}.frames", std::process::id()));
+        std::fs::write(&recording, bytes).unwrap();
+
+        let identity = crate::vocabulary::robot::RobotIdentity {
+            number: 1,
+            team_number: 12,
+            generation: crate::vocabulary::robot::Generation::Gen2009,
+            goal_keeper: false,
+        };
+        let calibration = crate::process_per_robot::simulated_camera::shipped_calibration(identity.generation).unwrap();
+        let lens = calibration.lens_for(frame.image.width(), frame.image.height()).unwrap();
+        let vision = crate::assembly::robot_vision::load_vision(identity, lens, calibration.mount, None).unwrap();
+        let (news, mut inbox) = tokio::sync::mpsc::unbounded_channel();
+        let process = crate::process_per_robot::config::ProcessConfig::load(None).unwrap();
+        let reader = start(CameraSetup {
+            spec: CameraSpec::Local(recording.display().to_string()),
+            config: config(),
+            clock: Clock::start(),
+            stream: process.frame_stream(),
+            vision: Some(CameraVision::new(vision, calibration)),
+            news,
+        });
+        let mut told = Vec::new();
+        while let Some(item) = inbox.blocking_recv() {
+            let ended = matches!(item, CameraNews::Ended(_));
+            told.push(item);
+            if ended {
+                break;
+            }
+        }
+        drop(reader);
+        std::fs::remove_file(&recording).unwrap();
+        let ball = |item: &CameraNews| match item {
+            CameraNews::Seen { percepts, restamp: true } => percepts.ball.map(|b| b.body.x.hypot(b.body.y)),
+            _ => None,
+        };
+        assert_eq!(told.len(), 5, "seen, lost, back, seen, ended: {told:?}");
+        for item in [&told[0], &told[3]] {
+            let distance = ball(item).unwrap_or_else(|| panic!("the ball from the pixels: {item:?}"));
+            assert!((distance - 1.0).abs() < 0.1, "1 m ahead, seen at {distance}");
+        }
+        let CameraNews::Lost(alarm) = &told[1] else { panic!("the damaged frame is the alarm: {told:?}") };
+        assert!(alarm.contains(&recording.display().to_string()) && alarm.contains("wrong size"), "{alarm}");
+        assert!(matches!(told[2], CameraNews::Back(_)), "{told:?}");
+    }
 }

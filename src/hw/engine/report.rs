@@ -168,3 +168,45 @@ impl MotionEngine {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use std::time::Duration;
+
+    use crate::hw::bus::emulated::EmulatedChain;
+    use crate::hw::config::HardwareConfig;
+    use crate::hw::engine::MotionEngine;
+    use crate::hw::motion::{BodyLayout, MotionLibrary};
+    use crate::hw::servo::profile::BodyProfile;
+    use crate::vocabulary::body::BodyCommand;
+    use crate::vocabulary::robot::Generation;
+
+    #[test]
+    fn the_head_is_reported_where_its_servos_are_while_it_turns_towards_its_target() {
+        let profile = BodyProfile::shipped(Generation::Gen2009).unwrap();
+        let config: HardwareConfig = crate::config::default_layers().unwrap().section("hardware").unwrap();
+        let layout = BodyLayout::from_profile(&profile);
+        let motions = MotionLibrary::shipped(&layout).unwrap();
+        let mut engine = MotionEngine::new(&profile, &config, motions, None).unwrap();
+        let mut chain = EmulatedChain::for_body(&profile);
+        engine.command(BodyCommand::Head { pan: 0.8, tilt: 0.3 });
+        for _ in 0..5 {
+            engine.cycle(0.01, &mut chain);
+            chain.step(Duration::from_millis(10));
+        }
+        let report = *engine.last_report();
+        let pan = layout.index_of("head_pan").unwrap();
+        let id = layout.ids[pan];
+        let measured = layout.angle_of(pan, report.servos()[pan].present.position, 0.0);
+        assert!((report.head_present.0 - measured).abs() < 1e-9, "{:?} vs {measured}", report.head_present);
+        assert!(
+            report.head.0 - report.head_present.0 > 0.2,
+            "still turning: {:?} {:?}",
+            report.head,
+            report.head_present
+        );
+        // Read this cycle, from the servo that is there.
+        let now = layout.angle_of(pan, chain.servo(id).unwrap().present_position(), 0.0);
+        assert!((now - measured).abs() < 0.1, "{now} vs {measured}");
+    }
+}
