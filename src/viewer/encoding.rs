@@ -10,12 +10,12 @@
 //! new names: count u8, each index u16, length u8, UTF-8; teams: count u8, each team u8,
 //! attacks u8 (0 yellow, 1 blue), score u8, strategy name u16, captain robot u8 (0 none),
 //! term u16; robots: count u8, each team u8, id u8, x/y i16 mm, heading i16 (1e-4 rad), flags
-//! u8 (1 fallen, 2 benched, 4 penalised, 8 stopped, 16 dead, 32 has ball belief, 64 lost),
-//! role/behavior/motion/strategy names u16, pan i16 (1e-4 rad), fov u8 (degrees), range u8
-//! (decimetres), [belief x/y i16 mm]; packets: count u8, each team u8, from u8, receivers u16
-//! (bit n-1: robot n; 0 = every teammate); alarms: count u8, each team u8, robot u8, text name
-//! u16. Name index 0 means "none". Name table message (kind 2): kind u8, count u16, then each
-//! name as index u16, length u8, UTF-8.
+//! u8 (1 fallen, 2 benched, 4 penalised, 8 stopped, 16 dead, 32 has ball belief, 64 lost,
+//! 128 sensor fault), role/behavior/motion/strategy names u16, pan i16 (1e-4 rad), fov u8
+//! (degrees), range u8 (decimetres), [belief x/y i16 mm]; packets: count u8, each team u8,
+//! from u8, receivers u16 (bit n-1: robot n; 0 = every teammate); alarms: count u8, each team
+//! u8, robot u8, text name u16. Name index 0 means "none". Name table message (kind 2): kind
+//! u8, count u16, then each name as index u16, length u8, UTF-8.
 //!
 //! Version 1 (before the robot view and delivered packets): fov u16 (1e-4 rad), range u16 mm,
 //! packets with one receiver byte, no view; 2 bytes more per robot, 1 less per packet.
@@ -100,7 +100,8 @@ impl FrameEncoder {
                 | u8::from(s.stopped) << 3
                 | u8::from(s.dead) << 4
                 | u8::from(robot.ball_belief.is_some()) << 5
-                | u8::from(s.lost) << 6;
+                | u8::from(s.lost) << 6
+                | u8::from(s.sensor_fault) << 7;
             body.push(flags);
             let ids = robot.ids;
             for name in [
@@ -310,6 +311,7 @@ impl FrameDecoder {
                 stopped: f & 8 != 0,
                 dead: f & 16 != 0,
                 lost: f & 64 != 0,
+                sensor_fault: f & 128 != 0,
             };
             let role = self.name(r, "role")?;
             let behavior = self.name(r, "behavior")?;

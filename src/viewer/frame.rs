@@ -93,6 +93,9 @@ pub struct RobotState {
     pub dead: bool,
     /// A teammate not heard for longer than the teammate timeout (robot view only).
     pub lost: bool,
+    /// A teammate whose packets announce a failed sensor device (robot view only).
+    #[serde(default)]
+    pub sensor_fault: bool,
 }
 
 /// The camera's field of view on the ground: a sector around `heading + pan`.

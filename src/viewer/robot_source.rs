@@ -170,6 +170,7 @@ impl RobotViewer {
             frame.state.penalised = mate.penalised;
             frame.state.benched = mate.benched;
             frame.state.lost = mate.lost;
+            frame.state.sensor_fault = mate.sensor_fault;
             frame.ball_belief = mate.ball.map(|b| end.to_absolute(b));
             robots.push(frame);
         }

@@ -32,8 +32,15 @@ fn six_robot_frame() -> Frame {
             robots.push(robot);
         }
     }
-    robots[4].state =
-        RobotState { fallen: true, benched: true, penalised: false, stopped: true, dead: true, lost: false };
+    robots[4].state = RobotState {
+        fallen: true,
+        benched: true,
+        penalised: false,
+        stopped: true,
+        dead: true,
+        lost: false,
+        sensor_fault: true,
+    };
     robots[5].state.lost = true;
     robots[4].ids.role = Some(RoleId::Benched);
     Frame {

@@ -80,7 +80,7 @@ function decode(buffer) {
     const o = { team: r.u8(), id: r.u8(), x: r.i16() / 1000, y: r.i16() / 1000, heading: r.i16() / 1e4 };
     const s = r.u8();
     o.fallen = !!(s & 1); o.benched = !!(s & 2); o.penalised = !!(s & 4); o.stopped = !!(s & 8); o.dead = !!(s & 16);
-    o.lost = !!(s & 64);
+    o.lost = !!(s & 64); o.sensor_fault = !!(s & 128);
     o.role = name(r); o.behavior = name(r); o.motion = name(r); o.strategy = name(r);
     o.pan = r.i16() / 1e4; o.fov = r.u8() * Math.PI / 180; o.range = r.u8() / 10;
     o.belief = (s & 32) ? { x: r.i16() / 1000, y: r.i16() / 1000 } : null;
@@ -262,7 +262,8 @@ function updatePanels(f) {
       t.captain ? `· captain ${t.captain.robot} (term ${t.captain.term})` : "";
     const rows = f.robots.filter((r) => r.team === t.team).map((r) => {
       const state = [r.dead ? "DEAD" : "", r.benched ? "BENCHED" : "", r.fallen ? "fallen" : "",
-        r.penalised ? "penalised" : "", r.stopped ? "stopped" : "", r.lost ? "LOST" : ""]
+        r.penalised ? "penalised" : "", r.stopped ? "stopped" : "", r.lost ? "LOST" : "",
+        r.sensor_fault ? "SENSOR FAULT" : ""]
         .filter((x) => x).join(" ") || "ok";
       const cls = (r.benched ? "robot-benched " : "") + (r.fallen ? "robot-fallen " : "") + (r.lost ? "robot-lost" : "");
       return `<tr class="${cls}" id="robot-${r.team}-${r.id}"><td>#${r.id}</td>` +
