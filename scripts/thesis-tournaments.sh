@@ -7,12 +7,18 @@
 #   bash scripts/thesis-tournaments.sh [GAMES] [OUT_DIR]
 #
 # Prints one line per pairing; the JSON of each is kept in OUT_DIR (default: a temp folder);
-# TABLE=main or TABLE=deviations runs one half.
+# TABLE=main, TABLE=deviations or TABLE=round_robin (every pair of the shipped teams in
+# configs/*/team.toml, each once as home) runs one part; DURATION=S plays S-second matches
+# instead of the configured two halves (a loaded machine).
 set -euo pipefail
 games="${1:-20}"
 out="${2:-$(mktemp -d)}"
 root="$(cd "$(dirname "$0")/.." && pwd)"
 csbp="${CSBP:-$root/target/release/csbp}"
+duration=()
+if [[ -n "${DURATION:-}" ]]; then
+    duration=(--duration "$DURATION")
+fi
 variants="$out/variants"
 mkdir -p "$variants"
 
@@ -38,7 +44,8 @@ run() {
     local home="$1" away="$2" label="$3"
     # Resumable: a pairing whose JSON is already in OUT_DIR is not played again.
     if [[ ! -s "$out/$label.json" ]]; then
-        "$csbp" tournament --home "$home" --away "$away" --games "$games" --seed 1 --json >"$out/$label.json.part"
+        "$csbp" tournament --home "$home" --away "$away" --games "$games" --seed 1 "${duration[@]}" --json \
+            >"$out/$label.json.part"
         mv "$out/$label.json.part" "$out/$label.json"
     fi
     python3 - "$out/$label.json" "$label" <<'PY'
@@ -70,6 +77,17 @@ fi
 if [[ "$table" == all || "$table" == deviations ]]; then
     for v in racers_all_wings race_at_once successor_all no_kick_off_table no_collapse; do
         run "$variants/$v/team.toml" "$naive" "${v}_vs_naive"
+    done
+fi
+if [[ "$table" == round_robin ]]; then
+    teams=()
+    for file in "$root"/configs/*/team.toml; do
+        teams+=("$(basename "$(dirname "$file")")")
+    done
+    for ((i = 0; i < ${#teams[@]}; i++)); do
+        for ((j = i + 1; j < ${#teams[@]}; j++)); do
+            run "$root/configs/${teams[i]}/team.toml" "$root/configs/${teams[j]}/team.toml" "${teams[i]}_vs_${teams[j]}"
+        done
     done
 fi
 echo "JSON in $out"

@@ -13,12 +13,13 @@ use super::levels::motion::BodyLink;
 use super::levels::role::BehaviorControl;
 use super::levels::strategy::RoleControl;
 use super::levels::{Behavior, Motion, Role, Strategy};
+use super::motion::PlayStatic;
 use super::params::PlanningParams;
 use super::paths::control::{OperatorHandle, SwitchHandle};
 use super::scenario::{RobotShared, Trigger};
 use crate::clock::Clock;
 use crate::log::EventLog;
-use crate::vocabulary::body::{BodyEvent, BodyPort};
+use crate::vocabulary::body::{BodyEvent, BodyPort, StaticMotion};
 use crate::vocabulary::ids::IdUpdate;
 use crate::vocabulary::robot::RobotIdentity;
 use crate::vocabulary::status::StatusUpdate;
@@ -52,6 +53,7 @@ impl Robot {
     /// Starts the four levels on the current arbiter.
     pub fn spawn(setup: RobotSetup) -> Robot {
         let fall_event = setup.params.fall_event;
+        let idle_at_start = setup.params.motion.idle_at_start;
         let shared = Rc::new(RobotShared {
             identity: setup.identity,
             clock: setup.clock,
@@ -87,6 +89,13 @@ impl Robot {
         b.do_send(SubscribeIds(r.clone().recipient()));
         b.do_send(SubscribeIds(s.clone().recipient()));
         r.do_send(SubscribeIds(s.clone().recipient()));
+
+        // R-MOT-6: the first motion moves every servo once into the idle posture. Sent before
+        // any level runs, so it is the Motion level's first scenario; the engine plays a static
+        // motion to its end, so what the behaviors command next waits for it.
+        if idle_at_start {
+            SwitchHandle::new(m.clone()).switch(Box::new(PlayStatic::new(StaticMotion::Idle)));
+        }
 
         motion_ctx.run(motion);
         behavior_ctx.run(behavior);

@@ -3,6 +3,7 @@
 //! process on a real bus and for a robot in a simulated match.
 //!
 //! * [`robot_config`]: `RobotConfig` (every subsystem's section) and the team loader;
+//! * [`robot_offsets`]: the robot's servo offset file (R-MOT-2);
 //! * [`wiring`]: the parts both kinds of robot wire alike (team communication, GameController,
 //!   captain);
 //! * [`localisation_side`]: the perception side with the self-localisation;
@@ -11,6 +12,7 @@
 
 pub mod localisation_side;
 pub mod robot_config;
+pub mod robot_offsets;
 pub mod robot_vision;
 pub mod stack_attachment;
 pub mod wiring;

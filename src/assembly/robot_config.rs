@@ -97,6 +97,10 @@ pub fn from_layers(layers: &Layers) -> Result<RobotConfig, ConfigError> {
     let mut v = Validation::default();
     config.hardware.validate(&mut v);
     layers.check("hardware", v)?;
+    if let Err(message) = super::robot_offsets::robot_offsets(&config) {
+        let key = super::robot_offsets::OFFSETS_KEY;
+        return Err(ConfigError::Invalid { file: layers.file_of(key), key: key.to_string(), message });
+    }
     let mut v = Validation::default();
     config.network.validate(&mut v);
     layers.check("network", v)?;

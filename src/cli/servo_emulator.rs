@@ -3,7 +3,8 @@
 //! until SIGINT / SIGTERM. The chain advances by wall-clock time (a tool, not a simulation).
 //! `--without` silences devices (to test a robot's self-check), `--script` drives a scripted
 //! body ([`crate::sim::scripted_body`]; docs/servo-emulator.md): what happens to it is printed
-//! on stdout after the path, one line each (`script: …`, `body: …`).
+//! on stdout after the path, one line each (`script: …`, `body: …`); `--print-goals` prints the
+//! servos' last goal positions when it stops.
 
 use std::io::Write;
 use std::path::PathBuf;
@@ -52,6 +53,10 @@ pub struct Args {
     /// lying one; times never decrease.
     #[arg(long, value_parser = parse_script)]
     pub script: Option<BodyScript>,
+    /// On stopping, print every servo's last goal position on stdout (`goals: ID=POSITION …`),
+    /// what the robot last wrote (e.g. to check its offsets).
+    #[arg(long)]
+    pub print_goals: bool,
 }
 
 fn parse_script(text: &str) -> Result<BodyScript, String> {
@@ -157,7 +162,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     std::io::stdout().flush()?;
     install_signal_handlers()?;
     tracing::info!(servos = profile.servo.len(), generation = args.profile, "servo emulator serving");
-    serve(&mut chain, &mut body, &mut line)
+    serve(&mut chain, &mut body, &mut line)?;
+    if args.print_goals {
+        let goals: Vec<String> =
+            chain.servos().map(|servo| format!("{}={}", servo.id(), servo.goal_position())).collect();
+        say(format_args!("goals: {}", goals.join(" ")));
+    }
+    Ok(())
 }
 
 /// A line on stdout; a reader that has gone away (a test that read only the path) is no error.

@@ -11,6 +11,8 @@ pub struct HardwareConfig {
     pub baud_rate: u32,
     /// Rate of the real-time loop, Hz.
     pub loop_rate_hz: u32,
+    /// This robot's offset file (R-MOT-2, `configs/offsets/…`); empty: no offsets.
+    pub offsets: String,
     /// `[hardware.servo_bus]`: response timeout, retries, status return level, return delay.
     pub servo_bus: crate::hw::bus::ServoBusConfig,
     /// `[hardware.walk]`: central filter, gait and leg geometry per generation.

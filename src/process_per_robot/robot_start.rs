@@ -63,7 +63,14 @@ pub(super) async fn start_body(
     let profile = BodyProfile::shipped(identity.generation).map_err(|e| anyhow::anyhow!("{who}: body profile: {e}"))?;
     let layout = BodyLayout::from_profile(&profile);
     let motions = MotionLibrary::shipped(&layout).map_err(|e| anyhow::anyhow!("{who}: motions: {e}"))?;
-    let engine = MotionEngine::new(&profile, &config.hardware, motions, None)
+    // The offsets calibrate a physical robot (R-MOT-2); the bodies of `csbp world` have no
+    // mounting errors to correct.
+    let offsets = match &options.body {
+        BodyLink::Serial(_) => crate::assembly::robot_offsets::robot_offsets(config)
+            .map_err(|e| anyhow::anyhow!("{who}: {}: {e}", crate::assembly::robot_offsets::OFFSETS_KEY))?,
+        BodyLink::World(_) => None,
+    };
+    let engine = MotionEngine::new(&profile, &config.hardware, motions, offsets)
         .map_err(|e| anyhow::anyhow!("{who}: motion engine: {e}"))?;
     let rt_options = RealtimeOptions::from_config(&config.hardware);
     match &options.body {

@@ -2,6 +2,10 @@
 //! over the `ServoBus` (the same protocol bytes as on a real bus), stepped by the world's body
 //! cycle. The feet the world moves the body by come from the forward kinematics of the leg
 //! servos' *present* positions; the head angles from the head servos' present positions.
+//!
+//! A robot with servo offsets (R-MOT-2) is simulated as the robot they calibrate: its servos
+//! are mounted with the errors the offsets correct, so the engine writes goal positions with
+//! the offsets added and the body takes the posture the motions describe.
 
 use std::time::Duration;
 
@@ -11,7 +15,7 @@ use crate::hw::bus::emulated::EmulatedChain;
 use crate::hw::bus::emulated_servo::FaultMode;
 use crate::hw::config::HardwareConfig;
 use crate::hw::engine::{EngineMode, MotionEngine};
-use crate::hw::motion::{BodyLayout, MotionLibrary};
+use crate::hw::motion::{BodyLayout, MotionLibrary, Offsets};
 use crate::hw::servo::profile::BodyProfile;
 use crate::vocabulary::body::{BodyCommand, BodyEvent, Side};
 use crate::vocabulary::robot::Generation;
@@ -20,7 +24,7 @@ use crate::vocabulary::robot::Generation;
 pub struct EngineBody {
     engine: MotionEngine,
     /// What the engine is built from: powering on again reboots it (a fresh engine).
-    parts: (BodyProfile, HardwareConfig, MotionLibrary),
+    parts: (BodyProfile, HardwareConfig, MotionLibrary, Option<Offsets>),
     chain: EmulatedChain,
     /// Positions, loads, feet and head read back from the servos; the floor's hold on the arms.
     readback: ServoReadback,
@@ -31,18 +35,32 @@ impl EngineBody {
     /// The shipped body profile, the default hardware config and the shipped motions of a
     /// generation.
     pub fn shipped(generation: Generation) -> Result<EngineBody, String> {
+        Self::shipped_with_offsets(generation, None)
+    }
+
+    /// As [`EngineBody::shipped`], for a robot with servo offsets (its servos mounted with the
+    /// errors the offsets correct).
+    pub fn shipped_with_offsets(generation: Generation, offsets: Option<Offsets>) -> Result<EngineBody, String> {
         let profile = BodyProfile::shipped(generation).map_err(|e| e.to_string())?;
         let config: HardwareConfig =
             crate::config::default_layers().and_then(|layers| layers.section("hardware")).map_err(|e| e.to_string())?;
         let layout = BodyLayout::from_profile(&profile);
         let motions = MotionLibrary::shipped(&layout).map_err(|e| e.to_string())?;
-        Self::new(&profile, &config, motions)
+        Self::new(&profile, &config, motions, offsets)
     }
 
-    pub fn new(profile: &BodyProfile, config: &HardwareConfig, motions: MotionLibrary) -> Result<EngineBody, String> {
-        let parts = (profile.clone(), config.clone(), motions.clone());
-        let engine = MotionEngine::new(profile, config, motions, None).map_err(|e| e.to_string())?;
-        let readback = ServoReadback::new(engine.layout().clone(), config)?;
+    pub fn new(
+        profile: &BodyProfile,
+        config: &HardwareConfig,
+        motions: MotionLibrary,
+        offsets: Option<Offsets>,
+    ) -> Result<EngineBody, String> {
+        let parts = (profile.clone(), config.clone(), motions.clone(), offsets.clone());
+        let engine = MotionEngine::new(profile, config, motions, offsets.clone()).map_err(|e| e.to_string())?;
+        let mut readback = ServoReadback::new(engine.layout().clone(), config)?;
+        if let Some(offsets) = offsets {
+            readback.mount_with(offsets);
+        }
         let chain = EmulatedChain::for_body(profile);
         Ok(EngineBody { engine, parts, chain, readback, dynamic_kick: None })
     }
@@ -115,8 +133,8 @@ impl SimulatedHardware for EngineBody {
         }
         if powered {
             // The robot boots: its software starts from scratch with the servos where they lie.
-            let (profile, config, motions) = &self.parts;
-            if let Ok(engine) = MotionEngine::new(profile, config, motions.clone(), None) {
+            let (profile, config, motions, offsets) = &self.parts;
+            if let Ok(engine) = MotionEngine::new(profile, config, motions.clone(), offsets.clone()) {
                 self.engine = engine;
                 self.dynamic_kick = None;
             }

@@ -12,7 +12,7 @@ use super::hardware::{FootPoint, HardwareState, IntendedOdometry, SensorReadings
 use crate::hw::bus::emulated::EmulatedChain;
 use crate::hw::config::HardwareConfig;
 use crate::hw::engine::{MotionEngine, ServoReport};
-use crate::hw::motion::BodyLayout;
+use crate::hw::motion::{BodyLayout, Offsets};
 use crate::hw::servo::control_table::address;
 use crate::hw::servo::model::decode_load;
 use crate::hw::walk::FootPose;
@@ -35,6 +35,8 @@ pub struct ServoReadback {
     arms: (usize, usize),
     legs: Vec<usize>,
     arms_blocked: (bool, bool),
+    /// The servos' mounting errors (a robot with offsets, R-MOT-2); zero otherwise.
+    mounting: Offsets,
 }
 
 impl ServoReadback {
@@ -46,6 +48,7 @@ impl ServoReadback {
         let arms = (find(&config.motion.left_arm_test_servo)?, find(&config.motion.right_arm_test_servo)?);
         let head = (layout.index_of("head_pan"), layout.index_of("head_tilt"));
         let legs = (0..layout.len()).filter(|&i| layout.is_leg(i)).collect();
+        let mounting = Offsets::zero(&layout);
         Ok(ServoReadback {
             positions: vec![CENTRE; layout.len()],
             loads: vec![0; layout.len()],
@@ -54,7 +57,14 @@ impl ServoReadback {
             arms,
             legs,
             arms_blocked: (false, false),
+            mounting,
         })
+    }
+
+    /// The servos are mounted with the errors `offsets` correct: a present position means the
+    /// angle the robot's engine meant by it.
+    pub fn mount_with(&mut self, offsets: Offsets) {
+        self.mounting = offsets;
     }
 
     pub fn layout(&self) -> &BodyLayout {
@@ -126,7 +136,9 @@ impl ServoReadback {
     }
 
     fn angle(&self, index: Option<usize>) -> f64 {
-        index.map_or(0.0, |i| self.layout.angle_of(i, self.positions.get(i).copied().unwrap_or(CENTRE), 0.0))
+        index.map_or(0.0, |i| {
+            self.layout.angle_of(i, self.positions.get(i).copied().unwrap_or(CENTRE), self.mounting.of(i))
+        })
     }
 
     /// Head pan and tilt (radians) from the head servos' present positions.
@@ -183,8 +195,9 @@ impl ServoReadback {
     fn block_arm(&self, chain: &mut EmulatedChain, index: usize, blocked: bool) {
         let id = self.layout.ids.get(index).copied().unwrap_or(0);
         let limit = blocked.then(|| {
-            let now = self.layout.angle_of(index, self.positions.get(index).copied().unwrap_or(CENTRE), 0.0);
-            self.layout.position_of(index, now + ARM_BLOCK_MARGIN, 0.0)
+            let offset = self.mounting.of(index);
+            let now = self.layout.angle_of(index, self.positions.get(index).copied().unwrap_or(CENTRE), offset);
+            self.layout.position_of(index, now + ARM_BLOCK_MARGIN, offset)
         });
         // The arm-test servos exist in the layout (checked in `new`); the chain is built from
         // the same profile.

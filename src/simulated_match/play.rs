@@ -186,8 +186,11 @@ fn add_robot(
             })?)
         }
     };
-    let hardware = EngineBody::shipped(identity.generation)
-        .map_err(|e| anyhow::anyhow!("robot {} of team {}: body: {e}", identity.number, config.team.name))?;
+    let who = || format!("robot {} of team {}", identity.number, config.team.name);
+    let offsets = crate::assembly::robot_offsets::robot_offsets(config)
+        .map_err(|e| anyhow::anyhow!("{}: {}: {e}", who(), crate::assembly::robot_offsets::OFFSETS_KEY))?;
+    let hardware = EngineBody::shipped_with_offsets(identity.generation, offsets)
+        .map_err(|e| anyhow::anyhow!("{}: body: {e}", who()))?;
     let start = default_start_pose(identity.number, identity.goal_keeper);
     let handles = world.add_robot(side, identity, Box::new(hardware), start);
     let model = crate::world::WorldModelHandles::new(identity);

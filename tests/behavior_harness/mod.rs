@@ -11,7 +11,7 @@ use csbp::log::EventKind;
 use csbp::vocabulary::body::{BodyCommand, BodyEvent, WalkRequest};
 use csbp::vocabulary::ids::{BehaviorId, Level, MotionId, RoleId, ScenarioId, StrategyId};
 use csbp::vocabulary::status::{Report, Status};
-use csbp::world::percepts::{ImagePoint, RobotSighting};
+use csbp::world::percepts::{GoalColour, GoalSighting, ImagePoint, RobotSighting};
 use csbp::world::WorldChange;
 use csbp::world::{BodySensors, FieldPosition, GamePhase, GameState, Percepts, Pose, Sighting};
 
@@ -174,6 +174,8 @@ pub struct Kinematics {
     pub others: Vec<FieldPosition>,
     /// The frames carry the robot's pose (the 2009 localisation); false: none (2008).
     pub localised: bool,
+    /// The frames show the goals in view (the opponent's yellow at +x, the own blue at −x).
+    pub goals: bool,
     /// Commands already handled.
     seen: usize,
     /// Static motion being played and the frames it has left.
@@ -194,6 +196,7 @@ impl Kinematics {
             fov: FOV_HORIZONTAL,
             others: Vec::new(),
             localised: true,
+            goals: false,
             seen: 0,
             playing: None,
             closest_to_ball: f64::INFINITY,
@@ -214,6 +217,12 @@ impl Kinematics {
                     self.walk = WalkRequest::default();
                     self.walking = false;
                     robot.body_event(BodyEvent::WalkStopped);
+                }
+                BodyCommand::OrthoDribble(side) => {
+                    // Walking sideways, one foot before the other: the ball goes to that side.
+                    let sideways = if side == csbp::vocabulary::body::Side::Left { 0.1 } else { -0.1 };
+                    self.walk = WalkRequest { sideways, ..WalkRequest::default() };
+                    self.walking = true;
                 }
                 BodyCommand::Head { pan, tilt } => {
                     self.head_pan = pan.clamp(-1.57, 1.57);
@@ -269,10 +278,25 @@ impl Kinematics {
     }
 
     fn sighting(&self, at: FieldPosition) -> Option<Sighting> {
+        self.sighting_within(at, 4.0)
+    }
+
+    fn sighting_within(&self, at: FieldPosition, range: f64) -> Option<Sighting> {
         let body = self.pose.to_body(at);
         let camera = csbp::world::geometry::normalize_angle(body.angle() - self.head_pan);
-        (camera.abs() < self.fov / 2.0 && body.distance() < 4.0)
+        (camera.abs() < self.fov / 2.0 && body.distance() < range)
             .then(|| Sighting { image: ImagePoint { x: -camera / (self.fov / 2.0), y: 0.0 }, body })
+    }
+
+    /// The goals in view: large, seen across the whole field.
+    fn goal_sightings(&self) -> Vec<GoalSighting> {
+        if !self.goals {
+            return Vec::new();
+        }
+        [(GoalColour::Yellow, FieldPosition::new(3.0, 0.0)), (GoalColour::Blue, FieldPosition::new(-3.0, 0.0))]
+            .into_iter()
+            .filter_map(|(colour, at)| self.sighting_within(at, 7.5).map(|sighting| GoalSighting { colour, sighting }))
+            .collect()
     }
 
     pub fn percepts(&self) -> Percepts {
@@ -284,6 +308,7 @@ impl Kinematics {
                 .filter_map(|&o| self.sighting(o))
                 .map(|sighting| RobotSighting { sighting })
                 .collect(),
+            goals: self.goal_sightings(),
             localisation: self.localised.then_some(self.pose),
             ..Percepts::default()
         }

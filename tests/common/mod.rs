@@ -66,7 +66,11 @@ pub fn identity(number: u8) -> RobotIdentity {
 impl TestRobot {
     /// Must be called inside `run_paused`.
     pub fn new(identity: RobotIdentity) -> Self {
-        Self::with(identity, PlanningParams::default(), EventLog::in_memory(), Clock::start(), 7)
+        // A scenario test drives its levels from a standing robot; the idle motion a whole robot
+        // plays first (R-MOT-6) is tested on matches and robot processes.
+        let mut params = PlanningParams::default();
+        params.motion.idle_at_start = false;
+        Self::with(identity, params, EventLog::in_memory(), Clock::start(), 7)
     }
 
     pub fn with(identity: RobotIdentity, params: PlanningParams, log: EventLog, clock: Clock, seed: u64) -> Self {

@@ -254,7 +254,8 @@ fn each_failed_stand_up_attempt_counts_and_m_in_a_row_bench_the_robot_until_it_s
             })
             .collect();
         use StaticMotion::{Idle, RaiseArms, StandUpFromProne};
-        assert_eq!(statics, [Idle, RaiseArms, StandUpFromProne, RaiseArms, StandUpFromProne]);
+        // (The first Idle is the robot's start, R-MOT-6.)
+        assert_eq!(statics, [Idle, Idle, RaiseArms, StandUpFromProne, RaiseArms, StandUpFromProne]);
         assert!(alarms(&team).is_empty(), "{:?}", alarms(&team));
         // Down again: two failed attempts in a row (the count started afresh) bench it, while
         // StandUp carries on (R-BEH-3: it cannot be aborted).

@@ -12,6 +12,8 @@ mod common;
 #[path = "../role_scripted/mod.rs"]
 mod role_scripted;
 
+mod behavior_dribble;
+mod behavior_obstacles;
 mod behavior_play;
 mod behavior_scenarios;
 mod behavior_sim;
@@ -26,6 +28,7 @@ mod core_paths;
 mod motion_scenarios;
 mod role_others;
 mod role_striker;
+mod role_supporter_search_2008;
 mod scenario_striker;
 mod scenario_team;
 mod strategy_gate;

@@ -152,9 +152,11 @@ fn a_returning_robot_gets_the_free_wing_side() {
     let outcome = play_scripted(
         team("two_wings", &[1, 2, 3]),
         team("naive", &[1, 2, 3]),
-        // The situation was found on seed 5 under the first pose model.
+        // The situation was found on seed 14 under the first pose model (seed 5 until the motor
+        // schema reached Kick, Dribble and SupportFront and the robots played the idle motion
+        // at start: on seed 5 robot 3 is now penalised at the time, no other wing to pair with).
         quick_sim_with_the_first_pose_model(120.0),
-        5,
+        14,
         &["kill:home:2@45", "revive:home:2@50"],
         Some(75.0),
     );

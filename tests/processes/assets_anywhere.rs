@@ -1,5 +1,6 @@
 //! A `csbp` binary copied into an empty folder (as onto a robot) still finds its motions, team
-//! files and defaults: they are built into it (`src/assets.rs`); an asset directory
+//! files, body profiles and defaults — it plays a match, shows a motion and checks a body on a
+//! serial line there: they are built into it (`src/assets.rs`); an asset directory
 //! (`--assets DIR` / `CSBP_ASSETS`) overrides them file by file.
 
 use std::path::{Path, PathBuf};
@@ -65,6 +66,17 @@ fn a_copied_binary_plays_a_match_shows_motions_and_loads_robot_configs_from_an_e
     let said = text(&robot.stderr);
     assert!(!robot.status.success());
     assert!(said.contains("--world") && said.contains("--serial"), "{said}");
+    // The self-check on a body (the servo emulator's pty) finds the body profile built in too.
+    let emulator = crate::emulator_process::EmulatorProcess::start("2009");
+    let check = run(
+        &binary,
+        &folder,
+        &["robot", "--config", "configs/two_wings/robot1.toml", "--serial", &emulator.path, "--check"],
+    );
+    let table = text(&check.stdout);
+    assert!(check.status.success(), "robot --check failed: {table}\n{}", text(&check.stderr));
+    assert!(table.contains("23 of 23 devices answered") && table.contains("the robot may start"), "{table}");
+    drop(emulator);
     let help = run(&binary, &folder, &["robot", "--help"]);
     assert!(help.status.success(), "{}", text(&help.stderr));
 

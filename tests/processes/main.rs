@@ -15,6 +15,7 @@ mod assets_anywhere;
 mod closed_pipe;
 mod process_match;
 mod process_standup;
+mod robot_offsets;
 mod robot_scripted_fall;
 mod robot_self_check;
 mod robot_startup_error;

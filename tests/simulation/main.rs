@@ -12,6 +12,7 @@ mod fault_scenarios;
 mod live_match;
 mod sim_ball;
 mod sim_faults;
+mod sim_idle_offsets;
 mod sim_network;
 mod sim_perception;
 mod sim_perception_modes;

@@ -14,7 +14,7 @@
 //! | the game does not allow walking | stand, wait |
 //! | frontal, 2009, obstacle ahead | ortho-dribble away from it |
 //! | ortho, no obstacle for `obstacle_clear_frames` frames | frontal |
-//! | frontal | walk: f, s from the error to the feet target plus the push, r = ball + goal angle |
+//! | frontal | walk: f, s from the error to the feet target plus the push, bent around robots beside the path (motor schema), r = ball + goal angle |
 
 use super::helpers::ball::{ball, seen_within};
 use super::helpers::drive::{attack_turn, fallen, request, Legs};
@@ -106,11 +106,9 @@ impl Dribble {
             self.legs.stand(ctx);
             return Progress::Running;
         }
-        let ahead = obstacles
-            .iter()
-            .copied()
-            .filter(|o| o.x > 0.0 && o.x < d.obstacle_ahead_distance && o.y.abs() < d.obstacle_half_width)
-            .min_by(|a, b| a.x.total_cmp(&b.x));
+        let is_ahead =
+            |o: &BodyPosition| o.x > 0.0 && o.x < d.obstacle_ahead_distance && o.y.abs() < d.obstacle_half_width;
+        let ahead = obstacles.iter().copied().filter(is_ahead).min_by(|a, b| a.x.total_cmp(&b.x));
         let generation = ctx.me().generation;
         // Sub-scenario table.
         self.mode = match (self.mode, ahead, generation) {
@@ -144,8 +142,11 @@ impl Dribble {
         // 2008 against an obstacle: r = 0, push on until the ball rolls free.
         let turn = if ahead.is_some() { 0.0 } else { attack_turn(error.angle, goal_angle) };
         let push = d.push_speed * (1.0 - (error.sideways.abs() / d.obstacle_half_width).min(1.0));
-        let r =
-            request(&d.walk, error.forward + push / d.walk.forward_gain.max(1e-6), error.sideways, turn, &[], params);
+        // The robots beside the path bend it (motor schema, R-BEH-10); the one directly ahead is
+        // the ortho-dribble's (2009) or is pushed into (2008), not walked around.
+        let beside: Vec<BodyPosition> = obstacles.iter().copied().filter(|o| !is_ahead(o)).collect();
+        let forward = error.forward + push / d.walk.forward_gain.max(1e-6);
+        let r = request(&d.walk, forward, error.sideways, turn, &beside, params);
         self.legs.walk(ctx, r);
         Progress::Running
     }

@@ -19,7 +19,7 @@
 //! | positioning | kickable `confirmations` frames in a row | stop walking (static) / kick (dynamic) |
 //! | (choice) | `use_dynamic_kick`, or a robot in view nearer than `dynamic_kick_robot_distance` | dynamic kick (fast) |
 //! | positioning | kickable | stand still in place, count |
-//! | positioning | not kickable | reset the count, reposition |
+//! | positioning | not kickable | reset the count, reposition (around robots in view: motor schema) |
 //! | stopping | the walk stopped | play the static kick |
 //! | kicking | kick motion ended with Success | Done(Success, Kicked) |
 //! | kicking | kick motion failed | Done(Failure) |
@@ -105,15 +105,15 @@ impl Kick {
         let k = &params.kick;
         let now = ctx.now();
         let old_weight = ctx.params().position_filter_old_weight;
-        let (measured, goal, feet, robot_near) = {
+        let (measured, goal, feet, obstacles) = {
             let world = ctx.world();
             if !seen_within(&world, now, params.ball.lost_s) {
                 return Progress::Done(Report::with(Status::Failure, Detail::BallLost));
             }
             let feet = self.feet.update(&world, now, k.feet_fallback_s, k);
-            let robot_near = obstacles(&world).iter().any(|o| o.distance() < k.dynamic_kick_robot_distance);
-            (world.percepts.ball.map(|b| b.body), opponent_goal(&world), feet, robot_near)
+            (world.percepts.ball.map(|b| b.body), opponent_goal(&world), feet, obstacles(&world))
         };
+        let robot_near = obstacles.iter().any(|o| o.distance() < k.dynamic_kick_robot_distance);
         let Some(measured) = measured else {
             // A dropped frame: hold still until the ball is seen again.
             self.legs.walk(ctx, WalkRequest { inertia: k.walk.inertia, ..WalkRequest::default() });
@@ -146,7 +146,8 @@ impl Kick {
         }
         self.confirmed = 0;
         let goal_angle = goal.map_or(0.0, |g| g.angle());
-        let r = request(&k.walk, error.forward, error.sideways, goal_angle, &[], params);
+        // Repositioning walks around robots in view like every moving behavior (R-BEH-10).
+        let r = request(&k.walk, error.forward, error.sideways, goal_angle, &obstacles, params);
         self.legs.walk(ctx, r);
         Progress::Running
     }

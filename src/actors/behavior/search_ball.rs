@@ -15,7 +15,8 @@
 //! | 2009, the shared ball moved more than `retarget_distance` | go there |
 //! | 2008: own goal seen, farther than `own_goal_stop_distance` | walk towards it |
 //! | 2008: own goal seen and near | look around |
-//! | 2008: only the opponent goal seen | back away from it, facing it |
+//! | 2008: only the opponent goal seen | back away from it along the line from it, facing it |
+//! | 2008: no goal for up to `goal_memory_s`, walking | walk on (the sweeping head looked away) |
 //! | 2008: no goal for `goal_search_s` | Done(Failure, Disoriented) |
 //! | 2008: no goal | turn on the spot |
 //! | looked around for `look_around_s` | Done(Failure, BallLost) |
@@ -149,9 +150,11 @@ impl SearchBall {
                 self.look_around(ctx, params)
             }
             (None, Some(goal)) if goal.distance() < 2.0 * HALF_LENGTH - s.own_goal_stop_distance => {
-                // Back away from the opponent goal while facing it: the own goal is behind.
+                // Back away from the opponent goal along the line from it while turning to face
+                // it: the own goal is behind, on that line.
                 let away = goal.distance() - (2.0 * HALF_LENGTH - s.own_goal_stop_distance);
-                let r = request(&s.walk, away, 0.0, goal.angle(), &[], params);
+                let along = goal.vector() / goal.distance().max(1e-6) * away;
+                let r = request(&s.walk, along.x, along.y, goal.angle(), &obstacles, params);
                 self.legs.walk(ctx, r);
                 Progress::Running
             }
@@ -160,7 +163,12 @@ impl SearchBall {
                 self.look_around(ctx, params)
             }
             (None, None) => {
-                if ctx.now().since(self.goal_seen_at).as_secs_f64() > s.goal_search_s {
+                let unseen_s = ctx.now().since(self.goal_seen_at).as_secs_f64();
+                if unseen_s <= s.goal_memory_s && self.legs.walking() {
+                    // The sweeping head looked away a moment: keep walking where the goal was.
+                    return Progress::Running;
+                }
+                if unseen_s > s.goal_search_s {
                     self.legs.stand(ctx);
                     return Progress::Done(Report::with(Status::Failure, Detail::Disoriented));
                 }
@@ -226,6 +234,7 @@ pub struct SearchBallParams {
     pub look_around_s: f64,
     pub own_goal_stop_distance: f64,
     pub goal_search_s: f64,
+    pub goal_memory_s: f64,
     pub walk: WalkGains,
 }
 
@@ -237,6 +246,7 @@ impl Validate for SearchBallParams {
         crate::check_range!(v, self.look_around_s, 0.5, 120.0);
         crate::check_range!(v, self.own_goal_stop_distance, 0.2, 6.0);
         crate::check_range!(v, self.goal_search_s, 0.5, 120.0);
+        crate::check_range!(v, self.goal_memory_s, 0.0, 10.0);
         v.section("walk", &self.walk);
     }
 }

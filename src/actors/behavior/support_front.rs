@@ -12,13 +12,14 @@
 //! | clearing, `clear_hold_s` since the Kick id went | back to shielding |
 //! | the game does not allow walking | stand |
 //! | within `stop_tolerance` (hysteresis to `restart_tolerance`) | stand |
-//! | otherwise | walk to the target facing the own goal (backwards as the ball advances) |
+//! | farther than `face_travel_distance` from the target | walk there straight, facing it (the ball in view) |
+//! | otherwise | walk to the target facing the own goal (backwards as the ball advances), around robots in view (motor schema) |
 
 use nalgebra::Vector2;
 
 use super::helpers::ball::ball;
 use super::helpers::drive::{fallen, request, Hold, HoldTolerances, Legs};
-use super::helpers::field::{opponent_goal, own_goal};
+use super::helpers::field::{obstacles, opponent_goal, own_goal};
 use super::helpers::head_control::follow_ball;
 use crate::actors::levels::Behavior;
 use crate::actors::scenario::{Ctx, Progress, Scenario, Trigger};
@@ -89,8 +90,14 @@ impl SupportFront {
         let to_goal = if to_goal.norm() > 1e-6 { to_goal / to_goal.norm() } else { Vector2::new(1.0, 0.0) };
         let clear = if self.clearing(now) { p.clear_offset } else { 0.0 };
         let target = front_target(b, to_goal, p.front_distance, clear);
-        // Facing the own goal: the direction −to_goal.
-        let heading_error = normalize_angle((-to_goal.y).atan2(-to_goal.x));
+        // Far from the target it walks there straight, facing where it goes — the ball, which
+        // lies on the way, stays in view (R-ROLE-3's straight go-to-ball, the 2008 robots have
+        // no pose to go by); near it, it faces the own goal: the direction −to_goal.
+        let heading_error = if target.distance() > p.face_travel_distance {
+            target.angle()
+        } else {
+            normalize_angle((-to_goal.y).atan2(-to_goal.x))
+        };
         let sensors = world.sensors;
         let may_walk = world.game.may_walk();
         let lens = params.camera.lens(ctx.me().generation);
@@ -102,7 +109,8 @@ impl SupportFront {
         }
         let heading = params.go_to_position.heading_tolerance;
         let tolerances = HoldTolerances { stop: p.stop_tolerance, restart: p.restart_tolerance, heading };
-        let walk = request(&p.walk, target.x, target.y, heading_error, &[], params);
+        // Around robots in view (the striker behind the ball among them), R-BEH-10.
+        let walk = request(&p.walk, target.x, target.y, heading_error, &obstacles(&world), params);
         self.hold.stand_or_walk(ctx, &mut self.legs, (target.distance(), heading_error), walk, tolerances);
         Progress::Running
     }
@@ -143,6 +151,7 @@ pub struct SupportFrontParams {
     pub clear_hold_s: f64,
     pub stop_tolerance: f64,
     pub restart_tolerance: f64,
+    pub face_travel_distance: f64,
     pub walk: WalkGains,
 }
 
@@ -153,6 +162,7 @@ impl Validate for SupportFrontParams {
         crate::check_range!(v, self.clear_hold_s, 0.0, 30.0);
         crate::check_range!(v, self.stop_tolerance, 0.01, 2.0);
         crate::check_range!(v, self.restart_tolerance, self.stop_tolerance, 5.0);
+        crate::check_range!(v, self.face_travel_distance, 0.0, 10.0);
         v.section("walk", &self.walk);
     }
 }

@@ -31,6 +31,9 @@ pub struct MotionParams {
     pub controlled_fall_timeout_s: f64,
     /// Tick period of the motion scenarios that wait with a timeout, seconds.
     pub timeout_tick_s: f64,
+    /// R-MOT-6: the Motion level's first scenario is the idle motion (every servo moved once
+    /// into the straight posture) before any behavior commands the body.
+    pub idle_at_start: bool,
 }
 
 impl Validate for MotionParams {
