@@ -16,6 +16,7 @@ mod closed_pipe;
 mod process_camera;
 mod process_match;
 mod process_standup;
+mod robot_offsets;
 mod robot_scripted_fall;
 mod robot_self_check;
 mod robot_startup_error;
