@@ -26,9 +26,20 @@ pub fn image_motion(lens: &Lens, rotation_at: impl Fn(f64) -> Rotation3<f64>, ex
 /// The planes averaged along `motion` with at most `max_taps` samples; unchanged when the
 /// motion is under half a pixel.
 pub fn apply(planes: Planes, motion: (f32, f32), max_taps: u32) -> Planes {
+    let mut out = Planes::new(planes.width, planes.height);
+    if apply_into(&planes, &mut out, motion, max_taps) {
+        out
+    } else {
+        planes
+    }
+}
+
+/// [`apply`] into `out` (of the same size, its old content overwritten): false, and `out`
+/// untouched, when the motion is under half a pixel and the sharp image stands.
+pub fn apply_into(planes: &Planes, out: &mut Planes, motion: (f32, f32), max_taps: u32) -> bool {
     let length = motion.0.hypot(motion.1);
     if length.is_nan() || length < 0.5 {
-        return planes;
+        return false;
     }
     let taps = ((length.ceil() as u32) + 1).clamp(2, max_taps.max(2));
     let mut offsets: Vec<(i64, i64)> = (0..taps)
@@ -39,10 +50,11 @@ pub fn apply(planes: Planes, motion: (f32, f32), max_taps: u32) -> Planes {
         .collect();
     offsets.dedup();
     let (width, height) = (planes.width as usize, planes.height as usize);
-    let mut out = Planes::new(planes.width, planes.height);
+    (out.width, out.height) = (planes.width, planes.height);
     let weight = 1.0 / offsets.len() as f32;
     for (source, target) in [(&planes.y, &mut out.y), (&planes.u, &mut out.u), (&planes.v, &mut out.v)] {
-        target.iter_mut().for_each(|value| *value = 0.0);
+        target.clear();
+        target.resize(source.len(), 0.0);
         // Sum whole shifted rows, one tap at a time: contiguous slices the compiler vectorises.
         for &(ox, oy) in &offsets {
             for y in 0..height {
@@ -57,7 +69,7 @@ pub fn apply(planes: Planes, motion: (f32, f32), max_taps: u32) -> Planes {
         }
         target.iter_mut().for_each(|value| *value *= weight);
     }
-    out
+    true
 }
 
 /// `to[x] += from[clamp(x + shift)]` for a row.

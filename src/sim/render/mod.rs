@@ -16,6 +16,7 @@
 
 pub mod blur;
 pub mod config;
+pub mod frame_buffers;
 pub mod ground;
 pub mod labels;
 pub mod lighting;

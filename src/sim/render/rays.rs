@@ -7,11 +7,14 @@ use crate::hw::camera::{Lens, PixelPoint};
 /// Pixels per tile side.
 pub const TILE: u32 = 16;
 
-/// A cone from the optical centre: unit axis and half opening angle (camera frame).
+/// A cone from the optical centre: unit axis and half opening angle (camera frame), with the
+/// angle's cosine and sine (a frame tests every solid against every tile: no trigonometry then).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Cone {
     pub axis: [f32; 3],
     pub half_angle: f32,
+    pub cos_half: f32,
+    pub sin_half: f32,
 }
 
 /// A rectangle of pixels and the cone of its rays.
@@ -67,7 +70,8 @@ impl LensRays {
                 let half_angle = members.iter().map(|&r| angle_between(axis, r)).fold(0.0f32, f32::max) + 1e-4;
                 // A tile whose rays spread over a hemisphere: every object is a candidate.
                 let half_angle = if norm > 1e-6 { half_angle } else { std::f32::consts::PI };
-                tiles.push(Tile { x0, y0, x1, y1, cone: Cone { axis, half_angle } });
+                let (sin_half, cos_half) = half_angle.sin_cos();
+                tiles.push(Tile { x0, y0, x1, y1, cone: Cone { axis, half_angle, cos_half, sin_half } });
             }
         }
         LensRays { lens, rays, tiles }

@@ -4,16 +4,19 @@
 //! lighting; then the camera's motion during the exposure blurs the image and the sensor adds
 //! noise. The label image records what each pixel truly shows, sharp, at the exposure's middle.
 
+use std::cell::RefCell;
+
 use nalgebra::{Rotation3, Vector3};
 use rand_chacha::ChaCha8Rng;
 
 use super::config::RenderConfig;
+use super::frame_buffers::FrameBuffers;
 use super::ground::Ground;
 use super::labels::{LabelImage, SceneObject};
 use super::lighting::{Lighting, Shading};
 use super::rays::LensRays;
 use super::scene::{CameraView, RenderScene};
-use super::sensor::{Planes, Sensor};
+use super::sensor::Sensor;
 use super::shapes::Shape;
 use super::solids::{fixed_solids, moving_solids, Solid};
 use super::{blur, RenderError};
@@ -43,14 +46,16 @@ pub struct Renderer {
     config: RenderConfig,
     exposure_s: f64,
     shading: Shading,
+    buffers: RefCell<FrameBuffers>,
 }
 
-/// What a ray met.
-#[derive(Debug, Clone, Copy)]
-enum Hit {
-    Nothing,
-    Floor(f32),
-    Solid(usize, f32),
+/// What every pixel of one frame shares: the camera's rotation (camera → absolute frame) and
+/// position, the unshaded colour of each class, the light.
+struct Frame<'a> {
+    r: [[f32; 3]; 3],
+    origin: [f32; 3],
+    plain: [[f32; 3]; 9],
+    lighting: &'a Lighting,
 }
 
 impl Renderer {
@@ -64,6 +69,7 @@ impl Renderer {
             config: config.clone(),
             exposure_s,
             shading: Shading::new(&config.lighting),
+            buffers: RefCell::new(FrameBuffers::new(lens.width(), lens.height())),
         }
     }
 
@@ -109,8 +115,8 @@ impl Renderer {
         })
     }
 
-    /// Renders one frame exposed around `exposure`. The sensor noise is drawn from `rng`, a
-    /// fixed number of draws per frame of this size.
+    /// Renders one frame exposed around `exposure` with the truth behind every pixel. The
+    /// sensor noise is drawn from `rng`, a fixed number of draws per frame of this size.
     pub fn render(
         &self,
         scene: &RenderScene,
@@ -119,106 +125,218 @@ impl Renderer {
         exposure: Timestamp,
         rng: &mut ChaCha8Rng,
     ) -> Result<RenderedFrame, RenderError> {
-        let mut solids = self.fixed.clone();
-        moving_solids(scene, &self.config.scene, &mut solids);
+        let lens = self.lens();
+        let mut labels = LabelImage::new(lens.width(), lens.height());
+        let frame = self.render_frame_into(scene, view, lighting, exposure, rng, Some(&mut labels))?;
+        Ok(RenderedFrame { frame, labels })
+    }
+
+    /// The camera frame alone, as a robot receives it (the same bytes as [`Renderer::render`]'s
+    /// from the same random numbers, without the label image's cost).
+    pub fn render_frame(
+        &self,
+        scene: &RenderScene,
+        view: &CameraView,
+        lighting: &Lighting,
+        exposure: Timestamp,
+        rng: &mut ChaCha8Rng,
+    ) -> Result<CameraFrame, RenderError> {
+        self.render_frame_into(scene, view, lighting, exposure, rng, None)
+    }
+
+    fn render_frame_into(
+        &self,
+        scene: &RenderScene,
+        view: &CameraView,
+        lighting: &Lighting,
+        exposure: Timestamp,
+        rng: &mut ChaCha8Rng,
+        labels: Option<&mut LabelImage>,
+    ) -> Result<CameraFrame, RenderError> {
+        // A renderer used from inside its own frame (it cannot be: nothing here calls out) would
+        // find its buffers taken; it then works in fresh ones rather than fail.
+        let mut borrowed = self.buffers.try_borrow_mut();
+        let mut fresh = None;
+        let buffers: &mut FrameBuffers = match borrowed.as_deref_mut() {
+            Ok(buffers) => buffers,
+            Err(_) => fresh.insert(FrameBuffers::new(self.lens().width(), self.lens().height())),
+        };
+        let rotation = self.rotation(view, 0.0);
+        self.prepare(scene, view, &rotation, buffers)?;
+        let m = rotation.matrix();
+        let frame = Frame {
+            r: std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)] as f32)),
+            origin: [view.body.position.x as f32, view.body.position.y as f32, self.mount.height as f32],
+            plain: self.plain_colours(lighting),
+            lighting,
+        };
+        match labels {
+            Some(labels) => self.cast::<true>(&frame, buffers, labels),
+            None => self.cast::<false>(&frame, buffers, &mut LabelImage::new(0, 0)),
+        }
+        let smear = blur::image_motion(self.lens(), |dt| self.rotation(view, dt), self.exposure_s);
+        let FrameBuffers { planes, blurred, .. } = buffers;
+        let exposed = if blur::apply_into(planes, blurred, smear, self.config.noise.max_blur_taps) {
+            &*blurred
+        } else {
+            &*planes
+        };
+        let image = Sensor::new(&self.config.noise).expose(exposed, rng)?;
+        Ok(CameraFrame { exposure, image, head: view.head })
+    }
+
+    /// The frame's solids relative to the optical centre and, per tile of rays, the solids
+    /// whose bounding spheres its cone reaches.
+    fn prepare(
+        &self,
+        scene: &RenderScene,
+        view: &CameraView,
+        rotation: &Rotation3<f64>,
+        buffers: &mut FrameBuffers,
+    ) -> Result<(), RenderError> {
+        let FrameBuffers { solids, relative, bounds, candidates, .. } = buffers;
+        solids.clear();
+        solids.extend_from_slice(&self.fixed);
+        moving_solids(scene, &self.config.scene, solids);
         if solids.len() > MAX_SOLIDS {
             return Err(RenderError::TooManyObjects { solids: solids.len(), limit: MAX_SOLIDS });
         }
-        let height = self.mount.height as f32;
-        let origin = [view.body.position.x as f32, view.body.position.y as f32, height];
-        let relative: Vec<Solid> = solids.iter().map(|s| Solid { shape: s.shape.translated(origin), ..*s }).collect();
-        let rotation = self.rotation(view, 0.0);
-        let m = rotation.matrix();
-        let r: [[f32; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)] as f32));
-        let bounds: Vec<([f32; 3], f32)> = relative.iter().map(|s| self.camera_bounds(&rotation, &s.shape)).collect();
-
-        let lens = self.lens();
-        let (width, height_px) = (lens.width(), lens.height());
-        let mut planes = Planes::new(width, height_px);
-        let mut labels = LabelImage::new(width, height_px);
-        for tile in &self.rays.tiles {
-            let mut candidates: u128 = 0;
-            for (index, &(direction, angle)) in bounds.iter().enumerate() {
-                let cos = (tile.cone.axis[0] * direction[0]
-                    + tile.cone.axis[1] * direction[1]
-                    + tile.cone.axis[2] * direction[2])
-                    .clamp(-1.0, 1.0);
-                if cos.acos() <= tile.cone.half_angle + angle {
-                    candidates |= 1 << index;
+        let origin = [view.body.position.x as f32, view.body.position.y as f32, self.mount.height as f32];
+        relative.clear();
+        relative.extend(solids.iter().map(|s| Solid { shape: s.shape.translated(origin), ..*s }));
+        bounds.clear();
+        bounds.extend(relative.iter().map(|s| self.camera_bounds(rotation, &s.shape)));
+        candidates.clear();
+        candidates.extend(self.rays.tiles.iter().map(|tile| {
+            let cone = &tile.cone;
+            let mut reached: u128 = 0;
+            for (index, &(direction, angle, cos, sin)) in bounds.iter().enumerate() {
+                let along = cone.axis[0] * direction[0] + cone.axis[1] * direction[1] + cone.axis[2] * direction[2];
+                // The angle between the axes is at most the two half angles together, compared
+                // by cosines (cos(a + b) = cos a cos b − sin a sin b, falling while a + b < π).
+                let inside = cone.half_angle + angle >= std::f32::consts::PI
+                    || along >= cone.cos_half * cos - cone.sin_half * sin;
+                if inside {
+                    reached |= 1 << index;
                 }
             }
+            reached
+        }));
+        Ok(())
+    }
+
+    /// Each colour class's colour under `lighting` on an unshaded surface (the floor, the
+    /// background, flat tops): computed once per frame, the same arithmetic as [`Self::shade`].
+    fn plain_colours(&self, lighting: &Lighting) -> [[f32; 3]; 9] {
+        let scale = 1.0 * lighting.gain as f32;
+        ColourClass::ALL.map(|class| {
+            let base: Yuv = self.config.colours.of(class);
+            [
+                f32::from(base.y) * scale,
+                128.0 + (f32::from(base.u) - 128.0) * scale + lighting.u_shift as f32,
+                128.0 + (f32::from(base.v) - 128.0) * scale + lighting.v_shift as f32,
+            ]
+        })
+    }
+
+    /// Every pixel's ray into the scene: its colour into the planes and, with `LABELS`, its
+    /// truth into `labels`.
+    fn cast<const LABELS: bool>(&self, frame: &Frame, buffers: &mut FrameBuffers, labels: &mut LabelImage) {
+        let width = self.lens().width();
+        let FrameBuffers { planes, relative, candidates, .. } = buffers;
+        let (r, origin, height) = (frame.r, frame.origin, frame.origin[2]);
+        let floor = |d: [f32; 3]| -> (ColourClass, SceneObject) {
+            if d[2] < -1e-6 {
+                let t = height / -d[2];
+                self.ground.at(origin[0] + t * d[0], origin[1] + t * d[1])
+            } else {
+                (ColourClass::Unknown, SceneObject::Background)
+            }
+        };
+        for (tile, &reached) in self.rays.tiles.iter().zip(candidates.iter()) {
             for y in tile.y0..tile.y1 {
-                for x in tile.x0..tile.x1 {
-                    let index = (y * width + x) as usize;
-                    let Some(Some(ray)) = self.rays.rays.get(index) else { continue };
-                    let d = [
-                        r[0][0] * ray[0] + r[0][1] * ray[1] + r[0][2] * ray[2],
-                        r[1][0] * ray[0] + r[1][1] * ray[1] + r[1][2] * ray[2],
-                        r[2][0] * ray[0] + r[2][1] * ray[1] + r[2][2] * ray[2],
-                    ];
-                    let hit = nearest(&relative, candidates, d, height);
-                    let (class, object, colour) = self.shade(hit, &relative, d, origin, lighting);
-                    planes.set(index, colour);
-                    labels.set(index, class, object);
+                let row = (y * width) as usize;
+                let span = row + tile.x0 as usize..row + tile.x1 as usize;
+                let (Some(rays), Some(py), Some(pu), Some(pv)) = (
+                    self.rays.rays.get(span.clone()),
+                    planes.y.get_mut(span.clone()),
+                    planes.u.get_mut(span.clone()),
+                    planes.v.get_mut(span.clone()),
+                ) else {
+                    continue;
+                };
+                for (k, ray) in rays.iter().enumerate() {
+                    let (class, object, colour) = match ray {
+                        // Outside the lens's image circle: black, and nothing of the scene.
+                        None => (ColourClass::Unknown, SceneObject::Background, [16.0, 128.0, 128.0]),
+                        Some(ray) => {
+                            let d = [
+                                r[0][0] * ray[0] + r[0][1] * ray[1] + r[0][2] * ray[2],
+                                r[1][0] * ray[0] + r[1][1] * ray[1] + r[1][2] * ray[2],
+                                r[2][0] * ray[0] + r[2][1] * ray[1] + r[2][2] * ray[2],
+                            ];
+                            let hit = if reached == 0 { None } else { nearest(relative, reached, d, height) };
+                            match hit {
+                                Some((index, t)) => self.shade(index, t, relative, d, origin, frame.lighting),
+                                None => {
+                                    let (class, object) = floor(d);
+                                    (class, object, frame.plain[class as usize])
+                                }
+                            }
+                        }
+                    };
+                    (py[k], pu[k], pv[k]) = (colour[0], colour[1], colour[2]);
+                    if LABELS {
+                        labels.set(span.start + k, class, object);
+                    }
                 }
             }
         }
-        let smear = blur::image_motion(lens, |dt| self.rotation(view, dt), self.exposure_s);
-        let planes = blur::apply(planes, smear, self.config.noise.max_blur_taps);
-        let image = Sensor::new(&self.config.noise).expose(&planes, rng)?;
-        Ok(RenderedFrame { frame: CameraFrame { exposure, image, head: view.head }, labels })
     }
 
-    /// A solid's bounding sphere seen from the camera: unit direction (camera frame) and the
-    /// angle its radius covers (π when the camera is inside it).
-    fn camera_bounds(&self, rotation: &Rotation3<f64>, shape: &Shape) -> ([f32; 3], f32) {
+    /// A solid's bounding sphere seen from the camera: unit direction (camera frame), the angle
+    /// its radius covers (π when the camera is inside it), that angle's cosine and sine.
+    fn camera_bounds(&self, rotation: &Rotation3<f64>, shape: &Shape) -> ([f32; 3], f32, f32, f32) {
         let (centre, radius) = shape.bounds();
         let c = rotation.inverse() * Vector3::new(f64::from(centre[0]), f64::from(centre[1]), f64::from(centre[2]));
         let distance = c.norm();
         if distance <= f64::from(radius) + 1e-6 {
-            return ([1.0, 0.0, 0.0], std::f32::consts::PI);
+            return ([1.0, 0.0, 0.0], std::f32::consts::PI, -1.0, 0.0);
         }
         let direction = c / distance;
-        let angle = (f64::from(radius) / distance).asin() as f32 + 1e-4;
-        ([direction.x as f32, direction.y as f32, direction.z as f32], angle)
+        let angle = (f64::from(radius) / distance).asin() + 1e-4;
+        let (sin, cos) = angle.sin_cos();
+        ([direction.x as f32, direction.y as f32, direction.z as f32], angle as f32, cos as f32, sin as f32)
     }
 
-    /// The class, object and colour a ray shows.
+    /// The class, object and colour of solid `index` where a ray meets it, `t` along `d`.
     fn shade(
         &self,
-        hit: Hit,
+        index: usize,
+        t: f32,
         solids: &[Solid],
         d: [f32; 3],
         origin: [f32; 3],
         lighting: &Lighting,
     ) -> (ColourClass, SceneObject, [f32; 3]) {
         let colours = &self.config.colours;
-        let (class, object, shade) = match hit {
-            Hit::Nothing => (ColourClass::Unknown, SceneObject::Background, 1.0),
-            Hit::Floor(t) => {
-                let (class, object) = self.ground.at(origin[0] + t * d[0], origin[1] + t * d[1]);
-                (class, object, 1.0)
-            }
-            Hit::Solid(index, t) => {
-                let Some(solid) = solids.get(index) else {
-                    return (ColourClass::Unknown, SceneObject::Background, [0.0, 128.0, 128.0]);
-                };
-                let point = [t * d[0], t * d[1], t * d[2]];
-                let shade = match solid.shape {
-                    Shape::Sphere { centre, radius } => self.shading.sphere([
-                        (point[0] - centre[0]) / radius,
-                        (point[1] - centre[1]) / radius,
-                        (point[2] - centre[2]) / radius,
-                    ]),
-                    Shape::Cylinder { x, y, radius, top, .. } if point[2] < top - 1e-4 => {
-                        self.shading.upright((point[0] - x) / radius, (point[1] - y) / radius)
-                    }
-                    Shape::Cylinder { .. } => 1.0,
-                    Shape::Cuboid { .. } => self.shading.wall(),
-                };
-                (solid.class_at(point[2] + origin[2]), solid.object, shade)
-            }
+        let Some(solid) = solids.get(index) else {
+            return (ColourClass::Unknown, SceneObject::Background, [0.0, 128.0, 128.0]);
         };
+        let point = [t * d[0], t * d[1], t * d[2]];
+        let shade = match solid.shape {
+            Shape::Sphere { centre, radius } => self.shading.sphere([
+                (point[0] - centre[0]) / radius,
+                (point[1] - centre[1]) / radius,
+                (point[2] - centre[2]) / radius,
+            ]),
+            Shape::Cylinder { x, y, radius, top, .. } if point[2] < top - 1e-4 => {
+                self.shading.upright((point[0] - x) / radius, (point[1] - y) / radius)
+            }
+            Shape::Cylinder { .. } => 1.0,
+            Shape::Cuboid { .. } => self.shading.wall(),
+        };
+        let (class, object) = (solid.class_at(point[2] + origin[2]), solid.object);
         let base: Yuv = colours.of(class);
         let scale = shade * lighting.gain as f32;
         let colour = [
@@ -230,20 +348,18 @@ impl Renderer {
     }
 }
 
-/// The nearest of the floor and the candidate solids along `d` (camera `height` above the floor).
-fn nearest(solids: &[Solid], mut candidates: u128, d: [f32; 3], height: f32) -> Hit {
-    let mut best = if d[2] < -1e-6 { Hit::Floor(height / -d[2]) } else { Hit::Nothing };
-    let mut best_t = match best {
-        Hit::Floor(t) => t,
-        _ => f32::INFINITY,
-    };
+/// The candidate solid met along `d` before the floor (camera `height` above it), and where;
+/// None when the ray meets the floor first or nothing.
+fn nearest(solids: &[Solid], mut candidates: u128, d: [f32; 3], height: f32) -> Option<(usize, f32)> {
+    let mut best = None;
+    let mut best_t = if d[2] < -1e-6 { height / -d[2] } else { f32::INFINITY };
     while candidates != 0 {
         let index = candidates.trailing_zeros() as usize;
         candidates &= candidates - 1;
         if let Some(t) = solids.get(index).and_then(|s| s.shape.hit(d)) {
             if t < best_t {
                 best_t = t;
-                best = Hit::Solid(index, t);
+                best = Some((index, t));
             }
         }
     }

@@ -61,16 +61,17 @@ impl Sensor {
     /// a given size always takes the same number of draws.
     pub fn expose(&self, planes: &Planes, rng: &mut ChaCha8Rng) -> Result<YuyvImage, FrameError> {
         let pixels = planes.width as usize * planes.height as usize;
-        let mut bytes = Vec::with_capacity(pixels * 2);
-        for pair in 0..pixels / 2 {
-            let (left, right) = (2 * pair, 2 * pair + 1);
+        let pairs = pixels / 2;
+        let mut bytes = vec![0u8; pairs * 4];
+        // Whole pairs of each plane side by side: no bounds check per pixel.
+        let (ys, us, vs) = (planes.y.chunks_exact(2), planes.u.chunks_exact(2), planes.v.chunks_exact(2));
+        for (((out, y), u), v) in bytes.chunks_exact_mut(4).zip(ys).zip(us).zip(vs) {
             let bits = rng.next_u64();
-            let value = |plane: &[f32], at: usize| plane.get(at).copied().unwrap_or(0.0);
-            let y0 = value(&planes.y, left) + noise(bits, self.luma);
-            let y1 = value(&planes.y, right) + noise(bits >> 16, self.luma);
-            let u = (value(&planes.u, left) + value(&planes.u, right)) / 2.0 + noise(bits >> 32, self.chroma);
-            let v = (value(&planes.v, left) + value(&planes.v, right)) / 2.0 + noise(bits >> 48, self.chroma);
-            bytes.extend_from_slice(&[quantise(y0), quantise(u), quantise(y1), quantise(v)]);
+            let y0 = y[0] + noise(bits, self.luma);
+            let y1 = y[1] + noise(bits >> 16, self.luma);
+            let u = (u[0] + u[1]) / 2.0 + noise(bits >> 32, self.chroma);
+            let v = (v[0] + v[1]) / 2.0 + noise(bits >> 48, self.chroma);
+            out.copy_from_slice(&[quantise(y0), quantise(u), quantise(y1), quantise(v)]);
         }
         YuyvImage::from_bytes(planes.width, planes.height, bytes)
     }

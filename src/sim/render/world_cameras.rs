@@ -15,7 +15,7 @@ use super::renderer::{RenderedFrame, Renderer};
 use super::scene::{CameraMotion, CameraView, RenderScene, SceneBall, SceneRobot};
 use super::RenderError;
 use crate::clock::Timestamp;
-use crate::hw::camera::{HeadJoints, LensError};
+use crate::hw::camera::{CameraFrame, HeadJoints, LensError};
 use crate::sim::field::AbsolutePose;
 use crate::sim::world::World;
 use crate::vocabulary::robot::Generation;
@@ -67,8 +67,28 @@ impl WorldCameras {
         self.robots.get_mut(index)
     }
 
-    /// The frame robot `index` takes now, or None for a robot not in the world.
+    /// The frame robot `index` takes now with the truth behind its pixels, or None for a robot
+    /// not in the world.
     pub fn render(&mut self, world: &World, index: usize) -> Option<Result<RenderedFrame, RenderError>> {
+        self.take(world, index, |renderer, scene, view, lighting, exposure, rng| {
+            renderer.render(scene, view, lighting, exposure, rng)
+        })
+    }
+
+    /// The same frame alone, as the robot receives it (the same bytes as [`Self::render`]).
+    pub fn frame(&mut self, world: &World, index: usize) -> Option<Result<CameraFrame, RenderError>> {
+        self.take(world, index, |renderer, scene, view, lighting, exposure, rng| {
+            renderer.render_frame(scene, view, lighting, exposure, rng)
+        })
+    }
+
+    /// Robot `index`'s view now, handed to `shoot` with its camera's renderer, light and noise.
+    fn take<T>(
+        &mut self,
+        world: &World,
+        index: usize,
+        shoot: impl FnOnce(&Renderer, &RenderScene, &CameraView, &Lighting, Timestamp, &mut ChaCha8Rng) -> T,
+    ) -> Option<T> {
         let robot = world.robots.get(index)?;
         let scene = scene_for(world, index);
         let now_ms = world.ticks * world.tick_ms();
@@ -91,12 +111,11 @@ impl WorldCameras {
         camera.previous = Some((pose, head, now));
         let view = CameraView { body: pose, head, motion };
         let (lighting, mut rng) = (camera.lighting, camera.rng.clone());
-        let rendered =
-            self.renderer(generation).render(&scene, &view, &lighting, Timestamp::from_millis(now_ms), &mut rng);
+        let shot = shoot(self.renderer(generation), &scene, &view, &lighting, Timestamp::from_millis(now_ms), &mut rng);
         if let Some(camera) = self.robots.get_mut(index) {
             camera.rng = rng;
         }
-        Some(rendered)
+        Some(shot)
     }
 }
 

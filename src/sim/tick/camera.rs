@@ -76,8 +76,8 @@ impl World {
             if !robot.powered || blind || robot.removed || robot.body.down() || robot.attachment.is_none() {
                 continue;
             }
-            let rendered = match cameras.render(self, index) {
-                Some(Ok(rendered)) => rendered,
+            let frame = match cameras.frame(self, index) {
+                Some(Ok(frame)) => frame,
                 Some(Err(error)) => {
                     tracing::warn!(%error, robot = index, "camera frame not rendered");
                     continue;
@@ -90,7 +90,7 @@ impl World {
             let pose_oracle = robot.localisation.as_mut().map(|l| l.estimate(pose, end, &mut robot.rng));
             robot.metrics.frames += 1;
             if let Some(attachment) = robot.attachment.as_mut() {
-                attachment.camera_image(CameraImage { frame: rendered.frame, pose_oracle });
+                attachment.camera_image(CameraImage { frame, pose_oracle });
             }
         }
         self.cameras = Some(cameras);

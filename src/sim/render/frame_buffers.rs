@@ -1,0 +1,37 @@
+//! The working memory of one renderer, kept from frame to frame: a 320×240 frame needs about
+//! 2 MB of planes, and allocating them afresh each frame costs more in page faults than
+//! colouring the pixels. Nothing in it carries over from one frame to the next but the memory:
+//! every pixel and every list is written before it is read.
+
+use super::sensor::Planes;
+use super::solids::Solid;
+
+/// Per-frame scratch space of a [`super::Renderer`].
+#[derive(Debug, Clone)]
+pub struct FrameBuffers {
+    /// The sharp image, then (swapped) the blurred one.
+    pub planes: Planes,
+    /// The blur's output before the swap.
+    pub blurred: Planes,
+    /// The frame's solids in the absolute frame, then relative to the optical centre.
+    pub solids: Vec<Solid>,
+    pub relative: Vec<Solid>,
+    /// Per solid the camera-frame direction of its bounding sphere, the angle the sphere covers
+    /// (π when the camera is inside it) and that angle's cosine and sine.
+    pub bounds: Vec<([f32; 3], f32, f32, f32)>,
+    /// Per tile of the lens's rays, a bit per solid its rays may meet.
+    pub candidates: Vec<u128>,
+}
+
+impl FrameBuffers {
+    pub fn new(width: u32, height: u32) -> FrameBuffers {
+        FrameBuffers {
+            planes: Planes::new(width, height),
+            blurred: Planes::new(width, height),
+            solids: Vec::new(),
+            relative: Vec::new(),
+            bounds: Vec::new(),
+            candidates: Vec::new(),
+        }
+    }
+}
