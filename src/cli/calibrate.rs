@@ -18,6 +18,24 @@ pub enum Which {
     /// Plays seeded matches with the localisation filter in the loop, measures its pose errors
     /// against the truth and fits the pose model (`[localisation]` of configs/sim/perception.toml).
     Localisation(LocalisationArgs),
+    /// Renders seeded scenes, has the robot's vision read them, and fits the analytic camera
+    /// model (`[perception.gen2009]` of configs/sim/perception.toml) to the vision's ball.
+    Perception(PerceptionArgs),
+}
+
+#[derive(Debug, clap::Args)]
+pub struct PerceptionArgs {
+    /// Scenes to render.
+    #[arg(long, default_value_t = 4000)]
+    pub scenes: usize,
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Extra simulation parameter files (over configs/sim/*.toml).
+    #[arg(long = "sim-config")]
+    pub sim_configs: Vec<std::path::PathBuf>,
+    /// Print JSON instead of text.
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Debug, clap::Args)]
@@ -35,7 +53,42 @@ pub struct LocalisationArgs {
 pub fn run(args: Args) -> anyhow::Result<()> {
     match args.which {
         Which::Localisation(a) => localisation(a),
+        Which::Perception(a) => perception(a),
     }
+}
+
+fn perception(args: PerceptionArgs) -> anyhow::Result<()> {
+    use crate::simulated_match::perception_calibration as calibration;
+    let files: Vec<&std::path::Path> = args.sim_configs.iter().map(|p| p.as_path()).collect();
+    let sim = crate::sim::config::SimConfig::load(&files)?;
+    let renderer = crate::sim::render::Renderer::for_profile(crate::vocabulary::robot::Generation::Gen2009, &sim)?;
+    let vision = calibration::shipped_vision(&renderer)?;
+    let samples = calibration::sample(&sim, &vision, args.scenes.max(1), args.seed)?;
+    let shipped = &sim.perception.gen2009;
+    let fitted = calibration::fit(&samples, shipped);
+    if args.json {
+        let json = serde_json::json!({ "fit": fitted, "shipped": shipped });
+        println!("{}", serde_json::to_string_pretty(&json)?);
+        return Ok(());
+    }
+    println!(
+        "{} rendered scenes (seed {}): the ball visible to the model in {}, found by the vision in {}, {} false balls",
+        fitted.scenes, args.seed, fitted.visible, fitted.found, fitted.false_balls
+    );
+    for bin in &fitted.by_distance {
+        println!(
+            "  {:.1}-{:.1} m: {:4} shown, detection {:5.1} %, per-axis error rms {:.3} m, distance error mean {:.3} m",
+            bin.from_m,
+            bin.to_m,
+            bin.shown,
+            100.0 * bin.detection_rate,
+            bin.error_rms_m,
+            bin.distance_error_mean_m
+        );
+    }
+    println!("fitted [perception.gen2009] (configs/sim/perception.toml):\n{}", calibration::as_toml(&fitted.model));
+    println!("shipped:\n{}", calibration::as_toml(shipped));
+    Ok(())
 }
 
 fn localisation(args: LocalisationArgs) -> anyhow::Result<()> {

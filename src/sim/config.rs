@@ -102,6 +102,9 @@ pub struct CameraConfig {
     pub noise_per_metre: f64,
     pub detection_probability: f64,
     pub edge_noise: f64,
+    pub fov_edge: f64,
+    pub image_edge_noise: f64,
+    pub ball_false_positive_rate: f64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -373,6 +376,9 @@ impl CameraConfig {
         v.range("noise_per_metre", self.noise_per_metre, 0.0, 1.0);
         v.range("detection_probability", self.detection_probability, 0.0, 1.0);
         v.range("edge_noise", self.edge_noise, 0.0, 5.0);
+        v.range("fov_edge", self.fov_edge, 0.1, 1.0);
+        v.range("image_edge_noise", self.image_edge_noise, 0.0, 10.0);
+        v.range("ball_false_positive_rate", self.ball_false_positive_rate, 0.0, 1.0);
     }
 }
 

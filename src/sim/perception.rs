@@ -5,7 +5,11 @@
 //! Camera geometry: the camera sits `camera_height` above the floor, turned by the head pan
 //! (yaw, from the head servo's present position) and tilted down by the head tilt. The lens is
 //! equidistant (a fisheye maps angle linearly to image position): image x = −(bearing − pan) /
-//! (fov_h / 2), image y = (depression − tilt) / (fov_v / 2); ±1 are the image borders.
+//! (fov_h / 2), image y = (depression − tilt) / (fov_v / 2); ±1 are the image borders, and an
+//! object is seen only within ±`fov_edge` of them (the vision loses what the lens squeezes at
+//! its border). The noise grows towards the border by `image_edge_noise`, and now and then the
+//! vision sees a ball that is not there (`ball_false_positive_rate`). These parameters are fitted
+//! to the robot's own vision on rendered frames by `csbp calibrate perception`.
 
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
@@ -56,6 +60,15 @@ struct Blocker {
     half_width: Option<f64>,
 }
 
+/// Where the model puts the ball for a viewer, before any random draw.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BallView {
+    pub image: Option<ImagePoint>,
+    pub distance: f64,
+    pub in_range: bool,
+    pub occluded: bool,
+}
+
 /// How an object looks from the camera: bearing in the body frame, distance, depression.
 struct View {
     body: (f64, f64),
@@ -83,7 +96,14 @@ impl Camera {
         let (half_h, half_v) = (self.config.fov_horizontal / 2.0, self.config.fov_vertical / 2.0);
         let x = -crate::world::geometry::normalize_angle(bearing - viewer.head.pan) / half_h;
         let y = (depression - viewer.head.tilt) / half_v;
-        (x.abs() <= 1.0 && y.abs() <= 1.0).then_some(ImagePoint { x, y })
+        let edge = self.config.fov_edge;
+        (x.abs() <= edge && y.abs() <= edge).then_some(ImagePoint { x, y })
+    }
+
+    /// How far from the image centre a point is, as the noise grows with it: the larger of its
+    /// coordinates (0 at the centre, 1 at the lens's border).
+    pub fn border_share(image: ImagePoint) -> f64 {
+        image.x.abs().max(image.y.abs())
     }
 
     /// Image point of a vertical object from the floor up to `height`, at its visible part.
@@ -125,15 +145,52 @@ impl Camera {
         })
     }
 
-    /// Noisy body-frame position of a seen object.
-    fn measure(&self, view: &View, max_range: f64, rng: &mut ChaCha8Rng) -> BodyPosition {
-        let mut sigma = self.config.noise_base + self.config.noise_per_metre * view.distance;
-        if view.distance > max_range / 2.0 {
-            sigma *= 1.0 + self.config.edge_noise * (2.0 * view.distance / max_range - 1.0);
+    /// The standard deviation (m, per axis) of a position measured at `distance` and at image
+    /// point `image`.
+    pub fn noise_sigma(&self, distance: f64, max_range: f64, image: Option<ImagePoint>) -> f64 {
+        let mut sigma = self.config.noise_base + self.config.noise_per_metre * distance;
+        if distance > max_range / 2.0 {
+            sigma *= 1.0 + self.config.edge_noise * (2.0 * distance / max_range - 1.0);
         }
+        let border = image.map_or(0.0, Self::border_share);
+        sigma * (1.0 + self.config.image_edge_noise * border * border)
+    }
+
+    /// Noisy body-frame position of a seen object (two draws, always).
+    fn measure(&self, view: &View, max_range: f64, image: Option<ImagePoint>, rng: &mut ChaCha8Rng) -> BodyPosition {
+        let sigma = self.noise_sigma(view.distance, max_range, image);
         let nx: f64 = rng.sample(StandardNormal);
         let ny: f64 = rng.sample(StandardNormal);
         BodyPosition::new(view.body.0 + sigma * nx, view.body.1 + sigma * ny)
+    }
+
+    /// Where the model places the ball for the viewer, before the dice: its image point (None
+    /// outside the view), distance, whether it is in range and whether a robot hides it.
+    pub fn ball_view(&self, viewer: &Viewer, scene: &Scene, ball: AbsolutePosition) -> BallView {
+        let view = self.view(viewer, ball);
+        let depression = ((self.config.camera_height - scene.ball_radius) / view.distance.max(1e-6)).atan();
+        BallView {
+            image: self.image(viewer, view.bearing, depression),
+            distance: view.distance,
+            in_range: self.in_range(&view, self.config.ball_max_range),
+            occluded: Self::occluded(&view, &self.blockers(viewer, scene), None),
+        }
+    }
+
+    /// A ball the vision sees where there is none, with `ball_false_positive_rate` per frame:
+    /// somewhere in view within the ball's range. Three draws, always.
+    fn false_ball(&self, viewer: &Viewer, rng: &mut ChaCha8Rng) -> Option<Sighting> {
+        let (chance, along, across): (f64, f64, f64) = (rng.gen(), rng.gen(), rng.gen());
+        if chance >= self.config.ball_false_positive_rate {
+            return None;
+        }
+        let near = self.config.min_range.max(0.2);
+        let distance = near + (self.config.ball_max_range - near).max(0.0) * along;
+        let half = self.config.fov_horizontal / 2.0 * self.config.fov_edge;
+        let bearing = viewer.head.pan + half * (2.0 * across - 1.0);
+        let depression = (self.config.camera_height / distance).atan();
+        let image = self.image(viewer, bearing, depression)?;
+        Some(Sighting { image, body: BodyPosition::new(distance * bearing.cos(), distance * bearing.sin()) })
     }
 
     fn detected(&self, rng: &mut ChaCha8Rng) -> bool {
@@ -154,21 +211,27 @@ impl Camera {
         if let Some(ball) = scene.ball {
             let view = self.view(viewer, ball);
             let depression = ((h - scene.ball_radius) / view.distance.max(1e-6)).atan();
+            let image = self.image(viewer, view.bearing, depression);
             let hit = self.detected(rng);
-            let measured = self.measure(&view, self.config.ball_max_range, rng);
+            let measured = self.measure(&view, self.config.ball_max_range, image, rng);
             if hit && self.in_range(&view, self.config.ball_max_range) && !Self::occluded(&view, &blockers, None) {
-                if let Some(image) = self.image(viewer, view.bearing, depression) {
+                if let Some(image) = image {
                     percepts.ball = Some(Sighting { image, body: measured });
                 }
             }
         }
+        let false_ball = self.false_ball(viewer, rng);
+        if percepts.ball.is_none() {
+            percepts.ball = false_ball;
+        }
 
         for goal in &scene.field.goals {
             let view = self.view(viewer, goal.centre);
+            let image = self.image_of_upright(viewer, &view, field_config.goal_height);
             let hit = self.detected(rng);
-            let measured = self.measure(&view, self.config.goal_max_range, rng);
+            let measured = self.measure(&view, self.config.goal_max_range, image, rng);
             if hit && self.in_range(&view, self.config.goal_max_range) && !Self::occluded(&view, &blockers, None) {
-                if let Some(image) = self.image_of_upright(viewer, &view, field_config.goal_height) {
+                if let Some(image) = image {
                     percepts
                         .goals
                         .push(GoalSighting { colour: goal.colour, sighting: Sighting { image, body: measured } });
@@ -178,10 +241,11 @@ impl Camera {
 
         for &(colour, pole) in &scene.field.poles {
             let view = self.view(viewer, pole);
+            let image = self.image_of_upright(viewer, &view, field_config.pole_height);
             let hit = self.detected(rng);
-            let measured = self.measure(&view, self.config.pole_max_range, rng);
+            let measured = self.measure(&view, self.config.pole_max_range, image, rng);
             if hit && self.in_range(&view, self.config.pole_max_range) && !Self::occluded(&view, &blockers, None) {
-                if let Some(image) = self.image_of_upright(viewer, &view, field_config.pole_height) {
+                if let Some(image) = image {
                     percepts.poles.push(PoleSighting { colour, sighting: Sighting { image, body: measured } });
                 }
             }
@@ -189,14 +253,15 @@ impl Camera {
 
         for (index, &(centre, _)) in scene.robots.iter().enumerate() {
             let view = self.view(viewer, centre);
+            let depression = (h / view.distance.max(1e-6)).atan();
+            let image = self.image(viewer, view.bearing, depression);
             let hit = self.detected(rng);
-            let measured = self.measure(&view, self.config.robot_max_range, rng);
+            let measured = self.measure(&view, self.config.robot_max_range, image, rng);
             if hit
                 && self.in_range(&view, self.config.robot_max_range)
                 && !Self::occluded(&view, &blockers, Some(index))
             {
-                let depression = (h / view.distance.max(1e-6)).atan();
-                if let Some(image) = self.image(viewer, view.bearing, depression) {
+                if let Some(image) = image {
                     percepts.robots.push(RobotSighting { sighting: Sighting { image, body: measured } });
                 }
             }

@@ -4,6 +4,7 @@ pub mod localisation_calibration;
 pub mod localisation_errors;
 pub mod match_args;
 pub mod metrics;
+pub mod perception_calibration;
 pub mod play;
 pub mod setup;
 pub mod summary;

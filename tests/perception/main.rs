@@ -6,6 +6,7 @@ mod localisation_game;
 mod localisation_harness;
 mod localisation_tracking;
 mod painter;
+mod perception_calibration;
 mod vision_colour_table;
 mod vision_geometry;
 mod vision_painted;
