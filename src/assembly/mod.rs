@@ -7,10 +7,12 @@
 //!   captain);
 //! * [`localisation_side`]: the perception side with the self-localisation;
 //! * [`stack_attachment`]: a planning stack attached to a simulated body;
-//! * [`robot_vision`]: a simulated robot's own vision when it perceives from rendered pixels.
+//! * [`robot_vision`]: a simulated robot's own vision when it perceives from rendered pixels;
+//! * [`sight`]: the frame a robot's vision last read and what it found there (for the viewer).
 
 pub mod localisation_side;
 pub mod robot_config;
 pub mod robot_vision;
+pub mod sight;
 pub mod stack_attachment;
 pub mod wiring;

@@ -7,6 +7,7 @@
 use actix::Recipient;
 
 use super::localisation_side::LocalisingPerception;
+use super::sight::{SeenFrame, SightSlot};
 use crate::actors::robot::Robot;
 use crate::clock::Clock;
 use crate::net::transport::IncomingPacket;
@@ -30,6 +31,9 @@ pub struct StackAttachment {
     pub game_controller: GameControllerParser,
     /// The robot's vision (perception mode `rendered`; None: it receives model percepts).
     pub vision: Option<Vision>,
+    /// Where the frame the vision read goes with its detections, for whoever watches (None:
+    /// nobody does).
+    pub sight: Option<SightSlot>,
 }
 
 impl RobotAttachment for StackAttachment {
@@ -49,9 +53,12 @@ impl RobotAttachment for StackAttachment {
             return;
         };
         match vision.see(&image.frame) {
-            Ok((mut percepts, _)) => {
+            Ok((mut percepts, detections)) => {
                 percepts.localisation = image.pose_oracle;
                 self.camera_frame(percepts);
+                if let Some(sight) = &self.sight {
+                    sight.put(SeenFrame { frame: image.frame, detections });
+                }
             }
             // A frame the vision cannot read: the robot keeps what it saw last and plays on.
             Err(error) => tracing::warn!(%error, robot = self.robot.identity().number, "camera frame not read"),

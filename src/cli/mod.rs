@@ -5,6 +5,7 @@ use clap::{Parser, Subcommand};
 
 pub mod bench;
 pub mod calibrate;
+pub mod calibration_page;
 pub mod motion;
 pub mod replay;
 pub mod report;

@@ -24,6 +24,10 @@ pub enum Which {
     /// Build a colour table from labelled frames (`*.lfrm` files: a YUYV image and a colour class
     /// per pixel) and write it as a `*.ctab` file.
     Calibrate(CalibrateArgs),
+    /// Serve the colour calibration page for a camera (a V4L2 device, a frame file or the
+    /// simulated camera): the live and the classified image, click or drag to assign colours,
+    /// save the table.
+    CalibrationPage(super::calibration_page::CalibrationPageArgs),
 }
 
 #[derive(Debug, clap::Args)]
@@ -66,6 +70,7 @@ pub struct CalibrateArgs {
 pub fn run(args: Args) -> anyhow::Result<()> {
     match args.which {
         Which::Calibrate(args) => run_calibrate(args),
+        Which::CalibrationPage(args) => super::calibration_page::run(args),
     }
 }
 

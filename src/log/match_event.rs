@@ -47,4 +47,7 @@ pub enum MatchEvent {
     Alarm { reason: String },
     /// R-EXT-2: the condition behind an alarm cleared; the robot plays again.
     AlarmCleared { reason: String },
+    /// What the robot's camera delivered and its vision found, with its localisation belief
+    /// then (`csbp sim --log-frames`; `crate::replay::logged_frame`: version byte + bincode).
+    CameraFrame(Vec<u8>),
 }

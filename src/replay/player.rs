@@ -4,7 +4,9 @@
 
 use std::time::{Duration, Instant};
 
+use super::camera_track::CameraTrack;
 use super::timeline::Timeline;
+use crate::viewer::cameras::CameraBoard;
 use crate::viewer::{Pacer, SimSpeed, ViewerCommand, ViewerHandle};
 
 /// Where the replay clock stands.
@@ -48,6 +50,11 @@ pub fn play(timeline: &Timeline, viewer: &mut ViewerHandle, fps: u32, limit: Opt
     let start = Instant::now();
     let mut last = start;
     let mut sent_ms: Option<u64> = None;
+    if timeline.cameras.is_empty() {
+        viewer.cameras().set_no_image(
+            "this log carries no camera frames (record one with csbp sim --perception rendered --log-frames)",
+        );
+    }
     while limit.map_or(true, |l| start.elapsed() < l) {
         while let Ok(command) = viewer.commands.try_recv() {
             if !clock.apply(&command) {
@@ -62,10 +69,28 @@ pub fn play(timeline: &Timeline, viewer: &mut ViewerHandle, fps: u32, limit: Opt
         let mut frame = timeline.frame_at(clock.time_ms, since)?;
         frame.speed = clock.pacer.speed;
         if sent_ms != Some(clock.time_ms) || frame.speed != SimSpeed::Paused {
+            show_frames(timeline, viewer.cameras(), clock.time_ms);
             viewer.send_frame(frame);
         }
         sent_ms = Some(clock.time_ms);
         std::thread::sleep(period.saturating_sub(now.elapsed()));
     }
     Ok(())
+}
+
+/// Puts each robot's logged camera frame of `time_ms` on the board (decoded only when it changes).
+pub fn show_frames(timeline: &Timeline, board: &CameraBoard, time_ms: u64) {
+    for (team, robot) in timeline.cameras.robots() {
+        let Some(index) = timeline.cameras.frame_at(team, robot, time_ms) else {
+            board.forget_logged(team, robot);
+            continue;
+        };
+        if board.logged_event(team, robot) == Some(index) {
+            continue;
+        }
+        match CameraTrack::record(timeline.events(), index) {
+            Ok(record) => board.show_logged(team, robot, record.shot(index)),
+            Err(error) => tracing::warn!(%error, team, robot, "replay: camera frame not shown"),
+        }
+    }
 }

@@ -10,7 +10,7 @@ use crate::clock::Timestamp;
 use crate::log::{EventLog, MatchEvent};
 use crate::viewer::Frame;
 
-pub const SNAPSHOT_VERSION: u8 = 2;
+pub const SNAPSHOT_VERSION: u8 = 3;
 
 /// What was wrong with a snapshot.
 #[derive(Debug, thiserror::Error)]

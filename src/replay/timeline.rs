@@ -11,6 +11,7 @@ use crate::world::geometry::normalize_angle;
 use crate::world::percepts::GoalColour;
 use crate::world::GamePhase;
 
+use super::camera_track::CameraTrack;
 use super::snapshot;
 use crate::viewer::tracker::{alarm_text, apply, truth_pose};
 
@@ -36,6 +37,8 @@ pub struct Timeline {
     /// snapshot says otherwise.
     roster: Vec<(u8, u8)>,
     teams: Vec<u8>,
+    /// The robots' logged camera frames and the beliefs logged with them.
+    pub cameras: CameraTrack,
     pub start_ms: u64,
     pub end_ms: u64,
 }
@@ -62,7 +65,8 @@ impl Timeline {
         teams.dedup();
         let start_ms = events.first().map_or(0, |e| e.time_ms);
         let end_ms = events.last().map_or(0, |e| e.time_ms);
-        Timeline { events, snapshots, truths, roster, teams, start_ms, end_ms }
+        let cameras = CameraTrack::new(&events);
+        Timeline { events, snapshots, truths, roster, teams, cameras, start_ms, end_ms }
     }
 
     pub fn events(&self) -> &[Event] {
@@ -97,6 +101,7 @@ impl Timeline {
             }
         }
         self.interpolate(&mut frame, base_ms, time_ms);
+        self.cameras.fill_beliefs(&mut frame, time_ms);
         if frame.phase == GamePhase::Playing {
             let elapsed = (time_ms.saturating_sub(frame.time_ms) / 1000) as i32;
             frame.seconds_remaining -= elapsed;

@@ -5,8 +5,10 @@
 //! * holds virtual time to the page's speed (real time, ×N, paused, single steps),
 //! * drains the page's operator commands and applies them through the operator's paths,
 //! * sends a frame about 30 times a second of wall time — ground truth, each robot's belief of
-//!   the ball (from its world model), the head pan, and the team packets delivered since the
-//!   previous frame (noted by the simulated network) — and
+//!   the ball and of its own pose (from its world model), the head pan, and the team packets
+//!   delivered since the previous frame (noted by the simulated network) —,
+//! * shows each robot's camera image with its vision's detections when the page asks (perception
+//!   mode `rendered`; in mode `model` the page says there is no image), and
 //! * writes a replay snapshot into the event log every 2 s of match time, and
 //! * when the match is over, writes its report, serves it at `/report` (the page shows a link)
 //!   and keeps the viewer up until Enter is pressed.
@@ -17,7 +19,8 @@ use std::io::Write;
 use std::rc::Rc;
 use std::time::{Duration, Instant};
 
-use super::play::{play_watched, MatchOutcome, MatchSetup, Observer};
+use super::frame_log::FrameLogging;
+use super::play::{play_seen, MatchOutcome, MatchSetup, Observer, Watched};
 use crate::actors::paths::control::OperatorHandle;
 use crate::actors::robot::Robot;
 use crate::actors::strategy::{bring_back_order, strategy_for};
@@ -26,6 +29,7 @@ use crate::log::{Event, EventLog};
 use crate::replay::SnapshotWriter;
 use crate::sim::run::Flow;
 use crate::sim::world::World;
+use crate::viewer::belief::belief_frame;
 use crate::viewer::frame::PacketLine;
 use crate::viewer::hello::{Hello, Mode};
 use crate::viewer::labels::choice_of;
@@ -52,8 +56,13 @@ pub type ReportWriter = Box<dyn FnOnce(&MatchSetup, &[Event]) -> anyhow::Result<
 
 /// Serves the viewer on 127.0.0.1:`port` (0: any free port), prints `viewer: <url>` on stdout
 /// and plays the match at the page's pace; when the match is over, `report` writes the page the
-/// viewer then serves at `/report`.
-pub fn play_with_viewer(setup: &MatchSetup, port: u16, report: ReportWriter) -> anyhow::Result<MatchOutcome> {
+/// viewer then serves at `/report`. `frames`: log the robots' camera frames (`--log-frames`).
+pub fn play_with_viewer(
+    setup: &MatchSetup,
+    port: u16,
+    report: ReportWriter,
+    frames: Option<FrameLogging>,
+) -> anyhow::Result<MatchOutcome> {
     let teams = [&setup.home, &setup.away]
         .iter()
         .map(|t| world_frame::team_info(t.team().number, &t.team().name, t.team().colour))
@@ -69,10 +78,11 @@ pub fn play_with_viewer(setup: &MatchSetup, port: u16, report: ReportWriter) -> 
     let strategies: BTreeMap<u8, StrategyId> =
         [&setup.home, &setup.away].iter().map(|t| (t.team().number, configured_strategy(t))).collect();
     let report = EndReport { setup: setup.clone(), limit_ms: setup.limit.map(|l| l.as_millis() as u64), write: report };
-    play_watched(
+    play_seen(
         setup,
-        Box::new(move |world: &World, robots: &[Robot], views: &[WorldView]| -> anyhow::Result<Observer> {
-            let mut live = Live::new(viewer, world, robots, views, strategies);
+        Box::new(move |watched: &Watched<'_>| -> anyhow::Result<Observer> {
+            show_cameras(&viewer, watched);
+            let mut live = Live::new(viewer, watched.world, watched.robots, watched.views, strategies);
             let mut report = Some(report);
             Ok(Box::new(move |world: &mut World| {
                 let flow = live.observe(world);
@@ -84,7 +94,23 @@ pub fn play_with_viewer(setup: &MatchSetup, port: u16, report: ReportWriter) -> 
                 flow
             }))
         }),
+        frames,
     )
+}
+
+/// Puts each robot's camera on the viewer's board; in perception mode `model` the robots get
+/// percepts, not images, and the page says so.
+fn show_cameras(viewer: &ViewerHandle, watched: &Watched<'_>) {
+    let cameras = viewer.cameras();
+    for (robot, sight) in watched.world.robots.iter().zip(watched.sights) {
+        if let Some(sight) = sight {
+            cameras.watch(robot.identity.team_number, robot.identity.number, sight.clone());
+        }
+    }
+    cameras.set_no_image(
+        "perception mode model: the robots receive analytic percepts, no camera image \
+         (play with --perception rendered to see what the robots see)",
+    );
 }
 
 /// The report written when the match is over.
@@ -282,17 +308,25 @@ impl Live {
         frame.packets.clear();
         fill(&mut frame, world, self.sides);
         frame.speed = self.pacer.speed;
+        self.fill_beliefs(&mut frame, world);
         frame
+    }
+
+    /// Each robot's own filtered ball and localisation belief, from its team's field frame.
+    fn fill_beliefs(&self, frame: &mut Frame, world: &World) {
+        for ((robot, sim), view) in frame.robots.iter_mut().zip(&world.robots).zip(&self.views) {
+            let model = view.read();
+            let end = world.end_of(sim.team);
+            robot.ball_belief = model.own_ball.field.map(|b| end.to_absolute(b));
+            robot.pose_belief = model.belief.map(|b| belief_frame(&b, end));
+        }
     }
 
     fn frame(&self, world: &World) -> Frame {
         let mut frame = self.tracker.borrow_mut().take_frame();
         fill(&mut frame, world, self.sides);
         frame.speed = self.pacer.speed;
-        // Each robot's own filtered ball, in its team's field frame.
-        for ((robot, sim), view) in frame.robots.iter_mut().zip(&world.robots).zip(&self.views) {
-            robot.ball_belief = view.read().own_ball.field.map(|b| world.end_of(sim.team).to_absolute(b));
-        }
+        self.fill_beliefs(&mut frame, world);
         // One line per sender, to every teammate that got its packet since the last frame.
         let mut lines: BTreeMap<(u8, u8), PacketLine> = BTreeMap::new();
         for (team, from, to) in world.network.borrow_mut().take_noted() {

@@ -1,4 +1,5 @@
 //! Whole matches in one process: assembling both teams with the simulator, metrics, tournaments.
+pub mod frame_log;
 pub mod live;
 pub mod localisation_calibration;
 pub mod localisation_errors;

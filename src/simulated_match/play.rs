@@ -12,11 +12,13 @@ use std::time::Duration;
 use anyhow::Context as _;
 use serde::Serialize;
 
+use super::frame_log::{FrameLog, FrameLogging};
 use super::metrics::{self, Metrics};
 use crate::actors::robot::{Robot, RobotSetup};
 use crate::assembly::localisation_side::{localiser_for, LocalisingPerception};
 use crate::assembly::robot_config::{RobotConfig, TeamConfig};
 use crate::assembly::robot_vision::load_vision;
+use crate::assembly::sight::SightSlot;
 use crate::assembly::stack_attachment::StackAttachment;
 use crate::assembly::wiring;
 use crate::clock::Clock;
@@ -68,7 +70,13 @@ const REFEREE: SocketAddr = SocketAddr::new(IpAddr::V4(Ipv4Addr::new(10, 0, 0, 1
 
 /// Plays a match to its end (or to `setup.limit`).
 pub fn play(setup: &MatchSetup) -> anyhow::Result<MatchOutcome> {
-    play_with(setup, None)
+    play_with(setup, None, None)
+}
+
+/// [`play`], logging what the robots' cameras saw (`csbp sim --log-frames`, perception mode
+/// `rendered`).
+pub fn play_logging_frames(setup: &MatchSetup, frames: Option<FrameLogging>) -> anyhow::Result<MatchOutcome> {
+    play_with(setup, None, frames)
 }
 
 /// What [`play_live`] calls after every body cycle (see [`crate::sim::run::run_observed`]).
@@ -80,21 +88,47 @@ pub type MakeObserver<'a> = Box<dyn FnOnce(&World, &[Robot]) -> anyhow::Result<O
 /// Like [`MakeObserver`], also given each robot's world model (in world order) to read.
 pub type MakeWatcher<'a> = Box<dyn FnOnce(&World, &[Robot], &[WorldView]) -> anyhow::Result<Observer> + 'a>;
 
+/// What an observer of the whole match may look at, every robot in world order.
+pub struct Watched<'a> {
+    pub world: &'a World,
+    pub robots: &'a [Robot],
+    /// Each robot's world model.
+    pub views: &'a [WorldView],
+    /// What each robot's vision last saw (None: the robot receives model percepts, no image).
+    pub sights: &'a [Option<SightSlot>],
+}
+
+/// Like [`MakeWatcher`], given everything of [`Watched`].
+pub type MakeSeer<'a> = Box<dyn FnOnce(&Watched<'_>) -> anyhow::Result<Observer> + 'a>;
+
 /// [`play`] with an observer of every body cycle.
 pub fn play_live(setup: &MatchSetup, make: MakeObserver<'_>) -> anyhow::Result<MatchOutcome> {
-    play_with(setup, Some(Box::new(move |world: &World, robots: &[Robot], _: &[WorldView]| make(world, robots))))
+    play_with(setup, Some(Box::new(move |watched: &Watched<'_>| make(watched.world, watched.robots))), None)
 }
 
-/// [`play_live`] for an observer that reads the robots' beliefs (the live viewer,
-/// `crate::simulated_match::live`).
+/// [`play_live`] for an observer that reads the robots' beliefs.
 pub fn play_watched(setup: &MatchSetup, make: MakeWatcher<'_>) -> anyhow::Result<MatchOutcome> {
-    play_with(setup, Some(make))
+    play_with(
+        setup,
+        Some(Box::new(move |watched: &Watched<'_>| make(watched.world, watched.robots, watched.views))),
+        None,
+    )
 }
 
-fn play_with(setup: &MatchSetup, make: Option<MakeWatcher<'_>>) -> anyhow::Result<MatchOutcome> {
+/// [`play_watched`] for an observer that also reads what the robots saw (the live viewer,
+/// `crate::simulated_match::live`), logging the robots' camera frames if `frames` asks for it.
+pub fn play_seen(setup: &MatchSetup, make: MakeSeer<'_>, frames: Option<FrameLogging>) -> anyhow::Result<MatchOutcome> {
+    play_with(setup, Some(make), frames)
+}
+
+fn play_with(
+    setup: &MatchSetup,
+    make: Option<MakeSeer<'_>>,
+    frames: Option<FrameLogging>,
+) -> anyhow::Result<MatchOutcome> {
     let started = std::time::Instant::now();
     let system = crate::actor_system::paused_system();
-    let outcome = system.block_on(play_on_arbiter(setup, make));
+    let outcome = system.block_on(play_on_arbiter(setup, make, frames));
     let (result, metrics, events) = outcome?;
     Ok(MatchOutcome {
         home: setup.home.team().name.clone(),
@@ -108,7 +142,8 @@ fn play_with(setup: &MatchSetup, make: Option<MakeWatcher<'_>>) -> anyhow::Resul
 
 async fn play_on_arbiter(
     setup: &MatchSetup,
-    make: Option<MakeWatcher<'_>>,
+    make: Option<MakeSeer<'_>>,
+    frames: Option<FrameLogging>,
 ) -> anyhow::Result<(MatchResult, Metrics, Vec<Event>)> {
     let clock = Clock::start();
     let log = EventLog::in_memory();
@@ -128,23 +163,41 @@ async fn play_on_arbiter(
     )
     .map_err(|e| anyhow::anyhow!("the simulation cannot start: {e}"))?;
 
-    let (mut robots, mut views) = (Vec::new(), Vec::new());
+    let (mut robots, mut views, mut sights) = (Vec::new(), Vec::new(), Vec::new());
     for (side, team) in [&setup.home, &setup.away].into_iter().enumerate() {
         let keeper = team.robots.iter().find(|r| r.robot.goal_keeper).map(|r| r.robot.number);
         for config in &team.robots {
-            let (robot, view) = add_robot(&mut world, side, config, keeper, clock, &log, setup)?;
+            let (robot, view, sight) = add_robot(&mut world, side, config, keeper, clock, &log, setup)?;
             robots.push(robot);
             views.push(view);
+            sights.push(sight);
         }
     }
+    let mut frame_log = frames.map(|logging| FrameLog::new(logging, &world, &views, &sights));
     let world = Rc::new(RefCell::new(world));
-    let result = match make {
-        None => crate::sim::run::run(world.clone(), setup.limit).await,
+    let mut observe = match make {
+        None => None,
         Some(make) => {
-            let mut observe = make(&world.borrow(), &robots, &views)?;
-            crate::sim::run::run_observed(world.clone(), setup.limit, &mut *observe).await
+            let watched = Watched { world: &world.borrow(), robots: &robots, views: &views, sights: &sights };
+            Some(make(&watched)?)
         }
     };
+    let result = match (&mut observe, &mut frame_log) {
+        (None, None) => crate::sim::run::run(world.clone(), setup.limit).await,
+        (observe, frame_log) => {
+            let mut both = |world: &mut World| {
+                if let Some(frame_log) = frame_log.as_mut() {
+                    frame_log.observe(world);
+                }
+                match observe.as_mut() {
+                    Some(observe) => observe(world),
+                    None => crate::sim::run::Flow::Continue,
+                }
+            };
+            crate::sim::run::run_observed(world.clone(), setup.limit, &mut both).await
+        }
+    };
+    drop(observe);
     log.flush();
     let teams = [setup.home.team().number, setup.away.team().number];
     let members: Vec<(u8, u8)> = [&setup.home, &setup.away]
@@ -161,7 +214,7 @@ async fn play_on_arbiter(
 /// Builds one robot: its simulated body through the real hardware layer, its planning stack,
 /// its team communication (with the captain actor in captain mode, R-EXT-1) and its
 /// game-state side, and attaches them to the world. `keeper`: the team's robot marked goalkeeper.
-/// Returns the stack and a view of its world model.
+/// Returns the stack, a view of its world model and, when it sees pixels, the slot of what it saw.
 fn add_robot(
     world: &mut World,
     side: usize,
@@ -170,7 +223,7 @@ fn add_robot(
     clock: Clock,
     log: &EventLog,
     setup: &MatchSetup,
-) -> anyhow::Result<(Robot, WorldView)> {
+) -> anyhow::Result<(Robot, WorldView, Option<SightSlot>)> {
     let seed = setup.seed;
     let identity = config.identity();
     // The robot's own vision when it perceives from pixels, loaded before anything starts: a
@@ -186,6 +239,7 @@ fn add_robot(
             })?)
         }
     };
+    let sight = vision.is_some().then(SightSlot::new);
     let hardware = EngineBody::shipped(identity.generation)
         .map_err(|e| anyhow::anyhow!("robot {} of team {}: body: {e}", identity.number, config.team.name))?;
     let start = default_start_pose(identity.number, identity.goal_keeper);
@@ -246,8 +300,9 @@ fn add_robot(
             team_inbox,
             game_controller,
             vision,
+            sight: sight.clone(),
         }),
     );
     robot.operator().switch_strategy(wiring::strategy_for_robot(config, captain_plan));
-    Ok((robot, model.view))
+    Ok((robot, model.view, sight))
 }

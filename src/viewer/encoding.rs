@@ -4,19 +4,22 @@
 //! late first gets the whole name table. The page's decoder (`static/viewer.js`) mirrors
 //! [`FrameDecoder`].
 //!
-//! Frame message (kind 1), version 2: kind u8, version u8, time_ms u32, phase u8, flags u8
+//! Frame message (kind 1), version 3: kind u8, version u8, time_ms u32, phase u8, flags u8
 //! (1 first half, 2 ball on field, 4 one robot's view), speed u8 (0 paused, 1 real time,
 //! 2 faster) + factor u16, seconds_remaining i16, ball x/y i16 mm, [view: team u8, robot u8];
 //! new names: count u8, each index u16, length u8, UTF-8; teams: count u8, each team u8,
 //! attacks u8 (0 yellow, 1 blue), score u8, strategy name u16, captain robot u8 (0 none),
 //! term u16; robots: count u8, each team u8, id u8, x/y i16 mm, heading i16 (1e-4 rad), flags
-//! u8 (1 fallen, 2 benched, 4 penalised, 8 stopped, 16 dead, 32 has ball belief, 64 lost),
-//! role/behavior/motion/strategy names u16, pan i16 (1e-4 rad), fov u8 (degrees), range u8
-//! (decimetres), [belief x/y i16 mm]; packets: count u8, each team u8, from u8, receivers u16
+//! u8 (1 fallen, 2 benched, 4 penalised, 8 stopped, 16 dead, 32 has ball belief, 64 lost,
+//! 128 has pose belief), role/behavior/motion/strategy names u16, pan i16 (1e-4 rad), fov u8
+//! (degrees), range u8 (decimetres), [belief x/y i16 mm], [pose belief: x/y i16 mm, heading
+//! i16 (1e-4 rad), ellipse major/minor u16 mm, axis i16 (1e-4 rad), heading sigma u16
+//! (1e-4 rad), certainty u8 (0 localised, 1 uncertain, 2 ambiguous, 3 lost)]; packets: count u8, each team u8, from u8, receivers u16
 //! (bit n-1: robot n; 0 = every teammate); alarms: count u8, each team u8, robot u8, text name
 //! u16. Name index 0 means "none". Name table message (kind 2): kind u8, count u16, then each
 //! name as index u16, length u8, UTF-8.
 //!
+//! Version 2 (before the pose belief): no flag 128, 15 bytes less per localised robot.
 //! Version 1 (before the robot view and delivered packets): fov u16 (1e-4 rad), range u16 mm,
 //! packets with one receiver byte, no view; 2 bytes more per robot, 1 less per packet.
 //!
@@ -26,14 +29,15 @@
 use std::collections::BTreeMap;
 
 use super::command::SimSpeed;
-use super::frame::{Alarm, CameraView, Captain, Frame, PacketLine, RobotState, ViewOf};
+use super::frame::{Alarm, BeliefFrame, CameraView, Captain, Frame, PacketLine, RobotState, ViewOf};
 use super::labels;
+use crate::sim::field::AbsolutePose;
 use crate::world::percepts::GoalColour;
-use crate::world::GamePhase;
+use crate::world::{GamePhase, PoseCertainty};
 
 pub const KIND_FRAME: u8 = 1;
 pub const KIND_NAMES: u8 = 2;
-pub const VERSION: u8 = 2;
+pub const VERSION: u8 = 3;
 
 /// Encodes frames, remembering which names the pages already know.
 #[derive(Debug, Default)]
@@ -100,7 +104,8 @@ impl FrameEncoder {
                 | u8::from(s.stopped) << 3
                 | u8::from(s.dead) << 4
                 | u8::from(robot.ball_belief.is_some()) << 5
-                | u8::from(s.lost) << 6;
+                | u8::from(s.lost) << 6
+                | u8::from(robot.pose_belief.is_some()) << 7;
             body.push(flags);
             let ids = robot.ids;
             for name in [
@@ -118,6 +123,9 @@ impl FrameEncoder {
             if let Some(belief) = robot.ball_belief {
                 put_i16(&mut body, millimetres(belief.x));
                 put_i16(&mut body, millimetres(belief.y));
+            }
+            if let Some(belief) = robot.pose_belief {
+                put_pose_belief(&mut body, &belief);
             }
         }
         let packets: Vec<&_> = frame.packets.iter().take(255).collect();
@@ -204,6 +212,7 @@ pub struct WireRobot {
     pub strategy: Option<String>,
     pub camera: CameraView,
     pub ball_belief: Option<(f64, f64)>,
+    pub pose_belief: Option<BeliefFrame>,
 }
 
 /// What was wrong with a message: what was being read and at which byte.
@@ -322,6 +331,7 @@ impl FrameDecoder {
             };
             let ball_belief =
                 if f & 32 != 0 { Some((metres(r.i16("belief x")?), metres(r.i16("belief y")?))) } else { None };
+            let pose_belief = if f & 128 != 0 { Some(read_pose_belief(r)?) } else { None };
             robots.push(WireRobot {
                 team,
                 id,
@@ -335,6 +345,7 @@ impl FrameDecoder {
                 strategy,
                 camera,
                 ball_belief,
+                pose_belief,
             });
         }
         let mut packets = Vec::new();
@@ -363,6 +374,40 @@ impl FrameDecoder {
             view,
         })
     }
+}
+
+fn put_pose_belief(out: &mut Vec<u8>, belief: &BeliefFrame) {
+    put_i16(out, millimetres(belief.pose.position.x));
+    put_i16(out, millimetres(belief.pose.position.y));
+    put_i16(out, angle_code(crate::world::geometry::normalize_angle(belief.pose.heading)));
+    put_u16(out, unsigned_millimetres(belief.major));
+    put_u16(out, unsigned_millimetres(belief.minor));
+    put_i16(out, angle_code(crate::world::geometry::normalize_angle(belief.axis)));
+    put_u16(out, (belief.heading_sigma * 1e4).round().clamp(0.0, f64::from(u16::MAX)) as u16);
+    out.push(match belief.certainty {
+        PoseCertainty::Localised => 0,
+        PoseCertainty::Uncertain => 1,
+        PoseCertainty::Ambiguous => 2,
+        PoseCertainty::Lost => 3,
+    });
+}
+
+fn read_pose_belief(r: &mut Reader) -> Result<BeliefFrame, FrameError> {
+    let (x, y) = (metres(r.i16("pose belief x")?), metres(r.i16("pose belief y")?));
+    let heading = f64::from(r.i16("pose belief heading")?) * 1e-4;
+    let major = f64::from(r.u16("pose belief major axis")?) * 1e-3;
+    let minor = f64::from(r.u16("pose belief minor axis")?) * 1e-3;
+    let axis = f64::from(r.i16("pose belief axis")?) * 1e-4;
+    let heading_sigma = f64::from(r.u16("pose belief heading sigma")?) * 1e-4;
+    let at = r.at;
+    let certainty = match r.u8("pose belief certainty")? {
+        0 => PoseCertainty::Localised,
+        1 => PoseCertainty::Uncertain,
+        2 => PoseCertainty::Ambiguous,
+        3 => PoseCertainty::Lost,
+        other => return Err(FrameError { what: format!("bad pose certainty {other}"), at }),
+    };
+    Ok(BeliefFrame { pose: AbsolutePose::new(x, y, heading), major, minor, axis, heading_sigma, certainty })
 }
 
 struct Reader<'a> {
@@ -434,6 +479,14 @@ fn unit_byte(units: f64) -> u8 {
 fn millimetres(metres: f64) -> i16 {
     if metres.is_finite() {
         (metres * 1e3).round().clamp(f64::from(i16::MIN), f64::from(i16::MAX)) as i16
+    } else {
+        0
+    }
+}
+/// A length that cannot be negative (NaN and negatives: 0), up to 65.5 m.
+fn unsigned_millimetres(metres: f64) -> u16 {
+    if metres.is_finite() {
+        (metres * 1e3).round().clamp(0.0, f64::from(u16::MAX)) as u16
     } else {
         0
     }

@@ -9,7 +9,7 @@ use super::command::SimSpeed;
 use crate::sim::field::{AbsolutePose, AbsolutePosition};
 use crate::vocabulary::ids::{IdSet, StrategyId};
 use crate::world::percepts::GoalColour;
-use crate::world::GamePhase;
+use crate::world::{GamePhase, PoseCertainty};
 
 /// One picture of the match.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
@@ -76,6 +76,24 @@ pub struct RobotFrame {
     pub camera: CameraView,
     /// Where the robot believes the ball is (absolute frame), if it has a belief.
     pub ball_belief: Option<AbsolutePosition>,
+    /// Where the robot's self-localisation believes it is (None: no filter runs, or the
+    /// picture does not know it).
+    pub pose_belief: Option<BeliefFrame>,
+}
+
+/// A robot's localisation belief in the absolute frame: the best pose, the one-sigma ellipse of
+/// its position and the spread of its heading, and how sure the filter is.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct BeliefFrame {
+    pub pose: AbsolutePose,
+    /// Semi-axes of the one-sigma position ellipse (metres), the major one first.
+    pub major: f64,
+    pub minor: f64,
+    /// Direction of the major axis (radians, absolute frame).
+    pub axis: f64,
+    /// One sigma of the heading (radians).
+    pub heading_sigma: f64,
+    pub certainty: PoseCertainty,
 }
 
 /// Flags of a robot's condition.
@@ -168,6 +186,15 @@ impl Frame {
 impl RobotFrame {
     /// A robot standing at `pose` with no scenario running yet.
     pub fn new(team: u8, id: u8, pose: AbsolutePose, camera: CameraView) -> RobotFrame {
-        RobotFrame { team, id, pose, ids: IdSet::default(), state: RobotState::default(), camera, ball_belief: None }
+        RobotFrame {
+            team,
+            id,
+            pose,
+            ids: IdSet::default(),
+            state: RobotState::default(),
+            camera,
+            ball_belief: None,
+            pose_belief: None,
+        }
     }
 }

@@ -9,7 +9,14 @@
 //! * [`demo`]: a small kinematic match that feeds the viewer without the simulator;
 //! * [`world_frame`]: frames from the simulator's ground truth (sim and world server);
 //! * [`world_source`]: the viewer of `csbp world --viewer`;
-//! * [`robot_source`]: the viewer of `csbp robot --viewer` (one robot's own view).
+//! * [`robot_source`]: the viewer of `csbp robot --viewer` (one robot's own view);
+//! * [`belief`]: a robot's localisation belief as the page draws it;
+//! * [`cameras`], [`picture`]: a robot's camera image with its detections;
+//! * [`calibration`], [`calibration_page`]: the colour calibration page of a real robot.
+pub mod belief;
+pub mod calibration;
+pub mod calibration_page;
+pub mod cameras;
 pub mod command;
 pub mod demo;
 pub mod encoding;
@@ -17,6 +24,7 @@ pub mod frame;
 pub mod hello;
 pub mod labels;
 pub mod pace;
+pub mod picture;
 pub mod robot_source;
 pub mod server;
 pub mod tracker;

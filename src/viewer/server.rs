@@ -9,7 +9,9 @@
 //!
 //! Routes: `/` (page), `/viewer.js`, `/viewer.css`, `/ws` (WebSocket), `/api/frame` (the latest
 //! frame as JSON, for tools and tests), `/api/stats` (counters as JSON), `/report` (the match
-//! report page once the match is over, [`ViewerHandle::set_report`]; 404 until then).
+//! report page once the match is over, [`ViewerHandle::set_report`]; 404 until then), the
+//! robots' camera images ([`super::cameras`], fed through [`ViewerHandle::cameras`]) and the
+//! colour calibration page ([`super::calibration_page`], [`ViewerHandle::calibration`]).
 
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
@@ -19,6 +21,8 @@ use actix_web::web::{self, Bytes};
 use actix_web::{App, HttpRequest, HttpResponse, HttpServer};
 use tokio::sync::{broadcast, mpsc};
 
+use super::calibration_page::{self, CalibrationBoard};
+use super::cameras::{self, CameraBoard};
 use super::command::ViewerCommand;
 use super::encoding::FrameEncoder;
 use super::frame::Frame;
@@ -44,6 +48,8 @@ pub struct ViewerHandle {
     /// The port the server listens on (127.0.0.1), useful when 0 was asked for.
     pub port: u16,
     shared: Arc<Shared>,
+    cameras: CameraBoard,
+    calibration: CalibrationBoard,
     server: actix_web::dev::ServerHandle,
     thread: Option<JoinHandle<()>>,
 }
@@ -90,6 +96,8 @@ pub fn serve(port: u16, hello: Hello) -> anyhow::Result<ViewerHandle> {
     });
     let (ready_tx, ready_rx) = std::sync::mpsc::channel::<anyhow::Result<(u16, actix_web::dev::ServerHandle)>>();
     let thread_shared = shared.clone();
+    let (cameras, calibration) = (CameraBoard::new(), CalibrationBoard::new());
+    let (thread_cameras, thread_calibration) = (web::Data::new(cameras.clone()), web::Data::new(calibration.clone()));
     let thread = std::thread::Builder::new().name("viewer".into()).spawn(move || {
         let system = actix_rt::System::new();
         system.block_on(async move {
@@ -97,6 +105,10 @@ pub fn serve(port: u16, hello: Hello) -> anyhow::Result<ViewerHandle> {
             let server = HttpServer::new(move || {
                 App::new()
                     .app_data(data.clone())
+                    .app_data(thread_cameras.clone())
+                    .app_data(thread_calibration.clone())
+                    .configure(cameras::routes)
+                    .configure(calibration_page::routes)
                     .route("/", web::get().to(index))
                     .route("/index.html", web::get().to(index))
                     .route("/viewer.js", web::get().to(script))
@@ -127,7 +139,16 @@ pub fn serve(port: u16, hello: Hello) -> anyhow::Result<ViewerHandle> {
     })?;
     let (port, server) =
         ready_rx.recv().map_err(|_| anyhow::anyhow!("viewer: the server thread ended before listening"))??;
-    Ok(ViewerHandle { frames: frames_tx, commands: commands_rx, port, shared, server, thread: Some(thread) })
+    Ok(ViewerHandle {
+        frames: frames_tx,
+        commands: commands_rx,
+        port,
+        shared,
+        cameras,
+        calibration,
+        server,
+        thread: Some(thread),
+    })
 }
 
 impl ViewerHandle {
@@ -148,6 +169,16 @@ impl ViewerHandle {
         if let Ok(mut slot) = self.shared.report.lock() {
             *slot = Some(html);
         }
+    }
+
+    /// The robots' cameras the page may show.
+    pub fn cameras(&self) -> &CameraBoard {
+        &self.cameras
+    }
+
+    /// The colour calibration the calibration page edits.
+    pub fn calibration(&self) -> &CalibrationBoard {
+        &self.calibration
     }
 
     pub fn url(&self) -> String {

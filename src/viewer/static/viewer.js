@@ -15,10 +15,14 @@ const viewer = {
   draggingTimeline: false,
   drag: null,       // a push being aimed: {team, id, x, y} (field metres of the pointer)
   pushesSent: 0,
+  selected: null,   // the robot whose camera is shown: {team, id}
+  camera: null,     // the latest answer of /api/camera for it
 };
 window.csbpViewer = viewer;
 
 const PHASES = ["INITIAL", "READY", "SET", "PLAYING", "FINISHED"];
+const CERTAINTIES = ["localised", "uncertain", "ambiguous", "lost"];
+const CERTAINTY_COLOURS = { localised: "#76ff03", uncertain: "#ffd740", ambiguous: "#ff9100", lost: "#ff1744" };
 const PACKET_LINE_MS = 350;
 
 // ---- decoding ------------------------------------------------------------------------------
@@ -56,7 +60,7 @@ function decode(buffer) {
   }
   if (kind !== 1) throw new Error("unknown message kind " + kind);
   const version = r.u8();
-  if (version !== 2) throw new Error("frame version " + version);
+  if (version !== 3) throw new Error("frame version " + version);
   const f = { time_ms: r.u32(), phase: PHASES[r.u8()] || "?" };
   const flags = r.u8();
   f.first_half = (flags & 1) !== 0;
@@ -84,6 +88,11 @@ function decode(buffer) {
     o.role = name(r); o.behavior = name(r); o.motion = name(r); o.strategy = name(r);
     o.pan = r.i16() / 1e4; o.fov = r.u8() * Math.PI / 180; o.range = r.u8() / 10;
     o.belief = (s & 32) ? { x: r.i16() / 1000, y: r.i16() / 1000 } : null;
+    o.pose_belief = (s & 128) ? {
+      x: r.i16() / 1000, y: r.i16() / 1000, heading: r.i16() / 1e4,
+      major: r.u16() / 1000, minor: r.u16() / 1000, axis: r.i16() / 1e4, heading_sigma: r.u16() / 1e4,
+      certainty: CERTAINTIES[r.u8()] || "?",
+    } : null;
     f.robots.push(o);
   }
   f.packets = [];
@@ -375,6 +384,8 @@ function draw() {
   }
   const showFov = document.getElementById("show-fov").checked;
   const showBeliefs = document.getElementById("show-beliefs").checked;
+  const showLocalisation = document.getElementById("show-localisation").checked;
+  if (showLocalisation) for (const r of f.robots) if (r.pose_belief) drawPoseBelief(g, X, Y, scale, fd, r);
   for (const r of f.robots) {
     const colour = teamInfo(r.team).colour;
     if (showFov && !r.dead && r.fov > 0) {
@@ -399,6 +410,10 @@ function draw() {
     g.lineWidth = 2; g.strokeStyle = r.benched ? "#ff1744" : "#000";
     if (r.benched) g.setLineDash([4, 3]);
     g.stroke(); g.setLineDash([]);
+    if (viewer.selected && viewer.selected.team === r.team && viewer.selected.id === r.id) {
+      g.strokeStyle = "#ffeb3b"; g.lineWidth = 2;
+      g.beginPath(); g.arc(X(r.x), Y(r.y), radius + 4, 0, 2 * Math.PI); g.stroke();
+    }
     g.strokeStyle = "#fff"; g.lineWidth = 2;
     g.beginPath(); g.moveTo(X(r.x), Y(r.y));
     g.lineTo(X(r.x + Math.cos(r.heading) * fd.robot_radius * 1.6), Y(r.y + Math.sin(r.heading) * fd.robot_radius * 1.6));
@@ -432,6 +447,117 @@ function draw() {
     g.fillStyle = "#ff9800"; g.strokeStyle = "#000"; g.lineWidth = 1;
     g.beginPath(); g.arc(X(f.ball.x), Y(f.ball.y), Math.max(3, fd.ball_radius * scale), 0, 2 * Math.PI);
     g.fill(); g.stroke();
+  }
+}
+
+// A robot's localisation belief against its true pose: the two-sigma ellipse of the position,
+// the believed heading, a line from the truth to the belief, coloured by the filter's certainty.
+function drawPoseBelief(g, X, Y, scale, fd, r) {
+  const b = r.pose_belief;
+  const colour = CERTAINTY_COLOURS[b.certainty] || "#fff";
+  g.strokeStyle = colour; g.lineWidth = 1.5;
+  g.setLineDash([2, 3]);
+  g.beginPath(); g.moveTo(X(r.x), Y(r.y)); g.lineTo(X(b.x), Y(b.y)); g.stroke();
+  g.setLineDash([]);
+  g.beginPath();
+  g.ellipse(X(b.x), Y(b.y), Math.max(2, 2 * b.major * scale), Math.max(2, 2 * b.minor * scale), -b.axis, 0, 2 * Math.PI);
+  g.stroke();
+  const length = fd.robot_radius * 2;
+  g.beginPath(); g.moveTo(X(b.x), Y(b.y));
+  g.lineTo(X(b.x + Math.cos(b.heading) * length), Y(b.y + Math.sin(b.heading) * length)); g.stroke();
+  for (const side of [-1, 1]) {
+    const h = b.heading + side * 2 * b.heading_sigma;
+    g.globalAlpha = 0.5;
+    g.beginPath(); g.moveTo(X(b.x), Y(b.y));
+    g.lineTo(X(b.x + Math.cos(h) * length * 0.8), Y(b.y + Math.sin(h) * length * 0.8)); g.stroke();
+    g.globalAlpha = 1;
+  }
+  g.fillStyle = colour; g.font = "9px sans-serif"; g.textAlign = "center";
+  g.fillText(b.certainty, X(b.x), Y(b.y) - 2 * b.major * scale - 4);
+}
+
+// ---- the selected robot's camera: its own frame and what its vision found there -------------
+function selectRobot(team, id) {
+  viewer.selected = { team: team, id: id };
+  viewer.camera = null;
+  document.getElementById("camerabox").hidden = false;
+  document.getElementById("camera-title").textContent = `${teamInfo(team).name} robot ${id}: camera`;
+  pollCamera();
+}
+
+function pollCamera() {
+  const s = viewer.selected;
+  if (!s) return;
+  fetch(`/api/camera/${s.team}/${s.id}`).then((r) => r.json()).then((answer) => {
+    if (!viewer.selected || viewer.selected.team !== s.team || viewer.selected.id !== s.id) return;
+    const note = document.getElementById("camera-note");
+    if (!answer.available) {
+      viewer.camera = answer;
+      note.textContent = answer.reason || answer.error || "no image";
+      return;
+    }
+    if (viewer.camera && viewer.camera.available && viewer.camera.time_ms === answer.time_ms) return;
+    const image = new Image();
+    image.onload = () => {
+      viewer.camera = answer;
+      drawCamera(image, answer);
+      note.textContent = `t = ${(answer.time_ms / 1000).toFixed(2)} s (${answer.source}), ${answer.width}×${answer.height}: ` +
+        describeDetections(answer.detections);
+    };
+    image.src = answer.image + "?t=" + answer.time_ms;
+  }).catch((e) => { document.getElementById("camera-note").textContent = "camera: " + e; });
+}
+setInterval(pollCamera, 300);
+
+function describeDetections(d) {
+  const parts = [];
+  if (d.ball) parts.push("ball");
+  if (d.goals.length) parts.push(d.goals.length + " goal(s)");
+  if (d.posts.length) parts.push(d.posts.length + " post(s)");
+  if (d.poles.length) parts.push(d.poles.length + " pole(s)");
+  if (d.robots.length) parts.push(d.robots.length + " robot(s)");
+  parts.push(d.line_points.length + " line points", d.field_border.length + " border points");
+  return parts.join(", ");
+}
+
+// The frame at the camera's resolution (a logged frame may be smaller: it is scaled up), then
+// the detections in the frame's pixels.
+function drawCamera(image, answer) {
+  const canvas = document.getElementById("camera");
+  canvas.width = answer.width; canvas.height = answer.height;
+  const g = canvas.getContext("2d");
+  g.imageSmoothingEnabled = false;
+  g.drawImage(image, 0, 0, answer.width, answer.height);
+  const d = answer.detections;
+  const mark = (colour) => { g.strokeStyle = colour; g.fillStyle = colour; g.lineWidth = 2; };
+  mark("#00e5ff");
+  g.beginPath();
+  for (const [i, p] of d.field_border.entries()) i ? g.lineTo(p.image.x, p.image.y) : g.moveTo(p.image.x, p.image.y);
+  g.stroke();
+  mark("#ff4081");
+  for (const p of d.line_points) g.fillRect(p.image.x - 1.5, p.image.y - 1.5, 3, 3);
+  for (const goal of d.goals) {
+    mark(goal.colour === "Yellow" || goal.colour === "yellow" ? "#ffff00" : "#2979ff");
+    g.strokeRect(goal.image.x - goal.width_px / 2, goal.image.y - 4, goal.width_px, 8);
+  }
+  for (const post of d.posts) {
+    mark(post.colour === "Yellow" || post.colour === "yellow" ? "#ffff00" : "#2979ff");
+    g.beginPath(); g.moveTo(post.foot.x, post.foot.y); g.lineTo(post.foot.x, post.foot.y - post.height_px); g.stroke();
+    g.strokeRect(post.foot.x - 4, post.foot.y - 4, 8, 8);
+  }
+  for (const pole of d.poles) {
+    mark("#e040fb");
+    g.strokeRect(pole.foot.x - 5, pole.foot.y - pole.height_px, 10, pole.height_px);
+  }
+  for (const robot of d.robots) {
+    mark(robot.marker === "cyan" ? "#18ffff" : robot.marker === "magenta" ? "#ff00ff" : "#b0bec5");
+    g.strokeRect(robot.foot.x - robot.width_px / 2, robot.foot.y - robot.height_px, robot.width_px, robot.height_px);
+  }
+  if (d.ball) {
+    mark("#ff6d00");
+    g.beginPath(); g.arc(d.ball.centre.x, d.ball.centre.y, Math.max(2, d.ball.radius_px), 0, 2 * Math.PI); g.stroke();
+    g.beginPath(); g.moveTo(d.ball.centre.x - 6, d.ball.centre.y); g.lineTo(d.ball.centre.x + 6, d.ball.centre.y);
+    g.moveTo(d.ball.centre.x, d.ball.centre.y - 6); g.lineTo(d.ball.centre.x, d.ball.centre.y + 6); g.stroke();
   }
 }
 
@@ -515,6 +641,24 @@ function setUpPushDrag() {
   });
 }
 
+// A click on a robot shows its camera (a drag from it still pushes it).
+function setUpSelection() {
+  const canvas = document.getElementById("field");
+  canvas.addEventListener("click", (event) => {
+    const p = fieldPoint(event);
+    if (!p || !viewer.frame) return;
+    const reach = viewer.hello.field.robot_radius * 1.5;
+    const hit = viewer.frame.robots.find((r) => Math.hypot(r.x - p.x, r.y - p.y) <= reach);
+    if (hit) selectRobot(hit.team, hit.id);
+  });
+  document.getElementById("camera-close").onclick = () => {
+    viewer.selected = null;
+    document.getElementById("camerabox").hidden = true;
+  };
+}
+viewer.selectRobot = selectRobot;
+
 setUpPushDrag();
+setUpSelection();
 connect();
 requestAnimationFrame(draw);
