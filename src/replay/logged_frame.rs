@@ -13,10 +13,13 @@ use crate::hw::camera::HeadJoints;
 use crate::log::{Event, EventKind, MatchEvent};
 use crate::viewer::cameras::LoggedShot;
 use crate::viewer::frame::BeliefFrame;
-use crate::viewer::picture::{camera_rgb, png};
+use crate::viewer::picture::{camera_rgb_averaged, png};
 use crate::vision::Detections;
 
 pub const FRAME_RECORD_VERSION: u8 = 1;
+
+/// Bits kept of each colour channel of a logged image.
+pub const LOGGED_BITS: u32 = 5;
 
 /// One logged frame.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -51,7 +54,12 @@ pub enum FrameRecordError {
 pub fn record(seen: &SeenFrame, subsample: u32, belief: Option<BeliefFrame>) -> Result<FrameRecord, FrameRecordError> {
     let subsample = subsample.max(1);
     let image = &seen.frame.image;
-    let png = png(&camera_rgb(image, subsample)).map_err(|e| FrameRecordError::Image(e.to_string()))?;
+    let mut rgb = camera_rgb_averaged(image, subsample);
+    let mask = 0xffu8 << (8 - LOGGED_BITS.clamp(1, 8));
+    // The sensor noise lives in the low bits, where PNG's deflate finds nothing to share.
+    rgb.pixels.iter_mut().for_each(|channel| *channel &= mask);
+    let png = png(&rgb).map_err(|e| FrameRecordError::Image(e.to_string()))?;
+    tracing::trace!(png = png.len(), "logged frame image");
     Ok(FrameRecord {
         exposure_ms: seen.frame.exposure.as_millis(),
         width: image.width(),

@@ -100,7 +100,7 @@ pub fn play_with_viewer(
 
 /// Puts each robot's camera on the viewer's board; in perception mode `model` the robots get
 /// percepts, not images, and the page says so.
-fn show_cameras(viewer: &ViewerHandle, watched: &Watched<'_>) {
+pub fn show_cameras(viewer: &ViewerHandle, watched: &Watched<'_>) {
     let cameras = viewer.cameras();
     for (robot, sight) in watched.world.robots.iter().zip(watched.sights) {
         if let Some(sight) = sight {

@@ -44,6 +44,30 @@ pub fn camera_rgb(image: &YuyvImage, step: u32) -> RgbImage {
     sample(image, step, |colour| rgb_of(colour))
 }
 
+/// The image in RGB at 1/`step` of its size, each pixel the mean of a `step`×`step` block: less
+/// noise than picking one pixel of the block, and smaller as PNG.
+pub fn camera_rgb_averaged(image: &YuyvImage, step: u32) -> RgbImage {
+    let step = step.max(1);
+    let (width, height) = (image.width() / step, image.height() / step);
+    let mut pixels = Vec::with_capacity(width as usize * height as usize * 3);
+    for row in 0..height {
+        for column in 0..width {
+            let mut sum = [0u32; 3];
+            for dy in 0..step {
+                for dx in 0..step {
+                    let colour = image.pixel(column * step + dx, row * step + dy).unwrap_or_default();
+                    for (total, channel) in sum.iter_mut().zip(rgb_of(colour)) {
+                        *total += u32::from(channel);
+                    }
+                }
+            }
+            let count = step * step;
+            pixels.extend(sum.map(|total| ((total + count / 2) / count) as u8));
+        }
+    }
+    RgbImage { width, height, pixels }
+}
+
 /// The image with the colour table applied: each pixel in its class's colour.
 pub fn classified_rgb(image: &YuyvImage, table: &ColourTable, step: u32) -> RgbImage {
     sample(image, step, |colour| class_colour(table.classify_yuv(colour)))

@@ -9,6 +9,12 @@ use anyhow::{anyhow, bail, Context};
 
 /// Sends one request to `http://127.0.0.1:<port><path>`; returns (status, body).
 pub fn request(method: &str, port: u16, path: &str, body: Option<&str>) -> anyhow::Result<(u16, String)> {
+    let (status, content) = request_bytes(method, port, path, body)?;
+    Ok((status, String::from_utf8(content).context("response body is not UTF-8")?))
+}
+
+/// [`request`] for a body that need not be text (images).
+pub fn request_bytes(method: &str, port: u16, path: &str, body: Option<&str>) -> anyhow::Result<(u16, Vec<u8>)> {
     let mut stream = TcpStream::connect(("127.0.0.1", port)).with_context(|| format!("connect to port {port}"))?;
     stream.set_read_timeout(Some(Duration::from_secs(30)))?;
     let body = body.unwrap_or("");
@@ -57,7 +63,7 @@ pub fn request(method: &str, port: u16, path: &str, body: Option<&str>) -> anyho
             content = dechunk(&content)?;
         }
     }
-    Ok((status, String::from_utf8(content).context("response body is not UTF-8")?))
+    Ok((status, content))
 }
 
 fn dechunk(mut data: &[u8]) -> anyhow::Result<Vec<u8>> {

@@ -10,6 +10,8 @@ mod browser;
 mod report_files;
 mod report_page;
 mod viewer_browser;
+mod viewer_calibration;
+mod viewer_camera;
 mod viewer_frame;
 mod viewer_push;
 mod viewer_replay;
