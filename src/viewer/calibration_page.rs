@@ -72,9 +72,10 @@ fn refused(e: CalibrationError) -> HttpResponse {
     error(status, e)
 }
 
-/// The request body as `T`, or a 400 naming what is wrong with it.
-fn body<T: for<'de> Deserialize<'de>>(bytes: &Bytes, what: &str) -> Result<T, HttpResponse> {
-    serde_json::from_slice(bytes).map_err(|e| error(actix_web::http::StatusCode::BAD_REQUEST, format!("{what}: {e}")))
+/// The request body as `T`, or the 400 naming what is wrong with it.
+fn body<T: for<'de> Deserialize<'de>>(bytes: &Bytes, what: &str) -> Result<T, Box<HttpResponse>> {
+    serde_json::from_slice(bytes)
+        .map_err(|e| Box::new(error(actix_web::http::StatusCode::BAD_REQUEST, format!("{what}: {e}"))))
 }
 
 async fn page() -> HttpResponse {
@@ -123,7 +124,7 @@ struct Freeze {
 async fn freeze(board: web::Data<CalibrationBoard>, bytes: Bytes) -> HttpResponse {
     let freeze: Freeze = match body(&bytes, "freeze: expected {\"frozen\": true|false}") {
         Ok(freeze) => freeze,
-        Err(response) => return response,
+        Err(response) => return *response,
     };
     match board.with(|c| {
         c.freeze(freeze.frozen);
@@ -137,7 +138,7 @@ async fn freeze(board: web::Data<CalibrationBoard>, bytes: Bytes) -> HttpRespons
 async fn assign(board: web::Data<CalibrationBoard>, bytes: Bytes) -> HttpResponse {
     let edit: Assign = match body(&bytes, "assign: expected {\"frame\", \"x0\", \"y0\", \"x1\", \"y1\", \"class\"}") {
         Ok(edit) => edit,
-        Err(response) => return response,
+        Err(response) => return *response,
     };
     match board.with(|c| c.assign(&edit)) {
         Some(Ok(done)) => HttpResponse::Ok().json(done),

@@ -41,7 +41,7 @@ pub fn class_colour(class: ColourClass) -> [u8; 3] {
 
 /// The image in RGB, every `step`-th pixel of every `step`-th row (1: all of them).
 pub fn camera_rgb(image: &YuyvImage, step: u32) -> RgbImage {
-    sample(image, step, |colour| rgb_of(colour))
+    sample(image, step, rgb_of)
 }
 
 /// The image in RGB at 1/`step` of its size, each pixel the mean of a `step`×`step` block: less

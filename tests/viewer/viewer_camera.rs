@@ -215,3 +215,45 @@ fn without_log_frames_the_log_carries_no_frame() {
     let events = outcome.events.unwrap();
     assert!(!events.iter().any(|e| matches!(e.kind, EventKind::Match(MatchEvent::CameraFrame(_)))));
 }
+
+#[test]
+fn csbp_sim_viewer_shows_the_cameras_and_the_localisation_of_a_rendered_match() {
+    use std::io::{BufRead, BufReader};
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_csbp"))
+        .args(["sim", "--viewer", "--port", "0", "--perception", "rendered"])
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let stdout = child.stdout.take().unwrap();
+    let port = BufReader::new(stdout)
+        .lines()
+        .map_while(Result::ok)
+        .find_map(|line| {
+            line.strip_prefix("viewer: ")?.trim().trim_end_matches('/').rsplit(':').next()?.parse::<u16>().ok()
+        })
+        .expect("csbp prints the viewer's address");
+    let (mut camera, mut frame) = (Value::Null, Value::Null);
+    for _ in 0..300 {
+        camera = json(port, "/api/camera/11/1").1;
+        let (status, body) = request("GET", port, "/api/frame", None).unwrap();
+        if status == 200 {
+            frame = serde_json::from_str(&body).unwrap();
+        }
+        let localised = frame["robots"].as_array().is_some_and(|r| r.iter().any(|r| !r["pose_belief"].is_null()));
+        if camera["available"] == true && localised {
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    let _ = child.kill();
+    let _ = child.wait();
+    assert_eq!(camera["available"], true, "{camera}");
+    assert_eq!((camera["width"].as_u64(), camera["height"].as_u64()), (Some(320), Some(240)));
+    assert!(camera["detections"]["field_border"].is_array());
+    let robots = frame["robots"].as_array().unwrap();
+    let belief = robots.iter().find(|r| !r["pose_belief"].is_null()).expect("a robot's belief is in the frame");
+    assert!(belief["pose_belief"]["major"].as_f64().is_some() && belief["pose_belief"]["certainty"].is_string());
+}

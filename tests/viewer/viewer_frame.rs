@@ -219,3 +219,33 @@ fn the_demo_match_plays_and_obeys_the_operator() {
     assert_eq!(dead, Some((true, true, Some(RoleId::Benched))));
     assert_eq!(frame.alarms.len(), 1, "killing raises an alarm");
 }
+
+#[test]
+fn a_pose_belief_travels_with_its_robot_and_costs_fifteen_bytes() {
+    use csbp::viewer::frame::BeliefFrame;
+    use csbp::world::PoseCertainty;
+    let mut frame = six_robot_frame();
+    let without = FrameEncoder::new().encode(&frame).len();
+    let belief = BeliefFrame {
+        pose: AbsolutePose::new(-1.25, 0.75, 2.5),
+        major: 0.31,
+        minor: 0.04,
+        axis: -0.7,
+        heading_sigma: 0.12,
+        certainty: PoseCertainty::Ambiguous,
+    };
+    frame.robots[2].pose_belief = Some(belief);
+    let bytes = FrameEncoder::new().encode(&frame);
+    assert_eq!(bytes.len(), without + 15);
+    let wire = FrameDecoder::new().decode(&bytes).unwrap().unwrap();
+    let got = wire.robots[2].pose_belief.expect("the belief is in the frame");
+    assert!(wire.robots.iter().enumerate().all(|(i, r)| (i == 2) == r.pose_belief.is_some()));
+    assert!((got.pose.position.x + 1.25).abs() < 5e-4 && (got.pose.position.y - 0.75).abs() < 5e-4);
+    assert!((got.pose.heading - 2.5).abs() < 1e-4 && (got.axis + 0.7).abs() < 1e-4);
+    assert!((got.major - 0.31).abs() < 5e-4 && (got.minor - 0.04).abs() < 5e-4);
+    assert!((got.heading_sigma - 0.12).abs() < 1e-4);
+    assert_eq!(got.certainty, PoseCertainty::Ambiguous);
+    // The page's decoder reads the same layout.
+    let page = include_str!("../../src/viewer/static/viewer.js");
+    assert!(page.contains("(s & 128)") && page.contains("version !== 3"), "viewer.js decodes pose beliefs");
+}
