@@ -263,3 +263,47 @@ fn a_saved_log_replays_in_the_page_with_a_working_timeline() -> anyhow::Result<(
     let _ = std::fs::remove_dir_all(&dir);
     Ok(())
 }
+
+#[test]
+fn a_clicked_robot_shows_its_camera_and_the_localisation_layer_draws() -> anyhow::Result<()> {
+    install_browser()?;
+    let artifacts = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/artifacts");
+    std::fs::create_dir_all(&artifacts)?;
+    let profile = std::env::temp_dir().join(format!("csbp-viewer-camera-profile-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&profile);
+    std::fs::create_dir_all(&profile)?;
+    let served = start_csbp(&["sim", "--viewer", "--port", "0", "--perception", "rendered"])?;
+    let browser = Browser::start(&profile, 1400, 900)?;
+    browser.goto(&format!("http://127.0.0.1:{}/", served.port))?;
+    wait_until(Duration::from_secs(10), || {
+        Ok(browser.eval("return window.csbpViewer.framesReceived;")?.as_u64().unwrap_or(0) >= 5)
+    })
+    .context("the page received no frames")?;
+    // A click on the robot where the page draws it.
+    browser.eval(&format!(
+        "const v = window.csbpViewer, r = v.frame.robots.find(r => r.team === {HOME} && r.id === 1);
+         const at = v.clientOf(r.x, r.y);
+         document.getElementById('field').dispatchEvent(new MouseEvent('click', {{clientX: at.x, clientY: at.y, bubbles: true}}));
+         return true;"
+    ))?;
+    assert_eq!(browser.eval("return window.csbpViewer.selected;")?, serde_json::json!({"team": HOME, "id": 1}));
+    wait_until(Duration::from_secs(20), || {
+        Ok(browser.eval("const c = window.csbpViewer.camera; return !!(c && c.available);")? == true)
+    })
+    .context("the camera panel never showed an image")?;
+    assert_eq!(browser.eval("return document.getElementById('camerabox').hidden;")?, false);
+    let size = browser.eval("const c = document.getElementById('camera'); return [c.width, c.height];")?;
+    assert_eq!(size, serde_json::json!([320, 240]), "the canvas has the camera's resolution");
+    let note = browser.eval("return document.getElementById('camera-note').textContent;")?;
+    assert!(note.as_str().unwrap_or("").contains("line points"), "{note}");
+    browser.click("#show-localisation")?;
+    wait_until(Duration::from_secs(10), || {
+        Ok(browser.eval("return window.csbpViewer.frame.robots.some(r => r.pose_belief);")? == true)
+    })
+    .context("no pose belief in the page's frames")?;
+    std::fs::write(artifacts.join("viewer_browser_camera.png"), browser.screenshot()?)?;
+    assert_eq!(browser.eval("return window.csbpViewer.errors;")?, Value::Array(vec![]));
+    drop(browser);
+    let _ = std::fs::remove_dir_all(&profile);
+    Ok(())
+}
