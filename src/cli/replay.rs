@@ -70,6 +70,7 @@ fn print_text(timeline: &Timeline) {
     for e in timeline.events() {
         let what = match (&e.kind, e.level) {
             (EventKind::Match(MatchEvent::Snapshot(_) | MatchEvent::GroundTruth { .. }), _) => continue,
+            (EventKind::Match(MatchEvent::CameraFrame(bytes)), _) => format!("camera frame ({} bytes)", bytes.len()),
             (EventKind::Match(m), _) => format!("{m:?}"),
             (EventKind::Id(id), Some(level)) => {
                 format!("{} id {}", level.name(), id.map_or("—".to_string(), |id| id.to_string()))
