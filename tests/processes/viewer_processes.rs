@@ -179,7 +179,7 @@ fn world_and_robot_processes_serve_their_views() {
         let (status, page) = request("GET", port, "/", None).unwrap_or_else(|e| panic!("{e}"));
         assert!(status == 200 && page.contains("<canvas id=\"field\""), "{status}");
         let (status, script) = request("GET", port, "/viewer.js", None).unwrap_or_else(|e| panic!("{e}"));
-        assert!(status == 200 && script.contains("version !== 2"));
+        assert!(status == 200 && script.contains("version !== 3"));
     }
 
     // The world: ground truth in real time, the robot's ids as heard from its team packets.
