@@ -1,25 +1,30 @@
 //! `csbp bench localisation`: µs per filter update — one frame's odometry and one frame of
 //! percepts — p50 and p99, for the shipped particle count and its half and double. The robot
 //! walks a circle through the field; its percepts come from the simulator's camera model (goals
-//! and poles with the shipped noise, misses and ranges). Baseline: the budget, 500 µs per camera
+//! and poles with the shipped noise, misses and ranges), and the goal posts and the points on
+//! the painted lines in a ±0.7 rad view, 0.3 to 2.5 m away, as the vision reports them (with the
+//! same noise; up to `lines.max_points` of them are used). Baseline: the budget, 500 µs per camera
 //! frame on one core. Wall time and the thread's CPU time are both reported: on a loaded machine
 //! the wall time's tail is the scheduler's (the thread preempted mid-update), the CPU time's is
 //! the filter's.
 
 use std::time::Instant;
 
-use rand::SeedableRng;
+use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use rand_distr::StandardNormal;
 use serde::Serialize;
 
 use crate::clock::Timestamp;
-use crate::localisation::map::{MapPose, TeamSide};
+use crate::localisation::line_map::painted_points;
+use crate::localisation::map::{FieldMap, MapPoint, MapPose, TeamSide};
 use crate::localisation::{LocalisationParams, MonteCarloFilter};
 use crate::sim::config::SimConfig;
 use crate::sim::field::{AbsolutePose, Field};
 use crate::sim::perception::{Camera, HeadAngles, Scene, Viewer};
 use crate::world::odometry::OdometryStep;
-use crate::world::percepts::GoalColour;
+use crate::world::percepts::{GoalColour, PostSighting};
+use crate::world::{BodyPosition, Percepts, Sighting};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -63,11 +68,35 @@ fn quantile(values: &mut [f64], p: f64) -> f64 {
     values.get(rank - 1).copied().unwrap_or(0.0)
 }
 
+/// The posts and line points a camera at `truth` (map frame), looking along `pan`, reports.
+fn posts_and_lines(truth: MapPose, pan: f64, map: &FieldMap, lines: &[MapPoint], rng: &mut ChaCha8Rng) -> Percepts {
+    let mut seen = |point: MapPoint, far: f64| {
+        let (forward, left) = truth.to_body(point);
+        let distance = forward.hypot(left);
+        let sigma = 0.01 + 0.04 * distance;
+        let (nx, ny): (f64, f64) = (rng.sample(StandardNormal), rng.sample(StandardNormal));
+        let in_view = (left.atan2(forward) - pan).abs() < 0.7 && (0.3..=far).contains(&distance);
+        in_view.then(|| BodyPosition::new(forward + sigma * nx, left + sigma * ny))
+    };
+    let line_points = lines.iter().filter_map(|&p| seen(p, 2.5)).collect();
+    let mut posts = Vec::new();
+    for colour in [GoalColour::Yellow, GoalColour::Blue] {
+        for post in map.posts(colour) {
+            if let Some(body) = seen(post, 6.0) {
+                posts.push(PostSighting { colour, sighting: Sighting { image: Default::default(), body } });
+            }
+        }
+    }
+    Percepts { posts, line_points, ..Percepts::default() }
+}
+
 fn run_one(params: &LocalisationParams, sim: &SimConfig, frames: usize) -> Row {
     let field = Field::new(&sim.field);
     let camera = Camera::new(&sim.perception.gen2009);
     let mut rng = ChaCha8Rng::seed_from_u64(7);
     let mut filter = MonteCarloFilter::new(params, 11);
+    let map = FieldMap::new(&params.map);
+    let lines = painted_points(&params.map, 0.1);
     let start = MapPose { x: -1.0, y: 0.0, heading: 0.0 };
     filter.reset_to(&[crate::localisation::filter::Hypothesis { pose: start, share: 1.0 }], 0.1, 0.1);
     let side = TeamSide { opponent_goal: GoalColour::Yellow };
@@ -85,9 +114,14 @@ fn run_one(params: &LocalisationParams, sim: &SimConfig, frames: usize) -> Row {
             truth.position.y + sin * step.forward,
             truth.heading + step.turn,
         );
-        let viewer = Viewer { pose: truth, head: HeadAngles { pan: (k as f64 * 0.05).sin(), tilt: 0.3 }, feet: None };
+        let pan = (k as f64 * 0.05).sin();
+        let viewer = Viewer { pose: truth, head: HeadAngles { pan, tilt: 0.3 }, feet: None };
         let scene = Scene { field: &field, ball: None, ball_radius: sim.ball.radius, robots: &[] };
-        let percepts = camera.frame(Timestamp::from_millis(k as u64 * 83), &viewer, &scene, &mut rng);
+        let mut percepts = camera.frame(Timestamp::from_millis(k as u64 * 83), &viewer, &scene, &mut rng);
+        let at = MapPose { x: truth.position.x, y: truth.position.y, heading: truth.heading };
+        let extra = posts_and_lines(at, pan, &map, &lines, &mut rng);
+        percepts.posts = extra.posts;
+        percepts.line_points = extra.line_points;
         let started = Instant::now();
         let cpu_started = thread_cpu_us();
         filter.odometry(step);

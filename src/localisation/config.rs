@@ -21,6 +21,11 @@ pub struct MapParams {
     pub half_width: f64,
     pub border: f64,
     pub pole_distance: f64,
+    /// The centre of a goal post is this far from the goal's centre line, across the field.
+    pub post_offset: f64,
+    pub penalty_area_depth: f64,
+    pub penalty_area_width: f64,
+    pub centre_circle_radius: f64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -43,6 +48,20 @@ pub struct MeasurementParams {
     pub min_distance: f64,
     pub max_distance: f64,
     pub goal_colours: bool,
+    pub use_posts: bool,
+}
+
+/// The measurement update from points on the painted lines.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LineParams {
+    pub enabled: bool,
+    pub max_points: usize,
+    pub max_distance: f64,
+    pub noise_base: f64,
+    pub noise_per_metre: f64,
+    pub outlier_weight: f64,
+    pub grid_step: f64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -100,6 +119,7 @@ pub struct LocalisationParams {
     pub map: MapParams,
     pub motion: MotionParams,
     pub measurement: MeasurementParams,
+    pub lines: LineParams,
     pub reset: ResetParams,
     pub estimate: EstimateParams,
     pub game: GameParams,
@@ -128,6 +148,10 @@ impl LocalisationParams {
             crate::check_range!(v, m.half_width, 0.5, 50.0);
             crate::check_range!(v, m.border, 0.0, 5.0);
             crate::check_range!(v, m.pole_distance, 0.5, 60.0);
+            crate::check_range!(v, m.post_offset, 0.05, m.half_width);
+            crate::check_range!(v, m.penalty_area_depth, 0.0, m.half_length);
+            crate::check_range!(v, m.penalty_area_width, 0.0, 2.0 * m.half_width);
+            crate::check_range!(v, m.centre_circle_radius, 0.0, m.half_width);
         });
         let o = &self.motion;
         v.within("motion", |v| {
@@ -146,6 +170,15 @@ impl LocalisationParams {
             crate::check_range!(v, s.min_distance, 0.0, 5.0);
             crate::check_range!(v, s.max_distance, 0.5, 100.0);
             crate::check_rule!(v, s.max_distance, s.max_distance > s.min_distance, "more than min_distance");
+        });
+        let l = &self.lines;
+        v.within("lines", |v| {
+            crate::check_range!(v, l.max_points, 1, 200);
+            crate::check_range!(v, l.max_distance, 0.1, 20.0);
+            crate::check_range!(v, l.noise_base, 0.001, 2.0);
+            crate::check_range!(v, l.noise_per_metre, 0.0, 2.0);
+            crate::check_range!(v, l.outlier_weight, 0.0, 1.0);
+            crate::check_range!(v, l.grid_step, 0.005, 0.5);
         });
         let r = &self.reset;
         v.within("reset", |v| {

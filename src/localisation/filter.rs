@@ -1,8 +1,9 @@
 //! Monte-Carlo localisation with sensor resetting: the particle set, its updates and its resets.
 //!
 //! Per camera frame: the odometry since the last frame moves the particles
-//! ([`super::motion_update`]); the frame's goals and poles weigh them
-//! ([`super::measurement_update`]); the set is resampled when its weights have degenerated
+//! ([`super::motion_update`]); the frame's goals, poles and posts weigh them
+//! ([`super::measurement_update`], [`super::post_measurement`]), and so do its points on the
+//! painted lines ([`super::line_measurement`]); the set is resampled when its weights have degenerated
 //! ([`super::resampling`]); a share of it is replaced by poses drawn from the percepts when they
 //! fit worse than they used to ([`super::sensor_reset`]); and the estimate is taken
 //! ([`super::estimate`]). Game knowledge resets the set to where the rules put the robot
@@ -17,10 +18,11 @@ use serde::Serialize;
 use super::config::LocalisationParams;
 use super::estimate::{estimate, MapEstimate};
 use super::input_check::{self, Rejections};
+use super::line_map::LineMap;
 use super::map::{FieldMap, MapPose};
 use super::particle::{normalise, Particle};
 use super::sensor_reset::{draw, FitAverages};
-use super::{measurement_update, motion_update, resampling};
+use super::{line_measurement, measurement_update, motion_update, resampling};
 use crate::world::geometry::normalize_angle;
 use crate::world::odometry::OdometryStep;
 use crate::world::{Percepts, PoseCertainty};
@@ -44,6 +46,7 @@ pub struct Hypothesis {
 pub struct MonteCarloFilter {
     params: LocalisationParams,
     map: FieldMap,
+    lines: LineMap,
     particles: Vec<Particle>,
     rng: ChaCha8Rng,
     fit: FitAverages,
@@ -66,6 +69,7 @@ impl MonteCarloFilter {
         let mut filter = MonteCarloFilter {
             params: params.clone(),
             map: FieldMap::new(&params.map),
+            lines: LineMap::new(&params.map, &params.lines),
             particles: Vec::with_capacity(params.particles),
             rng: ChaCha8Rng::seed_from_u64(seed),
             fit: FitAverages::default(),
@@ -145,9 +149,18 @@ impl MonteCarloFilter {
     /// One camera frame's percepts (checked: bad sightings are rejected and counted).
     pub fn frame(&mut self, percepts: &Percepts) -> Option<MapEstimate> {
         let observations = input_check::observations(percepts, &self.params, &self.map, &mut self.rejected);
-        if !observations.is_empty() {
-            let fit =
-                measurement_update::apply(&mut self.particles, &observations, &self.map, &self.params.measurement);
+        let line_points = line_measurement::points(&percepts.line_points, &self.params.lines, &mut self.rejected);
+        if !observations.is_empty() || !line_points.is_empty() {
+            let mut fit = 1.0;
+            if !observations.is_empty() {
+                fit *=
+                    measurement_update::apply(&mut self.particles, &observations, &self.map, &self.params.measurement);
+            }
+            if !line_points.is_empty() {
+                // The frame's fit for the sensor resetting: the product of the two means
+                // stands in for the mean of the products.
+                fit *= line_measurement::apply(&mut self.particles, &line_points, &self.lines, &self.params.lines);
+            }
             normalise(&mut self.particles);
             let share = self.fit.update(fit, &self.params.reset);
             let count = self.particles.len();
@@ -175,7 +188,7 @@ impl MonteCarloFilter {
                 let ratio = (fit(e.pose.mirrored()) / fit(e.pose).max(f64::MIN_POSITIVE)).min(1.0);
                 self.mirror_evidence += self.params.reset.fast_rate * (ratio - self.mirror_evidence);
             }
-            if !observations.is_empty() {
+            if !observations.is_empty() || !line_points.is_empty() {
                 self.landmark_seen_at = Some(percepts.frame_time);
             }
             // A camera that sees no landmark for long (broken, covered): odometry alone is

@@ -106,6 +106,13 @@ impl FieldMap {
         }
     }
 
+    /// The two posts of the goal of this colour (their centres on the goal line).
+    pub fn posts(&self, colour: GoalColour) -> [MapPoint; 2] {
+        let goal = self.goal(colour);
+        let offset = self.params.post_offset;
+        [MapPoint { x: goal.x, y: offset }, MapPoint { x: goal.x, y: -offset }]
+    }
+
     /// Where a robot may stand: the field and its border.
     pub fn on_carpet(&self, x: f64, y: f64) -> bool {
         x.abs() <= self.params.half_length + self.params.border

@@ -13,10 +13,15 @@ use crate::world::percepts::GoalColour;
 /// How well `pose` explains one observation (1: perfectly; `outlier_weight` at worst, before
 /// the carpet check).
 pub fn likelihood(pose: MapPose, observation: &Observation, map: &FieldMap, params: &MeasurementParams) -> f64 {
+    if observation.kind == LandmarkKind::Post {
+        return super::post_measurement::likelihood(pose, observation, map, params);
+    }
     let fit = |colour: GoalColour| {
         let landmark = match observation.kind {
             LandmarkKind::Goal => map.goal(colour),
             LandmarkKind::Pole => map.pole(colour),
+            // Answered above: a post is one of two.
+            LandmarkKind::Post => map.posts(colour)[0],
         };
         let (forward, left) = pose.to_body(landmark);
         let sigma = params.noise_base + params.noise_per_metre * forward.hypot(left);

@@ -1,5 +1,6 @@
 //! Self-localisation: where the robot is on the field, from what it senses — the walk's
-//! odometry and the camera's goals and poles (the coloured goals break the field's symmetry) —
+//! odometry and the camera's goals, poles, goal posts (the coloured goals break the field's
+//! symmetry) and points on the painted lines —
 //! and what the rules of the game say (GameController states, penalties, falls, pick-ups).
 //! Monte-Carlo localisation with sensor resetting; its inputs are the world model's
 //! [`crate::world::Percepts`] and [`crate::world::BodySensors`], whoever produces them (the
@@ -7,8 +8,10 @@
 //!
 //! * [`config`]: `[localisation]`, every tunable;
 //! * [`map`]: the landmarks in the filter's map frame, and the team frame it publishes in;
+//!   [`line_map`]: the painted lines and the distance to them;
 //! * [`observation`], [`input_check`]: the percepts the filter uses, checked and counted;
-//! * [`particle`], [`motion_update`], [`measurement_update`], [`resampling`],
+//! * [`particle`], [`motion_update`], [`measurement_update`], [`post_measurement`],
+//!   [`line_measurement`], [`resampling`],
 //!   [`sensor_reset`], [`estimate`]: the filter's parts; [`filter`]: the filter;
 //! * [`game_knowledge`]: resets from the game state and the body;
 //! * [`team_ball`]: the own and the teammates' balls fused;
@@ -19,12 +22,15 @@ pub mod estimate;
 pub mod filter;
 pub mod game_knowledge;
 pub mod input_check;
+pub mod line_map;
+pub mod line_measurement;
 pub mod localiser;
 pub mod map;
 pub mod measurement_update;
 pub mod motion_update;
 pub mod observation;
 pub mod particle;
+pub mod post_measurement;
 pub mod resampling;
 pub mod sensor_reset;
 pub mod team_ball;

@@ -10,6 +10,8 @@ pub enum LandmarkKind {
     Goal,
     /// A pole beside the half-way line.
     Pole,
+    /// A goal post on its own: one of the two posts of its colour.
+    Post,
 }
 
 /// One landmark seen in a frame.

@@ -51,6 +51,8 @@ fn landmark(map: &FieldMap, observation: &Observation, rng: &mut ChaCha8Rng) -> 
     match observation.kind {
         LandmarkKind::Goal => map.goal(colour),
         LandmarkKind::Pole => map.pole(colour),
+        // Which of the two posts, the camera cannot tell: either, at random.
+        LandmarkKind::Post => map.posts(colour)[usize::from(rng.gen::<bool>())],
     }
 }
 

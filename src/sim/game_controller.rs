@@ -33,7 +33,7 @@ pub fn data(referee: &Referee, now_ms: u64) -> GameControlData {
     for (index, team) in state.teams.iter().enumerate() {
         let info = &mut data.teams[index];
         info.team_number = team.number;
-        info.field_player_colour = colour(team.colour);
+        info.field_player_colour = colour(referee.packet_colour(index));
         info.score = team.score;
         for (slot, player) in info.players.iter_mut().enumerate() {
             let number = (slot + 1) as u8;

@@ -159,6 +159,22 @@ impl Referee {
         self.config.players_per_team
     }
 
+    /// The colour the GameController gives team `index` (0 home, 1 away): the one whose goal in
+    /// this half, by the rule the robots apply to the packets, is the goal the team attacks. For
+    /// two teams of different colours it is their own; two teams of one colour (a test match)
+    /// are told apart, as a GameController would, so that each robot attacks where its referee
+    /// says.
+    pub fn packet_colour(&self, index: usize) -> TeamColour {
+        let team = &self.state.teams[index.min(1)];
+        let first_half_goal = if self.state.first_half { team.end.attacks } else { team.end.attacks.other() };
+        let blue_goal = if self.config.blue_attacks_yellow_first_half { GoalColour::Yellow } else { GoalColour::Blue };
+        if first_half_goal == blue_goal {
+            TeamColour::Blue
+        } else {
+            TeamColour::Red
+        }
+    }
+
     pub fn finished(&self) -> bool {
         self.stage == Stage::Finished
     }

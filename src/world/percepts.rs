@@ -50,6 +50,14 @@ pub struct PoleSighting {
     pub sighting: Sighting,
 }
 
+/// A goal post seen where it meets the field, whether or not its whole goal was seen (which of
+/// the goal's two posts it is, the camera cannot tell on its own).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct PostSighting {
+    pub colour: GoalColour,
+    pub sighting: Sighting,
+}
+
 /// Another robot in view (team unknown to the camera model unless its marker is seen).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct RobotSighting {
@@ -71,6 +79,12 @@ pub struct Percepts {
     pub ball: Option<Sighting>,
     pub goals: Vec<GoalSighting>,
     pub poles: Vec<PoleSighting>,
+    /// Goal posts, each where it was seen (a goal's two posts are here as well as the goal).
+    #[serde(default)]
+    pub posts: Vec<PostSighting>,
+    /// Points on the painted white lines (the middle of a line a scan line crossed), body frame.
+    #[serde(default)]
+    pub line_points: Vec<BodyPosition>,
     pub robots: Vec<RobotSighting>,
     pub feet: Option<FeetSighting>,
     /// Self-localisation (2009 profile only): the global pose in the team's field frame.

@@ -4,6 +4,7 @@
 mod localisation_calibration;
 mod localisation_game;
 mod localisation_harness;
+mod localisation_lines;
 mod localisation_tracking;
 mod painter;
 mod vision_colour_table;

@@ -1,7 +1,7 @@
 //! The two perception modes: in `rendered` a robot receives camera frames (pixels) and never
 //! percepts, its vision is loaded at start (a corrupt colour table stops the match, naming the
-//! file), and a striker scores from what its vision makes of the pixels; `model` delivers the
-//! analytic percepts as before.
+//! file), and a striker scores from what its vision makes of the pixels, localised by its own
+//! filter on those percepts; `model` delivers the analytic percepts as before.
 
 use csbp::clock::Clock;
 use csbp::sim::config::SimConfig;
@@ -55,10 +55,9 @@ fn the_perception_mode_is_a_validated_key() {
 fn one_striker(mode: PerceptionMode, seconds: f64) -> MatchSetup {
     let mut sim = quick_sim(60.0);
     sim.perception.mode = mode;
-    // The percepts from pixels, the pose from the simulator's pose model: this isolates the
-    // vision. (The localisation filter on the vision's percepts does not yet bring this striker
-    // to a goal in 100 s: a known gap of the filter on rendered percepts.)
-    sim.localisation.pose = csbp::sim::config::PoseSource::Model;
+    // The percepts from pixels and the pose from the robot's own filter on them: nothing from
+    // the simulator's truth.
+    sim.localisation.pose = csbp::sim::config::PoseSource::Filter;
     MatchSetup {
         home: team("naive", &[1]),
         away: team("wing_supporter", &[]),
