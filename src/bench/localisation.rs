@@ -23,7 +23,7 @@ use crate::sim::config::SimConfig;
 use crate::sim::field::{AbsolutePose, Field};
 use crate::sim::perception::{Camera, HeadAngles, Scene, Viewer};
 use crate::world::odometry::OdometryStep;
-use crate::world::percepts::{GoalColour, PostSighting};
+use crate::world::percepts::{FieldMarks, GoalColour, PostSighting};
 use crate::world::{BodyPosition, Percepts, Sighting};
 
 #[derive(Debug, clap::Args)]
@@ -87,7 +87,7 @@ fn posts_and_lines(truth: MapPose, pan: f64, map: &FieldMap, lines: &[MapPoint],
             }
         }
     }
-    Percepts { posts, line_points, ..Percepts::default() }
+    Percepts { marks: Box::new(FieldMarks { posts, line_points }), ..Percepts::default() }
 }
 
 fn run_one(params: &LocalisationParams, sim: &SimConfig, frames: usize) -> Row {
@@ -120,8 +120,7 @@ fn run_one(params: &LocalisationParams, sim: &SimConfig, frames: usize) -> Row {
         let mut percepts = camera.frame(Timestamp::from_millis(k as u64 * 83), &viewer, &scene, &mut rng);
         let at = MapPose { x: truth.position.x, y: truth.position.y, heading: truth.heading };
         let extra = posts_and_lines(at, pan, &map, &lines, &mut rng);
-        percepts.posts = extra.posts;
-        percepts.line_points = extra.line_points;
+        percepts.marks = extra.marks;
         let started = Instant::now();
         let cpu_started = thread_cpu_us();
         filter.odometry(step);

@@ -149,7 +149,7 @@ impl MonteCarloFilter {
     /// One camera frame's percepts (checked: bad sightings are rejected and counted).
     pub fn frame(&mut self, percepts: &Percepts) -> Option<MapEstimate> {
         let observations = input_check::observations(percepts, &self.params, &self.map, &mut self.rejected);
-        let line_points = line_measurement::points(&percepts.line_points, &self.params.lines, &mut self.rejected);
+        let line_points = line_measurement::points(&percepts.marks.line_points, &self.params.lines, &mut self.rejected);
         if !observations.is_empty() || !line_points.is_empty() {
             let mut fit = 1.0;
             if !observations.is_empty() {

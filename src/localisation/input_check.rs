@@ -37,7 +37,7 @@ pub fn observations(
 ) -> Vec<Observation> {
     let m = &params.measurement;
     let largest = m.max_distance.min(map.largest_distance() + 1.0);
-    let mut accepted = Vec::with_capacity(percepts.goals.len() + percepts.poles.len() + percepts.posts.len());
+    let mut accepted = Vec::with_capacity(percepts.goals.len() + percepts.poles.len() + percepts.marks.posts.len());
     let mut check = |kind: LandmarkKind, colour: GoalColour, body: BodyPosition| {
         if !(body.x.is_finite() && body.y.is_finite()) {
             rejected.not_finite += 1;
@@ -58,7 +58,7 @@ pub fn observations(
         check(LandmarkKind::Pole, pole.colour, pole.sighting.body);
     }
     if m.use_posts {
-        for post in &percepts.posts {
+        for post in &percepts.marks.posts {
             check(LandmarkKind::Post, post.colour, post.sighting.body);
         }
     }

@@ -8,7 +8,7 @@
 use super::config::LineParams;
 use super::input_check::Rejections;
 use super::line_map::LineMap;
-use super::map::MapPose;
+use super::map::{MapPoint, MapPose};
 use super::particle::Particle;
 use crate::world::BodyPosition;
 
@@ -53,11 +53,31 @@ pub fn likelihood(pose: MapPose, point: &LinePoint, lines: &LineMap, params: &Li
     params.outlier_weight + (1.0 - params.outlier_weight) * gauss
 }
 
-/// Multiplies every particle's weight by the frame's line points; returns the mean factor.
+/// Multiplies every particle's weight by the frame's line points; returns the mean factor. The
+/// same as [`likelihood`] per point, with each point's spread and each particle's turn
+/// computed once.
 pub fn apply(particles: &mut [Particle], points: &[LinePoint], lines: &LineMap, params: &LineParams) -> f64 {
+    let spread: Vec<f64> = points
+        .iter()
+        .map(|p| {
+            let sigma = params.noise_base + params.noise_per_metre * p.forward.hypot(p.left);
+            0.5 / (sigma * sigma)
+        })
+        .collect();
+    let floor = params.outlier_weight;
     let mut fit_sum = 0.0;
     for particle in particles.iter_mut() {
-        let factor: f64 = points.iter().map(|p| likelihood(particle.pose, p, lines, params)).product();
+        let pose = particle.pose;
+        let (sin, cos) = pose.heading.sin_cos();
+        let mut factor = 1.0;
+        for (point, &k) in points.iter().zip(&spread) {
+            let on_map = MapPoint {
+                x: pose.x + cos * point.forward - sin * point.left,
+                y: pose.y + sin * point.forward + cos * point.left,
+            };
+            let gauss = lines.distance(on_map).map_or(0.0, |d| (-k * d * d).exp());
+            factor *= floor + (1.0 - floor) * gauss;
+        }
         fit_sum += factor;
         particle.weight *= factor;
     }
@@ -82,5 +102,9 @@ mod tests {
         let fit = |pose| seen.iter().map(|p| likelihood(pose, p, &lines, &params.lines)).product::<f64>();
         assert!(fit(truth) > 0.9, "{}", fit(truth));
         assert!(fit(MapPose { x: 0.3, ..truth }) < 0.1 * fit(truth));
+        let shifted = MapPose { x: 0.2, y: -0.1, heading: 0.3 };
+        let mut particles = [Particle { pose: shifted, weight: 1.0 }];
+        apply(&mut particles, &seen, &lines, &params.lines);
+        assert!((particles[0].weight - fit(shifted)).abs() < 1e-12, "apply and likelihood agree");
     }
 }

@@ -4,7 +4,7 @@
 use super::detections::Detections;
 use super::geometry::FrameGeometry;
 use crate::clock::Timestamp;
-use crate::world::percepts::{GoalSighting, PoleSighting, PostSighting, RobotSighting};
+use crate::world::percepts::{FieldMarks, GoalSighting, PoleSighting, PostSighting, RobotSighting};
 use crate::world::{Percepts, Sighting};
 
 /// The percepts of one frame's detections.
@@ -30,13 +30,15 @@ pub fn to_percepts(
             .filter(|p| p.confidence >= min_confidence)
             .map(|p| PoleSighting { colour: p.colour, sighting: sighting(p.image, p.body) })
             .collect(),
-        posts: detections
-            .posts
-            .iter()
-            .filter(|p| p.confidence >= min_confidence)
-            .map(|p| PostSighting { colour: p.colour, sighting: sighting(p.foot, p.body) })
-            .collect(),
-        line_points: detections.line_points.iter().map(|p| p.body).collect(),
+        marks: Box::new(FieldMarks {
+            posts: detections
+                .posts
+                .iter()
+                .filter(|p| p.confidence >= min_confidence)
+                .map(|p| PostSighting { colour: p.colour, sighting: sighting(p.foot, p.body) })
+                .collect(),
+            line_points: detections.line_points.iter().map(|p| p.body).collect(),
+        }),
         robots: detections
             .robots
             .iter()

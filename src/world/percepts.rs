@@ -58,6 +58,15 @@ pub struct PostSighting {
     pub sighting: Sighting,
 }
 
+/// What the self-localisation reads beyond the goals and poles.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct FieldMarks {
+    /// Goal posts, each where it was seen (a goal's two posts are here as well as the goal).
+    pub posts: Vec<PostSighting>,
+    /// Points on the painted white lines (the middle of a line a scan line crossed), body frame.
+    pub line_points: Vec<BodyPosition>,
+}
+
 /// Another robot in view (team unknown to the camera model unless its marker is seen).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct RobotSighting {
@@ -79,12 +88,10 @@ pub struct Percepts {
     pub ball: Option<Sighting>,
     pub goals: Vec<GoalSighting>,
     pub poles: Vec<PoleSighting>,
-    /// Goal posts, each where it was seen (a goal's two posts are here as well as the goal).
+    /// The goal posts and the line points (boxed: most consumers of a frame never read them,
+    /// and the frame stays small where it is passed by value).
     #[serde(default)]
-    pub posts: Vec<PostSighting>,
-    /// Points on the painted white lines (the middle of a line a scan line crossed), body frame.
-    #[serde(default)]
-    pub line_points: Vec<BodyPosition>,
+    pub marks: Box<FieldMarks>,
     pub robots: Vec<RobotSighting>,
     pub feet: Option<FeetSighting>,
     /// Self-localisation (2009 profile only): the global pose in the team's field frame.

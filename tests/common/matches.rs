@@ -34,19 +34,12 @@ pub fn quick_sim(half_s: f64) -> SimConfig {
     sim
 }
 
-/// [`quick_sim`] with the simulator's pose model as it was before the robots localised
-/// themselves (the true pose with 8 cm / 0.05 rad noise and jumps): scripted situations found
-/// on a seed under that model keep their course.
-pub fn quick_sim_with_the_first_pose_model(half_s: f64) -> SimConfig {
+/// [`quick_sim`] with the simulator's pose model (the shipped fit of the filter's errors)
+/// instead of the filter: scripted situations found on a seed keep their course when the
+/// filter changes.
+pub fn quick_sim_with_the_pose_model(half_s: f64) -> SimConfig {
     let mut sim = quick_sim(half_s);
-    let model = &mut sim.localisation;
-    model.pose = csbp::sim::config::PoseSource::Model;
-    model.position_noise = 0.08;
-    model.heading_noise = 0.05;
-    model.jump_probability = 0.002;
-    model.jump_distance = 0.8;
-    model.jump_heading = 0.5;
-    model.jump_frames = 12;
+    sim.localisation.pose = csbp::sim::config::PoseSource::Model;
     sim
 }
 

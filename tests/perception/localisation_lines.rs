@@ -12,7 +12,7 @@ use csbp::localisation::map::{FieldMap, MapPoint, MapPose};
 use csbp::localisation::LocalisationParams;
 use csbp::sim::field::AbsolutePose;
 use csbp::world::odometry::OdometryStep;
-use csbp::world::percepts::{GoalColour, PostSighting};
+use csbp::world::percepts::{FieldMarks, GoalColour, PostSighting};
 use csbp::world::{BodyPosition, Percepts, PoseCertainty, Sighting};
 
 use crate::localisation_harness::{params, Scripted};
@@ -44,7 +44,8 @@ fn posts_and_lines(robot: &mut Scripted, lines: &[MapPoint], map: &FieldMap) -> 
             }
         }
     }
-    Percepts { frame_time: Timestamp::from_millis(robot.now_ms), posts, line_points, ..Percepts::default() }
+    let marks = Box::new(FieldMarks { posts, line_points });
+    Percepts { frame_time: Timestamp::from_millis(robot.now_ms), marks, ..Percepts::default() }
 }
 
 /// A rounded square through both halves, 0.2 m/s, 12 frames per second.

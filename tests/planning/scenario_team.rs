@@ -152,8 +152,8 @@ fn a_returning_robot_gets_the_free_wing_side() {
     let outcome = play_scripted(
         team("two_wings", &[1, 2, 3]),
         team("naive", &[1, 2, 3]),
-        // The situation was found on seed 5 under the first pose model.
-        quick_sim_with_the_first_pose_model(120.0),
+        // The situation was found on seed 5 under the shipped pose model.
+        quick_sim_with_the_pose_model(120.0),
         5,
         &["kill:home:2@45", "revive:home:2@50"],
         Some(75.0),

@@ -282,8 +282,8 @@ fn a_blind_robot_is_benched_with_an_alarm_and_the_others_reassign_roles() {
 
 #[test]
 fn a_benched_robot_plays_again_when_its_camera_works_again() {
-    // The situation was found on seed 38 under the first pose model.
-    let outcome = play(38, &["blind:home:2@20-50"], quick_sim_with_the_first_pose_model(120.0), 110.0);
+    // The situation was found on seed 38 under the shipped pose model.
+    let outcome = play(38, &["blind:home:2@20-50"], quick_sim_with_the_pose_model(120.0), 110.0);
     let events = events(&outcome);
     let mine = match_events(events, CAPTAIN_TEAM, 2);
     let alarm = mine.iter().find(|(_, e)| matches!(e, MatchEvent::Alarm { .. })).map(|(t, _)| *t);
