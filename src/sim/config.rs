@@ -105,6 +105,9 @@ pub struct CameraConfig {
     pub fov_edge: f64,
     pub image_edge_noise: f64,
     pub ball_false_positive_rate: f64,
+    pub ball_detection_probability: f64,
+    pub ball_noise_base: f64,
+    pub ball_noise_per_metre: f64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -379,6 +382,9 @@ impl CameraConfig {
         v.range("fov_edge", self.fov_edge, 0.1, 1.0);
         v.range("image_edge_noise", self.image_edge_noise, 0.0, 10.0);
         v.range("ball_false_positive_rate", self.ball_false_positive_rate, 0.0, 1.0);
+        v.range("ball_detection_probability", self.ball_detection_probability, 0.0, 1.0);
+        v.range("ball_noise_base", self.ball_noise_base, 0.0, 1.0);
+        v.range("ball_noise_per_metre", self.ball_noise_per_metre, 0.0, 1.0);
     }
 }
 

@@ -50,7 +50,13 @@ pub struct Viewer {
 /// The camera of one robot.
 pub struct Camera {
     pub config: CameraConfig,
+    /// The false balls' own random numbers: a frame's other draws stay what they were without
+    /// them, so a false ball changes only the frame it appears in.
+    false_balls: std::cell::RefCell<ChaCha8Rng>,
 }
+
+/// The false balls' stream (ChaCha stream id), apart from the frame's draws.
+const FALSE_BALL_STREAM: u64 = 0x4661_6c73;
 
 /// A robot that may hide objects behind it: distance and bearing from the camera, and the
 /// angle half its footprint covers (`None` when the camera is inside the footprint).
@@ -78,7 +84,14 @@ struct View {
 
 impl Camera {
     pub fn new(config: &CameraConfig) -> Camera {
-        Camera { config: config.clone() }
+        Self::seeded(config, 0)
+    }
+
+    /// A camera whose false balls are drawn from a stream of `seed`.
+    pub fn seeded(config: &CameraConfig, seed: u64) -> Camera {
+        let mut rng = <ChaCha8Rng as rand::SeedableRng>::seed_from_u64(seed);
+        rng.set_stream(FALSE_BALL_STREAM);
+        Camera { config: config.clone(), false_balls: std::cell::RefCell::new(rng) }
     }
 
     /// The period between two frames.
@@ -152,8 +165,17 @@ impl Camera {
         if distance > max_range / 2.0 {
             sigma *= 1.0 + self.config.edge_noise * (2.0 * distance / max_range - 1.0);
         }
+        sigma * self.border_growth(image)
+    }
+
+    /// The ball's standard deviation (m, per axis): its own fitted line, growing to the border.
+    pub fn ball_noise_sigma(&self, distance: f64, image: Option<ImagePoint>) -> f64 {
+        (self.config.ball_noise_base + self.config.ball_noise_per_metre * distance) * self.border_growth(image)
+    }
+
+    fn border_growth(&self, image: Option<ImagePoint>) -> f64 {
         let border = image.map_or(0.0, Self::border_share);
-        sigma * (1.0 + self.config.image_edge_noise * border * border)
+        1.0 + self.config.image_edge_noise * border * border
     }
 
     /// Noisy body-frame position of a seen object (two draws, always).
@@ -178,8 +200,9 @@ impl Camera {
     }
 
     /// A ball the vision sees where there is none, with `ball_false_positive_rate` per frame:
-    /// somewhere in view within the ball's range. Three draws, always.
-    fn false_ball(&self, viewer: &Viewer, rng: &mut ChaCha8Rng) -> Option<Sighting> {
+    /// somewhere in view within the ball's range. Three draws of the camera's own, always.
+    fn false_ball(&self, viewer: &Viewer) -> Option<Sighting> {
+        let Ok(mut rng) = self.false_balls.try_borrow_mut() else { return None };
         let (chance, along, across): (f64, f64, f64) = (rng.gen(), rng.gen(), rng.gen());
         if chance >= self.config.ball_false_positive_rate {
             return None;
@@ -212,15 +235,17 @@ impl Camera {
             let view = self.view(viewer, ball);
             let depression = ((h - scene.ball_radius) / view.distance.max(1e-6)).atan();
             let image = self.image(viewer, view.bearing, depression);
-            let hit = self.detected(rng);
-            let measured = self.measure(&view, self.config.ball_max_range, image, rng);
+            let hit = rng.gen::<f64>() < self.config.ball_detection_probability;
+            let sigma = self.ball_noise_sigma(view.distance, image);
+            let (nx, ny): (f64, f64) = (rng.sample(StandardNormal), rng.sample(StandardNormal));
+            let measured = BodyPosition::new(view.body.0 + sigma * nx, view.body.1 + sigma * ny);
             if hit && self.in_range(&view, self.config.ball_max_range) && !Self::occluded(&view, &blockers, None) {
                 if let Some(image) = image {
                     percepts.ball = Some(Sighting { image, body: measured });
                 }
             }
         }
-        let false_ball = self.false_ball(viewer, rng);
+        let false_ball = self.false_ball(viewer);
         if percepts.ball.is_none() {
             percepts.ball = false_ball;
         }

@@ -213,7 +213,6 @@ impl World {
         let pose: AbsolutePose = self.end_of(team).pose_to_absolute(start);
         let mut body = SimBody::new(hardware, pose, self.config.physics.weight(identity.generation));
         let endpoint = self.network.borrow_mut().join(identity.team_number, identity.number);
-        let camera = Camera::new(self.config.perception.camera(identity.generation));
         let localisation = match identity.generation {
             Generation::Gen2009 | Generation::Gen2010 if self.config.localisation.pose == PoseSource::Model => {
                 Some(Localisation::new(&self.config.localisation))
@@ -222,6 +221,7 @@ impl World {
             Generation::Gen2008 => None,
         };
         let seed = self.seed.wrapping_mul(0x9e37_79b9_7f4a_7c15).wrapping_add(index as u64 + 1);
+        let camera = Camera::seeded(self.config.perception.camera(identity.generation), seed);
         // The sensor readings draw from their own generator: the world's draws stay as they were.
         let mut sensors = SensorModel::new(self.config.sensors.clone(), seed ^ 0x5e45_0125);
         // The devices read the standing body before the robot's first cycle (a robot process

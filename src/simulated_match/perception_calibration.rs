@@ -7,14 +7,14 @@
 //!   vision finds at least half as many balls as close by;
 //! * `fov_edge`: the same along the image's border share (the larger image coordinate of the
 //!   model's ±1 image), where the fisheye squeezes the ball to a few pixels;
-//! * `detection_probability`: the share of balls the vision finds inside both;
-//! * `noise_base` + `noise_per_metre` · distance: the per-axis error of the found balls near the
-//!   image centre, a line fitted through the distance bins; `edge_noise` 0 (the line holds the
-//!   growth with distance), and `image_edge_noise` the growth towards the border on top of it;
+//! * `ball_detection_probability`: the share of balls the vision finds inside both;
+//! * `ball_noise_base` + `ball_noise_per_metre` · distance: the per-axis error of the found
+//!   balls near the image centre, a line fitted through the distance bins, and
+//!   `image_edge_noise` the growth towards the border on top of it;
 //! * `ball_false_positive_rate`: frames with a ball the vision saw where none was.
 //!
-//! The ball is what the planning stack acts on first; goals, poles and robots share the fitted
-//! detection probability and noise.
+//! The ball is what the planning stack acts on first; the goals', poles' and robots' detection
+//! probability and noise are not fitted here.
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -235,7 +235,7 @@ pub fn fit(samples: &[BallSample], shipped: &CameraConfig) -> PerceptionFit {
         let slope = ((sw * sxy - sx * sy) / denominator).max(0.0);
         (((sy - slope * sx) / sw).max(0.0), slope)
     } else {
-        (shipped.noise_base, shipped.noise_per_metre)
+        (shipped.ball_noise_base, shipped.ball_noise_per_metre)
     };
     // Towards the border: (1 + k·b²) fitted through the border bins' error ratios.
     let (mut num, mut den) = (0.0, 0.0);
@@ -260,10 +260,9 @@ pub fn fit(samples: &[BallSample], shipped: &CameraConfig) -> PerceptionFit {
     let model = CameraConfig {
         ball_max_range,
         fov_edge,
-        detection_probability,
-        noise_base,
-        noise_per_metre,
-        edge_noise: 0.0,
+        ball_detection_probability: detection_probability,
+        ball_noise_base: noise_base,
+        ball_noise_per_metre: noise_per_metre,
         image_edge_noise,
         ball_false_positive_rate: rate(false_balls, samples.len()),
         ..shipped.clone()
@@ -305,12 +304,11 @@ fn by_distance(visible: &[&BallSample]) -> Vec<DistanceBin> {
 /// The fitted values as the lines of `[perception.gen2009]` they replace.
 pub fn as_toml(model: &CameraConfig) -> String {
     format!(
-        "ball_max_range = {:.2}\nnoise_base = {:.4}\nnoise_per_metre = {:.4}\ndetection_probability = {:.3}\nedge_noise = {:.1}\nfov_edge = {:.2}\nimage_edge_noise = {:.3}\nball_false_positive_rate = {:.4}\n",
+        "ball_max_range = {:.2}\nball_noise_base = {:.4}\nball_noise_per_metre = {:.4}\nball_detection_probability = {:.3}\nfov_edge = {:.2}\nimage_edge_noise = {:.3}\nball_false_positive_rate = {:.4}\n",
         model.ball_max_range,
-        model.noise_base,
-        model.noise_per_metre,
-        model.detection_probability,
-        model.edge_noise,
+        model.ball_noise_base,
+        model.ball_noise_per_metre,
+        model.ball_detection_probability,
         model.fov_edge,
         model.image_edge_noise,
         model.ball_false_positive_rate

@@ -25,13 +25,13 @@ fn the_shipped_camera_model_agrees_with_a_fresh_fit_to_the_vision() {
     let fresh = fit(&samples, shipped);
     println!("fresh fit of {} scenes: {:?}", fresh.scenes, fresh.model);
     let model = &fresh.model;
-    within("detection_probability", shipped.detection_probability, model.detection_probability, 0.1);
+    within("ball_detection_probability", shipped.ball_detection_probability, model.ball_detection_probability, 0.1);
     within("ball_max_range (m)", shipped.ball_max_range, model.ball_max_range, 0.75);
     within("fov_edge", shipped.fov_edge, model.fov_edge, 0.15);
     within("ball_false_positive_rate", shipped.ball_false_positive_rate, model.ball_false_positive_rate, 0.04);
     // The noise where it matters, at 1 m and 3 m near the image centre, and at the border.
     let sigma = |c: &csbp::sim::config::CameraConfig, d: f64, border: f64| {
-        (c.noise_base + c.noise_per_metre * d) * (1.0 + c.image_edge_noise * border * border)
+        (c.ball_noise_base + c.ball_noise_per_metre * d) * (1.0 + c.image_edge_noise * border * border)
     };
     for (d, border) in [(1.0, 0.0), (3.0, 0.0), (2.0, 0.8)] {
         let (s, f) = (sigma(shipped, d, border), sigma(model, d, border));
@@ -59,10 +59,10 @@ fn the_fit_recovers_a_known_rate_range_edge_and_noise() {
     samples.push(BallSample { visible: false, distance: 1.0, border: 0.0, error: None, false_ball: true });
     let shipped = SimConfig::defaults().unwrap().perception.gen2009;
     let model = fit(&samples, &shipped).model;
-    within("detection_probability", 0.8, model.detection_probability, 0.03);
+    within("ball_detection_probability", 0.8, model.ball_detection_probability, 0.03);
     within("ball_max_range", 3.0, model.ball_max_range, 0.01);
     within("fov_edge", 0.7, model.fov_edge, 0.01);
-    within("noise_base", 0.02, model.noise_base, 0.01);
-    within("noise_per_metre", 0.05, model.noise_per_metre, 0.01);
+    within("ball_noise_base", 0.02, model.ball_noise_base, 0.01);
+    within("ball_noise_per_metre", 0.05, model.ball_noise_per_metre, 0.01);
     within("ball_false_positive_rate", 1.0 / 4001.0, model.ball_false_positive_rate, 1e-6);
 }
