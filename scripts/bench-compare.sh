@@ -9,7 +9,8 @@
 # both binaries interleaved (base, tree, base, tree, … ROUNDS times, default 3) on the same
 # machine in the same run, and prints a table: each figure's median over the rounds for both
 # revisions and the ratio tree / base. The machine is noisy; only the ratios of one run mean
-# anything.
+# anything. Each run's CPU time (user + system) is measured from outside too, and virtual
+# seconds per CPU second printed beside the wall figures: on a loaded machine those move less.
 #
 # Environment:
 #   CSBP_COMPARE_DIR   where the base worktree and its target directory live
@@ -75,11 +76,25 @@ for round in $(seq 1 "$rounds"); do
         for side in base tree; do
             if [ "$side" = base ]; then bin="$base_bin"; else bin="$tree_bin"; fi
             echo "bench-compare: round $round/$rounds: $side bench $bench" >&2
-            "$bin" bench "$bench" --json "${extra[@]}" | python3 -c '
-import json, sys
-side, bench, round_ = sys.argv[1], sys.argv[2], int(sys.argv[3])
-print(json.dumps({"side": side, "bench": bench, "round": round_, "result": json.load(sys.stdin)}))
-' "$side" "$bench" "$round" >>"$results"
+            # The child's CPU time (user + system, from wait4) is recorded beside its own
+            # figures: on a machine other people load, wall time measures them as much as the
+            # code, CPU time much less.
+            python3 -c '
+import json, os, subprocess, sys
+side, bench, round_, command = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4:]
+child = subprocess.Popen(command, stdout=subprocess.PIPE)
+out = child.stdout.read()
+_, status, usage = os.wait4(child.pid, 0)
+if status != 0:
+    sys.exit(f"bench-compare: {command} failed with status {status}")
+result = json.loads(out)
+cpu = usage.ru_utime + usage.ru_stime
+virtual = result.get("sim_seconds", result.get("virtual_seconds"))
+result["cpu_seconds"] = cpu
+if isinstance(virtual, (int, float)) and cpu > 0:
+    result["virtual_seconds_per_cpu_second"] = virtual / cpu
+print(json.dumps({"side": side, "bench": bench, "round": round_, "result": result}))
+' "$side" "$bench" "$round" "$bin" bench "$bench" --json "${extra[@]}" >>"$results"
         done
     done
 done
@@ -93,10 +108,14 @@ rows = [json.loads(line) for line in open(path)]
 # (bench, figure, higher is better)
 FIGURES = [
     ("match", "virtual_per_wall", True),
+    ("match", "virtual_seconds_per_cpu_second", True),
     ("match", "wall_seconds", False),
+    ("match", "cpu_seconds", False),
     ("match", "peak_memory_mib", False),
     ("sim-world", "virtual_seconds_per_wall_second", True),
+    ("sim-world", "virtual_seconds_per_cpu_second", True),
     ("sim-world", "wall_us_per_robot_tick", False),
+    ("sim-world", "cpu_seconds", False),
     ("sim-world", "peak_memory_kb", False),
 ]
 

@@ -125,9 +125,23 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     children.0.push(robot);
 
     let samples = collect(&lines, args.falls, args.spacing)?;
+    // Read while the robot still runs: after the falls it has done everything a match asks of
+    // its memory (the stand-ups, the walk, the bus).
+    let robot_peak_kb = children.0.last().and_then(|robot| peak_memory_kb_of(robot.id()));
     drop(children);
     report(samples, &hardware, args.falls);
+    println!(
+        "robot process peak memory (VmHWM): {} kB (baseline: the same line of a base revision; 8 MiB when this was first measured)",
+        robot_peak_kb.map_or("?".to_string(), |kb| kb.to_string())
+    );
     Ok(())
+}
+
+/// Peak resident memory (kB) of the process `pid`, from /proc/<pid>/status.
+fn peak_memory_kb_of(pid: u32) -> Option<u64> {
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    line.split_whitespace().nth(1)?.parse().ok()
 }
 
 /// Pairs each scripted fall with the robot's next `fallen` line (seconds).

@@ -4,6 +4,7 @@
 //! (at most `CANDIDATES`), so the cost stays linear in the particles.
 
 use super::config::EstimateParams;
+use super::heading_trig::HeadingTrig;
 use super::map::MapPose;
 use super::particle::Particle;
 use crate::world::geometry::normalize_angle;
@@ -34,33 +35,87 @@ fn weight_near(particles: &[Particle], centre: MapPose, params: &EstimateParams)
     particles.iter().filter(|p| near(p.pose, centre, params)).map(|p| p.weight).sum()
 }
 
+/// The weight near each candidate centre, all of them in one pass over the particles. Each sum
+/// adds its particles in their order, as [`weight_near`] does (a particle not near adds zero,
+/// which leaves a sum's bits alone), so the sums are the same; but they are independent chains
+/// the processor overlaps instead of one long chain per candidate. Wrapped headings differ by
+/// at most a turn, so the wrap needs no division there; a heading outside the wrapped range
+/// takes the general path.
+fn weights_near(particles: &[Particle], centres: &[MapPose], params: &EstimateParams) -> [f64; CANDIDATES] {
+    let mut sums = [0.0; CANDIDATES];
+    let wrapped = |heading: f64| (-std::f64::consts::PI..=std::f64::consts::PI).contains(&heading);
+    if centres.len() > CANDIDATES
+        || !particles.iter().all(|p| wrapped(p.pose.heading))
+        || !centres.iter().all(|c| wrapped(c.heading))
+    {
+        for (sum, centre) in sums.iter_mut().zip(centres) {
+            *sum = weight_near(particles, *centre, params);
+        }
+        return sums;
+    }
+    let radius_squared = params.cluster_radius * params.cluster_radius;
+    // Four candidates at a time: four sums in registers, no branch per particle. For wrapped
+    // headings the turn between two of them is within a turn either way, so its wrapped size
+    // is the smaller of |turn| and a turn minus |turn|, the same bits as the wrap (a turn minus
+    // |turn| is exactly |turn ∓ a turn|); a weight not near is masked to zero.
+    for (block, block_sums) in centres.chunks(4).zip(sums.chunks_mut(4)) {
+        let mut centre = [MapPose::default(); 4];
+        centre[..block.len()].copy_from_slice(block);
+        let mut acc = [0.0f64; 4];
+        for particle in particles {
+            let pose = particle.pose;
+            for (sum, c) in acc.iter_mut().zip(&centre) {
+                let (dx, dy) = (pose.x - c.x, pose.y - c.y);
+                let turn = (pose.heading - c.heading).abs();
+                let turn = turn.min(std::f64::consts::TAU - turn);
+                let is_near = (dx * dx + dy * dy <= radius_squared) & (turn <= params.cluster_heading);
+                let mask = u64::from(is_near).wrapping_neg();
+                *sum += f64::from_bits(particle.weight.to_bits() & mask);
+            }
+        }
+        for (out, sum) in block_sums.iter_mut().zip(acc) {
+            *out = sum;
+        }
+    }
+    sums
+}
+
 /// The estimate of a weighted particle set (weights summing to 1); None for an empty set.
 pub fn estimate(particles: &[Particle], params: &EstimateParams) -> Option<MapEstimate> {
     let stride = particles.len().div_ceil(CANDIDATES).max(1);
+    let mut slots = [MapPose::default(); CANDIDATES];
+    let mut count = 0;
+    for (slot, particle) in slots.iter_mut().zip(particles.iter().step_by(stride)) {
+        *slot = particle.pose;
+        count += 1;
+    }
+    let centres = &slots[..count];
+    let sums = weights_near(particles, centres, params);
     let mut best: Option<(f64, MapPose)> = None;
-    for candidate in particles.iter().step_by(stride) {
-        let weight = weight_near(particles, candidate.pose, params);
+    for (&weight, &centre) in sums.iter().zip(centres) {
         if best.map_or(true, |(w, _)| weight > w) {
-            best = Some((weight, candidate.pose));
+            best = Some((weight, centre));
         }
     }
     let (_, centre) = best?;
-    let members: Vec<&Particle> = particles.iter().filter(|p| near(p.pose, centre, params)).collect();
-    let share: f64 = members.iter().map(|p| p.weight).sum();
+    let members = || particles.iter().filter(move |p| near(p.pose, centre, params));
+    let share: f64 = members().map(|p| p.weight).sum();
     if share <= 0.0 {
         return None;
     }
     // Weighted mean; the heading as a mean of unit vectors.
     let (mut x, mut y, mut sin, mut cos) = (0.0, 0.0, 0.0, 0.0);
-    for p in &members {
+    let mut trig = HeadingTrig::default();
+    for p in members() {
+        let (heading_sin, heading_cos) = trig.sin_cos(p.pose.heading);
         x += p.weight * p.pose.x;
         y += p.weight * p.pose.y;
-        sin += p.weight * p.pose.heading.sin();
-        cos += p.weight * p.pose.heading.cos();
+        sin += p.weight * heading_sin;
+        cos += p.weight * heading_cos;
     }
     let pose = MapPose { x: x / share, y: y / share, heading: sin.atan2(cos) };
     let mut covariance = [[0.0; 3]; 3];
-    for p in &members {
+    for p in members() {
         let d = [p.pose.x - pose.x, p.pose.y - pose.y, normalize_angle(p.pose.heading - pose.heading)];
         for (i, row) in covariance.iter_mut().enumerate() {
             for (j, cell) in row.iter_mut().enumerate() {
@@ -113,5 +168,42 @@ mod tests {
         let two = estimate(&cloud(&[(pose, 60), (pose.mirrored(), 40)]), &params).unwrap();
         assert_eq!(two.certainty, PoseCertainty::Ambiguous);
         assert!(two.mirror_share > 0.5);
+    }
+    /// The sums of one pass are those of one pass per candidate, bit for bit (headings at the
+    /// ends of the wrapped range included): the estimate, and so the match, stays the same.
+    #[test]
+    fn one_pass_sums_are_the_sums_candidate_by_candidate() {
+        use rand::{Rng, SeedableRng};
+        let params = LocalisationParams::defaults().unwrap().estimate;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        let pi = std::f64::consts::PI;
+        let mut particles: Vec<Particle> = (0..200)
+            .map(|k| {
+                let heading = match k % 3 {
+                    0 => rng.gen_range(-pi..=pi),
+                    1 => {
+                        if k % 2 == 0 {
+                            pi
+                        } else {
+                            -pi
+                        }
+                    }
+                    _ => rng.gen_range(2.5..pi),
+                };
+                let pose = MapPose { x: rng.gen_range(-0.6..0.6), y: rng.gen_range(-0.6..0.6), heading };
+                Particle { pose, weight: rng.gen::<f64>() * 1e-2 }
+            })
+            .collect();
+        let centres: Vec<MapPose> = particles.iter().step_by(7).map(|p| p.pose).collect();
+        let check = |particles: &[Particle]| {
+            let sums = weights_near(particles, &centres, &params);
+            for (k, centre) in centres.iter().enumerate() {
+                assert_eq!(sums[k].to_bits(), weight_near(particles, *centre, &params).to_bits(), "centre {k}");
+            }
+        };
+        check(&particles);
+        // A heading outside the wrapped range takes the general path, with the same sums.
+        particles[5].pose.heading = 4.0;
+        check(&particles);
     }
 }

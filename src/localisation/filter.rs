@@ -45,6 +45,8 @@ pub struct MonteCarloFilter {
     params: LocalisationParams,
     map: FieldMap,
     particles: Vec<Particle>,
+    /// The buffer resampling draws into (kept: no allocation per resampling).
+    spare: Vec<Particle>,
     rng: ChaCha8Rng,
     fit: FitAverages,
     estimate: Option<MapEstimate>,
@@ -67,6 +69,7 @@ impl MonteCarloFilter {
             params: params.clone(),
             map: FieldMap::new(&params.map),
             particles: Vec::with_capacity(params.particles),
+            spare: Vec::with_capacity(params.particles),
             rng: ChaCha8Rng::seed_from_u64(seed),
             fit: FitAverages::default(),
             estimate: None,
@@ -152,7 +155,7 @@ impl MonteCarloFilter {
             let share = self.fit.update(fit, &self.params.reset);
             let count = self.particles.len();
             if resampling::effective_count(&self.particles) < count as f64 / 2.0 {
-                resampling::resample(&mut self.particles, &mut self.rng);
+                resampling::resample(&mut self.particles, &mut self.spare, &mut self.rng);
             }
             let replace = (share * count as f64).round() as usize;
             if let Some(stride) = count.checked_div(replace) {

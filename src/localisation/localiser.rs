@@ -5,7 +5,7 @@
 
 use serde::Serialize;
 
-use super::config::LocalisationParams;
+use super::config::{GameParams, LocalisationParams};
 use super::filter::{MonteCarloFilter, ResetCounts};
 use super::game_knowledge::{GamePlaces, GameWatch};
 use super::input_check::Rejections;
@@ -40,6 +40,9 @@ pub struct Localiser {
     odometry: Option<Odometry>,
     odometry_at_frame: Option<Odometry>,
     frames: u64,
+    /// The filter's game-knowledge parameters, kept beside it (they never change) so that an
+    /// update lends them to the watch without copying them.
+    game: GameParams,
 }
 
 impl Localiser {
@@ -51,6 +54,7 @@ impl Localiser {
             odometry: None,
             odometry_at_frame: None,
             frames: 0,
+            game: params.game.clone(),
         }
     }
 
@@ -69,22 +73,19 @@ impl Localiser {
     /// The body sensors of one body cycle.
     pub fn body_sensors(&mut self, sensors: &BodySensors, now: Timestamp) {
         self.odometry = Some(sensors.odometry);
-        let params = self.filter.params().game.clone();
-        self.watch.sensors(sensors, now, &params, &mut self.filter);
+        self.watch.sensors(sensors, now, &self.game, &mut self.filter);
     }
 
     /// A body event (a fall).
     pub fn body_event(&mut self, event: BodyEvent) {
-        let params = self.filter.params().game.clone();
-        self.watch.body_event(event, &params, &mut self.filter);
+        self.watch.body_event(event, &self.game, &mut self.filter);
     }
 
     /// One camera frame: game knowledge, odometry since the last frame, the percepts; then what
     /// is published, read against the world model as it is before this frame is stored.
     pub fn frame(&mut self, percepts: &Percepts, world: &WorldModel) -> Localised {
         self.frames += 1;
-        let params = self.filter.params().game.clone();
-        self.watch.game(&world.game, &self.places, &params, &mut self.filter);
+        self.watch.game(&world.game, &self.places, &self.game, &mut self.filter);
         if let (Some(now), Some(before)) = (self.odometry, self.odometry_at_frame) {
             self.filter.odometry(now.since(before));
         }

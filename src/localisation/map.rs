@@ -31,15 +31,37 @@ impl MapPose {
 
     /// A map point in this pose's body frame, as (forward, left).
     pub fn to_body(self, point: MapPoint) -> (f64, f64) {
-        let (dx, dy) = (point.x - self.x, point.y - self.y);
+        self.frame().to_body(point)
+    }
+
+    /// This pose with its heading's sine and cosine taken once, for the several points one
+    /// pose is compared with in an update.
+    pub fn frame(self) -> PoseFrame {
         let (sin, cos) = self.heading.sin_cos();
-        (cos * dx + sin * dy, -sin * dx + cos * dy)
+        PoseFrame { x: self.x, y: self.y, sin, cos }
     }
 
     /// A body-frame point (forward, left) of this pose in the map frame.
     pub fn to_map(self, forward: f64, left: f64) -> MapPoint {
         let (sin, cos) = self.heading.sin_cos();
         MapPoint { x: self.x + cos * forward - sin * left, y: self.y + sin * forward + cos * left }
+    }
+}
+
+/// A pose's body frame: its position and its heading's sine and cosine.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PoseFrame {
+    x: f64,
+    y: f64,
+    sin: f64,
+    cos: f64,
+}
+
+impl PoseFrame {
+    /// A map point in this body frame, as (forward, left).
+    pub fn to_body(self, point: MapPoint) -> (f64, f64) {
+        let (dx, dy) = (point.x - self.x, point.y - self.y);
+        (self.cos * dx + self.sin * dy, -self.sin * dx + self.cos * dy)
     }
 }
 

@@ -5,7 +5,7 @@
 //! of the two landmarks of its kind.
 
 use super::config::MeasurementParams;
-use super::map::{FieldMap, MapPose};
+use super::map::{FieldMap, MapPose, PoseFrame};
 use super::observation::{LandmarkKind, Observation};
 use super::particle::Particle;
 use crate::world::percepts::GoalColour;
@@ -13,6 +13,11 @@ use crate::world::percepts::GoalColour;
 /// How well `pose` explains one observation (1: perfectly; `outlier_weight` at worst, before
 /// the carpet check).
 pub fn likelihood(pose: MapPose, observation: &Observation, map: &FieldMap, params: &MeasurementParams) -> f64 {
+    likelihood_in(pose.frame(), observation, map, params)
+}
+
+/// [`likelihood`] from the pose's body frame (its trigonometry taken once for all sightings).
+fn likelihood_in(pose: PoseFrame, observation: &Observation, map: &FieldMap, params: &MeasurementParams) -> f64 {
     let fit = |colour: GoalColour| {
         let landmark = match observation.kind {
             LandmarkKind::Goal => map.goal(colour),
@@ -42,7 +47,8 @@ pub fn apply(
     let mut fit_sum = 0.0;
     for particle in particles.iter_mut() {
         let factor = if map.on_carpet(particle.pose.x, particle.pose.y) {
-            observations.iter().map(|o| likelihood(particle.pose, o, map, params)).product()
+            let frame = particle.pose.frame();
+            observations.iter().map(|o| likelihood_in(frame, o, map, params)).product()
         } else {
             0.0
         };

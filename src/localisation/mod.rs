@@ -11,6 +11,7 @@
 //! * [`particle`], [`motion_update`], [`measurement_update`], [`resampling`],
 //!   [`sensor_reset`], [`estimate`]: the filter's parts; [`filter`]: the filter;
 //! * [`game_knowledge`]: resets from the game state and the body;
+//! * [`heading_trig`]: the sine and cosine of a run of equal headings taken once;
 //! * [`team_ball`]: the own and the teammates' balls fused;
 //! * [`localiser`]: all of it as the robot's perception side runs it.
 
@@ -18,6 +19,7 @@ pub mod config;
 pub mod estimate;
 pub mod filter;
 pub mod game_knowledge;
+pub mod heading_trig;
 pub mod input_check;
 pub mod localiser;
 pub mod map;

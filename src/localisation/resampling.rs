@@ -7,15 +7,18 @@ use rand_chacha::ChaCha8Rng;
 
 use super::particle::Particle;
 
-/// Replaces `particles` by a resampled set of the same size with equal weights.
-pub fn resample(particles: &mut Vec<Particle>, rng: &mut ChaCha8Rng) {
+/// Replaces `particles` by a resampled set of the same size with equal weights. `spare` is
+/// the buffer the set is drawn into (its contents are dropped); it gets the old set back, so a
+/// filter that keeps it allocates nothing per resampling.
+pub fn resample(particles: &mut Vec<Particle>, spare: &mut Vec<Particle>, rng: &mut ChaCha8Rng) {
     let count = particles.len();
     if count == 0 {
         return;
     }
     let step = 1.0 / count as f64;
     let offset = rng.gen::<f64>() * step;
-    let mut drawn = Vec::with_capacity(count);
+    let drawn = spare;
+    drawn.clear();
     let mut cumulative = particles[0].weight;
     let mut index = 0;
     for k in 0..count {
@@ -26,7 +29,7 @@ pub fn resample(particles: &mut Vec<Particle>, rng: &mut ChaCha8Rng) {
         }
         drawn.push(Particle { pose: particles[index].pose, weight: step });
     }
-    *particles = drawn;
+    std::mem::swap(particles, drawn);
 }
 
 /// The effective number of particles, 1 / Σ w² (weights summing to 1).

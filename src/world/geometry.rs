@@ -93,7 +93,10 @@ impl Pose {
 
 /// Wraps an angle to (−π, π].
 pub fn normalize_angle(angle: f64) -> f64 {
-    let mut a = angle % std::f64::consts::TAU;
+    // The remainder of a value smaller than the divisor is the value itself, exactly; skipping
+    // the division there gives the same bits for a fraction of the cost (the filter wraps
+    // differences of wrapped angles millions of times a match).
+    let mut a = if angle.abs() < std::f64::consts::TAU { angle } else { angle % std::f64::consts::TAU };
     if a <= -std::f64::consts::PI {
         a += std::f64::consts::TAU;
     } else if a > std::f64::consts::PI {
@@ -125,5 +128,29 @@ mod tests {
     fn angles_wrap() {
         assert!((normalize_angle(3.0 * std::f64::consts::PI) - std::f64::consts::PI).abs() < 1e-12);
         assert!((normalize_angle(-0.5) + 0.5).abs() < 1e-12);
+    }
+
+    /// The wrap without the division below a turn is the wrap with it, bit for bit: the
+    /// simulation's log hash rests on it.
+    #[test]
+    fn the_wrap_below_a_turn_has_the_bits_of_the_division() {
+        let by_division = |angle: f64| {
+            let mut a = angle % std::f64::consts::TAU;
+            if a <= -std::f64::consts::PI {
+                a += std::f64::consts::TAU;
+            } else if a > std::f64::consts::PI {
+                a -= std::f64::consts::TAU;
+            }
+            a
+        };
+        let tau = std::f64::consts::TAU;
+        let mut angles = vec![0.0, -0.0, tau, -tau, std::f64::consts::PI, -std::f64::consts::PI, f64::NAN];
+        // The neighbours of a turn: just below it (no division) and just above it (division).
+        let (below, above) = (f64::from_bits(tau.to_bits() - 1), f64::from_bits(tau.to_bits() + 1));
+        angles.extend([below, -below, above, -above, 1e-300, -7.0 * tau + 0.1]);
+        angles.extend((0..20_000).map(|k| (k as f64 - 10_000.0) * 0.001_37));
+        for angle in angles {
+            assert_eq!(normalize_angle(angle).to_bits(), by_division(angle).to_bits(), "angle {angle:e}");
+        }
     }
 }
