@@ -14,6 +14,7 @@
 //!   [`line_measurement`], [`resampling`],
 //!   [`sensor_reset`], [`estimate`]: the filter's parts; [`filter`]: the filter;
 //! * [`game_knowledge`]: resets from the game state and the body;
+//! * [`heading_trig`]: the sine and cosine of a run of equal headings taken once;
 //! * [`team_ball`]: the own and the teammates' balls fused;
 //! * [`localiser`]: all of it as the robot's perception side runs it.
 
@@ -21,6 +22,7 @@ pub mod config;
 pub mod estimate;
 pub mod filter;
 pub mod game_knowledge;
+pub mod heading_trig;
 pub mod input_check;
 pub mod line_map;
 pub mod line_measurement;

@@ -5,13 +5,13 @@
 //! the image border.
 
 use super::config::MeasurementParams;
-use super::map::{FieldMap, MapPoint, MapPose};
+use super::map::{FieldMap, MapPoint, PoseFrame};
 use super::observation::Observation;
 use crate::world::percepts::GoalColour;
 
 /// How well `pose` sees a post at the observation's body position (1: perfectly;
 /// `outlier_weight` at worst), with the landmarks' noise model.
-pub fn likelihood(pose: MapPose, observation: &Observation, map: &FieldMap, params: &MeasurementParams) -> f64 {
+pub fn likelihood(pose: PoseFrame, observation: &Observation, map: &FieldMap, params: &MeasurementParams) -> f64 {
     let fit = |post: MapPoint| {
         let (forward, left) = pose.to_body(post);
         let sigma = params.noise_base + params.noise_per_metre * forward.hypot(left);
@@ -30,6 +30,7 @@ pub fn likelihood(pose: MapPose, observation: &Observation, map: &FieldMap, para
 mod tests {
     use super::*;
     use crate::localisation::config::LocalisationParams;
+    use crate::localisation::map::MapPose;
     use crate::localisation::observation::LandmarkKind;
 
     #[test]
@@ -41,9 +42,9 @@ mod tests {
         for post in map.posts(GoalColour::Yellow) {
             let (forward, left) = pose.to_body(post);
             let seen = Observation { kind: LandmarkKind::Post, colour: Some(GoalColour::Yellow), forward, left };
-            assert!((likelihood(pose, &seen, &map, m) - 1.0).abs() < 1e-9);
+            assert!((likelihood(pose.frame(), &seen, &map, m) - 1.0).abs() < 1e-9);
             let blue = Observation { colour: Some(GoalColour::Blue), ..seen };
-            assert!(likelihood(pose, &blue, &map, m) < m.outlier_weight + 1e-6);
+            assert!(likelihood(pose.frame(), &blue, &map, m) < m.outlier_weight + 1e-6);
         }
     }
 }
