@@ -26,11 +26,10 @@ pub fn robot_offsets(config: &RobotConfig) -> Result<Option<Offsets>, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::config::default_layers;
 
     fn config_with(offsets: &str) -> RobotConfig {
-        let layers = default_layers().unwrap_or_else(|e| panic!("{e}"));
-        let mut config: RobotConfig = layers.section("").unwrap_or_else(|e| panic!("{e}"));
+        let file = Path::new("configs/two_wings/robot1.toml");
+        let mut config = crate::assembly::robot_config::load_robot(file).unwrap_or_else(|e| panic!("{e}"));
         config.hardware.offsets = offsets.to_string();
         config
     }
