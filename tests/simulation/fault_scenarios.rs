@@ -293,8 +293,11 @@ fn a_benched_robot_plays_again_when_its_camera_works_again() {
     eprintln!("benched at {alarm} ms, back at {cleared} ms (camera back at 50000 ms)");
     assert!(cleared >= 50_000, "it came back while still blind");
     let robot2 = roles(events, 2);
-    let after = role_in(&robot2, cleared + 3000);
-    assert!(matches!(after, Some(RoleId::Striker | RoleId::Wing)), "back in play as {after:?}");
+    // Back in a playing role (a goal right after may first send everybody to kick-off positions).
+    let back = (cleared..cleared + 15_000)
+        .step_by(100)
+        .find(|&t| matches!(role_in(&robot2, t), Some(RoleId::Striker | RoleId::Wing)));
+    assert!(back.is_some(), "not back in play as striker or wing within 15 s: {:?}", role_in(&robot2, cleared + 3000));
     let benched = |robot: u8, t: u64| robot == 2 && (20_000..cleared + 3000).contains(&t);
     assert_team_played(&outcome, 5000, benched, &[1, 3]);
 }
