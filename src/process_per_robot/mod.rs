@@ -2,7 +2,8 @@
 //! the simulator in real time as a server for the robots' bodies, over the loopback world link
 //! (`docs/world-protocol.md`).
 //!
-//! * [`robot`] — the robot process (its start-up steps in `robot_start`);
+//! * [`robot`] — the robot process (its start-up steps in `robot_start`, its camera side in
+//!   `robot_camera`);
 //! * [`world_server`] — the world process;
 //! * [`link`] — the world link's messages, codec and the robot's remote servo bus;
 //! * [`remote_body`] — the world's side of a remote robot's body;
@@ -20,6 +21,7 @@ pub mod link;
 pub mod remote_body;
 pub mod report;
 pub mod robot;
+mod robot_camera;
 mod robot_start;
 pub mod shutdown;
 pub mod simulated_camera;

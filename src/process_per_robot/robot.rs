@@ -15,6 +15,10 @@
 //! the team side and the GameController receiver come from [`crate::assembly::wiring`], shared by both.
 //! SIGINT/SIGTERM: the walk stops (the real-time thread settles it), the report is written,
 //! the log flushed, and `run` returns `Ok`.
+//!
+//! One file over 400 lines: `run_stack` is the order of the start-up and the shutdown, and the
+//! body port and poller it wires are read with it; the steps themselves live in `robot_start`
+//! and the camera side in `robot_camera`.
 
 use std::cell::{Cell, RefCell};
 use std::net::{Ipv4Addr, SocketAddr};
@@ -25,10 +29,11 @@ use std::time::Duration;
 use actix::{Actor, AsyncContext, Context};
 use anyhow::Context as _;
 
-use super::camera_reader::{self, CameraNews, CameraReport, CameraSetup, CameraSpec, CameraVision};
+use super::camera_reader::{self, CameraSetup, CameraSpec};
 use super::config::ProcessConfig;
 use super::link::{EngineStatus, Message, RemoteServoBus, RobotKey, MAX_DATAGRAM};
 use super::report::{GetReport, ReportRecorder};
+use super::robot_camera::{receive_camera, robot_vision, CameraSide, ProcessCounts};
 pub use super::robot_start::check_only;
 use super::robot_start::{open_log, start_body, start_game_controller, start_team_network};
 use super::shutdown::ShutdownSignals;
@@ -41,7 +46,6 @@ use crate::hw::bus::ServoBus;
 use crate::hw::camera::{HeadJoints, HeadReadback};
 use crate::hw::engine::EngineMode;
 use crate::hw::realtime::{BodyHardware, RealtimeBody};
-use crate::log::{EventLog, MatchEvent};
 use crate::net::game_controller::link::GetGameControllerCounters;
 use crate::net::team::GetCounters;
 use crate::vocabulary::body::{BodyCommand, BodyEvent, BodyPort, Side, StaticMotion};
@@ -307,15 +311,6 @@ impl BodyHardware for RemoteHardware {
     }
 }
 
-/// What the process counts for its report: falls its engine detected, stand-ups it began, and
-/// what its camera side saw.
-#[derive(Debug, Default)]
-struct ProcessCounts {
-    falls: u64,
-    stand_ups: u64,
-    camera: CameraReport,
-}
-
 /// The Motion level's body port: into the real-time thread's command queue. Remembers a
 /// dynamic kick for the engine status (the world's ball physics needs the kicking foot).
 struct SharedPort {
@@ -376,69 +371,6 @@ async fn receive_world(
                     tracing::warn!(%error, malformed, "malformed datagram on the world link dropped");
                 }
             }
-        }
-    }
-}
-
-/// The robot's vision for its camera: the shipped vision parameters and the robot's colour
-/// table (a missing or corrupt table stops the start, naming the file), with the shipped
-/// simulated camera's calibration until the camera hands over its own.
-fn robot_vision(config: &RobotConfig, who: &str) -> anyhow::Result<CameraVision> {
-    let identity = config.identity();
-    let calibration = super::simulated_camera::shipped_calibration(identity.generation)?;
-    let lens = calibration
-        .lens_for(config.camera.width, config.camera.height)
-        .map_err(|e| anyhow::anyhow!("{who}: camera lens: {e}"))?;
-    let vision = crate::assembly::robot_vision::load_vision(identity, lens, calibration.mount, None)
-        .map_err(|e| anyhow::anyhow!("{who}: vision: {e:#}"))?;
-    Ok(CameraVision::new(vision, calibration))
-}
-
-/// The actix side of the camera: its news into the world model and the alarms.
-struct CameraSide {
-    inbox: tokio::sync::mpsc::UnboundedReceiver<CameraNews>,
-    perception: Rc<RefCell<LocalisingPerception>>,
-    robot: Robot,
-    clock: Clock,
-    log: EventLog,
-    key: RobotKey,
-    counts: Rc<RefCell<ProcessCounts>>,
-}
-
-/// Percepts from the robot's own vision go where the world's percepts would (through the
-/// localisation, and the levels are told). A camera that fails raises the operator alarm
-/// (R-EXT-2's, in the event log and on stderr) once, and clears it when frames come back; the
-/// robot plays on meanwhile with its other senses (its last estimate, its teammates' ball).
-async fn receive_camera(mut side: CameraSide) {
-    let who = format!("robot {} of team {}", side.key.robot, side.key.team);
-    while let Some(news) = side.inbox.recv().await {
-        let now = side.clock.now();
-        match news {
-            CameraNews::Seen { mut percepts, restamp } => {
-                if restamp {
-                    percepts.frame_time = now;
-                }
-                {
-                    let mut counts = side.counts.borrow_mut();
-                    counts.camera.percepts += 1;
-                    counts.camera.ball_sightings += u64::from(percepts.ball.is_some());
-                }
-                side.perception.borrow_mut().frame(percepts);
-                side.robot.world_changed(WorldChange::Percepts);
-            }
-            CameraNews::Lost(error) => {
-                side.counts.borrow_mut().camera.alarms += 1;
-                let reason = format!("{who} camera alarm: {error}; playing on without the camera");
-                tracing::error!("{reason}");
-                side.log.record_match(now, side.key.team, side.key.robot, MatchEvent::Alarm { reason });
-            }
-            CameraNews::Back(source) => {
-                side.counts.borrow_mut().camera.resumed += 1;
-                let reason = format!("{who} camera: frames from {source} again");
-                tracing::warn!("{reason}");
-                side.log.record_match(now, side.key.team, side.key.robot, MatchEvent::AlarmCleared { reason });
-            }
-            CameraNews::Ended(message) => tracing::info!("{who}: {message}"),
         }
     }
 }
