@@ -282,16 +282,18 @@ fn a_blind_robot_is_benched_with_an_alarm_and_the_others_reassign_roles() {
 
 #[test]
 fn a_benched_robot_plays_again_when_its_camera_works_again() {
-    // The situation was found on seed 38 under the shipped pose model.
-    let outcome = play(38, &["blind:home:2@20-50"], quick_sim_with_the_pose_model(120.0), 110.0);
+    // Blind from 20 s to 70 s: six failed searches in a row (`find_ball_failures`) take the robot
+    // 20 to 40 s depending on the role it holds, so the bench comes before the camera is back.
+    // Seeds 36 to 43 all pass; 38 is kept.
+    let outcome = play(38, &["blind:home:2@20-70"], quick_sim_with_the_pose_model(130.0), 120.0);
     let events = events(&outcome);
     let mine = match_events(events, CAPTAIN_TEAM, 2);
     let alarm = mine.iter().find(|(_, e)| matches!(e, MatchEvent::Alarm { .. })).map(|(t, _)| *t);
     let alarm = alarm.unwrap_or_else(|| panic!("no alarm for the blind robot"));
     let cleared = mine.iter().find(|(t, e)| *t > alarm && matches!(e, MatchEvent::AlarmCleared { .. }));
     let cleared = cleared.map(|(t, _)| *t).unwrap_or_else(|| panic!("the benched robot never played again"));
-    eprintln!("benched at {alarm} ms, back at {cleared} ms (camera back at 50000 ms)");
-    assert!(cleared >= 50_000, "it came back while still blind");
+    eprintln!("benched at {alarm} ms, back at {cleared} ms (camera back at 70000 ms)");
+    assert!(cleared >= 70_000, "it came back while still blind");
     let robot2 = roles(events, 2);
     // Back in a playing role (a goal right after may first send everybody to kick-off positions).
     let back = (cleared..cleared + 15_000)
