@@ -7,7 +7,8 @@
 #   bash scripts/thesis-tournaments.sh [GAMES] [OUT_DIR]
 #
 # Prints one line per pairing; the JSON of each is kept in OUT_DIR (default: a temp folder);
-# TABLE=main, TABLE=deviations or TABLE=round_robin (every pair of the shipped teams in
+# TABLE=main, TABLE=deviations, TABLE=strategies (csbp's strategies against each other) or
+# TABLE=round_robin (every pair of the shipped teams in
 # configs/*/team.toml, each once as home) runs one part; DURATION=S plays S-second matches
 # instead of the configured two halves (a loaded machine).
 set -euo pipefail
@@ -78,6 +79,12 @@ if [[ "$table" == all || "$table" == deviations ]]; then
     for v in racers_all_wings race_at_once successor_all no_kick_off_table no_collapse; do
         run "$variants/$v/team.toml" "$naive" "${v}_vs_naive"
     done
+fi
+if [[ "$table" == all || "$table" == strategies ]]; then
+    # csbp's own strategies against each other: distributed (tuned), thesis as written, captain.
+    run "$root/configs/two_wings/team.toml" "$root/configs/thesis/team.toml" two_wings_vs_thesis
+    run "$root/configs/two_wings/team.toml" "$root/configs/captain/team.toml" two_wings_vs_captain
+    run "$root/configs/thesis/team.toml" "$root/configs/captain/team.toml" thesis_vs_captain
 fi
 if [[ "$table" == round_robin ]]; then
     teams=()

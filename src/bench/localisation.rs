@@ -1,9 +1,9 @@
 //! `csbp bench localisation`: µs per filter update — one frame's odometry and one frame of
 //! percepts — p50 and p99, for the shipped particle count and its half and double. The robot
 //! walks a circle through the field; its percepts come from the simulator's camera model (goals
-//! and poles with the shipped noise, misses and ranges), and the goal posts and the points on
-//! the painted lines in a ±0.7 rad view, 0.3 to 2.5 m away, as the vision reports them (with the
-//! same noise; up to `lines.max_points` of them are used). Baseline: the budget, 500 µs per camera
+//! and poles with the shipped noise, misses and ranges), and the goal posts, the points on the
+//! painted lines and the lines' crossings in a ±0.7 rad view, 0.3 to 2.5 m away, as the vision
+//! reports them (with the same noise; up to `lines.max_points` line points are used). Baseline: the budget, 500 µs per camera
 //! frame on one core. Wall time and the thread's CPU time are both reported: on a loaded machine
 //! the wall time's tail is the scheduler's (the thread preempted mid-update), the CPU time's is
 //! the filter's.
@@ -16,6 +16,7 @@ use rand_distr::StandardNormal;
 use serde::Serialize;
 
 use crate::clock::Timestamp;
+use crate::localisation::crossing_measurement::{map_crossings, MapCrossing};
 use crate::localisation::line_map::painted_points;
 use crate::localisation::map::{FieldMap, MapPoint, MapPose, TeamSide};
 use crate::localisation::{LocalisationParams, MonteCarloFilter};
@@ -23,7 +24,7 @@ use crate::sim::config::SimConfig;
 use crate::sim::field::{AbsolutePose, Field};
 use crate::sim::perception::{Camera, HeadAngles, Scene, Viewer};
 use crate::world::odometry::OdometryStep;
-use crate::world::percepts::{FieldMarks, GoalColour, PostSighting};
+use crate::world::percepts::{CrossingSighting, FieldMarks, GoalColour, PostSighting};
 use crate::world::{BodyPosition, Percepts, Sighting};
 
 #[derive(Debug, clap::Args)]
@@ -69,7 +70,14 @@ fn quantile(values: &mut [f64], p: f64) -> f64 {
 }
 
 /// The posts and line points a camera at `truth` (map frame), looking along `pan`, reports.
-fn posts_and_lines(truth: MapPose, pan: f64, map: &FieldMap, lines: &[MapPoint], rng: &mut ChaCha8Rng) -> Percepts {
+fn posts_and_lines(
+    truth: MapPose,
+    pan: f64,
+    map: &FieldMap,
+    lines: &[MapPoint],
+    crossings: &[MapCrossing],
+    rng: &mut ChaCha8Rng,
+) -> Percepts {
     let mut seen = |point: MapPoint, far: f64| {
         let (forward, left) = truth.to_body(point);
         let distance = forward.hypot(left);
@@ -87,7 +95,9 @@ fn posts_and_lines(truth: MapPose, pan: f64, map: &FieldMap, lines: &[MapPoint],
             }
         }
     }
-    Percepts { marks: Box::new(FieldMarks { posts, line_points }), ..Percepts::default() }
+    let crossings =
+        crossings.iter().filter_map(|c| seen(c.at, 2.5).map(|body| CrossingSighting { kind: c.kind, body })).collect();
+    Percepts { marks: Box::new(FieldMarks { posts, line_points, crossings }), ..Percepts::default() }
 }
 
 fn run_one(params: &LocalisationParams, sim: &SimConfig, frames: usize) -> Row {
@@ -97,6 +107,7 @@ fn run_one(params: &LocalisationParams, sim: &SimConfig, frames: usize) -> Row {
     let mut filter = MonteCarloFilter::new(params, 11);
     let map = FieldMap::new(&params.map);
     let lines = painted_points(&params.map, 0.1);
+    let crossings = map_crossings(&params.map);
     let start = MapPose { x: -1.0, y: 0.0, heading: 0.0 };
     filter.reset_to(&[crate::localisation::filter::Hypothesis { pose: start, share: 1.0 }], 0.1, 0.1);
     let side = TeamSide { opponent_goal: GoalColour::Yellow };
@@ -119,7 +130,7 @@ fn run_one(params: &LocalisationParams, sim: &SimConfig, frames: usize) -> Row {
         let scene = Scene { field: &field, ball: None, ball_radius: sim.ball.radius, robots: &[] };
         let mut percepts = camera.frame(Timestamp::from_millis(k as u64 * 83), &viewer, &scene, &mut rng);
         let at = MapPose { x: truth.position.x, y: truth.position.y, heading: truth.heading };
-        let extra = posts_and_lines(at, pan, &map, &lines, &mut rng);
+        let extra = posts_and_lines(at, pan, &map, &lines, &crossings, &mut rng);
         percepts.marks = extra.marks;
         let started = Instant::now();
         let cpu_started = thread_cpu_us();

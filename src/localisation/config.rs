@@ -64,6 +64,17 @@ pub struct LineParams {
     pub grid_step: f64,
 }
 
+/// The measurement update from line crossings.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CrossingParams {
+    pub enabled: bool,
+    pub max_distance: f64,
+    pub noise_base: f64,
+    pub noise_per_metre: f64,
+    pub outlier_weight: f64,
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ResetParams {
@@ -120,6 +131,7 @@ pub struct LocalisationParams {
     pub motion: MotionParams,
     pub measurement: MeasurementParams,
     pub lines: LineParams,
+    pub crossings: CrossingParams,
     pub reset: ResetParams,
     pub estimate: EstimateParams,
     pub game: GameParams,
@@ -179,6 +191,13 @@ impl LocalisationParams {
             crate::check_range!(v, l.noise_per_metre, 0.0, 2.0);
             crate::check_range!(v, l.outlier_weight, 0.0, 1.0);
             crate::check_range!(v, l.grid_step, 0.005, 0.5);
+        });
+        let c = &self.crossings;
+        v.within("crossings", |v| {
+            crate::check_range!(v, c.max_distance, 0.1, 20.0);
+            crate::check_range!(v, c.noise_base, 0.001, 2.0);
+            crate::check_range!(v, c.noise_per_metre, 0.0, 2.0);
+            crate::check_range!(v, c.outlier_weight, 0.0, 1.0);
         });
         let r = &self.reset;
         v.within("reset", |v| {

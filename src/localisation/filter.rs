@@ -3,7 +3,8 @@
 //! Per camera frame: the odometry since the last frame moves the particles
 //! ([`super::motion_update`]); the frame's goals, poles and posts weigh them
 //! ([`super::measurement_update`], [`super::post_measurement`]), and so do its points on the
-//! painted lines ([`super::line_measurement`]); the set is resampled when its weights have degenerated
+//! painted lines ([`super::line_measurement`]) and their crossings
+//! ([`super::crossing_measurement`]); the set is resampled when its weights have degenerated
 //! ([`super::resampling`]); a share of it is replaced by poses drawn from the percepts when they
 //! fit worse than they used to ([`super::sensor_reset`]); and the estimate is taken
 //! ([`super::estimate`]). Game knowledge resets the set to where the rules put the robot
@@ -16,6 +17,7 @@ use rand_distr::StandardNormal;
 use serde::Serialize;
 
 use super::config::LocalisationParams;
+use super::crossing_measurement::{self, MapCrossing};
 use super::estimate::{estimate, MapEstimate};
 use super::input_check::{self, Rejections};
 use super::line_map::LineMap;
@@ -47,6 +49,7 @@ pub struct MonteCarloFilter {
     params: LocalisationParams,
     map: FieldMap,
     lines: LineMap,
+    crossings: Vec<MapCrossing>,
     particles: Vec<Particle>,
     /// The buffer resampling draws into (kept: no allocation per resampling).
     spare: Vec<Particle>,
@@ -72,6 +75,7 @@ impl MonteCarloFilter {
             params: params.clone(),
             map: FieldMap::new(&params.map),
             lines: LineMap::new(&params.map, &params.lines),
+            crossings: crossing_measurement::map_crossings(&params.map),
             particles: Vec::with_capacity(params.particles),
             spare: Vec::with_capacity(params.particles),
             rng: ChaCha8Rng::seed_from_u64(seed),
@@ -153,7 +157,10 @@ impl MonteCarloFilter {
     pub fn frame(&mut self, percepts: &Percepts) -> Option<MapEstimate> {
         let observations = input_check::observations(percepts, &self.params, &self.map, &mut self.rejected);
         let line_points = line_measurement::points(&percepts.marks.line_points, &self.params.lines, &mut self.rejected);
-        if !observations.is_empty() || !line_points.is_empty() {
+        let crossings =
+            crossing_measurement::usable(&percepts.marks.crossings, &self.params.crossings, &mut self.rejected);
+        let lines_seen = !line_points.is_empty() || !crossings.is_empty();
+        if !observations.is_empty() || lines_seen {
             let mut fit = 1.0;
             if !observations.is_empty() {
                 fit *=
@@ -163,6 +170,10 @@ impl MonteCarloFilter {
                 // The frame's fit for the sensor resetting: the product of the two means
                 // stands in for the mean of the products.
                 fit *= line_measurement::apply(&mut self.particles, &line_points, &self.lines, &self.params.lines);
+            }
+            if !crossings.is_empty() {
+                let params = &self.params.crossings;
+                fit *= crossing_measurement::apply(&mut self.particles, &crossings, &self.crossings, params);
             }
             normalise(&mut self.particles);
             let share = self.fit.update(fit, &self.params.reset);
@@ -191,7 +202,7 @@ impl MonteCarloFilter {
                 let ratio = (fit(e.pose.mirrored()) / fit(e.pose).max(f64::MIN_POSITIVE)).min(1.0);
                 self.mirror_evidence += self.params.reset.fast_rate * (ratio - self.mirror_evidence);
             }
-            if !observations.is_empty() || !line_points.is_empty() {
+            if !observations.is_empty() || lines_seen {
                 self.landmark_seen_at = Some(percepts.frame_time);
             }
             // A camera that sees no landmark for long (broken, covered): odometry alone is

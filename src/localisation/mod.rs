@@ -1,6 +1,6 @@
 //! Self-localisation: where the robot is on the field, from what it senses — the walk's
 //! odometry and the camera's goals, poles, goal posts (the coloured goals break the field's
-//! symmetry) and points on the painted lines —
+//! symmetry), points on the painted lines and the lines' crossings —
 //! and what the rules of the game say (GameController states, penalties, falls, pick-ups).
 //! Monte-Carlo localisation with sensor resetting; its inputs are the world model's
 //! [`crate::world::Percepts`] and [`crate::world::BodySensors`], whoever produces them (the
@@ -11,7 +11,7 @@
 //!   [`line_map`]: the painted lines and the distance to them;
 //! * [`observation`], [`input_check`]: the percepts the filter uses, checked and counted;
 //! * [`particle`], [`motion_update`], [`measurement_update`], [`post_measurement`],
-//!   [`line_measurement`], [`resampling`],
+//!   [`line_measurement`], [`crossing_measurement`], [`resampling`],
 //!   [`sensor_reset`], [`estimate`]: the filter's parts; [`filter`]: the filter;
 //! * [`game_knowledge`]: resets from the game state and the body;
 //! * [`heading_trig`]: the sine and cosine of a run of equal headings taken once;
@@ -19,6 +19,7 @@
 //! * [`localiser`]: all of it as the robot's perception side runs it.
 
 pub mod config;
+pub mod crossing_measurement;
 pub mod estimate;
 pub mod filter;
 pub mod game_knowledge;

@@ -24,6 +24,7 @@ pub struct VisionConfig {
     pub poles: PoleParams,
     pub robots: RobotParams,
     pub lines: LineParams,
+    pub crossings: CrossingParams,
     pub confidence: ConfidenceParams,
 }
 
@@ -67,6 +68,26 @@ pub struct RobotParams {
 pub struct LineParams {
     pub max_line_run_px: u32,
     pub border_min_samples: u32,
+}
+
+/// The line crossings (`line_crossings.rs`): lines fitted to the line points, where they meet.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CrossingParams {
+    pub enabled: bool,
+    pub max_distance: f64,
+    pub tolerance_base: f64,
+    pub tolerance_per_metre: f64,
+    pub min_points: usize,
+    pub min_length: f64,
+    pub min_pair_distance: f64,
+    pub max_point_gap: f64,
+    pub max_lines: usize,
+    pub iterations: usize,
+    pub end_margin: f64,
+    pub max_gap: f64,
+    pub max_angle_error: f64,
+    pub merge_distance: f64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -123,6 +144,20 @@ impl VisionConfig {
         v.range("robots.marker_margin_px", self.robots.marker_margin_px, 0, 64);
         v.range("lines.max_line_run_px", self.lines.max_line_run_px, 1, 256);
         v.range("lines.border_min_samples", self.lines.border_min_samples, 1, 256);
+        let c = &self.crossings;
+        v.range("crossings.max_distance", c.max_distance, 0.1, 20.0);
+        v.range("crossings.tolerance_base", c.tolerance_base, 0.001, 1.0);
+        v.range("crossings.tolerance_per_metre", c.tolerance_per_metre, 0.0, 1.0);
+        v.range("crossings.min_points", c.min_points, 2, 1000);
+        v.range("crossings.min_length", c.min_length, 0.01, 10.0);
+        v.range("crossings.min_pair_distance", c.min_pair_distance, 0.01, 10.0);
+        v.range("crossings.max_point_gap", c.max_point_gap, 0.01, 10.0);
+        v.range("crossings.max_lines", c.max_lines, 0, 32);
+        v.range("crossings.iterations", c.iterations, 1, 10_000);
+        v.range("crossings.end_margin", c.end_margin, 0.0, 2.0);
+        v.range("crossings.max_gap", c.max_gap, 0.0, 2.0);
+        v.range("crossings.max_angle_error", c.max_angle_error, 0.0, 0.78);
+        v.range("crossings.merge_distance", c.merge_distance, 0.0, 2.0);
         v.range("confidence.min_percept", self.confidence.min_percept, 0.0, 1.0);
     }
 }

@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::hw::camera::{ColourClass, PixelPoint};
-use crate::world::percepts::GoalColour;
+use crate::world::percepts::{CrossingKind, GoalColour};
 use crate::world::BodyPosition;
 
 /// The ball.
@@ -78,6 +78,13 @@ pub struct FieldPoint {
     pub body: BodyPosition,
 }
 
+/// Two fitted lines meeting at about a right angle: where (body frame) and the kind seen.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct CrossingDetection {
+    pub body: BodyPosition,
+    pub kind: CrossingKind,
+}
+
 /// Everything found in one frame.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct Detections {
@@ -88,6 +95,7 @@ pub struct Detections {
     pub robots: Vec<RobotDetection>,
     pub field_border: Vec<FieldPoint>,
     pub line_points: Vec<FieldPoint>,
+    pub crossings: Vec<CrossingDetection>,
     /// Pixels classified for this frame (the grid plus the ball's window).
     pub pixels_classified: usize,
 }

@@ -5,7 +5,7 @@
 //! 2. [scan-line segmentation](runs) on a subsampled grid, run-length coded, and [blobs];
 //! 3. detectors: the [ball] (circle fit at full resolution around a grid blob), [goals] and their
 //!    posts, the striped [poles], [robots] with their team markers, the [field border and line
-//!    points](field_lines);
+//!    points](field_lines) and the [line crossings](line_crossings) of lines fitted to them;
 //! 4. [geometry]: a pixel's ray through the lens, turned by head tilt and pan (seed eq. 4.1), met
 //!    with the floor (or the plane at ball height) → body frame; the ball's size as a second
 //!    distance, fused;
@@ -24,6 +24,7 @@ pub mod geometry;
 pub mod goals;
 pub mod hand_made;
 pub mod labelled_frame;
+pub mod line_crossings;
 pub mod percepts;
 pub mod pipeline;
 pub mod poles;

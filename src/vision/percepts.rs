@@ -4,7 +4,7 @@
 use super::detections::Detections;
 use super::geometry::FrameGeometry;
 use crate::clock::Timestamp;
-use crate::world::percepts::{FieldMarks, GoalSighting, PoleSighting, PostSighting, RobotSighting};
+use crate::world::percepts::{CrossingSighting, FieldMarks, GoalSighting, PoleSighting, PostSighting, RobotSighting};
 use crate::world::{Percepts, Sighting};
 
 /// The percepts of one frame's detections.
@@ -38,6 +38,7 @@ pub fn to_percepts(
                 .map(|p| PostSighting { colour: p.colour, sighting: sighting(p.foot, p.body) })
                 .collect(),
             line_points: detections.line_points.iter().map(|p| p.body).collect(),
+            crossings: detections.crossings.iter().map(|c| CrossingSighting { kind: c.kind, body: c.body }).collect(),
         }),
         robots: detections
             .robots

@@ -9,6 +9,7 @@ use super::detections::Detections;
 use super::field_lines::{field_border, line_points};
 use super::geometry::FrameGeometry;
 use super::goals::detect_goals;
+use super::line_crossings::line_crossings;
 use super::percepts::to_percepts;
 use super::poles::detect_poles;
 use super::robots::detect_robots;
@@ -88,6 +89,7 @@ impl Vision {
         detections.robots = detect_robots(&scan, &geometry, &blobs, &robot_blobs, &self.config.robots);
         detections.field_border = field_border(&scan, &geometry, &self.config.lines);
         detections.line_points = line_points(&scan, &geometry, &self.config.lines);
+        detections.crossings = line_crossings(&detections.line_points, &self.config.crossings);
         debug_assert!(blobs.iter().all(|b| is_object_class(b.class)));
         Ok(detections)
     }

@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::geometry::{BodyPosition, Pose};
+pub use super::line_crossing::CrossingKind;
 use super::odometry::Odometry;
 use crate::clock::Timestamp;
 
@@ -65,6 +66,17 @@ pub struct FieldMarks {
     pub posts: Vec<PostSighting>,
     /// Points on the painted white lines (the middle of a line a scan line crossed), body frame.
     pub line_points: Vec<BodyPosition>,
+    /// Where two lines the vision fitted to the line points meet at a right angle.
+    #[serde(default)]
+    pub crossings: Vec<CrossingSighting>,
+}
+
+/// A line crossing on the ground, body frame, with the kind it looked like (a lower bound: a
+/// line leaving the image looks as if it ended, see [`CrossingKind::could_be`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct CrossingSighting {
+    pub kind: CrossingKind,
+    pub body: BodyPosition,
 }
 
 /// Another robot in view (team unknown to the camera model unless its marker is seen).

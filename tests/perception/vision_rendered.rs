@@ -1,7 +1,8 @@
 //! The vision on frames of the simulated camera with known truth, through the shipped colour
 //! table of robot 1 (calibrated on other rendered scenes): the ball at 0.3, 1, 2 and 4 m, at
 //! the fisheye's border, half hidden behind a robot, under motion blur and under a lighting
-//! change; goals, their posts and the two poles seen from known places.
+//! change; goals, their posts and the two poles seen from known places; the line crossings (L, T,
+//! X) of five views where the map has them.
 //!
 //! Error bounds (2009 fisheye): ball distance within 6 % up to 2 m and 15 % at 4 m (at 640×480;
 //! 320×240 up to 2 m), bearing within 0.03 rad; goals within 0.3 m and 0.05 rad; poles within
@@ -174,4 +175,43 @@ fn rendered_goals_their_posts_and_the_two_poles() {
         assert!(d < 0.3 && b < 0.04, "{colour:?} pole {:?} vs {truth:?}: {d:.3} m, {b:.3} rad", pole.sighting.body);
         assert!(percepts.poles.iter().all(|p| p.colour == colour), "{:?}", percepts.poles);
     }
+}
+
+#[test]
+fn rendered_line_crossings_are_found_where_the_map_has_them_and_of_a_kind_they_could_be() {
+    use csbp::localisation::crossing_measurement::map_crossings;
+    use csbp::world::percepts::CrossingKind;
+    let (renderer, vision) = setup(640, 480);
+    let map = map_crossings(&csbp::localisation::LocalisationParams::defaults().unwrap().map);
+    // (x, y, heading, the crossings that view must find: kind and place on the field)
+    type Expected = &'static [(CrossingKind, f64, f64)];
+    let views: [(f64, f64, f64, Expected); 5] = [
+        (0.0, -1.0, -std::f64::consts::FRAC_PI_2, &[(CrossingKind::Junction, 0.0, -2.0)]),
+        (2.0, -0.8, -0.6, &[(CrossingKind::Corner, 2.4, -1.5), (CrossingKind::Junction, 3.0, -1.5)]),
+        (-2.0, 1.0, 2.6, &[(CrossingKind::Corner, -2.4, 1.5), (CrossingKind::Corner, -3.0, 2.0)]),
+        (-1.5, -0.5, std::f64::consts::PI, &[(CrossingKind::Junction, -3.0, -1.5)]),
+        (0.5, 0.3, 0.0, &[]),
+    ];
+    let mut found_count = 0;
+    for (x, y, heading, expected) in views {
+        let body = AbsolutePose::new(x, y, heading);
+        let (percepts, detections) = field_view(&renderer, &vision, body, HeadJoints { pan: 0.0, tilt: 0.4 });
+        assert_eq!(percepts.marks.crossings.len(), detections.crossings.len(), "every crossing is a percept");
+        let (sin, cos) = heading.sin_cos();
+        let on_field: Vec<(CrossingKind, f64, f64)> = detections
+            .crossings
+            .iter()
+            .map(|c| (c.kind, x + cos * c.body.x - sin * c.body.y, y + sin * c.body.x + cos * c.body.y))
+            .collect();
+        for &(kind, cx, cy) in &on_field {
+            let explained = map.iter().any(|m| kind.could_be(m.kind) && (m.at.x - cx).hypot(m.at.y - cy) < 0.1);
+            assert!(explained, "from ({x}, {y}, {heading}): a {kind:?} at ({cx:.2}, {cy:.2}) the map does not have");
+        }
+        for &(kind, ex, ey) in expected {
+            let seen = on_field.iter().any(|&(k, cx, cy)| k == kind && (ex - cx).hypot(ey - cy) < 0.1);
+            assert!(seen, "from ({x}, {y}, {heading}): no {kind:?} at ({ex}, {ey}): {on_field:?}");
+        }
+        found_count += on_field.len();
+    }
+    assert!(found_count >= 6, "{found_count} crossings in five views");
 }
