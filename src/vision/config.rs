@@ -82,8 +82,10 @@ pub struct CrossingParams {
     pub min_length: f64,
     pub min_pair_distance: f64,
     pub max_point_gap: f64,
+    pub max_points: usize,
     pub max_lines: usize,
     pub iterations: usize,
+    pub support_points: usize,
     pub end_margin: f64,
     pub max_gap: f64,
     pub max_angle_error: f64,
@@ -152,8 +154,10 @@ impl VisionConfig {
         v.range("crossings.min_length", c.min_length, 0.01, 10.0);
         v.range("crossings.min_pair_distance", c.min_pair_distance, 0.01, 10.0);
         v.range("crossings.max_point_gap", c.max_point_gap, 0.01, 10.0);
+        v.range("crossings.max_points", c.max_points, 2, 100_000);
         v.range("crossings.max_lines", c.max_lines, 0, 32);
         v.range("crossings.iterations", c.iterations, 1, 10_000);
+        v.range("crossings.support_points", c.support_points, 2, 10_000);
         v.range("crossings.end_margin", c.end_margin, 0.0, 2.0);
         v.range("crossings.max_gap", c.max_gap, 0.0, 2.0);
         v.range("crossings.max_angle_error", c.max_angle_error, 0.0, 0.78);

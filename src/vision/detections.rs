@@ -81,6 +81,8 @@ pub struct FieldPoint {
 /// Two fitted lines meeting at about a right angle: where (body frame) and the kind seen.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct CrossingDetection {
+    /// The image position of the line point nearest the crossing (for drawing).
+    pub image: PixelPoint,
     pub body: BodyPosition,
     pub kind: CrossingKind,
 }

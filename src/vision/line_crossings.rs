@@ -3,7 +3,8 @@
 //! is a crossing, named L, T or X by [`crate::world::line_crossing`]'s rule.
 //!
 //! The segments: a sample-consensus search (pairs of points proposing a line, the one with the
-//! most points within `tolerance` wins), a least-squares refit on its points, and the longest
+//! most points within `tolerance` wins, counted on `support_points` of them; at most
+//! `max_points` line points, taken evenly, are used at all), a least-squares refit on its points, and the longest
 //! run of them without a gap wider than `max_point_gap`. Its points leave the pool and the next
 //! line is searched, up to `max_lines`. The pairs are drawn by a fixed generator, so a frame
 //! gives the same crossings every time. The centre circle gives short chords at most; the
@@ -11,6 +12,7 @@
 
 use super::config::CrossingParams;
 use super::detections::{CrossingDetection, FieldPoint};
+use crate::hw::camera::PixelPoint;
 use crate::world::line_crossing::{crossing, CrossingRule, PlanarSegment};
 use crate::world::BodyPosition;
 
@@ -40,7 +42,10 @@ pub fn line_crossings(points: &[FieldPoint], params: &CrossingParams) -> Vec<Cro
             // segments come longest first) stands.
             let near = |c: &CrossingDetection| (c.body.x - x).hypot(c.body.y - y) < params.merge_distance;
             if !found.iter().any(near) {
-                found.push(CrossingDetection { body: BodyPosition { x, y }, kind });
+                let distance = |p: &FieldPoint| (p.body.x - x).hypot(p.body.y - y);
+                let nearest = points.iter().min_by(|a, b| distance(a).total_cmp(&distance(b)));
+                let image = nearest.map_or(PixelPoint { x: 0.0, y: 0.0 }, |p| p.image);
+                found.push(CrossingDetection { image, body: BodyPosition { x, y }, kind });
             }
         }
     }
@@ -49,34 +54,45 @@ pub fn line_crossings(points: &[FieldPoint], params: &CrossingParams) -> Vec<Cro
 
 /// The straight segments among the line points, most points first.
 pub fn fit_segments(points: &[FieldPoint], params: &CrossingParams) -> Vec<FittedSegment> {
-    let mut pool: Vec<(f64, f64)> = points
+    let tolerance = |x: f64, y: f64| params.tolerance_base + params.tolerance_per_metre * x.hypot(y);
+    let stride = points.len().div_ceil(params.max_points.max(1)).max(1);
+    let mut pool: Vec<Point> = points
         .iter()
+        .step_by(stride)
         .map(|p| (p.body.x, p.body.y))
         .filter(|(x, y)| x.is_finite() && y.is_finite() && x.hypot(*y) <= params.max_distance)
+        .map(|(x, y)| Point { x, y, tolerance: tolerance(x, y) })
         .collect();
-    let tolerance = |p: (f64, f64)| params.tolerance_base + params.tolerance_per_metre * p.0.hypot(p.1);
     let mut draws = PairDraws(0x9E37_79B9_7F4A_7C15);
     let mut segments = Vec::new();
     for _ in 0..params.max_lines {
         if pool.len() < params.min_points {
             break;
         }
-        let Some(line) = best_line(&pool, params, &tolerance, &mut draws) else { break };
-        let line = refit(&pool, line, &tolerance).unwrap_or(line);
-        let (run, members) = longest_run(&pool, line, params, &tolerance);
+        let Some(line) = best_line(&pool, params, &mut draws) else { break };
+        let line = refit(&pool, line).unwrap_or(line);
+        let (run, members) = longest_run(&pool, line, params);
+        if members.is_empty() {
+            break;
+        }
         let mut taken = vec![false; pool.len()];
         for &i in &members {
             taken[i] = true;
         }
         pool = pool.iter().zip(&taken).filter(|(_, &taken)| !taken).map(|(p, _)| *p).collect();
-        if members.is_empty() {
-            break;
-        }
         if let Some(segment) = run {
             segments.push(segment);
         }
     }
     segments
+}
+
+/// A line point on the ground with how far off a line it may lie and still be on it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Point {
+    x: f64,
+    y: f64,
+    tolerance: f64,
 }
 
 /// A line through `origin` along the unit `direction`.
@@ -87,12 +103,16 @@ struct Line {
 }
 
 impl Line {
-    fn offset(&self, p: (f64, f64)) -> f64 {
-        (p.1 - self.origin.1) * self.direction.0 - (p.0 - self.origin.0) * self.direction.1
+    fn offset(&self, p: &Point) -> f64 {
+        (p.y - self.origin.1) * self.direction.0 - (p.x - self.origin.0) * self.direction.1
     }
 
-    fn along(&self, p: (f64, f64)) -> f64 {
-        (p.0 - self.origin.0) * self.direction.0 + (p.1 - self.origin.1) * self.direction.1
+    fn holds(&self, p: &Point) -> bool {
+        self.offset(p).abs() <= p.tolerance
+    }
+
+    fn along(&self, p: &Point) -> f64 {
+        (p.x - self.origin.0) * self.direction.0 + (p.y - self.origin.1) * self.direction.1
     }
 
     fn at(&self, t: f64) -> (f64, f64) {
@@ -112,40 +132,41 @@ impl PairDraws {
     }
 }
 
-fn best_line(
-    pool: &[(f64, f64)],
-    params: &CrossingParams,
-    tolerance: &impl Fn((f64, f64)) -> f64,
-    draws: &mut PairDraws,
-) -> Option<Line> {
+/// The proposal with the most support, counted on at most `support_points` of the pool taken
+/// evenly (the refit and the run use them all).
+fn best_line(pool: &[Point], params: &CrossingParams, draws: &mut PairDraws) -> Option<Line> {
+    let stride = pool.len().div_ceil(params.support_points.max(1)).max(1);
     let mut best: Option<(usize, Line)> = None;
     for _ in 0..params.iterations {
         let (a, b) = (pool[draws.index(pool.len())], pool[draws.index(pool.len())]);
-        let length = (b.0 - a.0).hypot(b.1 - a.1);
+        let length = (b.x - a.x).hypot(b.y - a.y);
         if length < params.min_pair_distance {
             continue;
         }
-        let line = Line { origin: a, direction: ((b.0 - a.0) / length, (b.1 - a.1) / length) };
-        let support = pool.iter().filter(|&&p| line.offset(p).abs() <= tolerance(p)).count();
+        let line = Line { origin: (a.x, a.y), direction: ((b.x - a.x) / length, (b.y - a.y) / length) };
+        let support = pool.iter().step_by(stride).filter(|p| line.holds(p)).count();
         if best.map_or(true, |(most, _)| support > most) {
             best = Some((support, line));
         }
     }
-    best.filter(|(support, _)| *support >= params.min_points).map(|(_, line)| line)
+    best.map(|(_, line)| line)
 }
 
 /// The least-squares line (principal axis) of the points within tolerance of `line`.
-fn refit(pool: &[(f64, f64)], line: Line, tolerance: &impl Fn((f64, f64)) -> f64) -> Option<Line> {
-    let members: Vec<(f64, f64)> = pool.iter().copied().filter(|&p| line.offset(p).abs() <= tolerance(p)).collect();
-    let n = members.len() as f64;
-    if members.len() < 2 {
+fn refit(pool: &[Point], line: Line) -> Option<Line> {
+    let (mut n, mut sx, mut sy) = (0.0, 0.0, 0.0);
+    for p in pool.iter().filter(|p| line.holds(p)) {
+        n += 1.0;
+        sx += p.x;
+        sy += p.y;
+    }
+    if n < 2.0 {
         return None;
     }
-    let (mx, my) = members.iter().fold((0.0, 0.0), |(sx, sy), p| (sx + p.0, sy + p.1));
-    let (mx, my) = (mx / n, my / n);
+    let (mx, my) = (sx / n, sy / n);
     let (mut xx, mut xy, mut yy) = (0.0, 0.0, 0.0);
-    for p in &members {
-        let (dx, dy) = (p.0 - mx, p.1 - my);
+    for p in pool.iter().filter(|p| line.holds(p)) {
+        let (dx, dy) = (p.x - mx, p.y - my);
         xx += dx * dx;
         xy += dx * dy;
         yy += dy * dy;
@@ -157,16 +178,9 @@ fn refit(pool: &[(f64, f64)], line: Line, tolerance: &impl Fn((f64, f64)) -> f64
 /// The longest run of points along `line` without a wider gap than `max_point_gap`: the
 /// segment when it has enough points and length, and the pool indices of every point within
 /// tolerance (all of them leave the pool, so a failed line is not searched again).
-fn longest_run(
-    pool: &[(f64, f64)],
-    line: Line,
-    params: &CrossingParams,
-    tolerance: &impl Fn((f64, f64)) -> f64,
-) -> (Option<FittedSegment>, Vec<usize>) {
-    let mut members: Vec<(f64, usize)> = (0..pool.len())
-        .filter(|&i| line.offset(pool[i]).abs() <= tolerance(pool[i]))
-        .map(|i| (line.along(pool[i]), i))
-        .collect();
+fn longest_run(pool: &[Point], line: Line, params: &CrossingParams) -> (Option<FittedSegment>, Vec<usize>) {
+    let mut members: Vec<(f64, usize)> =
+        (0..pool.len()).filter(|&i| line.holds(&pool[i])).map(|i| (line.along(&pool[i]), i)).collect();
     members.sort_by(|a, b| a.0.total_cmp(&b.0));
     let (mut best, mut start) = ((0, 0), 0);
     for k in 1..=members.len() {
@@ -188,7 +202,6 @@ fn longest_run(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::hw::camera::PixelPoint;
     use crate::vision::VisionConfig;
     use crate::world::line_crossing::CrossingKind;
 

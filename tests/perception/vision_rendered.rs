@@ -2,7 +2,7 @@
 //! table of robot 1 (calibrated on other rendered scenes): the ball at 0.3, 1, 2 and 4 m, at
 //! the fisheye's border, half hidden behind a robot, under motion blur and under a lighting
 //! change; goals, their posts and the two poles seen from known places; the line crossings (L, T,
-//! X) of five views where the map has them.
+//! X) of five views where the map has them, and none where it has none over 80 seeded views.
 //!
 //! Error bounds (2009 fisheye): ball distance within 6 % up to 2 m and 15 % at 4 m (at 640×480;
 //! 320×240 up to 2 m), bearing within 0.03 rad; goals within 0.3 m and 0.05 rad; poles within
@@ -214,4 +214,41 @@ fn rendered_line_crossings_are_found_where_the_map_has_them_and_of_a_kind_they_c
         found_count += on_field.len();
     }
     assert!(found_count >= 6, "{found_count} crossings in five views");
+}
+
+#[test]
+fn over_eighty_seeded_views_no_crossing_is_found_where_the_map_has_none() {
+    use csbp::localisation::crossing_measurement::map_crossings;
+    use rand::Rng;
+    let (renderer, vision) = setup(640, 480);
+    let map = map_crossings(&csbp::localisation::LocalisationParams::defaults().unwrap().map);
+    let mut rng = ChaCha8Rng::seed_from_u64(3);
+    let (mut right, mut wrong, mut in_view) = (0, Vec::new(), 0);
+    for _ in 0..80 {
+        let (x, y, heading): (f64, f64, f64) =
+            (rng.gen_range(-2.8..2.8), rng.gen_range(-1.8..1.8), rng.gen_range(-3.1..3.1));
+        let body = AbsolutePose::new(x, y, heading);
+        let (_, detections) = field_view(&renderer, &vision, body, HeadJoints { pan: 0.0, tilt: 0.4 });
+        let (sin, cos) = heading.sin_cos();
+        for c in &detections.crossings {
+            let (cx, cy) = (x + cos * c.body.x - sin * c.body.y, y + sin * c.body.x + cos * c.body.y);
+            if map.iter().any(|m| c.kind.could_be(m.kind) && (m.at.x - cx).hypot(m.at.y - cy) < 0.1) {
+                right += 1;
+            } else {
+                wrong.push((x, y, heading, c.kind, cx, cy));
+            }
+        }
+        // The map's crossings 0.3 to 2.5 m in front, within 70 degrees of the view's axis.
+        in_view += map
+            .iter()
+            .filter(|m| {
+                let (dx, dy) = (m.at.x - x, m.at.y - y);
+                let (forward, left) = (cos * dx + sin * dy, -sin * dx + cos * dy);
+                forward > 0.3 && forward.hypot(left) < 2.5 && left.atan2(forward).abs() < 1.2
+            })
+            .count();
+    }
+    println!("80 views: {right} crossings found where the map has them, {} elsewhere; {in_view} in view", wrong.len());
+    assert!(wrong.is_empty(), "crossings the map does not have: {wrong:?}");
+    assert!(right * 2 >= in_view, "found {right} of about {in_view} in view");
 }

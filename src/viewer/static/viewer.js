@@ -518,6 +518,8 @@ function describeDetections(d) {
   if (d.poles.length) parts.push(d.poles.length + " pole(s)");
   if (d.robots.length) parts.push(d.robots.length + " robot(s)");
   parts.push(d.line_points.length + " line points", d.field_border.length + " border points");
+  const crossings = d.crossings || [];
+  if (crossings.length) parts.push(crossings.map((c) => ({ Corner: "L", Junction: "T", Cross: "X" })[c.kind]).join(" ") + " crossing(s)");
   return parts.join(", ");
 }
 
@@ -537,6 +539,13 @@ function drawCamera(image, answer) {
   g.stroke();
   mark("#ff4081");
   for (const p of d.line_points) g.fillRect(p.image.x - 1.5, p.image.y - 1.5, 3, 3);
+  // Line crossings (L, T, X) at the line point nearest each.
+  mark("#ffffff");
+  g.font = "bold 14px sans-serif";
+  for (const c of d.crossings || []) {
+    g.strokeRect(c.image.x - 6, c.image.y - 6, 12, 12);
+    g.fillText(({ Corner: "L", Junction: "T", Cross: "X" })[c.kind] || "?", c.image.x + 8, c.image.y - 8);
+  }
   for (const goal of d.goals) {
     mark(goal.colour === "Yellow" || goal.colour === "yellow" ? "#ffff00" : "#2979ff");
     g.strokeRect(goal.image.x - goal.width_px / 2, goal.image.y - 4, goal.width_px, 8);
