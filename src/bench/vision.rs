@@ -21,6 +21,7 @@ use super::rendered_scenes::{random_scene, TruthScene};
 use crate::hw::camera::CameraFrame;
 use crate::sim::config::SimConfig;
 use crate::sim::render::{Renderer, SceneObject};
+use crate::vision::line_crossings::line_crossings;
 use crate::vision::runs::classify_at;
 use crate::vision::{table_file, Vision, VisionConfig};
 use crate::vocabulary::robot::Generation;
@@ -70,6 +71,9 @@ pub struct Resolution {
     pub classified_fraction: f64,
     /// Every pixel through the colour table, nothing else (ms per frame, p50).
     pub baseline_every_pixel_ms: f64,
+    /// Of the frame's time: the line crossings from its line points (ms per frame, p50), on
+    /// the same frames.
+    pub crossings_p50_ms: f64,
     pub ball_by_distance: Vec<DistanceBin>,
     /// Frames without the ball in view in which a ball was reported.
     pub frames_without_ball: u32,
@@ -162,8 +166,11 @@ fn measure(width: u32, height: u32, budget_ms: f64, args: &Args) -> anyhow::Resu
         .collect::<Result<Vec<_>, _>>()?;
     let frames: Vec<&CameraFrame> = scenes.iter().map(|s| &s.rendered.frame).collect();
     let mut classified = 0usize;
+    let mut line_points = Vec::with_capacity(frames.len());
     for frame in &frames {
-        classified += vision.detect(frame)?.pixels_classified;
+        let detections = vision.detect(frame)?;
+        classified += detections.pixels_classified;
+        line_points.push(detections.line_points);
     }
     let iterations = args.iterations;
     let mut times = Vec::with_capacity(iterations as usize);
@@ -182,6 +189,14 @@ fn measure(width: u32, height: u32, budget_ms: f64, args: &Args) -> anyhow::Resu
         baseline.push(started.elapsed().as_secs_f64() * 1e3);
     }
     baseline.sort_by(f64::total_cmp);
+    let mut crossings = Vec::new();
+    for i in 0..iterations {
+        let points = &line_points[i as usize % line_points.len()];
+        let started = Instant::now();
+        black_box(line_crossings(black_box(points), &vision.config.crossings));
+        crossings.push(started.elapsed().as_secs_f64() * 1e3);
+    }
+    crossings.sort_by(f64::total_cmp);
     let p99 = percentile(&times, 0.99);
     let (ball_by_distance, frames_without_ball, false_balls) = ball_quality(&vision, &scenes)?;
     Ok(Resolution {
@@ -195,6 +210,7 @@ fn measure(width: u32, height: u32, budget_ms: f64, args: &Args) -> anyhow::Resu
         within_budget: p99 <= budget_ms,
         classified_fraction: classified as f64 / (frames.len() as f64 * f64::from(width) * f64::from(height)),
         baseline_every_pixel_ms: percentile(&baseline, 0.5),
+        crossings_p50_ms: percentile(&crossings, 0.5),
         ball_by_distance,
         frames_without_ball,
         false_balls,
@@ -215,7 +231,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         for r in &result.resolutions {
             println!(
                 "{}×{}: p50 {:.3} ms, p99 {:.3} ms per frame (budget {} ms: {}); {:.1} % of the pixels classified; \
-                 baseline every pixel through the table {:.3} ms; balls reported in {} of {} frames without one",
+                 baseline every pixel through the table {:.3} ms; of the frame, line crossings p50 {:.3} ms; \
+                 balls reported in {} of {} frames without one",
                 r.width,
                 r.height,
                 r.p50_ms,
@@ -224,6 +241,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                 if r.within_budget { "within" } else { "OVER" },
                 r.classified_fraction * 100.0,
                 r.baseline_every_pixel_ms,
+                r.crossings_p50_ms,
                 r.false_balls,
                 r.frames_without_ball
             );
