@@ -2,7 +2,7 @@
 //! match from compact binary frames over a WebSocket and sends operator commands back.
 //!
 //! * [`frame`]: what the simulation hands the viewer ([`Frame`]);
-//! * [`encoding`]: the binary wire format of frames;
+//! * [`encoding`]: the binary wire format of frames (its byte primitives in `wire_bytes`);
 //! * [`command`]: what the page sends back ([`ViewerCommand`], [`SimSpeed`]);
 //! * [`server`]: [`serve`] → [`ViewerHandle`] (actix-web on its own thread, real time);
 //! * [`pace`]: virtual time to run per real time under the speed control;
@@ -28,6 +28,7 @@ pub mod picture;
 pub mod robot_source;
 pub mod server;
 pub mod tracker;
+mod wire_bytes;
 pub mod world_frame;
 pub mod world_source;
 
