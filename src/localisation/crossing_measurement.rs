@@ -17,7 +17,7 @@ use super::config::MapParams;
 use super::input_check::Rejections;
 use super::line_map::segments;
 use super::map::{MapPoint, MapPose};
-use super::particle::Particle;
+use super::particle::{weigh, Particle};
 use crate::world::line_crossing::{crossing, CrossingKind, CrossingRule};
 use crate::world::percepts::CrossingSighting;
 
@@ -88,13 +88,7 @@ pub fn apply(
     map: &[MapCrossing],
     params: &CrossingParams,
 ) -> f64 {
-    let mut fit_sum = 0.0;
-    for particle in particles.iter_mut() {
-        let factor: f64 = seen.iter().map(|c| likelihood(particle.pose, c, map, params)).product();
-        fit_sum += factor;
-        particle.weight *= factor;
-    }
-    fit_sum / particles.len().max(1) as f64
+    weigh(particles, |particle| seen.iter().map(|c| likelihood(particle.pose, c, map, params)).product())
 }
 
 #[cfg(test)]

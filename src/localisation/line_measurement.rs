@@ -9,7 +9,7 @@ use super::config::LineParams;
 use super::input_check::Rejections;
 use super::line_map::LineMap;
 use super::map::{MapPoint, MapPose};
-use super::particle::Particle;
+use super::particle::{weigh, Particle};
 use crate::world::BodyPosition;
 
 /// A line point in the body frame.
@@ -65,8 +65,7 @@ pub fn apply(particles: &mut [Particle], points: &[LinePoint], lines: &LineMap, 
         })
         .collect();
     let floor = params.outlier_weight;
-    let mut fit_sum = 0.0;
-    for particle in particles.iter_mut() {
+    weigh(particles, |particle| {
         let pose = particle.pose;
         let (sin, cos) = pose.heading.sin_cos();
         let mut factor = 1.0;
@@ -78,10 +77,8 @@ pub fn apply(particles: &mut [Particle], points: &[LinePoint], lines: &LineMap, 
             let gauss = lines.distance(on_map).map_or(0.0, |d| (-k * d * d).exp());
             factor *= floor + (1.0 - floor) * gauss;
         }
-        fit_sum += factor;
-        particle.weight *= factor;
-    }
-    fit_sum / particles.len().max(1) as f64
+        factor
+    })
 }
 
 #[cfg(test)]

@@ -7,7 +7,7 @@
 use super::config::MeasurementParams;
 use super::map::{FieldMap, MapPose, PoseFrame};
 use super::observation::{LandmarkKind, Observation};
-use super::particle::Particle;
+use super::particle::{weigh, Particle};
 use crate::world::percepts::GoalColour;
 
 /// How well `pose` explains one observation (1: perfectly; `outlier_weight` at worst, before
@@ -49,16 +49,12 @@ pub fn apply(
     map: &FieldMap,
     params: &MeasurementParams,
 ) -> f64 {
-    let mut fit_sum = 0.0;
-    for particle in particles.iter_mut() {
-        let factor = if map.on_carpet(particle.pose.x, particle.pose.y) {
+    weigh(particles, |particle| {
+        if map.on_carpet(particle.pose.x, particle.pose.y) {
             let frame = particle.pose.frame();
             observations.iter().map(|o| likelihood_in(frame, o, map, params)).product()
         } else {
             0.0
-        };
-        fit_sum += factor;
-        particle.weight *= factor;
-    }
-    fit_sum / particles.len().max(1) as f64
+        }
+    })
 }

@@ -19,3 +19,15 @@ pub fn normalise(particles: &mut [Particle]) {
         particles.iter_mut().for_each(|p| p.weight = 1.0 / count);
     }
 }
+
+/// Multiplies every particle's weight by `factor` of it; returns the mean factor (how well the
+/// frame's measurement fits the set, what the sensor resetting compares over time).
+pub fn weigh(particles: &mut [Particle], mut factor: impl FnMut(&Particle) -> f64) -> f64 {
+    let mut fit_sum = 0.0;
+    for particle in particles.iter_mut() {
+        let factor = factor(particle);
+        fit_sum += factor;
+        particle.weight *= factor;
+    }
+    fit_sum / particles.len().max(1) as f64
+}
