@@ -7,6 +7,7 @@
 // Shared helpers.
 #[path = "../browser/mod.rs"]
 mod browser;
+mod children;
 #[path = "../interop/emulator_process.rs"]
 mod emulator_process;
 mod ports;

@@ -1,6 +1,6 @@
 //! One robot process under `csbp world` in perception mode `rendered`: the world renders the
 //! robot's camera and streams the frames (`docs/frame-stream.md`); the robot's own vision makes
-//! its percepts from the pixels. One short run (about 12 s of real time, shared by the tests of
+//! its percepts from the pixels. One short run (about 16 s of real time, shared by the tests of
 //! this file: the processes run in real time, and one run shows all three behaviours) with two
 //! faults scheduled in the world:
 //!
@@ -15,25 +15,17 @@
 use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
+
+use crate::children::Processes;
 use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
 use crate::ports::{one_multi_process_test_at_a_time, world_link_port, HeldPort};
 
 const CSBP: &str = env!("CARGO_BIN_EXE_csbp");
-const PLAY_FOR: Duration = Duration::from_secs(12);
-
-/// Kills the processes still running when the run fails half-way.
-struct Processes(Vec<Child>);
-
-impl Drop for Processes {
-    fn drop(&mut self) {
-        for child in &mut self.0 {
-            let _ = child.kill();
-            let _ = child.wait();
-        }
-    }
-}
+// The push at 6 s, the fall, the robot lying still and StandUp starting take up to ~6 s under
+// load (12 s was once too short: the fall felt, the stand-up not yet begun); 16 s leaves margin.
+const PLAY_FOR: Duration = Duration::from_secs(16);
 
 fn terminate(child: &mut Child) -> std::process::ExitStatus {
     // SAFETY: kill sends a signal to our own child process.

@@ -6,6 +6,8 @@
 
 use std::io::{BufRead, BufReader};
 use std::process::{Child, Command, Stdio};
+
+use crate::children::Processes;
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
@@ -19,18 +21,6 @@ use crate::ports::{one_multi_process_test_at_a_time, world_link_port, HeldPort};
 const CSBP: &str = env!("CARGO_BIN_EXE_csbp");
 /// configs/wing_supporter/team.toml
 const TEAM: u8 = 12;
-
-/// Kills the processes still running when the test fails half-way.
-struct Processes(Vec<Child>);
-
-impl Drop for Processes {
-    fn drop(&mut self) {
-        for child in &mut self.0 {
-            let _ = child.kill();
-            let _ = child.wait();
-        }
-    }
-}
 
 /// What a process printed before its viewer's address.
 struct Started {
