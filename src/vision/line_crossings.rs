@@ -20,7 +20,6 @@ use crate::world::BodyPosition;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FittedSegment {
     pub ends: PlanarSegment,
-    pub points: usize,
 }
 
 /// The crossings of the frame's line points.
@@ -39,7 +38,7 @@ pub fn line_crossings(points: &[FieldPoint], params: &CrossingParams) -> Vec<Cro
         for second in &segments[i + 1..] {
             let Some(((x, y), kind)) = crossing(first.ends, second.ends, &rule) else { continue };
             // Two fits of one line cross the other line at one place: the first (the
-            // segments come longest first) stands.
+            // segments come best supported first) stands.
             let near = |c: &CrossingDetection| (c.body.x - x).hypot(c.body.y - y) < params.merge_distance;
             if !found.iter().any(near) {
                 let distance = |p: &FieldPoint| (p.body.x - x).hypot(p.body.y - y);
@@ -52,7 +51,7 @@ pub fn line_crossings(points: &[FieldPoint], params: &CrossingParams) -> Vec<Cro
     found
 }
 
-/// The straight segments among the line points, most points first.
+/// The straight segments among the line points, in the order found (the best supported first).
 pub fn fit_segments(points: &[FieldPoint], params: &CrossingParams) -> Vec<FittedSegment> {
     let tolerance = |x: f64, y: f64| params.tolerance_base + params.tolerance_per_metre * x.hypot(y);
     let stride = points.len().div_ceil(params.max_points.max(1)).max(1);
@@ -195,7 +194,7 @@ fn longest_run(pool: &[Point], line: Line, params: &CrossingParams) -> (Option<F
     let run = &members[best.0..best.1];
     let (Some(first), Some(last)) = (run.first(), run.last()) else { return (None, indices) };
     let enough = run.len() >= params.min_points && last.0 - first.0 >= params.min_length;
-    let segment = enough.then(|| FittedSegment { ends: [line.at(first.0), line.at(last.0)], points: run.len() });
+    let segment = enough.then(|| FittedSegment { ends: [line.at(first.0), line.at(last.0)] });
     (segment, indices)
 }
 
