@@ -1,8 +1,11 @@
 //! `csbp vision calibration-page`: the viewer's colour calibration page for a robot's camera.
 //! The page shows the live image of the camera (`--camera`: a V4L2 device with the robot's
 //! `[camera]` settings, or a recorded frame file, as `csbp robot --camera` takes it) or of the
-//! simulated camera (`--rendered`: seeded scenes), the classified image beside it; click or drag
-//! on the image to give the pixels' colours a class, and save the table (`--table`).
+//! simulated camera (`--rendered`: seeded scenes), or of a running robot's camera (`--attach`:
+//! the camera tap of `csbp robot --camera-tap`, the frames its vision gets), the classified
+//! image beside it; click or drag on the image to give the pixels' colours a class, and save
+//! the table (`--table`). A running robot whose table file that is takes the saved table
+//! without a restart (`docs/calibration.md`).
 
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
@@ -11,6 +14,7 @@ use rand::SeedableRng;
 
 use crate::bench::rendered_scenes::random_scene;
 use crate::hw::camera::{CameraFrame, FrameSource, HeadReadback};
+use crate::net::frame_stream::WorldFrameStream;
 use crate::sim::config::SimConfig;
 use crate::sim::render::Renderer;
 use crate::viewer::calibration::Calibration;
@@ -22,8 +26,13 @@ use crate::vocabulary::robot::Generation;
 #[derive(Debug, clap::Args)]
 pub struct CalibrationPageArgs {
     /// The camera: a recorded frame file, or a V4L2 device such as /dev/video0.
-    #[arg(long, conflicts_with = "rendered", required_unless_present = "rendered")]
+    #[arg(long, conflicts_with_all = ["rendered", "attach"], required_unless_present_any = ["rendered", "attach"])]
     pub camera: Option<String>,
+    /// A running robot's camera instead: the address of its `csbp robot --camera-tap`, e.g.
+    /// 127.0.0.1:10050 or robot1:10050. The page shows every frame the robot publishes; a
+    /// robot that goes away is an error on the page, and the page reconnects when it is back.
+    #[arg(long, value_name = "HOST:PORT", conflicts_with = "rendered")]
+    pub attach: Option<String>,
     /// The robot whose `[camera]` settings open a V4L2 device (e.g. configs/two_wings/robot1.toml).
     #[arg(long)]
     pub robot: Option<PathBuf>,
@@ -73,7 +82,24 @@ impl FrameSource for RenderedScenes {
     }
 }
 
+/// The camera tap at `address` (a host name is looked up once, at the start).
+fn attached(address: &str) -> anyhow::Result<Box<dyn FrameSource>> {
+    use std::net::ToSocketAddrs;
+    let resolved = address
+        .to_socket_addrs()
+        .map_err(|e| anyhow::anyhow!("--attach {address}: expected HOST:PORT of a robot's --camera-tap: {e}"))?
+        .next()
+        .ok_or_else(|| anyhow::anyhow!("--attach {address}: the name has no address"))?;
+    let settings = crate::process_per_robot::config::ProcessConfig::load(None)?.frame_stream();
+    let stream = WorldFrameStream::new(resolved, 0, 0, settings)
+        .named(format!("the camera tap tcp://{resolved} of a running robot"), "the robot");
+    Ok(Box::new(stream))
+}
+
 fn source(args: &CalibrationPageArgs) -> anyhow::Result<Box<dyn FrameSource>> {
+    if let Some(address) = &args.attach {
+        return attached(address);
+    }
     if args.rendered {
         let generation = match args.generation {
             2009 => Generation::Gen2009,
@@ -122,15 +148,24 @@ pub fn run(args: CalibrationPageArgs) -> anyhow::Result<()> {
     println!("viewer: {}calibrate", viewer.url());
     use std::io::Write;
     std::io::stdout().flush()?;
-    let period = Duration::from_secs_f64(1.0 / args.fps);
+    // An attached robot's camera sets the pace (every frame it publishes is read, so none wait
+    // in the connection); a local camera is asked `--fps` times a second.
+    let period = if args.attach.is_some() { Duration::ZERO } else { Duration::from_secs_f64(1.0 / args.fps) };
     let limit = args.seconds.filter(|s| s.is_finite() && *s >= 0.0).map(Duration::from_secs_f64);
     let started = Instant::now();
     let mut ended_reported = false;
+    let mut failing = false;
     while limit.map_or(true, |l| started.elapsed() < l) {
         let asked = Instant::now();
         match source.next_frame() {
             Ok(Some(frame)) => {
-                viewer.calibration().with(|c| c.offer(frame));
+                if std::mem::take(&mut failing) {
+                    eprintln!("calibration page: frames from {} again", source.name());
+                }
+                viewer.calibration().with(|c| {
+                    c.set_source_error(None);
+                    c.offer(frame)
+                });
             }
             // A recording that ended: its last frame stays on the page.
             Ok(None) => {
@@ -139,7 +174,15 @@ pub fn run(args: CalibrationPageArgs) -> anyhow::Result<()> {
                     ended_reported = true;
                 }
             }
-            Err(error) => tracing::warn!(%error, "calibration page: frame skipped"),
+            // The first error after frames on stderr, every one on the page; the page serves on.
+            Err(error) => {
+                if !std::mem::replace(&mut failing, true) {
+                    eprintln!("calibration page: {error}");
+                } else {
+                    tracing::debug!(%error, "calibration page: frame skipped");
+                }
+                viewer.calibration().with(|c| c.set_source_error(Some(error.to_string())));
+            }
         }
         std::thread::sleep(period.saturating_sub(asked.elapsed()));
     }

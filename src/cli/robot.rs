@@ -31,6 +31,13 @@ pub struct Args {
     /// without this option.
     #[arg(long)]
     pub camera: Option<String>,
+    /// Publish the frames the camera delivers (the very frames the robot's vision gets) on this
+    /// TCP address for the colour calibration page, e.g. 127.0.0.1:10050 (port 0: any free
+    /// port; the robot prints `camera tap on tcp://…`). The frame stream's format
+    /// (docs/frame-stream.md); a slow or gone client loses frames, never the robot. See
+    /// docs/calibration.md: `csbp vision calibration-page --attach ADDRESS`.
+    #[arg(long, value_name = "ADDRESS")]
+    pub camera_tap: Option<SocketAddr>,
     /// Run only the self-check of the body on --serial and exit: 0 when the robot may start,
     /// non-zero otherwise (a leg servo or a foot sensor does not answer).
     #[arg(long, requires = "serial")]
@@ -131,5 +138,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         report: args.report,
         viewer,
         camera: args.camera,
+        camera_tap: args.camera_tap,
     })
 }

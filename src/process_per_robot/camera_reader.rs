@@ -7,6 +7,10 @@
 //! as [`CameraNews`]. A camera that fails — a damaged frame, a stream that stalls, a device that
 //! vanished — is one [`CameraNews::Lost`] naming the source and what was expected (the alarm),
 //! and the reader goes on; the first good frame after it is [`CameraNews::Back`].
+//!
+//! With `--camera-tap` each frame is also handed to the tap (`camera_tap`) before the vision
+//! reads it (the latest frame replaced, never waited for); a new colour table from the table
+//! watch (`table_watch`) is taken between two frames.
 
 use std::net::SocketAddr;
 use std::path::Path;
@@ -16,9 +20,10 @@ use std::sync::{Arc, Mutex};
 use serde::Serialize;
 use tokio::sync::mpsc::UnboundedSender;
 
+use super::table_watch::{TableUpdate, TableWatch};
 use crate::clock::Clock;
 use crate::hw::camera::{CameraCalibration, CameraConfig, CameraFrame, FrameFileReader, FrameSource, HeadReadback};
-use crate::net::frame_stream::{StreamSettings, WorldFrameStream};
+use crate::net::frame_stream::{FrameFeed, StreamSettings, WorldFrameStream};
 use crate::vision::Vision;
 use crate::world::Percepts;
 
@@ -43,6 +48,10 @@ pub enum CameraNews {
     Back(String),
     /// The source has no more frames (a recording ended, a world without pixels).
     Ended(String),
+    /// The vision reads with the colour table of this file from now on.
+    TableReloaded(String),
+    /// A changed table file was refused (the reason, naming the file); the old table stays.
+    TableRefused(String),
 }
 
 /// Frames and errors so far, shared with the reader thread.
@@ -65,6 +74,9 @@ pub struct CameraReport {
     /// Camera alarms raised, and the times the frames came back after one.
     pub alarms: u64,
     pub resumed: u64,
+    /// Colour tables picked up while running, and changed table files refused.
+    pub table_reloads: u64,
+    pub tables_refused: u64,
 }
 
 /// The running reader; stops when dropped.
@@ -92,6 +104,11 @@ pub struct CameraVision {
 impl CameraVision {
     pub fn new(vision: Vision, calibration: CameraCalibration) -> CameraVision {
         CameraVision { vision, calibration: Arc::new(Mutex::new(Some(calibration))), applied: None }
+    }
+
+    /// The calibration the vision follows now (None before a stream's first welcome).
+    pub fn calibration(&self) -> Option<CameraCalibration> {
+        self.calibration.lock().ok().and_then(|c| *c)
     }
 
     /// The percepts of `frame`.
@@ -142,6 +159,16 @@ pub struct CameraSetup {
     /// None: frames are counted, nothing is seen.
     pub vision: Option<CameraVision>,
     pub news: UnboundedSender<CameraNews>,
+    /// `--camera-tap`: every frame is published here too.
+    pub tap: Option<Arc<FrameFeed>>,
+    /// The vision's colour table file, watched for a new table (with a vision only).
+    pub table: Option<TableWatch>,
+}
+
+/// What the reading loop hands each frame to, besides the vision.
+struct Outlets {
+    tap: Option<(Arc<FrameFeed>, u32)>,
+    tables: Option<std::sync::mpsc::Receiver<TableUpdate>>,
 }
 
 /// Starts reading on a thread of its own.
@@ -151,7 +178,13 @@ pub fn start(setup: CameraSetup) -> CameraReader {
     let head = HeadReadback::default();
     let reader = CameraReader { stop: stop.clone(), counters: counters.clone(), head: head.clone() };
     let spawned = std::thread::Builder::new().name("camera".into()).spawn(move || {
-        let CameraSetup { spec, config, clock, stream, mut vision, news } = setup;
+        let CameraSetup { spec, config, clock, stream, mut vision, news, tap, table } = setup;
+        let period = super::camera_tap::frame_period_ms(config.fps);
+        let tables = match (table, vision.is_some()) {
+            (Some(watch), true) => Some(super::table_watch::start(watch, news.clone(), stop.clone())),
+            _ => None,
+        };
+        let outlets = Outlets { tap: tap.map(|feed| (feed, period)), tables };
         // A V4L2 device's mapped buffers stay on this thread: it is opened here.
         let (source, restamp) = match spec {
             CameraSpec::Local(spec) => match open_source(&spec, &config, clock, head) {
@@ -171,7 +204,7 @@ pub fn start(setup: CameraSetup) -> CameraReader {
                 (Box::new(source) as Box<dyn FrameSource>, true)
             }
         };
-        read(source, restamp, vision, &news, &counters, &stop);
+        read(source, restamp, vision, outlets, &news, &counters, &stop);
     });
     if let Err(e) = spawned {
         tracing::error!("camera: cannot start the camera thread: {e}");
@@ -185,15 +218,31 @@ fn read(
     mut source: Box<dyn FrameSource>,
     restamp: bool,
     mut vision: Option<CameraVision>,
+    outlets: Outlets,
     news: &UnboundedSender<CameraNews>,
     counters: &CameraCounters,
     stop: &AtomicBool,
 ) {
     tracing::info!(camera = %source.name(), "camera: reading frames");
     let mut failing = false;
+    let mut tapped_calibration = None;
     while !stop.load(Ordering::Relaxed) {
+        if let (Some(tables), Some(vision)) = (&outlets.tables, vision.as_mut()) {
+            while let Ok((table, file)) = tables.try_recv() {
+                vision.vision.table = table;
+                let _ = news.send(CameraNews::TableReloaded(file));
+            }
+        }
         match source.next_frame() {
             Ok(Some(frame)) => {
+                if let Some((tap, period)) = &outlets.tap {
+                    let calibration = vision.as_ref().and_then(CameraVision::calibration);
+                    if let Some(calibration) = calibration.filter(|c| tapped_calibration != Some(*c)) {
+                        tap.set_camera((calibration, *period));
+                        tapped_calibration = Some(calibration);
+                    }
+                    tap.publish(&frame);
+                }
                 let frames = counters.frames.fetch_add(1, Ordering::Relaxed) + 1;
                 if failing {
                     failing = false;
@@ -324,6 +373,8 @@ mod tests {
             stream: process.frame_stream(),
             vision: Some(CameraVision::new(vision, calibration)),
             news,
+            tap: None,
+            table: None,
         });
         let mut told = Vec::new();
         while let Some(item) = inbox.blocking_recv() {

@@ -24,6 +24,7 @@ pub struct ProcessConfig {
     pub frame_write_timeout_ms: f64,
     pub frame_stall_timeout_ms: f64,
     pub frame_reconnect_interval_ms: f64,
+    pub colour_table_poll_ms: f64,
 }
 
 impl ProcessConfig {
@@ -51,6 +52,7 @@ impl ProcessConfig {
         v.range("frame_write_timeout_ms", self.frame_write_timeout_ms, 1.0, 60_000.0);
         v.range("frame_stall_timeout_ms", self.frame_stall_timeout_ms, 10.0, 60_000.0);
         v.range("frame_reconnect_interval_ms", self.frame_reconnect_interval_ms, 1.0, 60_000.0);
+        v.range("colour_table_poll_ms", self.colour_table_poll_ms, 10.0, 60_000.0);
         v.rule(
             "gamecontroller_group",
             self.gamecontroller_group.parse::<std::net::Ipv4Addr>().is_ok_and(|a| a.is_multicast()),
@@ -78,6 +80,10 @@ impl ProcessConfig {
     }
     pub fn frame_write_timeout(&self) -> Duration {
         Duration::from_secs_f64(self.frame_write_timeout_ms / 1000.0)
+    }
+    /// How often a running robot looks at its colour table file for a new table.
+    pub fn colour_table_poll(&self) -> Duration {
+        Duration::from_secs_f64(self.colour_table_poll_ms / 1000.0)
     }
     /// How a robot waits for its frames.
     pub fn frame_stream(&self) -> crate::net::frame_stream::StreamSettings {

@@ -13,9 +13,12 @@
 //! * [`config`] — `[process]` (`configs/defaults/process.toml`);
 //! * [`simulated_camera`] — the simulated camera's calibration (the frame stream's welcome);
 //! * [`camera_reader`] — `--camera`: the robot's camera (V4L2 or a frame file) on its thread;
+//! * [`camera_tap`] — `--camera-tap`: the robot's camera frames for the calibration page;
+//! * [`table_watch`] — the robot's colour table picked up again when its file changes;
 
 mod body_console;
 pub mod camera_reader;
+pub mod camera_tap;
 pub mod config;
 pub mod link;
 pub mod remote_body;
@@ -25,4 +28,5 @@ mod robot_camera;
 mod robot_start;
 pub mod shutdown;
 pub mod simulated_camera;
+pub mod table_watch;
 pub mod world_server;

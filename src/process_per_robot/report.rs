@@ -46,6 +46,9 @@ pub struct RobotReport {
     pub stand_ups_started: u64,
     /// Its camera and vision; None without a camera.
     pub camera: Option<super::camera_reader::CameraReport>,
+    /// `--camera-tap`: the frames published for calibration clients, sent, dropped (a client
+    /// slower than the camera) and the clients' connections; None without the tap.
+    pub camera_tap: Option<crate::net::frame_stream::FeedCounters>,
 }
 
 /// Returns the report so far.

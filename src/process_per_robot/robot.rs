@@ -30,6 +30,7 @@ use actix::{Actor, AsyncContext, Context};
 use anyhow::Context as _;
 
 use super::camera_reader::{self, CameraSetup, CameraSpec};
+use super::camera_tap::CameraTap;
 use super::config::ProcessConfig;
 use super::link::{EngineStatus, Message, RemoteServoBus, RobotKey, MAX_DATAGRAM};
 use super::report::{GetReport, ReportRecorder};
@@ -37,6 +38,7 @@ use super::robot_camera::{receive_camera, robot_vision, CameraSide, ProcessCount
 pub use super::robot_start::check_only;
 use super::robot_start::{open_log, start_body, start_game_controller, start_team_network};
 use super::shutdown::ShutdownSignals;
+use super::table_watch::TableWatch;
 use crate::actors::robot::{Robot, RobotSetup};
 use crate::assembly::localisation_side::{localiser_for, LocalisingPerception};
 use crate::assembly::robot_config::RobotConfig;
@@ -77,6 +79,8 @@ pub struct RobotOptions {
     pub viewer: Option<u16>,
     /// Read frames from this V4L2 device or recorded frame file (`--camera`).
     pub camera: Option<String>,
+    /// Publish the camera's frames for the calibration page on this address (`--camera-tap`).
+    pub camera_tap: Option<SocketAddr>,
 }
 
 /// Runs the robot until SIGINT or SIGTERM.
@@ -155,16 +159,28 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
         }
         (None, BodyLink::Serial(_)) => None,
     };
+    let mut tap = None;
     let camera = match camera_spec {
         Some(spec) => {
             let (news, inbox) = tokio::sync::mpsc::unbounded_channel();
+            let (vision, table_file) = robot_vision(config, &who)?;
+            if let (Some(address), Some(calibration)) = (options.camera_tap, vision.calibration()) {
+                let period = super::camera_tap::frame_period_ms(config.camera.fps);
+                let started = CameraTap::start(address, calibration, period, options.process.frame_write_timeout())
+                    .with_context(|| who.clone())?;
+                // The line the calibration page's operator (and the tests) look for.
+                println!("{who}: camera tap on tcp://{}", started.address);
+                tap = Some(started);
+            }
             let reader = camera_reader::start(CameraSetup {
                 spec,
                 config: config.camera.clone(),
                 clock,
                 stream: options.process.frame_stream(),
-                vision: Some(robot_vision(config, &who)?),
+                vision: Some(vision),
                 news,
+                tap: tap.as_ref().map(|tap| tap.feed.clone()),
+                table: Some(TableWatch { file: table_file, poll: options.process.colour_table_poll() }),
             });
             tasks.push(actix_rt::spawn(receive_camera(CameraSide {
                 inbox,
@@ -177,7 +193,13 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
             })));
             Some(reader)
         }
-        None => None,
+        None => {
+            anyhow::ensure!(
+                options.camera_tap.is_none(),
+                "{who}: --camera-tap: this robot has no camera (give --camera DEVICE_OR_FILE)"
+            );
+            None
+        }
     };
     let _poller = BodyPoller {
         head: camera.as_ref().map(|reader| reader.head.clone()),
@@ -235,6 +257,7 @@ async fn run_stack(options: RobotOptions) -> anyhow::Result<()> {
             camera.errors = reader.counters.errors.load(std::sync::atomic::Ordering::Relaxed);
             report.camera = Some(camera);
         }
+        report.camera_tap = tap.as_ref().map(CameraTap::counters);
     }
     if let Some(comm) = &team.comm {
         report.team_packets = comm.send(GetCounters).await.ok();

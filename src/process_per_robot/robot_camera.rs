@@ -25,8 +25,9 @@ pub(super) struct ProcessCounts {
 
 /// The robot's vision for its camera: the shipped vision parameters and the robot's colour
 /// table (a missing or corrupt table stops the start, naming the file), with the shipped
-/// simulated camera's calibration until the camera hands over its own.
-pub(super) fn robot_vision(config: &RobotConfig, who: &str) -> anyhow::Result<CameraVision> {
+/// simulated camera's calibration until the camera hands over its own; and the table's file
+/// (as the vision config names it, for the table watch).
+pub(super) fn robot_vision(config: &RobotConfig, who: &str) -> anyhow::Result<(CameraVision, std::path::PathBuf)> {
     let identity = config.identity();
     let calibration = super::simulated_camera::shipped_calibration(identity.generation)?;
     let lens = calibration
@@ -34,7 +35,8 @@ pub(super) fn robot_vision(config: &RobotConfig, who: &str) -> anyhow::Result<Ca
         .map_err(|e| anyhow::anyhow!("{who}: camera lens: {e}"))?;
     let vision = crate::assembly::robot_vision::load_vision(identity, lens, calibration.mount, None)
         .map_err(|e| anyhow::anyhow!("{who}: vision: {e:#}"))?;
-    Ok(CameraVision::new(vision, calibration))
+    let table = vision.config.colour_table_file(identity.generation, identity.number);
+    Ok((CameraVision::new(vision, calibration), table))
 }
 
 /// The actix side of the camera: its news into the world model and the alarms.
@@ -54,6 +56,8 @@ pub(super) struct CameraSide {
 /// robot plays on meanwhile with its other senses (its last estimate, its teammates' ball).
 pub(super) async fn receive_camera(mut side: CameraSide) {
     let who = format!("robot {} of team {}", side.key.robot, side.key.team);
+    // A refused table file raised the alarm; the next table taken clears it.
+    let mut table_alarm = false;
     while let Some(news) = side.inbox.recv().await {
         let now = side.clock.now();
         match news {
@@ -82,6 +86,22 @@ pub(super) async fn receive_camera(mut side: CameraSide) {
                 side.log.record_match(now, side.key.team, side.key.robot, MatchEvent::AlarmCleared { reason });
             }
             CameraNews::Ended(message) => tracing::info!("{who}: {message}"),
+            CameraNews::TableReloaded(file) => {
+                side.counts.borrow_mut().camera.table_reloads += 1;
+                // The operator who saved the table sees it taken (on stdout, like the body's events).
+                println!("{who}: colour table {file} reloaded; the vision reads with it from the next frame");
+                if std::mem::take(&mut table_alarm) {
+                    let reason = format!("{who}: colour table {file} reloaded");
+                    side.log.record_match(now, side.key.team, side.key.robot, MatchEvent::AlarmCleared { reason });
+                }
+            }
+            CameraNews::TableRefused(error) => {
+                side.counts.borrow_mut().camera.tables_refused += 1;
+                table_alarm = true;
+                let reason = format!("{who} colour table alarm: {error}");
+                tracing::error!("{reason}");
+                side.log.record_match(now, side.key.team, side.key.robot, MatchEvent::Alarm { reason });
+            }
         }
     }
 }

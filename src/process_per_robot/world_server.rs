@@ -103,7 +103,7 @@ struct RemoteAttachment {
     /// The latest GameController packet, sent once per tick to the group.
     game_controller: Rc<RefCell<Option<Vec<u8>>>>,
     /// The robot's frame stream.
-    frames: Rc<FrameFeed>,
+    frames: std::sync::Arc<FrameFeed>,
 }
 
 impl RemoteAttachment {
@@ -196,7 +196,7 @@ async fn serve(options: WorldOptions) -> anyhow::Result<()> {
     let outbox: Rc<RefCell<Option<Vec<u8>>>> = Rc::default();
 
     let mut slots: BTreeMap<RobotKey, SharedSlot> = BTreeMap::new();
-    let mut feeds: BTreeMap<(u8, u8), Rc<FrameFeed>> = BTreeMap::new();
+    let mut feeds: BTreeMap<(u8, u8), std::sync::Arc<FrameFeed>> = BTreeMap::new();
     let teams: Vec<&TeamConfig> = std::iter::once(&options.home).chain(options.away.as_ref()).collect();
     for (side, team) in teams.iter().enumerate() {
         for config in &team.robots {

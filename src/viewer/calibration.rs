@@ -59,6 +59,7 @@ pub struct Calibration {
     frozen: bool,
     edits: u64,
     saved: bool,
+    source_error: Option<String>,
 }
 
 /// What the page shows about the calibration.
@@ -75,6 +76,8 @@ pub struct CalibrationState {
     /// Every edit is in the table file.
     pub saved: bool,
     pub classes: Vec<String>,
+    /// The camera's latest error while it delivers no frames (a robot gone, a garbled stream).
+    pub source_error: Option<String>,
 }
 
 /// The name the page uses for a class (the table files' snake case).
@@ -101,7 +104,13 @@ impl Calibration {
             frozen: false,
             edits: 0,
             saved: true,
+            source_error: None,
         }
+    }
+
+    /// The camera's latest error (None: frames come).
+    pub fn set_source_error(&mut self, error: Option<String>) {
+        self.source_error = error;
     }
 
     /// A new frame from the camera; ignored (false) while the image is frozen.
@@ -135,6 +144,7 @@ impl Calibration {
             edits: self.edits,
             saved: self.saved,
             classes: ColourClass::ALL.iter().map(|&c| class_name(c)).collect(),
+            source_error: self.source_error.clone(),
         }
     }
 
@@ -173,9 +183,17 @@ impl Calibration {
         Ok(Assigned { pixels, cells_changed })
     }
 
-    /// Writes the table to its file.
+    /// Writes the table to its file: to a file beside it, then renamed over it, so that a robot
+    /// watching the file (`process_per_robot::table_watch`) never reads half a table.
     pub fn save(&mut self) -> Result<PathBuf, CalibrationError> {
-        table_file::save(&self.table, &self.table_file).map_err(|e| CalibrationError::Save(e.to_string()))?;
+        let mut partial = self.table_file.clone().into_os_string();
+        partial.push(".saving");
+        let partial = PathBuf::from(partial);
+        table_file::save(&self.table, &partial).map_err(|e| CalibrationError::Save(e.to_string()))?;
+        std::fs::rename(&partial, &self.table_file).map_err(|e| {
+            let _ = std::fs::remove_file(&partial);
+            CalibrationError::Save(format!("colour table {}: cannot write it: {e}", self.table_file.display()))
+        })?;
         self.saved = true;
         Ok(self.table_file.clone())
     }

@@ -4,11 +4,14 @@
 //! the world up: a frame not yet sent when the next one is published is replaced (and counted
 //! as dropped), and a write that takes longer than the write timeout closes the connection
 //! (the robot reconnects and starts at a frame boundary again).
+//!
+//! A feed is `Send + Sync`: the world publishes from its tick, a robot's camera tap
+//! (`process_per_robot::camera_tap`) from its camera thread; the writers run as local tasks.
 
-use std::cell::Cell;
 use std::collections::BTreeMap;
 use std::rc::Rc;
-use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
 use serde::Serialize;
@@ -42,32 +45,47 @@ pub struct FeedCounters {
 pub struct FrameFeed {
     sender: watch::Sender<Published>,
     /// None: the world serves no frames (perception mode `model`).
-    camera: Option<(CameraCalibration, u32)>,
-    published: Cell<u64>,
-    sent: Cell<u64>,
-    dropped: Cell<u64>,
-    connections: Cell<u64>,
+    camera: Mutex<Option<(CameraCalibration, u32)>>,
+    published: AtomicU64,
+    sent: AtomicU64,
+    dropped: AtomicU64,
+    connections: AtomicU64,
+}
+
+fn add(counter: &AtomicU64, count: u64) {
+    counter.fetch_add(count, Ordering::Relaxed);
 }
 
 impl FrameFeed {
     /// A feed of frames from a camera with `calibration` taking one every `frame_period_ms`;
     /// None for a world that renders no frames.
-    pub fn new(camera: Option<(CameraCalibration, u32)>) -> Rc<FrameFeed> {
+    pub fn new(camera: Option<(CameraCalibration, u32)>) -> Arc<FrameFeed> {
         let (sender, _) = watch::channel(None);
-        Rc::new(FrameFeed {
+        Arc::new(FrameFeed {
             sender,
-            camera,
-            published: Cell::new(0),
-            sent: Cell::new(0),
-            dropped: Cell::new(0),
-            connections: Cell::new(0),
+            camera: Mutex::new(camera),
+            published: AtomicU64::new(0),
+            sent: AtomicU64::new(0),
+            dropped: AtomicU64::new(0),
+            connections: AtomicU64::new(0),
         })
     }
 
-    /// The robot's camera took `frame`: it replaces any frame not yet sent.
+    /// The calibration and frame period the next connections are welcomed with (a robot's
+    /// camera learns its calibration from the world's welcome, after the tap has started).
+    pub fn set_camera(&self, camera: (CameraCalibration, u32)) {
+        if let Ok(mut slot) = self.camera.lock() {
+            *slot = Some(camera);
+        }
+    }
+
+    /// The robot's camera took `frame`: it replaces any frame not yet sent. Without a
+    /// connection the frame is only counted (nothing is encoded).
     pub fn publish(&self, frame: &CameraFrame) {
-        let sequence = self.published.get() + 1;
-        self.published.set(sequence);
+        let sequence = self.published.fetch_add(1, Ordering::Relaxed) + 1;
+        if self.sender.receiver_count() == 0 {
+            return;
+        }
         let pixels = frame.image.bytes();
         let mut bytes = Vec::with_capacity(crate::hw::camera::frame_file::HEADER_BYTES + pixels.len());
         bytes.extend_from_slice(&FrameHeader::encode(frame));
@@ -77,15 +95,16 @@ impl FrameFeed {
 
     pub fn counters(&self) -> FeedCounters {
         FeedCounters {
-            published: self.published.get(),
-            sent: self.sent.get(),
-            dropped: self.dropped.get(),
-            connections: self.connections.get(),
+            published: self.published.load(Ordering::Relaxed),
+            sent: self.sent.load(Ordering::Relaxed),
+            dropped: self.dropped.load(Ordering::Relaxed),
+            connections: self.connections.load(Ordering::Relaxed),
         }
     }
 
     fn welcome(&self) -> Welcome {
-        match self.camera {
+        let camera = self.camera.lock().ok().and_then(|camera| *camera);
+        match camera {
             Some((calibration, frame_period_ms)) => Welcome {
                 version: super::handshake::VERSION,
                 status: WelcomeStatus::Frames,
@@ -98,17 +117,26 @@ impl FrameFeed {
 }
 
 /// The feeds of every robot, by (team number, robot number).
-pub type FrameFeeds = Rc<BTreeMap<(u8, u8), Rc<FrameFeed>>>;
+pub type FrameFeeds = Rc<BTreeMap<(u8, u8), Arc<FrameFeed>>>;
+
+/// The feed a hello asks for (None: no such robot here).
+pub type FeedLookup = Rc<dyn Fn(Hello) -> Option<Arc<FrameFeed>>>;
 
 /// Accepts robot connections on `listener` until the task is dropped; each gets its own
 /// writer task (on the current thread's local task set).
 pub async fn serve(listener: TcpListener, feeds: FrameFeeds, write_timeout: Duration) {
+    let lookup: FeedLookup = Rc::new(move |hello: Hello| feeds.get(&(hello.team, hello.robot)).cloned());
+    serve_with(listener, lookup, write_timeout).await
+}
+
+/// Accepts connections on `listener` and serves each the feed `lookup` gives for its hello.
+pub async fn serve_with(listener: TcpListener, lookup: FeedLookup, write_timeout: Duration) {
     loop {
         match listener.accept().await {
             Ok((stream, from)) => {
-                let feeds = feeds.clone();
+                let lookup = lookup.clone();
                 tokio::task::spawn_local(async move {
-                    if let Err(reason) = connection(stream, &feeds, write_timeout).await {
+                    if let Err(reason) = connection(stream, &lookup, write_timeout).await {
                         tracing::info!(%from, "frame stream closed: {reason}");
                     }
                 });
@@ -122,7 +150,7 @@ pub async fn serve(listener: TcpListener, feeds: FrameFeeds, write_timeout: Dura
 }
 
 /// One robot's connection: hello, welcome, then its frames until it goes away or falls behind.
-async fn connection(mut stream: TcpStream, feeds: &FrameFeeds, write_timeout: Duration) -> Result<(), String> {
+async fn connection(mut stream: TcpStream, lookup: &FeedLookup, write_timeout: Duration) -> Result<(), String> {
     let _ = stream.set_nodelay(true);
     let mut hello = [0u8; HELLO_BYTES];
     match tokio::time::timeout(HELLO_TIMEOUT, stream.read_exact(&mut hello)).await {
@@ -140,7 +168,7 @@ async fn connection(mut stream: TcpStream, feeds: &FrameFeeds, write_timeout: Du
         }
     };
     let who = format!("robot {} of team {}", hello.robot, hello.team);
-    let Some(feed) = feeds.get(&(hello.team, hello.robot)).cloned() else {
+    let Some(feed) = lookup(hello) else {
         let _ = stream.write_all(&Welcome::refusal(WelcomeStatus::UnknownRobot).encode()).await;
         return Err(format!("{who} is not in this match"));
     };
@@ -149,7 +177,7 @@ async fn connection(mut stream: TcpStream, feeds: &FrameFeeds, write_timeout: Du
     if welcome.status != WelcomeStatus::Frames {
         return Ok(());
     }
-    feed.connections.set(feed.connections.get() + 1);
+    add(&feed.connections, 1);
     tracing::info!("frame stream: {who} connected");
     let mut latest = feed.sender.subscribe();
     let mut last_sent: Option<u64> = None;
@@ -160,11 +188,11 @@ async fn connection(mut stream: TcpStream, feeds: &FrameFeeds, write_timeout: Du
         let Some(published) = latest.borrow_and_update().clone() else { continue };
         let (sequence, bytes) = (&published.0, &published.1);
         if let Some(last) = last_sent {
-            feed.dropped.set(feed.dropped.get() + sequence.saturating_sub(last + 1));
+            add(&feed.dropped, sequence.saturating_sub(last + 1));
         }
         last_sent = Some(*sequence);
         match tokio::time::timeout(write_timeout, stream.write_all(bytes)).await {
-            Ok(Ok(())) => feed.sent.set(feed.sent.get() + 1),
+            Ok(Ok(())) => add(&feed.sent, 1),
             Ok(Err(error)) => return Err(format!("{who}: {error}")),
             Err(_) => {
                 return Err(format!(

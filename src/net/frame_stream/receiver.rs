@@ -35,6 +35,8 @@ pub struct WorldFrameStream {
     hello: Hello,
     settings: StreamSettings,
     name: String,
+    /// Who serves the frames, in errors ("the world", "the robot").
+    peer: &'static str,
     stream: Option<TcpStream>,
     /// Bytes received and not yet part of a whole frame.
     pending: Vec<u8>,
@@ -54,6 +56,7 @@ impl WorldFrameStream {
             hello: Hello { team, robot },
             settings,
             name: format!("world frame stream tcp://{address} (robot {robot} of team {team})"),
+            peer: "the world",
             stream: None,
             pending: Vec::new(),
             chunk: vec![0; 64 << 10],
@@ -62,6 +65,14 @@ impl WorldFrameStream {
             calibration: Arc::default(),
             ended: false,
         }
+    }
+
+    /// The same stream under another name in its errors, served by `peer` (a robot's camera
+    /// tap for the calibration page: "the robot").
+    pub fn named(mut self, name: String, peer: &'static str) -> WorldFrameStream {
+        self.name = name;
+        self.peer = peer;
+        self
     }
 
     /// The camera calibration of the latest welcome (None before the first).
@@ -92,7 +103,7 @@ impl WorldFrameStream {
         stream.read_exact(&mut bytes).map_err(|e| FrameProblem::Device(format!("no welcome: {e}")))?;
         let welcome = Welcome::decode(&bytes).map_err(|e| match e {
             HandshakeError::Version(theirs) => {
-                FrameProblem::Device(format!("the world speaks frame stream version {theirs}, this robot {VERSION}"))
+                FrameProblem::Device(format!("{} speaks frame stream version {theirs}, this build {VERSION}", self.peer))
             }
             other => FrameProblem::BadHeader(format!("welcome: {other}")),
         })?;
@@ -100,10 +111,10 @@ impl WorldFrameStream {
             WelcomeStatus::Frames => {}
             WelcomeStatus::NoFrames => return Ok(false),
             WelcomeStatus::UnknownRobot => {
-                return Err(FrameProblem::Device("the world has no such robot in its match".into()))
+                return Err(FrameProblem::Device(format!("{} has no such robot", self.peer)))
             }
             WelcomeStatus::VersionRefused => {
-                return Err(FrameProblem::Device(format!("the world refused frame stream version {VERSION}")))
+                return Err(FrameProblem::Device(format!("{} refused frame stream version {VERSION}", self.peer)))
             }
         }
         if let Ok(mut calibration) = self.calibration.lock() {
@@ -118,6 +129,7 @@ impl WorldFrameStream {
     /// Reads until `want` bytes are pending or the stall timeout has passed.
     fn fill(&mut self, want: usize, deadline: Instant) -> Result<(), FrameProblem> {
         while self.pending.len() < want {
+            let peer = self.peer;
             let Some(stream) = self.stream.as_mut() else {
                 return Err(FrameProblem::Device("not connected".into()));
             };
@@ -132,7 +144,7 @@ impl WorldFrameStream {
                     let got = self.pending.len();
                     self.disconnect();
                     return Err(if got == 0 {
-                        FrameProblem::Device("the world closed the stream".into())
+                        FrameProblem::Device(format!("{peer} closed the stream"))
                     } else {
                         FrameProblem::Truncated { expected: want, got }
                     });

@@ -44,6 +44,7 @@ async function refresh() {
   const changed = !calibration.state || state.frame !== calibration.state.frame || state.edits !== calibration.edits;
   calibration.state = state;
   document.getElementById("source").textContent = state.source;
+  if (state.source_error) status("camera: " + state.source_error + " (the image shown is the last one received)");
   document.getElementById("tablefile").textContent = state.table_file;
   document.getElementById("frameno").textContent = state.frame ? `frame ${state.frame} (${state.width}×${state.height})` : "no frame yet";
   document.getElementById("saved").textContent = state.saved ? "saved" : "not saved";
