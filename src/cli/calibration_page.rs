@@ -92,7 +92,7 @@ fn attached(address: &str) -> anyhow::Result<Box<dyn FrameSource>> {
         .ok_or_else(|| anyhow::anyhow!("--attach {address}: the name has no address"))?;
     let settings = crate::process_per_robot::config::ProcessConfig::load(None)?.frame_stream();
     let stream = WorldFrameStream::new(resolved, 0, 0, settings)
-        .named(format!("the camera tap tcp://{resolved} of a running robot"), "the robot");
+        .named(format!("tap tcp://{resolved} of a running robot"), "the robot");
     Ok(Box::new(stream))
 }
 

@@ -43,7 +43,8 @@ impl CameraTap {
             .with_context(|| format!("--camera-tap {address}: cannot listen for calibration clients"))?;
         listener.set_nonblocking(true).with_context(|| format!("--camera-tap {address}"))?;
         let bound = listener.local_addr().with_context(|| format!("--camera-tap {address}"))?;
-        let listener = tokio::net::TcpListener::from_std(listener).with_context(|| format!("--camera-tap {address}"))?;
+        let listener =
+            tokio::net::TcpListener::from_std(listener).with_context(|| format!("--camera-tap {address}"))?;
         let feed = FrameFeed::new(Some((calibration, frame_period_ms.max(1))));
         let served = feed.clone();
         let lookup: FeedLookup = Rc::new(move |_hello| Some(served.clone()));

@@ -13,6 +13,7 @@ mod emulator_process;
 mod ports;
 
 mod assets_anywhere;
+mod camera_tap;
 mod closed_pipe;
 mod process_camera;
 mod process_match;

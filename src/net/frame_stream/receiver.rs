@@ -102,9 +102,10 @@ impl WorldFrameStream {
         let mut bytes = [0u8; WELCOME_BYTES];
         stream.read_exact(&mut bytes).map_err(|e| FrameProblem::Device(format!("no welcome: {e}")))?;
         let welcome = Welcome::decode(&bytes).map_err(|e| match e {
-            HandshakeError::Version(theirs) => {
-                FrameProblem::Device(format!("{} speaks frame stream version {theirs}, this build {VERSION}", self.peer))
-            }
+            HandshakeError::Version(theirs) => FrameProblem::Device(format!(
+                "{} speaks frame stream version {theirs}, this build {VERSION}",
+                self.peer
+            )),
             other => FrameProblem::BadHeader(format!("welcome: {other}")),
         })?;
         match welcome.status {
