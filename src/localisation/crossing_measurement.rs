@@ -88,7 +88,7 @@ pub fn apply(
     map: &[MapCrossing],
     params: &CrossingParams,
 ) -> f64 {
-    weigh(particles, |particle| seen.iter().map(|c| likelihood(particle.pose, c, map, params)).product())
+    weigh(particles, |_, particle| seen.iter().map(|c| likelihood(particle.pose, c, map, params)).product())
 }
 
 #[cfg(test)]

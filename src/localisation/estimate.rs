@@ -4,7 +4,7 @@
 //! (at most `CANDIDATES`), so the cost stays linear in the particles.
 
 use super::config::EstimateParams;
-use super::heading_trig::HeadingTrig;
+use super::heading_trig::ParticleTrig;
 use super::map::MapPose;
 use super::particle::Particle;
 use crate::world::geometry::normalize_angle;
@@ -82,6 +82,11 @@ fn weights_near(particles: &[Particle], centres: &[MapPose], params: &EstimatePa
 
 /// The estimate of a weighted particle set (weights summing to 1); None for an empty set.
 pub fn estimate(particles: &[Particle], params: &EstimateParams) -> Option<MapEstimate> {
+    estimate_with(particles, params, &mut ParticleTrig::default())
+}
+
+/// [`estimate`] with the particles' remembered headings' sines and cosines.
+pub fn estimate_with(particles: &[Particle], params: &EstimateParams, trig: &mut ParticleTrig) -> Option<MapEstimate> {
     let stride = particles.len().div_ceil(CANDIDATES).max(1);
     let mut slots = [MapPose::default(); CANDIDATES];
     let mut count = 0;
@@ -97,17 +102,16 @@ pub fn estimate(particles: &[Particle], params: &EstimateParams) -> Option<MapEs
             best = Some((weight, centre));
         }
     }
-    let (_, centre) = best?;
+    // The best sum is the cluster's weight: its members' weights added in their order.
+    let (share, centre) = best?;
     let members = || particles.iter().filter(move |p| near(p.pose, centre, params));
-    let share: f64 = members().map(|p| p.weight).sum();
     if share <= 0.0 {
         return None;
     }
     // Weighted mean; the heading as a mean of unit vectors.
     let (mut x, mut y, mut sin, mut cos) = (0.0, 0.0, 0.0, 0.0);
-    let mut trig = HeadingTrig::default();
-    for p in members() {
-        let (heading_sin, heading_cos) = trig.sin_cos(p.pose.heading);
+    for (index, p) in particles.iter().enumerate().filter(|(_, p)| near(p.pose, centre, params)) {
+        let (heading_sin, heading_cos) = trig.sin_cos(index, p.pose.heading);
         x += p.weight * p.pose.x;
         y += p.weight * p.pose.y;
         sin += p.weight * heading_sin;

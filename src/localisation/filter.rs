@@ -18,7 +18,8 @@ use serde::Serialize;
 
 use super::config::LocalisationParams;
 use super::crossing_measurement::{self, MapCrossing};
-use super::estimate::{estimate, MapEstimate};
+use super::estimate::{estimate_with, MapEstimate};
+use super::heading_trig::ParticleTrig;
 use super::input_check::{self, Rejections};
 use super::line_map::LineMap;
 use super::map::{FieldMap, MapPose};
@@ -53,6 +54,8 @@ pub struct MonteCarloFilter {
     particles: Vec<Particle>,
     /// The buffer resampling draws into (kept: no allocation per resampling).
     spare: Vec<Particle>,
+    /// The particles' headings' sines and cosines, remembered between the updates.
+    trig: ParticleTrig,
     rng: ChaCha8Rng,
     fit: FitAverages,
     estimate: Option<MapEstimate>,
@@ -78,6 +81,7 @@ impl MonteCarloFilter {
             crossings: crossing_measurement::map_crossings(&params.map),
             particles: Vec::with_capacity(params.particles),
             spare: Vec::with_capacity(params.particles),
+            trig: ParticleTrig::default(),
             rng: ChaCha8Rng::seed_from_u64(seed),
             fit: FitAverages::default(),
             estimate: None,
@@ -132,7 +136,12 @@ impl MonteCarloFilter {
     fn after_reset(&mut self) {
         self.fit.clear();
         self.resets.game += 1;
-        self.estimate = estimate(&self.particles, &self.params.estimate);
+        self.estimate = self.take_estimate();
+    }
+
+    fn take_estimate(&mut self) -> Option<MapEstimate> {
+        self.trig.fit(self.particles.len());
+        estimate_with(&self.particles, &self.params.estimate, &mut self.trig)
     }
 
     fn around(&mut self, pose: MapPose, position_sigma: f64, heading_sigma: f64) -> MapPose {
@@ -149,7 +158,8 @@ impl MonteCarloFilter {
     /// The odometry of one frame (checked: a jump is rejected and counted).
     pub fn odometry(&mut self, step: OdometryStep) {
         if let Some(step) = input_check::odometry(step, &self.params, &mut self.rejected) {
-            motion_update::apply(&mut self.particles, step, &self.params.motion, &mut self.rng);
+            self.trig.fit(self.particles.len());
+            motion_update::apply(&mut self.particles, step, &self.params.motion, &mut self.rng, &mut self.trig);
         }
     }
 
@@ -161,15 +171,17 @@ impl MonteCarloFilter {
             crossing_measurement::usable(&percepts.marks.crossings, &self.params.crossings, &mut self.rejected);
         let lines_seen = !line_points.is_empty() || !crossings.is_empty();
         if !observations.is_empty() || lines_seen {
+            self.trig.fit(self.particles.len());
+            let trig = &mut self.trig;
             let mut fit = 1.0;
             if !observations.is_empty() {
-                fit *=
-                    measurement_update::apply(&mut self.particles, &observations, &self.map, &self.params.measurement);
+                let params = &self.params.measurement;
+                fit *= measurement_update::apply(&mut self.particles, &observations, &self.map, params, trig);
             }
             if !line_points.is_empty() {
                 // The frame's fit for the sensor resetting: the product of the two means
                 // stands in for the mean of the products.
-                fit *= line_measurement::apply(&mut self.particles, &line_points, &self.lines, &self.params.lines);
+                fit *= line_measurement::apply(&mut self.particles, &line_points, &self.lines, &self.params.lines, trig);
             }
             if !crossings.is_empty() {
                 let params = &self.params.crossings;
@@ -192,7 +204,7 @@ impl MonteCarloFilter {
                 normalise(&mut self.particles);
             }
         }
-        self.estimate = estimate(&self.particles, &self.params.estimate);
+        self.estimate = self.take_estimate();
         if let Some(e) = self.estimate.as_mut() {
             if !observations.is_empty() {
                 let fit = |pose: MapPose| -> f64 {

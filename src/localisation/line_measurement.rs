@@ -6,6 +6,7 @@
 //! them most of the time.
 
 use super::config::LineParams;
+use super::heading_trig::ParticleTrig;
 use super::input_check::Rejections;
 use super::line_map::LineMap;
 use super::map::{MapPoint, MapPose};
@@ -56,7 +57,13 @@ pub fn likelihood(pose: MapPose, point: &LinePoint, lines: &LineMap, params: &Li
 /// Multiplies every particle's weight by the frame's line points; returns the mean factor. The
 /// same as [`likelihood`] per point, with each point's spread and each particle's turn
 /// computed once.
-pub fn apply(particles: &mut [Particle], points: &[LinePoint], lines: &LineMap, params: &LineParams) -> f64 {
+pub fn apply(
+    particles: &mut [Particle],
+    points: &[LinePoint],
+    lines: &LineMap,
+    params: &LineParams,
+    trig: &mut ParticleTrig,
+) -> f64 {
     let spread: Vec<f64> = points
         .iter()
         .map(|p| {
@@ -65,9 +72,9 @@ pub fn apply(particles: &mut [Particle], points: &[LinePoint], lines: &LineMap, 
         })
         .collect();
     let floor = params.outlier_weight;
-    weigh(particles, |particle| {
+    weigh(particles, |index, particle| {
         let pose = particle.pose;
-        let (sin, cos) = pose.heading.sin_cos();
+        let (sin, cos) = trig.sin_cos(index, pose.heading);
         let mut factor = 1.0;
         for (point, &k) in points.iter().zip(&spread) {
             let on_map = MapPoint {
@@ -101,7 +108,7 @@ mod tests {
         assert!(fit(MapPose { x: 0.3, ..truth }) < 0.1 * fit(truth));
         let shifted = MapPose { x: 0.2, y: -0.1, heading: 0.3 };
         let mut particles = [Particle { pose: shifted, weight: 1.0 }];
-        apply(&mut particles, &seen, &lines, &params.lines);
+        apply(&mut particles, &seen, &lines, &params.lines, &mut ParticleTrig::default());
         assert!((particles[0].weight - fit(shifted)).abs() < 1e-12, "apply and likelihood agree");
     }
 }

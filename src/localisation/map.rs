@@ -38,6 +38,11 @@ impl MapPose {
     /// pose is compared with in an update.
     pub fn frame(self) -> PoseFrame {
         let (sin, cos) = self.heading.sin_cos();
+        self.frame_from(sin, cos)
+    }
+
+    /// [`MapPose::frame`] from the heading's sine and cosine taken elsewhere.
+    pub fn frame_from(self, sin: f64, cos: f64) -> PoseFrame {
         PoseFrame { x: self.x, y: self.y, sin, cos }
     }
 

@@ -5,6 +5,8 @@
 //! of the two landmarks of its kind.
 
 use super::config::MeasurementParams;
+use super::heading_trig::ParticleTrig;
+use super::hypot::hypot;
 use super::map::{FieldMap, MapPose, PoseFrame};
 use super::observation::{LandmarkKind, Observation};
 use super::particle::{weigh, Particle};
@@ -21,23 +23,32 @@ fn likelihood_in(pose: PoseFrame, observation: &Observation, map: &FieldMap, par
     if observation.kind == LandmarkKind::Post {
         return super::post_measurement::likelihood(pose, observation, map, params);
     }
-    let fit = |colour: GoalColour| {
+    let exponent = |colour: GoalColour| {
         let landmark = match observation.kind {
             LandmarkKind::Goal => map.goal(colour),
             LandmarkKind::Pole => map.pole(colour),
             // Answered above: a post is one of two.
             LandmarkKind::Post => map.posts(colour)[0],
         };
-        let (forward, left) = pose.to_body(landmark);
-        let sigma = params.noise_base + params.noise_per_metre * forward.hypot(left);
-        let squared = (forward - observation.forward).powi(2) + (left - observation.left).powi(2);
-        (-0.5 * squared / (sigma * sigma)).exp()
+        gauss_exponent(pose.to_body(landmark), observation, params)
     };
+    // The exponential rises with its argument: the better of two fits is the exponential of
+    // the larger exponent, one library call instead of two.
     let gauss = match observation.colour {
-        Some(colour) => fit(colour),
-        None => fit(GoalColour::Yellow).max(fit(GoalColour::Blue)),
-    };
+        Some(colour) => exponent(colour),
+        None => exponent(GoalColour::Yellow).max(exponent(GoalColour::Blue)),
+    }
+    .exp();
     params.outlier_weight + (1.0 - params.outlier_weight) * gauss
+}
+
+/// The exponent of the Gaussian fit of a landmark predicted at `(forward, left)` in the body
+/// frame to the sighting: its spread grows with the predicted distance.
+pub(super) fn gauss_exponent(predicted: (f64, f64), observation: &Observation, params: &MeasurementParams) -> f64 {
+    let (forward, left) = predicted;
+    let sigma = params.noise_base + params.noise_per_metre * hypot(forward, left);
+    let squared = (forward - observation.forward).powi(2) + (left - observation.left).powi(2);
+    -0.5 * squared / (sigma * sigma)
 }
 
 /// Weighs every particle by the frame's observations (a particle off the carpet weighs
@@ -48,10 +59,12 @@ pub fn apply(
     observations: &[Observation],
     map: &FieldMap,
     params: &MeasurementParams,
+    trig: &mut ParticleTrig,
 ) -> f64 {
-    weigh(particles, |particle| {
+    weigh(particles, |index, particle| {
         if map.on_carpet(particle.pose.x, particle.pose.y) {
-            let frame = particle.pose.frame();
+            let (sin, cos) = trig.sin_cos(index, particle.pose.heading);
+            let frame = particle.pose.frame_from(sin, cos);
             observations.iter().map(|o| likelihood_in(frame, o, map, params)).product()
         } else {
             0.0

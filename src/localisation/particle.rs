@@ -20,12 +20,13 @@ pub fn normalise(particles: &mut [Particle]) {
     }
 }
 
-/// Multiplies every particle's weight by `factor` of it; returns the mean factor (how well the
-/// frame's measurement fits the set, what the sensor resetting compares over time).
-pub fn weigh(particles: &mut [Particle], mut factor: impl FnMut(&Particle) -> f64) -> f64 {
+/// Multiplies every particle's weight by `factor` of it (and its index in the set); returns the
+/// mean factor (how well the frame's measurement fits the set, what the sensor resetting
+/// compares over time).
+pub fn weigh(particles: &mut [Particle], mut factor: impl FnMut(usize, &Particle) -> f64) -> f64 {
     let mut fit_sum = 0.0;
-    for particle in particles.iter_mut() {
-        let factor = factor(particle);
+    for (index, particle) in particles.iter_mut().enumerate() {
+        let factor = factor(index, particle);
         fit_sum += factor;
         particle.weight *= factor;
     }

@@ -6,23 +6,22 @@
 
 use super::config::MeasurementParams;
 use super::map::{FieldMap, MapPoint, PoseFrame};
+use super::measurement_update::gauss_exponent;
 use super::observation::Observation;
 use crate::world::percepts::GoalColour;
 
 /// How well `pose` sees a post at the observation's body position (1: perfectly;
 /// `outlier_weight` at worst), with the landmarks' noise model.
 pub fn likelihood(pose: PoseFrame, observation: &Observation, map: &FieldMap, params: &MeasurementParams) -> f64 {
-    let fit = |post: MapPoint| {
-        let (forward, left) = pose.to_body(post);
-        let sigma = params.noise_base + params.noise_per_metre * forward.hypot(left);
-        let squared = (forward - observation.forward).powi(2) + (left - observation.left).powi(2);
-        (-0.5 * squared / (sigma * sigma)).exp()
-    };
-    let best = |colour: GoalColour| map.posts(colour).into_iter().map(fit).fold(0.0, f64::max);
+    let exponent = |post: MapPoint| gauss_exponent(pose.to_body(post), observation, params);
+    // The exponential rises with its argument: the best fit is the exponential of the largest
+    // exponent (no exponent, or only NaN ones, leave minus infinity: a fit of 0, as before).
+    let best = |colour: GoalColour| map.posts(colour).into_iter().map(exponent).fold(f64::NEG_INFINITY, f64::max);
     let gauss = match observation.colour {
         Some(colour) => best(colour),
         None => best(GoalColour::Yellow).max(best(GoalColour::Blue)),
-    };
+    }
+    .exp();
     params.outlier_weight + (1.0 - params.outlier_weight) * gauss
 }
 

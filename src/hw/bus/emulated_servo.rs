@@ -69,6 +69,30 @@ pub struct EmulatedServo {
 /// Why a write was refused.
 pub(crate) type WriteResult = Result<(), ErrorBits>;
 
+/// Whether two control tables hold the same bytes: eight bytes at a time, inline (the servo
+/// compares its table before and after every write and every step; a library `memcmp` call
+/// per comparison cost more than the comparison).
+fn same_table(a: &[u8; TABLE_LENGTH], b: &[u8; TABLE_LENGTH]) -> bool {
+    let words = |table: &[u8; TABLE_LENGTH]| {
+        let mut chunks = table.chunks_exact(8);
+        let mut folded = [0u64; TABLE_LENGTH.div_ceil(8)];
+        for (slot, chunk) in folded.iter_mut().zip(chunks.by_ref()) {
+            let mut word = [0u8; 8];
+            word.copy_from_slice(chunk);
+            *slot = u64::from_le_bytes(word);
+        }
+        let remainder = chunks.remainder();
+        if let Some(last) = folded.last_mut().filter(|_| !remainder.is_empty()) {
+            let mut word = [0u8; 8];
+            word[..remainder.len()].copy_from_slice(remainder);
+            *last = u64::from_le_bytes(word);
+        }
+        folded
+    };
+    let (a, b) = (words(a), words(b));
+    a.iter().zip(&b).fold(0u64, |difference, (x, y)| difference | (x ^ y)) == 0
+}
+
 impl EmulatedServo {
     pub fn new(model: ServoModel, id: u8) -> Self {
         let table = factory_table(model, id);
@@ -271,7 +295,7 @@ impl EmulatedServo {
         self.after_commit(address, data.len());
         // A write changes only the table; the same values again (the per-cycle goals of a
         // servo at rest) leave it settled.
-        if self.table != before {
+        if !same_table(&self.table, &before) {
             self.settled_for = None;
         }
         Ok(())
@@ -340,10 +364,11 @@ impl EmulatedServo {
         if seconds <= 0.0 || self.settled_for == Some(seconds) {
             return;
         }
-        let before = (self.table, self.position.to_bits(), self.velocity.to_bits(), self.overloaded);
+        let table = self.table;
+        let before = (self.position.to_bits(), self.velocity.to_bits(), self.overloaded);
         self.advance(seconds);
-        let after = (self.table, self.position.to_bits(), self.velocity.to_bits(), self.overloaded);
-        self.settled_for = (before == after).then_some(seconds);
+        let after = (self.position.to_bits(), self.velocity.to_bits(), self.overloaded);
+        self.settled_for = (before == after && same_table(&table, &self.table)).then_some(seconds);
     }
 
     /// The physics of one step of `seconds` (> 0).
@@ -405,5 +430,21 @@ impl EmulatedServo {
         self.set_word(address::PRESENT_SPEED, encode_load(round_half_away(units) as i32));
         let moving = self.velocity.abs() > 1e-9 || (self.torque_enabled() && position != self.goal_position());
         self.set_byte(address::MOVING, u8::from(moving));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tables_are_the_same_only_when_every_byte_is() {
+        let table = [7u8; TABLE_LENGTH];
+        assert!(same_table(&table, &table));
+        for index in 0..TABLE_LENGTH {
+            let mut other = table;
+            other[index] ^= 0x10;
+            assert!(!same_table(&table, &other), "byte {index}");
+        }
     }
 }
