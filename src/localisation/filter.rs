@@ -181,7 +181,8 @@ impl MonteCarloFilter {
             if !line_points.is_empty() {
                 // The frame's fit for the sensor resetting: the product of the two means
                 // stands in for the mean of the products.
-                fit *= line_measurement::apply(&mut self.particles, &line_points, &self.lines, &self.params.lines, trig);
+                fit *=
+                    line_measurement::apply(&mut self.particles, &line_points, &self.lines, &self.params.lines, trig);
             }
             if !crossings.is_empty() {
                 let params = &self.params.crossings;
