@@ -73,7 +73,8 @@ mod tests {
     fn particle_entries_give_the_library_bits_for_changed_and_unchanged_headings() {
         let mut trig = ParticleTrig::default();
         trig.fit(3);
-        for headings in [[0.0, 0.5, -2.0], [0.0, 0.5, -2.0], [0.1, 0.5, -0.0], [0.1, 3.0, 3.0]] {
+        let runs: [[f64; 3]; 4] = [[0.0, 0.5, -2.0], [0.0, 0.5, -2.0], [0.1, 0.5, -0.0], [0.1, 3.0, 3.0]];
+        for headings in runs {
             for (index, heading) in headings.into_iter().enumerate() {
                 let expected = heading.sin_cos();
                 let (sin, cos) = trig.sin_cos(index, heading);
