@@ -19,7 +19,8 @@ pub enum Which {
     /// against the truth and fits the pose model (`[localisation]` of configs/sim/perception.toml).
     Localisation(LocalisationArgs),
     /// Renders seeded scenes, has the robot's vision read them, and fits the analytic camera
-    /// model (`[perception.gen2009]` of configs/sim/perception.toml) to the vision's ball.
+    /// model (`[perception.gen2009]` of configs/sim/perception.toml) to the vision's ball, goals,
+    /// poles and robots.
     Perception(PerceptionArgs),
 }
 
@@ -85,6 +86,30 @@ fn perception(args: PerceptionArgs) -> anyhow::Result<()> {
             bin.error_rms_m,
             bin.distance_error_mean_m
         );
+    }
+    for object in &fitted.objects {
+        let name = object.kind.name();
+        println!(
+            "{name}s: visible to the model {}, found by the vision {}, {} false {name}s",
+            object.visible, object.found, object.false_detections
+        );
+        for bin in object.by_distance.iter().filter(|bin| bin.shown > 0) {
+            let errors = if bin.found == 0 {
+                String::new()
+            } else {
+                format!(
+                    ", per-axis error rms {:.3} m, distance error mean {:+.3} m, bearing error rms {:.3} rad",
+                    bin.error_rms_m, bin.distance_error_mean_m, bin.bearing_error_rms_rad
+                )
+            };
+            println!(
+                "  {:.1}-{:.1} m: {:4} shown, detection {:5.1} %{errors}",
+                bin.from_m,
+                bin.to_m,
+                bin.shown,
+                100.0 * bin.detection_rate
+            );
+        }
     }
     println!("fitted [perception.gen2009] (configs/sim/perception.toml):\n{}", calibration::as_toml(&fitted.model));
     println!("shipped:\n{}", calibration::as_toml(shipped));

@@ -10,6 +10,7 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
+use super::perception::ObjectKind;
 use crate::config::{ConfigError, Layers, Validation};
 use crate::vocabulary::robot::Generation;
 
@@ -98,9 +99,16 @@ pub struct CameraConfig {
     pub pole_max_range: f64,
     pub robot_max_range: f64,
     pub feet_min_tilt: f64,
-    pub noise_base: f64,
-    pub noise_per_metre: f64,
-    pub detection_probability: f64,
+    pub feet_noise: f64,
+    pub goal_detection_probability: f64,
+    pub goal_noise_base: f64,
+    pub goal_noise_per_metre: f64,
+    pub pole_detection_probability: f64,
+    pub pole_noise_base: f64,
+    pub pole_noise_per_metre: f64,
+    pub robot_detection_probability: f64,
+    pub robot_noise_base: f64,
+    pub robot_noise_per_metre: f64,
     pub edge_noise: f64,
     pub fov_edge: f64,
     pub image_edge_noise: f64,
@@ -108,6 +116,64 @@ pub struct CameraConfig {
     pub ball_detection_probability: f64,
     pub ball_noise_base: f64,
     pub ball_noise_per_metre: f64,
+}
+
+/// One object kind's part of a camera profile: what the model draws a detection from.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ObjectModel {
+    pub detection_probability: f64,
+    pub noise_base: f64,
+    pub noise_per_metre: f64,
+    pub max_range: f64,
+}
+
+impl CameraConfig {
+    /// The detection probability, noise line and range of `kind`.
+    pub fn object(&self, kind: ObjectKind) -> ObjectModel {
+        let (detection_probability, noise_base, noise_per_metre, max_range) = match kind {
+            ObjectKind::Goal => {
+                (self.goal_detection_probability, self.goal_noise_base, self.goal_noise_per_metre, self.goal_max_range)
+            }
+            ObjectKind::Pole => {
+                (self.pole_detection_probability, self.pole_noise_base, self.pole_noise_per_metre, self.pole_max_range)
+            }
+            ObjectKind::Robot => (
+                self.robot_detection_probability,
+                self.robot_noise_base,
+                self.robot_noise_per_metre,
+                self.robot_max_range,
+            ),
+        };
+        ObjectModel { detection_probability, noise_base, noise_per_metre, max_range }
+    }
+
+    /// This profile with `kind`'s detection probability, noise line and range set to `model`.
+    pub fn with_object(&self, kind: ObjectKind, model: ObjectModel) -> CameraConfig {
+        let mut config = self.clone();
+        let fields = match kind {
+            ObjectKind::Goal => (
+                &mut config.goal_detection_probability,
+                &mut config.goal_noise_base,
+                &mut config.goal_noise_per_metre,
+                &mut config.goal_max_range,
+            ),
+            ObjectKind::Pole => (
+                &mut config.pole_detection_probability,
+                &mut config.pole_noise_base,
+                &mut config.pole_noise_per_metre,
+                &mut config.pole_max_range,
+            ),
+            ObjectKind::Robot => (
+                &mut config.robot_detection_probability,
+                &mut config.robot_noise_base,
+                &mut config.robot_noise_per_metre,
+                &mut config.robot_max_range,
+            ),
+        };
+        (*fields.0, *fields.1, *fields.2, *fields.3) =
+            (model.detection_probability, model.noise_base, model.noise_per_metre, model.max_range);
+        config
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -375,9 +441,14 @@ impl CameraConfig {
         v.range("pole_max_range", self.pole_max_range, self.min_range, 30.0);
         v.range("robot_max_range", self.robot_max_range, self.min_range, 20.0);
         v.range("feet_min_tilt", self.feet_min_tilt, -1.6, 1.6);
-        v.range("noise_base", self.noise_base, 0.0, 1.0);
-        v.range("noise_per_metre", self.noise_per_metre, 0.0, 1.0);
-        v.range("detection_probability", self.detection_probability, 0.0, 1.0);
+        v.range("feet_noise", self.feet_noise, 0.0, 1.0);
+        for kind in ObjectKind::ALL {
+            let model = self.object(kind);
+            let name = kind.name();
+            v.range(&format!("{name}_detection_probability"), model.detection_probability, 0.0, 1.0);
+            v.range(&format!("{name}_noise_base"), model.noise_base, 0.0, 1.0);
+            v.range(&format!("{name}_noise_per_metre"), model.noise_per_metre, 0.0, 1.0);
+        }
         v.range("edge_noise", self.edge_noise, 0.0, 5.0);
         v.range("fov_edge", self.fov_edge, 0.1, 1.0);
         v.range("image_edge_noise", self.image_edge_noise, 0.0, 10.0);

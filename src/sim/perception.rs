@@ -7,16 +7,18 @@
 //! equidistant (a fisheye maps angle linearly to image position): image x = −(bearing − pan) /
 //! (fov_h / 2), image y = (depression − tilt) / (fov_v / 2); ±1 are the image borders, and an
 //! object is seen only within ±`fov_edge` of them (the vision loses what the lens squeezes at
-//! its border). The noise grows towards the border by `image_edge_noise`, and now and then the
+//! its border); a goal only when both its posts' feet are in the image, as the vision finds it
+//! from them. The noise grows towards the border by `image_edge_noise`, and now and then the
 //! vision sees a ball that is not there (`ball_false_positive_rate`). These parameters are fitted
 //! to the robot's own vision on rendered frames by `csbp calibrate perception`.
 
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
+use serde::Serialize;
 
 use super::config::{CameraConfig, FieldConfig};
-use super::field::{AbsolutePose, AbsolutePosition, Field};
+use super::field::{AbsolutePose, AbsolutePosition, Field, Goal};
 use crate::clock::Timestamp;
 use crate::world::percepts::{FeetSighting, GoalSighting, ImagePoint, PoleSighting, RobotSighting};
 use crate::world::{BodyPosition, Percepts, Sighting};
@@ -66,13 +68,35 @@ struct Blocker {
     half_width: Option<f64>,
 }
 
-/// Where the model puts the ball for a viewer, before any random draw.
+/// Where the model puts an object for a viewer, before any random draw: its image point (None
+/// outside the view), its distance and whether a robot hides it.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct BallView {
+pub struct ObjectView {
     pub image: Option<ImagePoint>,
     pub distance: f64,
-    pub in_range: bool,
     pub occluded: bool,
+}
+
+/// The objects besides the ball the model detects, each with its own fitted detection
+/// probability, noise line and range.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ObjectKind {
+    Goal,
+    Pole,
+    Robot,
+}
+
+impl ObjectKind {
+    pub const ALL: [ObjectKind; 3] = [ObjectKind::Goal, ObjectKind::Pole, ObjectKind::Robot];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            ObjectKind::Goal => "goal",
+            ObjectKind::Pole => "pole",
+            ObjectKind::Robot => "robot",
+        }
+    }
 }
 
 /// How an object looks from the camera: bearing in the body frame, distance, depression.
@@ -133,6 +157,19 @@ impl Camera {
         self.image(viewer, view.bearing, centre)
     }
 
+    /// Image point of a goal: where its upright centre is, when both its posts' feet are in the
+    /// image (the vision finds a goal from its two posts where they meet the field).
+    fn image_of_goal(&self, viewer: &Viewer, view: &View, goal: &Goal, height: f64) -> Option<ImagePoint> {
+        let foot_in_image = |post: AbsolutePosition| {
+            let post = self.view(viewer, post);
+            self.image(viewer, post.bearing, (self.config.camera_height / post.distance.max(1e-6)).atan()).is_some()
+        };
+        if !(foot_in_image(goal.left_post) && foot_in_image(goal.right_post)) {
+            return None;
+        }
+        self.image_of_upright(viewer, view, height)
+    }
+
     /// How every other robot looks from the viewer, as [`Camera::occluded`] needs it: computed
     /// once per frame instead of once per object seen (the same values, so the same result).
     fn blockers(&self, viewer: &Viewer, scene: &Scene) -> Vec<Blocker> {
@@ -158,12 +195,13 @@ impl Camera {
         })
     }
 
-    /// The standard deviation (m, per axis) of a position measured at `distance` and at image
-    /// point `image`.
-    pub fn noise_sigma(&self, distance: f64, max_range: f64, image: Option<ImagePoint>) -> f64 {
-        let mut sigma = self.config.noise_base + self.config.noise_per_metre * distance;
-        if distance > max_range / 2.0 {
-            sigma *= 1.0 + self.config.edge_noise * (2.0 * distance / max_range - 1.0);
+    /// The standard deviation (m, per axis) of a `kind` measured at `distance` and at image point
+    /// `image`: its own line, grown beyond half its range by `edge_noise` and to the border.
+    pub fn noise_sigma(&self, kind: ObjectKind, distance: f64, image: Option<ImagePoint>) -> f64 {
+        let model = self.config.object(kind);
+        let mut sigma = model.noise_base + model.noise_per_metre * distance;
+        if distance > model.max_range / 2.0 {
+            sigma *= 1.0 + self.config.edge_noise * (2.0 * distance / model.max_range - 1.0);
         }
         sigma * self.border_growth(image)
     }
@@ -179,24 +217,56 @@ impl Camera {
     }
 
     /// Noisy body-frame position of a seen object (two draws, always).
-    fn measure(&self, view: &View, max_range: f64, image: Option<ImagePoint>, rng: &mut ChaCha8Rng) -> BodyPosition {
-        let sigma = self.noise_sigma(view.distance, max_range, image);
+    fn measure(&self, kind: ObjectKind, view: &View, image: Option<ImagePoint>, rng: &mut ChaCha8Rng) -> BodyPosition {
+        let sigma = self.noise_sigma(kind, view.distance, image);
         let nx: f64 = rng.sample(StandardNormal);
         let ny: f64 = rng.sample(StandardNormal);
         BodyPosition::new(view.body.0 + sigma * nx, view.body.1 + sigma * ny)
     }
 
-    /// Where the model places the ball for the viewer, before the dice: its image point (None
-    /// outside the view), distance, whether it is in range and whether a robot hides it.
-    pub fn ball_view(&self, viewer: &Viewer, scene: &Scene, ball: AbsolutePosition) -> BallView {
+    /// Where the model places the ball for the viewer, before the dice.
+    pub fn ball_view(&self, viewer: &Viewer, scene: &Scene, ball: AbsolutePosition) -> ObjectView {
         let view = self.view(viewer, ball);
         let depression = ((self.config.camera_height - scene.ball_radius) / view.distance.max(1e-6)).atan();
-        BallView {
+        ObjectView {
             image: self.image(viewer, view.bearing, depression),
             distance: view.distance,
-            in_range: self.in_range(&view, self.config.ball_max_range),
             occluded: Self::occluded(&view, &self.blockers(viewer, scene), None),
         }
+    }
+
+    /// Where the model places a goal for the viewer, before the dice.
+    pub fn goal_view(&self, viewer: &Viewer, scene: &Scene, goal: &Goal) -> ObjectView {
+        let view = self.view(viewer, goal.centre);
+        let image = self.image_of_goal(viewer, &view, goal, scene.field.config.goal_height);
+        ObjectView {
+            image,
+            distance: view.distance,
+            occluded: Self::occluded(&view, &self.blockers(viewer, scene), None),
+        }
+    }
+
+    /// Where the model places a pole for the viewer, before the dice.
+    pub fn pole_view(&self, viewer: &Viewer, scene: &Scene, pole: AbsolutePosition) -> ObjectView {
+        let view = self.view(viewer, pole);
+        let image = self.image_of_upright(viewer, &view, scene.field.config.pole_height);
+        ObjectView {
+            image,
+            distance: view.distance,
+            occluded: Self::occluded(&view, &self.blockers(viewer, scene), None),
+        }
+    }
+
+    /// Where the model places the scene's robot `index` for the viewer, before the dice.
+    pub fn robot_view(&self, viewer: &Viewer, scene: &Scene, index: usize) -> Option<ObjectView> {
+        let &(centre, _) = scene.robots.get(index)?;
+        let view = self.view(viewer, centre);
+        let depression = (self.config.camera_height / view.distance.max(1e-6)).atan();
+        Some(ObjectView {
+            image: self.image(viewer, view.bearing, depression),
+            distance: view.distance,
+            occluded: Self::occluded(&view, &self.blockers(viewer, scene), Some(index)),
+        })
     }
 
     /// A ball the vision sees where there is none, with `ball_false_positive_rate` per frame:
@@ -216,8 +286,8 @@ impl Camera {
         Some(Sighting { image, body: BodyPosition::new(distance * bearing.cos(), distance * bearing.sin()) })
     }
 
-    fn detected(&self, rng: &mut ChaCha8Rng) -> bool {
-        rng.gen::<f64>() < self.config.detection_probability
+    fn detected(&self, kind: ObjectKind, rng: &mut ChaCha8Rng) -> bool {
+        rng.gen::<f64>() < self.config.object(kind).detection_probability
     }
 
     fn in_range(&self, view: &View, max_range: f64) -> bool {
@@ -252,9 +322,9 @@ impl Camera {
 
         for goal in &scene.field.goals {
             let view = self.view(viewer, goal.centre);
-            let image = self.image_of_upright(viewer, &view, field_config.goal_height);
-            let hit = self.detected(rng);
-            let measured = self.measure(&view, self.config.goal_max_range, image, rng);
+            let image = self.image_of_goal(viewer, &view, goal, field_config.goal_height);
+            let hit = self.detected(ObjectKind::Goal, rng);
+            let measured = self.measure(ObjectKind::Goal, &view, image, rng);
             if hit && self.in_range(&view, self.config.goal_max_range) && !Self::occluded(&view, &blockers, None) {
                 if let Some(image) = image {
                     percepts
@@ -267,8 +337,8 @@ impl Camera {
         for &(colour, pole) in &scene.field.poles {
             let view = self.view(viewer, pole);
             let image = self.image_of_upright(viewer, &view, field_config.pole_height);
-            let hit = self.detected(rng);
-            let measured = self.measure(&view, self.config.pole_max_range, image, rng);
+            let hit = self.detected(ObjectKind::Pole, rng);
+            let measured = self.measure(ObjectKind::Pole, &view, image, rng);
             if hit && self.in_range(&view, self.config.pole_max_range) && !Self::occluded(&view, &blockers, None) {
                 if let Some(image) = image {
                     percepts.poles.push(PoleSighting { colour, sighting: Sighting { image, body: measured } });
@@ -280,8 +350,8 @@ impl Camera {
             let view = self.view(viewer, centre);
             let depression = (h / view.distance.max(1e-6)).atan();
             let image = self.image(viewer, view.bearing, depression);
-            let hit = self.detected(rng);
-            let measured = self.measure(&view, self.config.robot_max_range, image, rng);
+            let hit = self.detected(ObjectKind::Robot, rng);
+            let measured = self.measure(ObjectKind::Robot, &view, image, rng);
             if hit
                 && self.in_range(&view, self.config.robot_max_range)
                 && !Self::occluded(&view, &blockers, Some(index))
@@ -297,7 +367,7 @@ impl Camera {
             let nr: f64 = rng.sample(StandardNormal);
             let looking_down = viewer.head.tilt >= self.config.feet_min_tilt && viewer.head.pan.abs() < 0.5;
             if looking_down && self.config.fov_horizontal > 0.0 {
-                let s = self.config.noise_base;
+                let s = self.config.feet_noise;
                 percepts.feet = Some(FeetSighting {
                     left: BodyPosition::new(left.x + s * nl, left.y),
                     right: BodyPosition::new(right.x + s * nr, right.y),

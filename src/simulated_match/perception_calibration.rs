@@ -1,7 +1,7 @@
 //! Fitting the simulator's analytic camera model (`[perception.gen2009]` in
-//! configs/sim/perception.toml) to the robot's own vision: seeded scenes are rendered, the
-//! vision reads each frame, and its ball is compared with the truth and with where the model
-//! would have put it. The model's parameters are read off the samples —
+//! configs/sim/perception.toml) to the robot's own vision on the seeded scenes of
+//! [`perception_scenes`](super::perception_scenes). The ball's parameters are read off its
+//! samples —
 //!
 //! * `ball_max_range`: the far end of the distance bins (from the robot outwards) in which the
 //!   vision finds at least half as many balls as close by;
@@ -11,45 +11,25 @@
 //! * `ball_noise_base` + `ball_noise_per_metre` · distance: the per-axis error of the found
 //!   balls near the image centre, a line fitted through the distance bins, and
 //!   `image_edge_noise` the growth towards the border on top of it;
-//! * `ball_false_positive_rate`: frames with a ball the vision saw where none was.
+//! * `ball_false_positive_rate`: frames with a ball the vision saw where none was;
 //!
-//! The ball is what the planning stack acts on first; the goals', poles' and robots' detection
-//! probability and noise are not fitted here.
+//! and the goals', poles' and robots' detection probability, noise line and range alike, inside
+//! the ball's field-of-view edge ([`object_calibration`](super::object_calibration)). The
+//! fitted lines hold the noise's growth with distance, so `edge_noise` is 0 in a fitted model.
 
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 
-use crate::clock::Timestamp;
-use crate::hw::camera::HeadJoints;
-use crate::sim::config::{CameraConfig, SimConfig};
-use crate::sim::field::{AbsolutePose, Field};
-use crate::sim::perception::{Camera, HeadAngles, Scene, Viewer};
-use crate::sim::render::{CameraMotion, CameraView, Lighting, RenderScene, Renderer, SceneBall, SceneRobot};
-use crate::vision::{table_file, Vision, VisionConfig};
-use crate::vocabulary::robot::{Generation, TeamColour};
+use super::object_calibration::{fit_object, ObjectFit};
+use super::perception_scenes::FARTHEST_BALL as FARTHEST;
+pub use super::perception_scenes::{sample, shipped_vision, BallSample, ObjectSample, Samples};
+use crate::sim::config::CameraConfig;
+use crate::sim::perception::ObjectKind;
 
 /// Width of a distance bin (m) and of a border-share bin.
-const DISTANCE_BIN: f64 = 0.5;
+pub const DISTANCE_BIN: f64 = 0.5;
 const BORDER_BIN: f64 = 0.1;
-/// Farthest ball the scenes place (m).
-const FARTHEST: f64 = 5.0;
 /// A bin counts as seeing when it finds at least this share of the near, central rate.
-const HALF: f64 = 0.5;
-
-/// One rendered scene: the ball's truth, the model's view of it, what the vision made of it.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct BallSample {
-    /// Present on the field, in the model's full image (±1), not hidden by a robot.
-    pub visible: bool,
-    pub distance: f64,
-    /// The model's border share (0 centre, 1 the lens's border).
-    pub border: f64,
-    /// The vision's ball minus the truth (body frame, m), when it found this ball.
-    pub error: Option<(f64, f64)>,
-    /// The vision saw a ball that is not there (none in the scene, or far from it).
-    pub false_ball: bool,
-}
+pub const HALF: f64 = 0.5;
 
 /// One distance bin of the measured ball: detection rate and error.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -74,86 +54,12 @@ pub struct PerceptionFit {
     pub found: usize,
     pub false_balls: usize,
     pub by_distance: Vec<DistanceBin>,
-}
-
-/// The vision of robot 1 of the 2009 team with the shipped colour table, on `renderer`'s camera.
-pub fn shipped_vision(renderer: &Renderer) -> anyhow::Result<Vision> {
-    let config = VisionConfig::shipped()?;
-    let table = table_file::load(&config.colour_table_file(Generation::Gen2009, 1))?;
-    Ok(Vision::new(config, table, *renderer.lens(), renderer.mount()))
-}
-
-/// Renders `scenes` seeded scenes for the 2009 camera and has `vision` read them.
-pub fn sample(sim: &SimConfig, vision: &Vision, scenes: usize, seed: u64) -> anyhow::Result<Vec<BallSample>> {
-    let renderer = Renderer::for_profile(Generation::Gen2009, sim)?;
-    let field = Field::new(&sim.field);
-    // The model's geometry over its whole image: the fit finds where the vision stops seeing.
-    let camera = Camera::new(&CameraConfig { fov_edge: 1.0, ..sim.perception.gen2009.clone() });
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let (ball_radius, robot_radius) = (sim.ball.radius, sim.physics.robot_radius);
-    let mut samples = Vec::with_capacity(scenes);
-    for _ in 0..scenes {
-        let body = AbsolutePose::new(
-            rng.gen_range(-2.8..2.8),
-            rng.gen_range(-1.9..1.9),
-            rng.gen_range(-std::f64::consts::PI..std::f64::consts::PI),
-        );
-        let head = HeadJoints { pan: rng.gen_range(-1.2..1.2), tilt: rng.gen_range(0.0..0.8) };
-        let distance: f64 = rng.gen_range(0.2..FARTHEST);
-        // Beyond the lens's half opening angle too: the fit finds the edge.
-        let bearing = head.pan + rng.gen_range(-1.75..1.75);
-        let present = rng.gen::<f64>() < 0.92;
-        let ball_at = body.body_to_absolute(distance * bearing.cos(), distance * bearing.sin());
-        let on_carpet = ball_at.x.abs() < 3.6 && ball_at.y.abs() < 2.6;
-        let ball = (present && on_carpet).then_some(SceneBall { position: ball_at, radius: ball_radius });
-        let mut robots = Vec::new();
-        for index in 0..rng.gen_range(0..=2) {
-            let (d, b): (f64, f64) = (rng.gen_range(0.5..3.0), head.pan + rng.gen_range(-1.5..1.5));
-            let position = body.body_to_absolute(d * b.cos(), d * b.sin());
-            let team = if index % 2 == 0 { TeamColour::Blue } else { TeamColour::Red };
-            if ball.map_or(true, |ball| ball.position.distance(position) > 0.25) {
-                robots.push(SceneRobot { position, radius: robot_radius, team });
-            }
-        }
-        let motion = if rng.gen::<f64>() < 0.2 {
-            CameraMotion { pan_rate: rng.gen_range(-3.0..3.0), tilt_rate: 0.0, turn_rate: 0.0 }
-        } else {
-            CameraMotion::default()
-        };
-        let lighting = Lighting::draw(&sim.render.lighting, &mut rng);
-        let view = CameraView { body, head, motion };
-        let scene = RenderScene { ball, robots };
-        let frame = renderer.render_frame(&scene, &view, &lighting, Timestamp::ZERO, &mut rng)?;
-        let (percepts, _) = vision.see(&frame)?;
-        let seen = percepts.ball.map(|b| (b.body.x, b.body.y));
-
-        let blockers: Vec<_> = scene.robots.iter().map(|r| (r.position, r.radius)).collect();
-        let model_scene = Scene { field: &field, ball: ball.map(|b| b.position), ball_radius, robots: &blockers };
-        let viewer = Viewer { pose: body, head: HeadAngles { pan: head.pan, tilt: head.tilt }, feet: None };
-        let truth = ball.map(|b| body.absolute_to_body(b.position));
-        let (visible, border) = match ball {
-            Some(b) => {
-                let model = camera.ball_view(&viewer, &model_scene, b.position);
-                let border = model.image.map_or(f64::INFINITY, Camera::border_share);
-                (model.image.is_some() && !model.occluded && model.distance >= camera.config.min_range, border)
-            }
-            None => (false, f64::INFINITY),
-        };
-        let error = match (seen, truth) {
-            (Some(s), Some(t)) => {
-                let error = (s.0 - t.0, s.1 - t.1);
-                // A ball found within this of the truth is this ball; farther, another thing.
-                (error.0.hypot(error.1) <= 0.2 + 0.25 * distance).then_some(error)
-            }
-            _ => None,
-        };
-        samples.push(BallSample { visible, distance, border, error, false_ball: seen.is_some() && error.is_none() });
-    }
-    Ok(samples)
+    /// The goals', poles' and robots' fits, in [`ObjectKind::ALL`]'s order.
+    pub objects: Vec<ObjectFit>,
 }
 
 /// Rate of `found` among `shown`, 0 for none shown.
-fn rate(found: usize, shown: usize) -> f64 {
+pub fn rate(found: usize, shown: usize) -> f64 {
     if shown == 0 {
         0.0
     } else {
@@ -163,7 +69,7 @@ fn rate(found: usize, shown: usize) -> f64 {
 
 /// The end of the run of bins from the first outwards whose detection rate is at least half
 /// `reference`; `bins` are (upper edge, shown, found).
-fn seeing_edge(bins: &[(f64, usize, usize)], reference: f64) -> f64 {
+pub fn seeing_edge(bins: &[(f64, usize, usize)], reference: f64) -> f64 {
     let mut edge = bins.first().map_or(0.0, |b| b.0);
     for &(upper, shown, found) in bins {
         // A bin with too few samples to tell continues the run.
@@ -176,12 +82,49 @@ fn seeing_edge(bins: &[(f64, usize, usize)], reference: f64) -> f64 {
 }
 
 /// Mean of the per-axis squared error of a found ball.
-fn squared(error: (f64, f64)) -> f64 {
+pub fn squared(error: (f64, f64)) -> f64 {
     (error.0 * error.0 + error.1 * error.1) / 2.0
 }
 
-/// Fits the model to `samples`, keeping the rest of `shipped` (rate, lens, other ranges).
-pub fn fit(samples: &[BallSample], shipped: &CameraConfig) -> PerceptionFit {
+/// The line `base + per_metre · distance` (both at least 0) through the root mean square
+/// errors of the distance bins of `errors` (distance, squared per-axis error) up to `farthest`,
+/// each bin weighed by its samples; None without two bins of at least three samples.
+pub fn noise_line(errors: &[(f64, f64)], farthest: f64) -> Option<(f64, f64)> {
+    let (mut sw, mut sx, mut sy, mut sxx, mut sxy) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    for k in 0..(farthest / DISTANCE_BIN).ceil() as usize {
+        let (from, to) = (k as f64 * DISTANCE_BIN, (k + 1) as f64 * DISTANCE_BIN);
+        let bin: Vec<&(f64, f64)> = errors.iter().filter(|e| e.0 >= from && e.0 < to).collect();
+        if bin.len() < 3 {
+            continue;
+        }
+        let w = bin.len() as f64;
+        let x = bin.iter().map(|e| e.0).sum::<f64>() / w;
+        let y = (bin.iter().map(|e| e.1).sum::<f64>() / w).sqrt();
+        (sw, sx, sy, sxx, sxy) = (sw + w, sx + w * x, sy + w * y, sxx + w * x * x, sxy + w * x * y);
+    }
+    let denominator = sw * sxx - sx * sx;
+    if sw <= 0.0 || denominator.abs() <= 1e-12 {
+        return None;
+    }
+    let slope = ((sw * sxy - sx * sy) / denominator).max(0.0);
+    Some((((sy - slope * sx) / sw).max(0.0), slope))
+}
+
+/// Fits the model to `samples`, keeping the rest of `shipped` (rate, lens).
+pub fn fit(samples: &Samples, shipped: &CameraConfig) -> PerceptionFit {
+    let mut fitted = fit_ball(&samples.balls, shipped);
+    // The fitted noise lines hold the growth with distance themselves.
+    fitted.model.edge_noise = 0.0;
+    for kind in ObjectKind::ALL {
+        let object = fit_object(samples, kind, fitted.model.fov_edge, shipped);
+        fitted.model = fitted.model.with_object(kind, object.model);
+        fitted.objects.push(object);
+    }
+    fitted
+}
+
+/// Fits the ball's part of the model to `samples`, keeping the rest of `shipped`.
+pub fn fit_ball(samples: &[BallSample], shipped: &CameraConfig) -> PerceptionFit {
     let visible: Vec<&BallSample> = samples.iter().filter(|s| s.visible).collect();
     let count = |filter: &dyn Fn(&BallSample) -> bool| {
         let shown = visible.iter().filter(|s| filter(s)).count();
@@ -218,25 +161,9 @@ pub fn fit(samples: &[BallSample], shipped: &CameraConfig) -> PerceptionFit {
         .filter(|s| inside(s))
         .filter_map(|s| s.error.map(|e| (s.distance, s.border, squared(e))))
         .collect();
-    let (mut sw, mut sx, mut sy, mut sxx, mut sxy) = (0.0, 0.0, 0.0, 0.0, 0.0);
-    for k in 0..distance_bins {
-        let (from, to) = (k as f64 * DISTANCE_BIN, (k + 1) as f64 * DISTANCE_BIN);
-        let bin: Vec<&(f64, f64, f64)> = errors.iter().filter(|e| e.0 >= from && e.0 < to && e.1 <= 0.5).collect();
-        if bin.len() < 3 {
-            continue;
-        }
-        let w = bin.len() as f64;
-        let x = bin.iter().map(|e| e.0).sum::<f64>() / w;
-        let y = (bin.iter().map(|e| e.2).sum::<f64>() / w).sqrt();
-        (sw, sx, sy, sxx, sxy) = (sw + w, sx + w * x, sy + w * y, sxx + w * x * x, sxy + w * x * y);
-    }
-    let denominator = sw * sxx - sx * sx;
-    let (noise_base, noise_per_metre) = if sw > 0.0 && denominator.abs() > 1e-12 {
-        let slope = ((sw * sxy - sx * sy) / denominator).max(0.0);
-        (((sy - slope * sx) / sw).max(0.0), slope)
-    } else {
-        (shipped.ball_noise_base, shipped.ball_noise_per_metre)
-    };
+    let central: Vec<(f64, f64)> = errors.iter().filter(|e| e.1 <= 0.5).map(|e| (e.0, e.2)).collect();
+    let (noise_base, noise_per_metre) =
+        noise_line(&central, FARTHEST).unwrap_or((shipped.ball_noise_base, shipped.ball_noise_per_metre));
     // Towards the border: (1 + k·b²) fitted through the border bins' error ratios.
     let (mut num, mut den) = (0.0, 0.0);
     for k in 0..(1.0 / BORDER_BIN).round() as usize {
@@ -274,6 +201,7 @@ pub fn fit(samples: &[BallSample], shipped: &CameraConfig) -> PerceptionFit {
         found: visible.iter().filter(|s| s.error.is_some()).count(),
         false_balls,
         by_distance: by_distance(&visible),
+        objects: Vec::new(),
     }
 }
 
@@ -303,8 +231,9 @@ fn by_distance(visible: &[&BallSample]) -> Vec<DistanceBin> {
 
 /// The fitted values as the lines of `[perception.gen2009]` they replace.
 pub fn as_toml(model: &CameraConfig) -> String {
-    format!(
-        "ball_max_range = {:.2}\nball_noise_base = {:.4}\nball_noise_per_metre = {:.4}\nball_detection_probability = {:.3}\nfov_edge = {:.2}\nimage_edge_noise = {:.3}\nball_false_positive_rate = {:.4}\n",
+    let mut text = format!(
+        "edge_noise = {:.1}\nball_max_range = {:.2}\nball_noise_base = {:.4}\nball_noise_per_metre = {:.4}\nball_detection_probability = {:.3}\nfov_edge = {:.2}\nimage_edge_noise = {:.3}\nball_false_positive_rate = {:.4}\n",
+        model.edge_noise,
         model.ball_max_range,
         model.ball_noise_base,
         model.ball_noise_per_metre,
@@ -312,5 +241,13 @@ pub fn as_toml(model: &CameraConfig) -> String {
         model.fov_edge,
         model.image_edge_noise,
         model.ball_false_positive_rate
-    )
+    );
+    for kind in ObjectKind::ALL {
+        let (name, object) = (kind.name(), model.object(kind));
+        text += &format!(
+            "{name}_max_range = {:.1}\n{name}_detection_probability = {:.3}\n{name}_noise_base = {:.4}\n{name}_noise_per_metre = {:.4}\n",
+            object.max_range, object.detection_probability, object.noise_base, object.noise_per_metre
+        );
+    }
+    text
 }

@@ -1,11 +1,15 @@
 //! The simulator's analytic camera model (`[perception.gen2009]`) agrees with the robot's own
 //! vision: a fresh fit on a small set of rendered scenes (other seeds than the shipped fit's)
-//! lands within stated tolerances of the shipped parameters, and the fit itself recovers a
-//! known detection rate, range and field-of-view edge from synthetic samples.
+//! lands within stated tolerances of the shipped parameters — the ball's and the goals',
+//! poles' and robots' — and the fit itself recovers a known detection rate, range,
+//! field-of-view edge and noise from synthetic samples.
 
-use csbp::sim::config::SimConfig;
+use csbp::sim::config::{ObjectModel, SimConfig};
+use csbp::sim::perception::ObjectKind;
 use csbp::sim::render::Renderer;
-use csbp::simulated_match::perception_calibration::{fit, sample, shipped_vision, BallSample};
+use csbp::simulated_match::object_calibration::{fit_object, FARTHEST_OBJECT};
+use csbp::simulated_match::perception_calibration::{fit, fit_ball, sample, shipped_vision, BallSample};
+use csbp::simulated_match::perception_scenes::{ObjectSample, Samples};
 use csbp::vocabulary::robot::Generation;
 
 fn within(name: &str, shipped: f64, fresh: f64, absolute: f64) {
@@ -24,6 +28,23 @@ fn the_shipped_camera_model_agrees_with_a_fresh_fit_to_the_vision() {
     let shipped = &sim.perception.gen2009;
     let fresh = fit(&samples, shipped);
     println!("fresh fit of {} scenes: {:?}", fresh.scenes, fresh.model);
+    within("edge_noise", shipped.edge_noise, fresh.model.edge_noise, 1e-9);
+    for object in &fresh.objects {
+        let name = object.kind.name();
+        let (old, new): (ObjectModel, ObjectModel) = (shipped.object(object.kind), object.model);
+        // A detection rate of n samples is known to about sqrt(p (1 - p) / n): four of those.
+        let shown = object.by_distance.iter().filter(|b| b.to_m <= new.max_range).map(|b| b.shown).sum::<usize>();
+        let p = new.detection_probability;
+        let sampling = 4.0 * (p * (1.0 - p) / shown.max(1) as f64).sqrt() + 0.01;
+        within(&format!("{name}_detection_probability"), old.detection_probability, p, sampling);
+        within(&format!("{name}_max_range (m)"), old.max_range, new.max_range, 1.0);
+        for d in [1.0, 3.0, 5.0] {
+            let (s, f) = (old.noise_base + old.noise_per_metre * d, new.noise_base + new.noise_per_metre * d);
+            within(&format!("{name} noise sigma at {d} m (m)"), s, f, 0.3 * s.max(f) + 0.01);
+        }
+        assert!(shown >= 100, "{name}: only {shown} in the model's view of {} scenes", fresh.scenes);
+    }
+    assert_eq!(fresh.objects.len(), ObjectKind::ALL.len());
     let model = &fresh.model;
     within("ball_detection_probability", shipped.ball_detection_probability, model.ball_detection_probability, 0.1);
     within("ball_max_range (m)", shipped.ball_max_range, model.ball_max_range, 0.75);
@@ -58,11 +79,54 @@ fn the_fit_recovers_a_known_rate_range_edge_and_noise() {
     }
     samples.push(BallSample { visible: false, distance: 1.0, border: 0.0, error: None, false_ball: true });
     let shipped = SimConfig::defaults().unwrap().perception.gen2009;
-    let model = fit(&samples, &shipped).model;
+    let model = fit_ball(&samples, &shipped).model;
     within("ball_detection_probability", 0.8, model.ball_detection_probability, 0.03);
     within("ball_max_range", 3.0, model.ball_max_range, 0.01);
     within("fov_edge", 0.7, model.fov_edge, 0.01);
     within("ball_noise_base", 0.02, model.ball_noise_base, 0.01);
     within("ball_noise_per_metre", 0.05, model.ball_noise_per_metre, 0.01);
     within("ball_false_positive_rate", 1.0 / 4001.0, model.ball_false_positive_rate, 1e-6);
+}
+
+#[test]
+fn the_fit_recovers_a_known_object_rate_range_and_noise() {
+    // Robots found 9 times in 10 up to 4 m and within the image, never beyond; per-axis error
+    // 0.01 + 0.03 m per metre. Nearer than 1 m found only half the time (as a near goal whose
+    // posts leave the image): the range is read from the best-seen distance outwards.
+    let mut objects = Vec::new();
+    for k in 0..6000 {
+        let distance = 0.25 + 6.5 * (k % 97) as f64 / 97.0;
+        let border = (k % 89) as f64 / 89.0;
+        let found = distance < 4.0 && if distance < 1.0 { k % 2 == 0 } else { k % 10 != 0 };
+        let error = 0.01 + 0.03 * distance;
+        objects.push(ObjectSample {
+            kind: ObjectKind::Robot,
+            visible: true,
+            distance,
+            bearing: 0.3,
+            border,
+            error: found.then_some((error, -error)),
+        });
+    }
+    let samples = Samples { balls: Vec::new(), objects, false_objects: [0, 0, 7] };
+    let shipped = SimConfig::defaults().unwrap().perception.gen2009;
+    let fitted = fit_object(&samples, ObjectKind::Robot, 1.0, &shipped);
+    let model = fitted.model;
+    within("robot_max_range", 4.0, model.max_range, 0.01);
+    within("robot_noise_base", 0.01, model.noise_base, 0.01);
+    within("robot_noise_per_metre", 0.03, model.noise_per_metre, 0.005);
+    // Inside 4 m: 0.9 beyond 1 m, 0.5 nearer (a ninth of the samples inside).
+    let expected = (0.5 * 0.75 + 0.9 * 3.0) / 3.75;
+    within("robot_detection_probability", expected, model.detection_probability, 0.03);
+    assert_eq!(fitted.false_detections, 7);
+    // Never dropping: the range is the farthest the scenes bin.
+    let always: Vec<ObjectSample> =
+        samples.objects.iter().map(|s| ObjectSample { error: Some((0.01, 0.01)), ..*s }).collect();
+    let always = Samples { objects: always, ..samples.clone() };
+    within(
+        "robot_max_range (never dropping)",
+        FARTHEST_OBJECT,
+        fit_object(&always, ObjectKind::Robot, 1.0, &shipped).model.max_range,
+        1e-9,
+    );
 }

@@ -10,7 +10,8 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 fn config() -> SimConfig {
-    let sure = "[perception.gen2009]\ndetection_probability = 1.0\n[perception.gen2008]\ndetection_probability = 1.0\n";
+    let sure = "[perception.gen2009]\ngoal_detection_probability = 1.0\npole_detection_probability = 1.0\nrobot_detection_probability = 1.0\n\
+                [perception.gen2008]\ngoal_detection_probability = 1.0\npole_detection_probability = 1.0\nrobot_detection_probability = 1.0\n";
     SimConfig::with_overrides(sure).unwrap_or_else(|e| panic!("{e}"))
 }
 

@@ -1,0 +1,140 @@
+//! Fitting the analytic model's goals, poles and robots to the robot's own vision (see
+//! [`perception_calibration`](super::perception_calibration) for the ball and the scenes).
+
+use serde::Serialize;
+
+use super::perception_calibration::{noise_line, rate, squared, DISTANCE_BIN, HALF};
+use super::perception_scenes::{ObjectSample, Samples};
+use crate::sim::config::{CameraConfig, ObjectModel};
+use crate::sim::perception::ObjectKind;
+
+/// Farthest distance binned (m): beyond the field's diagonal from any point of it.
+pub const FARTHEST_OBJECT: f64 = 7.5;
+
+/// One distance bin of one kind: how often the vision found what the model had in view, and
+/// its error.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ObjectBin {
+    pub from_m: f64,
+    pub to_m: f64,
+    pub shown: usize,
+    pub found: usize,
+    pub detection_rate: f64,
+    /// Root mean square of the per-axis error (m) of the found objects.
+    pub error_rms_m: f64,
+    /// Mean distance error (m, signed: positive farther than the truth) and root mean square
+    /// bearing error (rad) of the found objects.
+    pub distance_error_mean_m: f64,
+    pub bearing_error_rms_rad: f64,
+}
+
+/// The fit of one kind and what it was fitted from.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ObjectFit {
+    pub kind: ObjectKind,
+    pub model: ObjectModel,
+    /// In the model's view (full image), found by the vision, detections that matched nothing.
+    pub visible: usize,
+    pub found: usize,
+    pub false_detections: usize,
+    pub by_distance: Vec<ObjectBin>,
+}
+
+/// The samples of one kind the model had in its view.
+fn visible_of(samples: &Samples, kind: ObjectKind) -> Vec<&ObjectSample> {
+    samples.objects.iter().filter(|s| s.kind == kind && s.visible).collect()
+}
+
+fn bins() -> impl Iterator<Item = (f64, f64)> {
+    (0..(FARTHEST_OBJECT / DISTANCE_BIN).ceil() as usize)
+        .map(|k| (k as f64 * DISTANCE_BIN, (k + 1) as f64 * DISTANCE_BIN))
+}
+
+/// A bin with fewer samples than this does not tell the detection rate.
+const FILLED: usize = 20;
+
+/// Where the vision stops seeing: the far edge of the run of bins (upper edge, shown, found)
+/// from the best-seen one outwards whose rate is at least half the best, [`FARTHEST_OBJECT`]
+/// when it never drops (the scenes reach no farther than the field); None without a filled bin.
+/// Closer than the best bin the rate may be lower (a near goal's posts leave the image), which
+/// the model's geometry holds, not its range.
+fn fading_edge(bins: &[(f64, usize, usize)]) -> Option<f64> {
+    let filled = |b: &&(f64, usize, usize)| b.1 >= FILLED;
+    let best = bins
+        .iter()
+        .filter(filled)
+        .map(|b| rate(b.2, b.1))
+        .fold(None, |m: Option<f64>, r| Some(m.map_or(r, |m| m.max(r))))?;
+    let start = bins.iter().position(|b| filled(&b) && rate(b.2, b.1) >= best)?;
+    let mut edge = FARTHEST_OBJECT;
+    for k in start..bins.len() {
+        let (_, shown, found) = bins[k];
+        if shown >= FILLED && rate(found, shown) < HALF * best {
+            edge = bins[k - 1].0;
+            break;
+        }
+    }
+    Some(edge)
+}
+
+/// Fits `kind`'s detection probability, noise line and range inside the field-of-view edge
+/// `fov_edge` (the ball's), keeping `shipped`'s where the samples cannot tell.
+pub fn fit_object(samples: &Samples, kind: ObjectKind, fov_edge: f64, shipped: &CameraConfig) -> ObjectFit {
+    let visible = visible_of(samples, kind);
+    let in_edge: Vec<&ObjectSample> = visible.iter().copied().filter(|s| s.border <= fov_edge).collect();
+    let count = |from: f64, to: f64| {
+        let bin = in_edge.iter().filter(|s| s.distance >= from && s.distance < to);
+        let (shown, found) = bin.fold((0, 0), |(shown, found), s| (shown + 1, found + usize::from(s.error.is_some())));
+        (to, shown, found)
+    };
+    let range_bins: Vec<(f64, usize, usize)> = bins().map(|(from, to)| count(from, to)).collect();
+    let shipped_model = shipped.object(kind);
+    let max_range = fading_edge(&range_bins).unwrap_or(shipped_model.max_range).max(shipped.min_range);
+    let inside: Vec<&ObjectSample> = in_edge.iter().copied().filter(|s| s.distance <= max_range).collect();
+    let found = inside.iter().filter(|s| s.error.is_some()).count();
+    let detection_probability =
+        if inside.is_empty() { shipped_model.detection_probability } else { rate(found, inside.len()) };
+    let errors: Vec<(f64, f64)> =
+        inside.iter().filter(|s| s.border <= 0.5).filter_map(|s| s.error.map(|e| (s.distance, squared(e)))).collect();
+    let (noise_base, noise_per_metre) =
+        noise_line(&errors, FARTHEST_OBJECT).unwrap_or((shipped_model.noise_base, shipped_model.noise_per_metre));
+    ObjectFit {
+        kind,
+        model: ObjectModel { detection_probability, noise_base, noise_per_metre, max_range },
+        visible: visible.len(),
+        found: visible.iter().filter(|s| s.error.is_some()).count(),
+        false_detections: samples.false_objects[kind as usize],
+        by_distance: by_distance(&visible),
+    }
+}
+
+/// Detection rate and errors by distance, over the model's whole image.
+fn by_distance(visible: &[&ObjectSample]) -> Vec<ObjectBin> {
+    bins()
+        .map(|(from, to)| {
+            let bin: Vec<&&ObjectSample> = visible.iter().filter(|s| s.distance >= from && s.distance < to).collect();
+            // The error turned into the truth's direction: along it (distance) and across it.
+            let polar: Vec<(f64, f64, (f64, f64))> = bin
+                .iter()
+                .filter_map(|s| {
+                    s.error.map(|e| {
+                        let (cos, sin) = (s.bearing.cos(), s.bearing.sin());
+                        let (along, across) = (e.0 * cos + e.1 * sin, e.1 * cos - e.0 * sin);
+                        ((s.distance + along).hypot(across) - s.distance, across.atan2(s.distance + along), e)
+                    })
+                })
+                .collect();
+            let n = polar.len().max(1) as f64;
+            ObjectBin {
+                from_m: from,
+                to_m: to,
+                shown: bin.len(),
+                found: polar.len(),
+                detection_rate: rate(polar.len(), bin.len()),
+                error_rms_m: (polar.iter().map(|p| squared(p.2)).sum::<f64>() / n).sqrt(),
+                distance_error_mean_m: polar.iter().map(|p| p.0).sum::<f64>() / n,
+                bearing_error_rms_rad: (polar.iter().map(|p| p.1 * p.1).sum::<f64>() / n).sqrt(),
+            }
+        })
+        .collect()
+}
