@@ -168,7 +168,9 @@ fn assert_team_played(outcome: &MatchOutcome, max_gap_ms: u64, off: impl Fn(u8, 
 #[test]
 fn the_captain_killed_mid_match_is_replaced_by_exactly_one_within_a_second() {
     let kill_ms = 25_000;
-    let outcome = play(31, &["kill:home:1@25"], quick_sim(60.0), 45.0);
+    // Seed 32: with the refitted camera model, seed 31 has robot 2 leading already at 25 s (robot
+    // 1 is not the captain there, so its kill would not test a failover).
+    let outcome = play(32, &["kill:home:1@25"], quick_sim(60.0), 45.0);
     let events = events(&outcome);
     // Robot 1, the lowest number, is the captain before the kill.
     assert_eq!(issuing_at(events, kill_ms - 1), vec![1], "robot 1 leads before the kill");
