@@ -1,7 +1,8 @@
 //! `csbp bench render`: milliseconds per rendered camera frame (p50/p99) for the 2009 fisheye at
 //! 320×240 and 640×480 and the 2008 pinhole at 160×120, over seeded varied scenes: the viewer
 //! anywhere on the field looking anywhere, the ball, up to five other robots, head and body
-//! turning during the exposure, lighting drawn per scene. One core; target ≤ 2 ms at 320×240.
+//! turning during the exposure, lighting drawn per scene. One core (`--threads 1`, the default);
+//! target ≤ 2 ms at 320×240.
 //! The times are the rendering thread's CPU time (what one core spends, also on a loaded
 //! machine), with the wall clock beside them.
 
@@ -27,6 +28,10 @@ pub struct Args {
     pub frames: usize,
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
+    /// Threads each frame is rendered on (`[render] threads`); the one-core figures need 1,
+    /// with more only the wall clock means anything.
+    #[arg(long, default_value_t = 1)]
+    pub threads: u32,
 }
 
 /// The 320×240 target (ms per frame).
@@ -109,7 +114,9 @@ fn measure(renderer: &Renderer, sim: &SimConfig, frames: usize, seed: u64) -> an
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let sim = SimConfig::defaults()?;
+    let mut sim = SimConfig::defaults()?;
+    anyhow::ensure!((1..=64).contains(&args.threads), "--threads {}: expected 1 to 64", args.threads);
+    sim.render.threads = args.threads;
     let cameras = [
         ("gen2009_320x240", Generation::Gen2009, 320, 240),
         ("gen2009_640x480", Generation::Gen2009, 640, 480),
@@ -141,6 +148,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             "benchmark": "render",
             "frames_per_camera": args.frames,
             "seed": args.seed,
+            "render_threads": args.threads,
             "cameras": results,
             "target_320x240_ms": TARGET_320_MS,
             "times": "p50/p99/mean are the rendering thread's CPU time (one core), wall_* the wall clock",

@@ -94,8 +94,9 @@ pub fn run_reported(
     let done = AtomicUsize::new(0);
     type Played = anyhow::Result<(MatchOutcome, Option<String>)>;
     let results: Mutex<Vec<Option<Played>>> = Mutex::new((0..games).map(|_| None).collect());
+    let game_threads = threads.clamp(1, games);
     std::thread::scope(|scope| {
-        for _ in 0..threads.clamp(1, games) {
+        for _ in 0..game_threads {
             scope.spawn(|| loop {
                 let game = next.fetch_add(1, Ordering::Relaxed);
                 if game >= games {
@@ -104,6 +105,10 @@ pub fn run_reported(
                 let mut game_setup = setup.clone();
                 game_setup.seed = first_seed + game as u64;
                 game_setup.keep_events |= report.is_some();
+                if game_threads > 1 {
+                    // The games already share the cores: each renders its frames on one.
+                    game_setup.sim.render.threads = 1;
+                }
                 let outcome = play(&game_setup).and_then(|mut outcome| {
                     let link = report.map(|report| report(&outcome)).transpose()?;
                     outcome.events = None;

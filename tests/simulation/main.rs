@@ -18,6 +18,7 @@ mod sim_perception;
 mod sim_perception_modes;
 mod sim_referee;
 mod sim_render;
+mod sim_render_threads;
 mod sim_sensors;
 mod sim_standup;
 mod sim_walk_stability;

@@ -85,6 +85,9 @@ pub struct NoiseConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RenderConfig {
+    /// Threads one frame is rendered on (its rows split among them; the same bytes for any
+    /// count): 1 renders on the calling thread alone.
+    pub threads: u32,
     pub gen2009: ImageProfile,
     pub gen2008: ImageProfile,
     pub scene: SceneShapes,
@@ -103,6 +106,7 @@ impl RenderConfig {
 
     /// Checks every key; problems are named by their path below `[render]`.
     pub fn validate(&self, v: &mut Validation) {
+        v.range("threads", self.threads, 1, 64);
         for (name, profile) in [("gen2009", &self.gen2009), ("gen2008", &self.gen2008)] {
             v.range(&format!("{name}.width"), profile.width, 16, 4096);
             v.rule(&format!("{name}.width"), profile.width % 2 == 0, "an even width (YUYV stores pixel pairs)");

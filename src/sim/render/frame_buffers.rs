@@ -21,6 +21,8 @@ pub struct FrameBuffers {
     pub bounds: Vec<([f32; 3], f32, f32, f32)>,
     /// Per tile of the lens's rays, a bit per solid its rays may meet.
     pub candidates: Vec<u128>,
+    /// The sensor noise's random bits, one per pixel pair.
+    pub noise_bits: Vec<u64>,
 }
 
 impl FrameBuffers {
@@ -32,6 +34,7 @@ impl FrameBuffers {
             relative: Vec::new(),
             bounds: Vec::new(),
             candidates: Vec::new(),
+            noise_bits: Vec::new(),
         }
     }
 }

@@ -62,7 +62,11 @@ impl Ground {
         if x > self.carpet[0] || y > self.carpet[1] {
             return (ColourClass::Unknown, SceneObject::Background);
         }
-        let on_stripe = self.stripes.iter().any(|s| x >= s.min[0] && x <= s.max[0] && y >= s.min[1] && y <= s.max[1]);
+        // Every stripe tested without branching: the floor is most of every frame.
+        let on_stripe = self
+            .stripes
+            .iter()
+            .fold(false, |on, s| on | ((x >= s.min[0]) & (x <= s.max[0]) & (y >= s.min[1]) & (y <= s.max[1])));
         let r2 = x * x + y * y;
         if on_stripe || (r2 >= self.circle_inner && r2 <= self.circle_outer) {
             (ColourClass::White, SceneObject::Line)

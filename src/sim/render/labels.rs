@@ -45,11 +45,9 @@ impl LabelImage {
         }
     }
 
-    pub(super) fn set(&mut self, index: usize, class: ColourClass, object: SceneObject) {
-        if let (Some(c), Some(o)) = (self.classes.get_mut(index), self.objects.get_mut(index)) {
-            *c = class;
-            *o = object;
-        }
+    /// The classes and objects to write, row by row.
+    pub(super) fn parts_mut(&mut self) -> (&mut [ColourClass], &mut [SceneObject]) {
+        (&mut self.classes, &mut self.objects)
     }
 
     pub fn width(&self) -> u32 {

@@ -14,7 +14,9 @@
 //! `WorldCameras` renders the robots of a running `World` the same way. Rendering draws only
 //! from the RNG it is handed, a fixed number of draws per frame: same seed, same bytes.
 
+pub mod bands;
 pub mod blur;
+pub mod cast;
 pub mod config;
 pub mod frame_buffers;
 pub mod ground;

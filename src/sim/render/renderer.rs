@@ -9,19 +9,20 @@ use std::cell::RefCell;
 use nalgebra::{Rotation3, Vector3};
 use rand_chacha::ChaCha8Rng;
 
+use super::cast::{Caster, Frame, TileRow};
 use super::config::RenderConfig;
 use super::frame_buffers::FrameBuffers;
 use super::ground::Ground;
 use super::labels::{LabelImage, SceneObject};
 use super::lighting::{Lighting, Shading};
-use super::rays::LensRays;
+use super::rays::{LensRays, TILE};
 use super::scene::{CameraView, RenderScene};
-use super::sensor::Sensor;
+use super::sensor::{Planes, Sensor};
 use super::shapes::Shape;
 use super::solids::{fixed_solids, moving_solids, Solid};
-use super::{blur, RenderError};
+use super::{bands, blur, RenderError};
 use crate::clock::Timestamp;
-use crate::hw::camera::{CameraFrame, CameraMount, ColourClass, HeadJoints, Lens, LensError, Yuv};
+use crate::hw::camera::{CameraFrame, CameraMount, ColourClass, HeadJoints, Lens, LensError, Yuv, YuyvImage};
 use crate::sim::config::SimConfig;
 use crate::sim::field::Field;
 use crate::vocabulary::robot::Generation;
@@ -47,15 +48,6 @@ pub struct Renderer {
     exposure_s: f64,
     shading: Shading,
     buffers: RefCell<FrameBuffers>,
-}
-
-/// What every pixel of one frame shares: the camera's rotation (camera → absolute frame) and
-/// position, the unshaded colour of each class, the light.
-struct Frame<'a> {
-    r: [[f32; 3]; 3],
-    origin: [f32; 3],
-    plain: [[f32; 3]; 9],
-    lighting: &'a Lighting,
 }
 
 impl Renderer {
@@ -151,7 +143,7 @@ impl Renderer {
         lighting: &Lighting,
         exposure: Timestamp,
         rng: &mut ChaCha8Rng,
-        labels: Option<&mut LabelImage>,
+        mut labels: Option<&mut LabelImage>,
     ) -> Result<CameraFrame, RenderError> {
         // A renderer used from inside its own frame (it cannot be: nothing here calls out) would
         // find its buffers taken; it then works in fresh ones rather than fail.
@@ -170,18 +162,83 @@ impl Renderer {
             plain: self.plain_colours(lighting),
             lighting,
         };
-        match labels {
-            Some(labels) => self.cast::<true>(&frame, buffers, labels),
-            None => self.cast::<false>(&frame, buffers, &mut LabelImage::new(0, 0)),
-        }
-        let smear = blur::image_motion(self.lens(), |dt| self.rotation(view, dt), self.exposure_s);
-        let FrameBuffers { planes, blurred, .. } = buffers;
-        let exposed = if blur::apply_into(planes, blurred, smear, self.config.noise.max_blur_taps) {
-            &*blurred
-        } else {
-            &*planes
+        let threads = self.config.threads.max(1) as usize;
+        let FrameBuffers { planes, blurred, relative, candidates, noise_bits, .. } = buffers;
+        let caster = Caster {
+            rays: &self.rays,
+            ground: &self.ground,
+            shading: &self.shading,
+            colours: &self.config.colours,
+            frame,
+            solids: relative,
         };
-        let image = Sensor::new(&self.config.noise).expose(exposed, rng)?;
+        let (width, height) = (self.lens().width() as usize, self.lens().height() as usize);
+        // A band is a row of tiles: TILE rows of pixels.
+        let band = TILE as usize * width;
+        let tiles_per_row = width.div_ceil(TILE as usize).max(1);
+        let (classes, objects): (&mut [ColourClass], &mut [SceneObject]) = match labels.as_deref_mut() {
+            Some(labels) => labels.parts_mut(),
+            None => (&mut [], &mut []),
+        };
+        let labelled = !classes.is_empty();
+        let mut label_bands = classes.chunks_mut(band).zip(objects.chunks_mut(band));
+        let rows: Vec<TileRow> = self
+            .rays
+            .tiles
+            .chunks(tiles_per_row)
+            .zip(candidates.chunks(tiles_per_row))
+            .zip(planes.y.chunks_mut(band).zip(planes.u.chunks_mut(band)).zip(planes.v.chunks_mut(band)))
+            .enumerate()
+            .map(|(index, ((tiles, candidates), ((y, u), v)))| {
+                let (classes, objects) =
+                    if labelled { label_bands.next().unwrap_or_default() } else { Default::default() };
+                TileRow { tiles, candidates, first_row: (index * TILE as usize) as u32, y, u, v, classes, objects }
+            })
+            .collect();
+        if labelled {
+            bands::run(bands::deal(rows, threads), |row| caster.cast::<true>(row));
+        } else {
+            bands::run(bands::deal(rows, threads), |row| caster.cast::<false>(row));
+        }
+        // The motion blur and the sensor, band by band: the noise drawn first, in pixel order.
+        let smear = blur::image_motion(self.lens(), |dt| self.rotation(view, dt), self.exposure_s);
+        let offsets = blur::taps(smear, self.config.noise.max_blur_taps);
+        let pixels = width * height;
+        Sensor::draw(pixels, rng, noise_bits);
+        let mut bytes = vec![0u8; pixels / 2 * 4];
+        for plane in [&mut blurred.y, &mut blurred.u, &mut blurred.v] {
+            plane.resize(pixels, 0.0);
+        }
+        let sharp: &Planes = planes;
+        let sensor = Sensor::new(&self.config.noise);
+        let exposures = blurred
+            .y
+            .chunks_mut(band)
+            .zip(blurred.u.chunks_mut(band))
+            .zip(blurred.v.chunks_mut(band))
+            .zip(noise_bits.chunks(band / 2).zip(bytes.chunks_mut(band * 2)))
+            .enumerate();
+        bands::run(bands::deal(exposures, threads), |(index, (((y, u), v), (bits, out)))| {
+            let first = index * band;
+            let rows = first..(first + band).min(pixels);
+            match &offsets {
+                Some(offsets) => {
+                    let first_row = index * TILE as usize;
+                    blur::blur_rows(&sharp.y, y, first_row, (width, height), offsets);
+                    blur::blur_rows(&sharp.u, u, first_row, (width, height), offsets);
+                    blur::blur_rows(&sharp.v, v, first_row, (width, height), offsets);
+                    sensor.pack((&*y, &*u, &*v), bits, out);
+                }
+                None => {
+                    if let (Some(y), Some(u), Some(v)) =
+                        (sharp.y.get(rows.clone()), sharp.u.get(rows.clone()), sharp.v.get(rows))
+                    {
+                        sensor.pack((y, u, v), bits, out);
+                    }
+                }
+            }
+        });
+        let image = YuyvImage::from_bytes(self.lens().width(), self.lens().height(), bytes)?;
         Ok(CameraFrame { exposure, image, head: view.head })
     }
 
@@ -239,61 +296,6 @@ impl Renderer {
         })
     }
 
-    /// Every pixel's ray into the scene: its colour into the planes and, with `LABELS`, its
-    /// truth into `labels`.
-    fn cast<const LABELS: bool>(&self, frame: &Frame, buffers: &mut FrameBuffers, labels: &mut LabelImage) {
-        let width = self.lens().width();
-        let FrameBuffers { planes, relative, candidates, .. } = buffers;
-        let (r, origin, height) = (frame.r, frame.origin, frame.origin[2]);
-        let floor = |d: [f32; 3]| -> (ColourClass, SceneObject) {
-            if d[2] < -1e-6 {
-                let t = height / -d[2];
-                self.ground.at(origin[0] + t * d[0], origin[1] + t * d[1])
-            } else {
-                (ColourClass::Unknown, SceneObject::Background)
-            }
-        };
-        for (tile, &reached) in self.rays.tiles.iter().zip(candidates.iter()) {
-            for y in tile.y0..tile.y1 {
-                let row = (y * width) as usize;
-                let span = row + tile.x0 as usize..row + tile.x1 as usize;
-                let (Some(rays), Some(py), Some(pu), Some(pv)) = (
-                    self.rays.rays.get(span.clone()),
-                    planes.y.get_mut(span.clone()),
-                    planes.u.get_mut(span.clone()),
-                    planes.v.get_mut(span.clone()),
-                ) else {
-                    continue;
-                };
-                for (k, ray) in rays.iter().enumerate() {
-                    let (class, object, colour) = match ray {
-                        // Outside the lens's image circle: black, and nothing of the scene.
-                        None => (ColourClass::Unknown, SceneObject::Background, [16.0, 128.0, 128.0]),
-                        Some(ray) => {
-                            let d = [
-                                r[0][0] * ray[0] + r[0][1] * ray[1] + r[0][2] * ray[2],
-                                r[1][0] * ray[0] + r[1][1] * ray[1] + r[1][2] * ray[2],
-                                r[2][0] * ray[0] + r[2][1] * ray[1] + r[2][2] * ray[2],
-                            ];
-                            let hit = if reached == 0 { None } else { nearest(relative, reached, d, height) };
-                            match hit {
-                                Some((index, t)) => self.shade(index, t, relative, d, origin, frame.lighting),
-                                None => {
-                                    let (class, object) = floor(d);
-                                    (class, object, frame.plain[class as usize])
-                                }
-                            }
-                        }
-                    };
-                    (py[k], pu[k], pv[k]) = (colour[0], colour[1], colour[2]);
-                    if LABELS {
-                        labels.set(span.start + k, class, object);
-                    }
-                }
-            }
-        }
-    }
-
     /// A solid's bounding sphere seen from the camera: unit direction (camera frame), the angle
     /// its radius covers (π when the camera is inside it), that angle's cosine and sine.
     fn camera_bounds(&self, rotation: &Rotation3<f64>, shape: &Shape) -> ([f32; 3], f32, f32, f32) {
@@ -308,60 +310,4 @@ impl Renderer {
         let (sin, cos) = angle.sin_cos();
         ([direction.x as f32, direction.y as f32, direction.z as f32], angle as f32, cos as f32, sin as f32)
     }
-
-    /// The class, object and colour of solid `index` where a ray meets it, `t` along `d`.
-    fn shade(
-        &self,
-        index: usize,
-        t: f32,
-        solids: &[Solid],
-        d: [f32; 3],
-        origin: [f32; 3],
-        lighting: &Lighting,
-    ) -> (ColourClass, SceneObject, [f32; 3]) {
-        let colours = &self.config.colours;
-        let Some(solid) = solids.get(index) else {
-            return (ColourClass::Unknown, SceneObject::Background, [0.0, 128.0, 128.0]);
-        };
-        let point = [t * d[0], t * d[1], t * d[2]];
-        let shade = match solid.shape {
-            Shape::Sphere { centre, radius } => self.shading.sphere([
-                (point[0] - centre[0]) / radius,
-                (point[1] - centre[1]) / radius,
-                (point[2] - centre[2]) / radius,
-            ]),
-            Shape::Cylinder { x, y, radius, top, .. } if point[2] < top - 1e-4 => {
-                self.shading.upright((point[0] - x) / radius, (point[1] - y) / radius)
-            }
-            Shape::Cylinder { .. } => 1.0,
-            Shape::Cuboid { .. } => self.shading.wall(),
-        };
-        let (class, object) = (solid.class_at(point[2] + origin[2]), solid.object);
-        let base: Yuv = colours.of(class);
-        let scale = shade * lighting.gain as f32;
-        let colour = [
-            f32::from(base.y) * scale,
-            128.0 + (f32::from(base.u) - 128.0) * scale + lighting.u_shift as f32,
-            128.0 + (f32::from(base.v) - 128.0) * scale + lighting.v_shift as f32,
-        ];
-        (class, object, colour)
-    }
-}
-
-/// The candidate solid met along `d` before the floor (camera `height` above it), and where;
-/// None when the ray meets the floor first or nothing.
-fn nearest(solids: &[Solid], mut candidates: u128, d: [f32; 3], height: f32) -> Option<(usize, f32)> {
-    let mut best = None;
-    let mut best_t = if d[2] < -1e-6 { height / -d[2] } else { f32::INFINITY };
-    while candidates != 0 {
-        let index = candidates.trailing_zeros() as usize;
-        candidates &= candidates - 1;
-        if let Some(t) = solids.get(index).and_then(|s| s.shape.hit(d)) {
-            if t < best_t {
-                best_t = t;
-                best = Some((index, t));
-            }
-        }
-    }
-    best
 }

@@ -5,7 +5,6 @@ use rand::RngCore;
 use rand_chacha::ChaCha8Rng;
 
 use super::config::NoiseConfig;
-use crate::hw::camera::{FrameError, YuyvImage};
 
 /// Luma and chroma per pixel, row by row, before noise and quantisation.
 #[derive(Debug, Clone, PartialEq)]
@@ -57,22 +56,25 @@ impl Sensor {
         Sensor { luma: config.luma as f32, chroma: config.chroma as f32 }
     }
 
-    /// The YUYV image with noise: one 64-bit draw per pixel pair (Y0, Y1, U, V), so a frame of
-    /// a given size always takes the same number of draws.
-    pub fn expose(&self, planes: &Planes, rng: &mut ChaCha8Rng) -> Result<YuyvImage, FrameError> {
-        let pixels = planes.width as usize * planes.height as usize;
-        let pairs = pixels / 2;
-        let mut bytes = vec![0u8; pairs * 4];
+    /// The random bits of a frame of `pixels` pixels, drawn in pixel order on the calling
+    /// thread: one 64-bit draw per pixel pair (Y0, Y1, U, V), so a frame of a given size
+    /// always takes the same number of draws.
+    pub fn draw(pixels: usize, rng: &mut ChaCha8Rng, bits: &mut Vec<u64>) {
+        bits.clear();
+        bits.extend((0..pixels / 2).map(|_| rng.next_u64()));
+    }
+
+    /// The YUYV bytes of whole pixel pairs of the planes `y`, `u`, `v` with the noise of
+    /// `bits` (one per pair, from [`Sensor::draw`]) into `out` (four bytes per pair).
+    pub fn pack(&self, (y, u, v): (&[f32], &[f32], &[f32]), bits: &[u64], out: &mut [u8]) {
         // Whole pairs of each plane side by side: no bounds check per pixel.
-        let (ys, us, vs) = (planes.y.chunks_exact(2), planes.u.chunks_exact(2), planes.v.chunks_exact(2));
-        for (((out, y), u), v) in bytes.chunks_exact_mut(4).zip(ys).zip(us).zip(vs) {
-            let bits = rng.next_u64();
+        let (ys, us, vs) = (y.chunks_exact(2), u.chunks_exact(2), v.chunks_exact(2));
+        for ((((out, y), u), v), &bits) in out.chunks_exact_mut(4).zip(ys).zip(us).zip(vs).zip(bits) {
             let y0 = y[0] + noise(bits, self.luma);
             let y1 = y[1] + noise(bits >> 16, self.luma);
             let u = (u[0] + u[1]) / 2.0 + noise(bits >> 32, self.chroma);
             let v = (v[0] + v[1]) / 2.0 + noise(bits >> 48, self.chroma);
             out.copy_from_slice(&[quantise(y0), quantise(u), quantise(y1), quantise(v)]);
         }
-        YuyvImage::from_bytes(planes.width, planes.height, bytes)
     }
 }

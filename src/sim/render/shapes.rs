@@ -31,6 +31,7 @@ fn dot(a: [f32; 3], b: [f32; 3]) -> f32 {
 impl Shape {
     /// The smallest distance t > 0 along the unit direction `d` at which the ray enters the
     /// shape; None when it misses (or starts inside it).
+    #[inline]
     pub fn hit(&self, d: [f32; 3]) -> Option<f32> {
         match *self {
             Shape::Sphere { centre, radius } => {

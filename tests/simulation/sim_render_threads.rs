@@ -1,0 +1,110 @@
+//! Rendering on several threads: a frame's rows are cast, blurred and exposed in bands on
+//! scoped threads, and the bytes and labels are the same for any thread count; a rendered match
+//! plays the same (same event log hash) on one render thread as on two; the count is a
+//! validated key.
+
+use csbp::clock::Timestamp;
+use csbp::hw::camera::HeadJoints;
+use csbp::sim::config::SimConfig;
+use csbp::sim::field::{AbsolutePose, AbsolutePosition};
+use csbp::sim::perception_mode::PerceptionMode;
+use csbp::sim::render::{CameraMotion, CameraView, Lighting, RenderScene, Renderer, SceneBall, SceneRobot};
+use csbp::simulated_match::play::{play, MatchSetup};
+use csbp::vocabulary::robot::{Generation, TeamColour};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+use crate::common::matches::{quick_sim, team};
+
+/// Seeded scenes: the viewer anywhere, the ball near or far, robots, the camera turning (blurred)
+/// or still (sharp), lighting drawn per scene.
+fn scenes(sim: &SimConfig, count: usize) -> Vec<(RenderScene, CameraView, Lighting)> {
+    let mut rng = ChaCha8Rng::seed_from_u64(11);
+    let (half_length, half_width) = (sim.field.length / 2.0, sim.field.width / 2.0);
+    (0..count)
+        .map(|index| {
+            let mut spot = || {
+                AbsolutePosition::new(rng.gen_range(-half_length..half_length), rng.gen_range(-half_width..half_width))
+            };
+            let body = AbsolutePose { position: spot(), heading: 0.0 };
+            let ball = SceneBall { position: spot(), radius: sim.ball.radius };
+            let robots = (0..4)
+                .map(|k| SceneRobot {
+                    position: spot(),
+                    radius: sim.physics.robot_radius,
+                    team: if k % 2 == 0 { TeamColour::Blue } else { TeamColour::Red },
+                })
+                .collect();
+            let heading = rng.gen_range(-3.1..3.1);
+            let head = HeadJoints { pan: rng.gen_range(-1.4..1.4), tilt: rng.gen_range(-0.1..0.9) };
+            let motion = if index % 2 == 0 {
+                CameraMotion::default()
+            } else {
+                CameraMotion { pan_rate: rng.gen_range(-3.0..3.0), tilt_rate: rng.gen_range(-1.0..1.0), turn_rate: 0.5 }
+            };
+            let lighting = Lighting::draw(&sim.render.lighting, &mut rng);
+            let body = AbsolutePose { heading, ..body };
+            (RenderScene { ball: Some(ball), robots }, CameraView { body, head, motion }, lighting)
+        })
+        .collect()
+}
+
+#[test]
+fn frames_and_labels_are_the_same_on_one_two_and_three_threads() {
+    let base = SimConfig::defaults().unwrap();
+    for (generation, width, height) in [(Generation::Gen2009, 320, 240), (Generation::Gen2008, 160, 120)] {
+        let shots = |threads: u32| {
+            let mut sim = base.clone();
+            sim.render.threads = threads;
+            let renderer = Renderer::with_resolution(generation, &sim, width, height).unwrap();
+            let mut noise = ChaCha8Rng::seed_from_u64(5);
+            let frames: Vec<_> = scenes(&sim, 12)
+                .iter()
+                .map(|(scene, view, lighting)| {
+                    let rendered = renderer.render(scene, view, lighting, Timestamp::ZERO, &mut noise).unwrap();
+                    let alone = renderer.render_frame(scene, view, lighting, Timestamp::ZERO, &mut noise).unwrap();
+                    (rendered, alone)
+                })
+                .collect();
+            (frames, noise.gen::<u64>())
+        };
+        let one = shots(1);
+        // The scenes show something: not every frame is the same picture.
+        assert_ne!(one.0[0].0.frame.image.bytes(), one.0[1].0.frame.image.bytes());
+        for threads in [2, 3] {
+            let many = shots(threads);
+            assert!(one == many, "{generation:?} {width}x{height}: {threads} threads render other bytes than one");
+        }
+    }
+}
+
+fn rendered_match(threads: u32) -> MatchSetup {
+    let mut sim = quick_sim(30.0);
+    sim.perception.mode = PerceptionMode::Rendered;
+    sim.render.threads = threads;
+    MatchSetup {
+        home: team("naive", &[1, 2]),
+        away: team("wing_supporter", &[1]),
+        sim,
+        seed: 4,
+        faults: Vec::new(),
+        limit: Some(std::time::Duration::from_secs(12)),
+        log_file: None,
+        vision_file: None,
+        keep_events: false,
+    }
+}
+
+#[test]
+fn a_rendered_match_plays_the_same_on_one_and_on_two_render_threads() {
+    let one = play(&rendered_match(1)).unwrap();
+    let two = play(&rendered_match(2)).unwrap();
+    assert_eq!(one.result.log_hash, two.result.log_hash);
+}
+
+#[test]
+fn the_render_thread_count_is_a_validated_key() {
+    assert!(SimConfig::with_overrides("[render]\nthreads = 2\n").is_ok());
+    let error = SimConfig::with_overrides("[render]\nthreads = 0\n").unwrap_err().to_string();
+    assert!(error.contains("render.threads"), "{error}");
+}
