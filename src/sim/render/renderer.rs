@@ -143,7 +143,7 @@ impl Renderer {
         lighting: &Lighting,
         exposure: Timestamp,
         rng: &mut ChaCha8Rng,
-        mut labels: Option<&mut LabelImage>,
+        labels: Option<&mut LabelImage>,
     ) -> Result<CameraFrame, RenderError> {
         // A renderer used from inside its own frame (it cannot be: nothing here calls out) would
         // find its buffers taken; it then works in fresh ones rather than fail.
@@ -176,7 +176,7 @@ impl Renderer {
         // A band is a row of tiles: TILE rows of pixels.
         let band = TILE as usize * width;
         let tiles_per_row = width.div_ceil(TILE as usize).max(1);
-        let (classes, objects): (&mut [ColourClass], &mut [SceneObject]) = match labels.as_deref_mut() {
+        let (classes, objects): (&mut [ColourClass], &mut [SceneObject]) = match labels {
             Some(labels) => labels.parts_mut(),
             None => (&mut [], &mut []),
         };
