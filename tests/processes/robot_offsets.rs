@@ -18,13 +18,19 @@ fn repository() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
+/// The emulator is a process on a pty, not a servo on a 1 Mbps line: on a loaded machine it
+/// can be descheduled for longer than a real servo's 3 ms answer window, and the start's
+/// self-check then finds leg servos "missing" (seen once in a CI run with two tournaments
+/// beside it). The tests here are about offsets and the first motion, so the robot waits longer.
+const EMULATOR_BUS: &str = "[hardware.servo_bus]\nresponse_timeout_us = 50000";
+
 /// A team folder in a temporary directory: two_wings' team file and a robot 1 whose own file
-/// adds `extra` (TOML).
+/// adds `extra` (TOML) and the emulator's answer window.
 fn team_with(name: &str, extra: &str) -> PathBuf {
     let folder = scratch(name);
     std::fs::copy(repository().join("configs/two_wings/team.toml"), folder.join("team.toml")).unwrap();
     let robot = std::fs::read_to_string(repository().join("configs/two_wings/robot1.toml")).unwrap();
-    std::fs::write(folder.join("robot1.toml"), format!("{robot}\n{extra}\n")).unwrap();
+    std::fs::write(folder.join("robot1.toml"), format!("{robot}\n{extra}\n{EMULATOR_BUS}\n")).unwrap();
     folder
 }
 
