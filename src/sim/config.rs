@@ -4,13 +4,14 @@
 //! per generation, localisation noise, referee timing, network impairments, invariants, faults.
 //!
 //! One file on purpose: the list of sections, their compiled-in defaults and the checks that
-//! run on load must change together; each section's own struct and rules live beside it.
+//! run on load must change together; each section's own struct and rules live beside it
+//! (the camera profile, with its per-object-kind model, in `camera_profile.rs`).
 
 use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
-use super::perception::ObjectKind;
+pub use super::camera_profile::{CameraConfig, ObjectModel};
 use crate::config::{ConfigError, Layers, Validation};
 use crate::vocabulary::robot::Generation;
 
@@ -82,97 +83,6 @@ impl PhysicsConfig {
             Generation::Gen2009 | Generation::Gen2010 => self.weight_2009,
             Generation::Gen2008 => self.weight_2008,
         }
-    }
-}
-
-/// `[perception.genXXXX]`: one camera profile.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct CameraConfig {
-    pub fps: f64,
-    pub fov_horizontal: f64,
-    pub fov_vertical: f64,
-    pub camera_height: f64,
-    pub min_range: f64,
-    pub ball_max_range: f64,
-    pub goal_max_range: f64,
-    pub pole_max_range: f64,
-    pub robot_max_range: f64,
-    pub feet_min_tilt: f64,
-    pub feet_noise: f64,
-    pub goal_detection_probability: f64,
-    pub goal_noise_base: f64,
-    pub goal_noise_per_metre: f64,
-    pub pole_detection_probability: f64,
-    pub pole_noise_base: f64,
-    pub pole_noise_per_metre: f64,
-    pub robot_detection_probability: f64,
-    pub robot_noise_base: f64,
-    pub robot_noise_per_metre: f64,
-    pub edge_noise: f64,
-    pub fov_edge: f64,
-    pub image_edge_noise: f64,
-    pub ball_false_positive_rate: f64,
-    pub ball_detection_probability: f64,
-    pub ball_noise_base: f64,
-    pub ball_noise_per_metre: f64,
-}
-
-/// One object kind's part of a camera profile: what the model draws a detection from.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct ObjectModel {
-    pub detection_probability: f64,
-    pub noise_base: f64,
-    pub noise_per_metre: f64,
-    pub max_range: f64,
-}
-
-impl CameraConfig {
-    /// The detection probability, noise line and range of `kind`.
-    pub fn object(&self, kind: ObjectKind) -> ObjectModel {
-        let (detection_probability, noise_base, noise_per_metre, max_range) = match kind {
-            ObjectKind::Goal => {
-                (self.goal_detection_probability, self.goal_noise_base, self.goal_noise_per_metre, self.goal_max_range)
-            }
-            ObjectKind::Pole => {
-                (self.pole_detection_probability, self.pole_noise_base, self.pole_noise_per_metre, self.pole_max_range)
-            }
-            ObjectKind::Robot => (
-                self.robot_detection_probability,
-                self.robot_noise_base,
-                self.robot_noise_per_metre,
-                self.robot_max_range,
-            ),
-        };
-        ObjectModel { detection_probability, noise_base, noise_per_metre, max_range }
-    }
-
-    /// This profile with `kind`'s detection probability, noise line and range set to `model`.
-    pub fn with_object(&self, kind: ObjectKind, model: ObjectModel) -> CameraConfig {
-        let mut config = self.clone();
-        let fields = match kind {
-            ObjectKind::Goal => (
-                &mut config.goal_detection_probability,
-                &mut config.goal_noise_base,
-                &mut config.goal_noise_per_metre,
-                &mut config.goal_max_range,
-            ),
-            ObjectKind::Pole => (
-                &mut config.pole_detection_probability,
-                &mut config.pole_noise_base,
-                &mut config.pole_noise_per_metre,
-                &mut config.pole_max_range,
-            ),
-            ObjectKind::Robot => (
-                &mut config.robot_detection_probability,
-                &mut config.robot_noise_base,
-                &mut config.robot_noise_per_metre,
-                &mut config.robot_max_range,
-            ),
-        };
-        (*fields.0, *fields.1, *fields.2, *fields.3) =
-            (model.detection_probability, model.noise_base, model.noise_per_metre, model.max_range);
-        config
     }
 }
 
@@ -426,36 +336,6 @@ impl PhysicsConfig {
         );
         v.range("stand_up_success_probability", self.stand_up_success_probability, 0.0, 1.0);
         v.range("side_roll_s", self.side_roll_s, 0.0, 60.0);
-    }
-}
-
-impl CameraConfig {
-    pub fn validate(&self, v: &mut Validation) {
-        v.range("fps", self.fps, 0.5, 120.0);
-        v.range("fov_horizontal", self.fov_horizontal, 0.1, std::f64::consts::TAU);
-        v.range("fov_vertical", self.fov_vertical, 0.1, std::f64::consts::PI);
-        v.range("camera_height", self.camera_height, 0.1, 2.0);
-        v.range("min_range", self.min_range, 0.0, 1.0);
-        v.range("ball_max_range", self.ball_max_range, self.min_range, 20.0);
-        v.range("goal_max_range", self.goal_max_range, self.min_range, 30.0);
-        v.range("pole_max_range", self.pole_max_range, self.min_range, 30.0);
-        v.range("robot_max_range", self.robot_max_range, self.min_range, 20.0);
-        v.range("feet_min_tilt", self.feet_min_tilt, -1.6, 1.6);
-        v.range("feet_noise", self.feet_noise, 0.0, 1.0);
-        for kind in ObjectKind::ALL {
-            let model = self.object(kind);
-            let name = kind.name();
-            v.range(&format!("{name}_detection_probability"), model.detection_probability, 0.0, 1.0);
-            v.range(&format!("{name}_noise_base"), model.noise_base, 0.0, 1.0);
-            v.range(&format!("{name}_noise_per_metre"), model.noise_per_metre, 0.0, 1.0);
-        }
-        v.range("edge_noise", self.edge_noise, 0.0, 5.0);
-        v.range("fov_edge", self.fov_edge, 0.1, 1.0);
-        v.range("image_edge_noise", self.image_edge_noise, 0.0, 10.0);
-        v.range("ball_false_positive_rate", self.ball_false_positive_rate, 0.0, 1.0);
-        v.range("ball_detection_probability", self.ball_detection_probability, 0.0, 1.0);
-        v.range("ball_noise_base", self.ball_noise_base, 0.0, 1.0);
-        v.range("ball_noise_per_metre", self.ball_noise_per_metre, 0.0, 1.0);
     }
 }
 

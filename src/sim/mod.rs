@@ -16,6 +16,7 @@
 pub mod attachment;
 pub mod ball;
 pub mod body;
+pub mod camera_profile;
 pub mod config;
 pub mod engine_body;
 pub mod faults;
