@@ -2,7 +2,9 @@
 //! 320×240 and 640×480 and the 2008 pinhole at 160×120, over seeded varied scenes: the viewer
 //! anywhere on the field looking anywhere, the ball, up to five other robots, head and body
 //! turning during the exposure, lighting drawn per scene. One core (`--threads 1`, the default);
-//! target ≤ 2 ms at 320×240.
+//! target ≤ 2 ms at 320×240. Each scene is rendered in turn by the renderer casting every ray
+//! (no shortcut: no uniform tiles, no solids dropped behind the floor), the reference the
+//! shortcuts' saving is read against.
 //! The times are the rendering thread's CPU time (what one core spends, also on a loaded
 //! machine), with the wall clock beside them.
 
@@ -95,22 +97,41 @@ fn summary(mut times: Vec<f64>) -> (f64, f64, f64) {
     (percentile(&times, 0.5), percentile(&times, 0.99), mean)
 }
 
-/// Milliseconds per frame for one camera.
-fn measure(renderer: &Renderer, sim: &SimConfig, frames: usize, seed: u64) -> anyhow::Result<Times> {
+/// Milliseconds per frame for one camera, and the same scenes rendered by `reference` (the
+/// renderer casting every ray) in turn with it, frame by frame, so that a busy machine slows
+/// both alike; the share of tiles the uniform-tile shortcut filled.
+fn measure(
+    renderer: &Renderer,
+    reference: &Renderer,
+    sim: &SimConfig,
+    frames: usize,
+    seed: u64,
+) -> anyhow::Result<(Times, Times, f64)> {
     let mut scenes = ChaCha8Rng::seed_from_u64(seed);
     let mut noise = ChaCha8Rng::seed_from_u64(seed ^ 0x9e37_79b9);
-    let mut times = Times { wall: Vec::with_capacity(frames), cpu: Vec::with_capacity(frames) };
+    let new_times = || Times { wall: Vec::with_capacity(frames), cpu: Vec::with_capacity(frames) };
+    let (mut times, mut reference_times) = (new_times(), new_times());
+    let (mut uniform, mut tiles) = (0usize, 0usize);
     let mut checksum = 0u64;
     for _ in 0..frames {
         let (scene, view, lighting) = scene(&mut scenes, sim);
-        let (started, cpu_started) = (Instant::now(), thread_cpu_seconds());
-        let rendered = renderer.render(&scene, &view, &lighting, Timestamp::ZERO, &mut noise)?;
-        times.cpu.push((thread_cpu_seconds() - cpu_started) * 1e3);
-        times.wall.push(started.elapsed().as_secs_f64() * 1e3);
-        checksum = checksum.wrapping_add(rendered.frame.image.bytes().iter().map(|&b| u64::from(b)).sum::<u64>());
+        // Both draw the same noise; the stream then moves on by one frame's draws.
+        let mut drawn = noise.clone();
+        for (renderer, times) in [(renderer, &mut times), (reference, &mut reference_times)] {
+            let mut frame_noise = noise.clone();
+            let (started, cpu_started) = (Instant::now(), thread_cpu_seconds());
+            let rendered = renderer.render(&scene, &view, &lighting, Timestamp::ZERO, &mut frame_noise)?;
+            times.cpu.push((thread_cpu_seconds() - cpu_started) * 1e3);
+            times.wall.push(started.elapsed().as_secs_f64() * 1e3);
+            checksum = checksum.wrapping_add(rendered.frame.image.bytes().iter().map(|&b| u64::from(b)).sum::<u64>());
+            drawn = frame_noise;
+        }
+        noise = drawn;
+        let (filled, of) = renderer.uniform_tile_count(&scene, &view)?;
+        (uniform, tiles) = (uniform + filled, tiles + of);
     }
     std::hint::black_box(checksum);
-    Ok(times)
+    Ok((times, reference_times, uniform as f64 / tiles.max(1) as f64))
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -127,20 +148,28 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     for (name, generation, width, height) in cameras {
         let renderer = Renderer::with_resolution(generation, &sim, width, height)?;
         // One untimed frame first: page in the ray table.
-        measure(&renderer, &sim, 1, args.seed)?;
-        let times = measure(&renderer, &sim, args.frames.max(1), args.seed)?;
+        let reference = renderer.clone().casting_every_ray();
+        measure(&renderer, &reference, &sim, 1, args.seed)?;
+        let (times, reference_times, uniform_share) =
+            measure(&renderer, &reference, &sim, args.frames.max(1), args.seed)?;
         let (p50, p99, mean) = summary(times.cpu);
         let (wall_p50, wall_p99, _) = summary(times.wall);
+        let (every_p50, every_p99, every_mean) = summary(reference_times.cpu);
+        let ratio = mean / every_mean.max(1e-9);
         results.insert(
             name.to_string(),
             serde_json::json!({
                 "p50_ms": p50, "p99_ms": p99, "mean_ms": mean,
                 "wall_p50_ms": wall_p50, "wall_p99_ms": wall_p99,
+                "every_ray_p50_ms": every_p50, "every_ray_p99_ms": every_p99, "every_ray_mean_ms": every_mean,
+                "mean_ratio_to_every_ray": ratio, "uniform_tile_share": uniform_share,
             }),
         );
         lines.push(format!(
             "{name}: p50 {p50:.3} ms, p99 {p99:.3} ms, mean {mean:.3} ms of CPU per frame \
-             (wall clock p50 {wall_p50:.3}, p99 {wall_p99:.3} ms)"
+             (wall clock p50 {wall_p50:.3}, p99 {wall_p99:.3} ms); casting every ray p50 {every_p50:.3}, \
+             p99 {every_p99:.3}, mean {every_mean:.3} ms: {ratio:.2}x ({:.0} % of tiles uniform)",
+            uniform_share * 100.0
         ));
     }
     if args.json {
@@ -152,6 +181,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             "cameras": results,
             "target_320x240_ms": TARGET_320_MS,
             "times": "p50/p99/mean are the rendering thread's CPU time (one core), wall_* the wall clock",
+            "reference": "every_ray_*: the same scenes in turn, frame by frame, on the renderer casting every ray (no shortcut: no uniform tiles, no solids dropped behind the floor)",
             "baseline": "12 fps leaves 83 ms per frame; target <= 2 ms per 320x240 frame on one core",
         });
         println!("{json}");

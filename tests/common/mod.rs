@@ -3,6 +3,7 @@
 #![allow(dead_code)]
 
 pub mod matches;
+pub mod render_views;
 
 use std::cell::RefCell;
 use std::future::Future;

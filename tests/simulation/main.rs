@@ -19,6 +19,7 @@ mod sim_perception_modes;
 mod sim_referee;
 mod sim_render;
 mod sim_render_threads;
+mod sim_render_uniform_tiles;
 mod sim_sensors;
 mod sim_standup;
 mod sim_walk_stability;

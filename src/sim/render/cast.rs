@@ -10,6 +10,7 @@ use super::lighting::{Lighting, Shading};
 use super::rays::{LensRays, Tile};
 use super::shapes::Shape;
 use super::solids::Solid;
+use super::uniform_tiles::uniform_class;
 use crate::hw::camera::{ColourClass, Yuv};
 
 /// What every pixel of one frame shares: the camera's rotation (camera → absolute frame) and
@@ -30,6 +31,9 @@ pub struct Caster<'a> {
     pub frame: Frame<'a>,
     /// The frame's solids relative to the optical centre.
     pub solids: &'a [Solid],
+    /// Tiles that show one thing are filled without casting their rays (the same bytes; off
+    /// only to check that).
+    pub uniform_tiles: bool,
 }
 
 /// One row of tiles: its tiles with their candidate solids (a bit each), and the image rows it
@@ -63,6 +67,30 @@ impl Caster<'_> {
         };
         let TileRow { tiles, candidates, first_row, y: plane_y, u: plane_u, v: plane_v, classes, objects } = row;
         for (tile, &reached) in tiles.iter().zip(candidates) {
+            let uniform = (self.uniform_tiles && reached == 0 && tile.complete)
+                .then(|| uniform_class(self.ground, &r, origin, &tile.cone))
+                .flatten();
+            if let Some((class, object)) = uniform {
+                let colour = frame.plain[class as usize];
+                for y in tile.y0.max(first_row)..tile.y1 {
+                    let local = ((y - first_row) * width) as usize;
+                    let span = local + tile.x0 as usize..local + tile.x1 as usize;
+                    for (plane, value) in
+                        [(&mut *plane_y, colour[0]), (&mut *plane_u, colour[1]), (&mut *plane_v, colour[2])]
+                    {
+                        if let Some(pixels) = plane.get_mut(span.clone()) {
+                            pixels.fill(value);
+                        }
+                    }
+                    if LABELS {
+                        if let (Some(c), Some(o)) = (classes.get_mut(span.clone()), objects.get_mut(span)) {
+                            c.fill(class);
+                            o.fill(object);
+                        }
+                    }
+                }
+                continue;
+            }
             for y in tile.y0.max(first_row)..tile.y1 {
                 let (x0, x1) = (tile.x0 as usize, tile.x1 as usize);
                 let row = (y * width) as usize;

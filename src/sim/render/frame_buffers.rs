@@ -17,8 +17,9 @@ pub struct FrameBuffers {
     pub solids: Vec<Solid>,
     pub relative: Vec<Solid>,
     /// Per solid the camera-frame direction of its bounding sphere, the angle the sphere covers
-    /// (π when the camera is inside it) and that angle's cosine and sine.
-    pub bounds: Vec<([f32; 3], f32, f32, f32)>,
+    /// (π when the camera is inside it), that angle's cosine and sine, and the distance of its
+    /// near side from the optical centre (0 when inside).
+    pub bounds: Vec<([f32; 3], f32, f32, f32, f32)>,
     /// Per tile of the lens's rays, a bit per solid its rays may meet.
     pub candidates: Vec<u128>,
     /// The sensor noise's random bits, one per pixel pair.

@@ -76,6 +76,31 @@ impl Ground {
     }
 }
 
+impl Ground {
+    /// What the floor shows everywhere in the disk of `radius` around absolute (x, y), when it
+    /// shows one thing there: beyond the carpet, or plain carpet with no paint and no carpet
+    /// edge in the disk. None when the disk may hold more than one (the pixels then decide).
+    pub fn uniform_in_disk(&self, x: f32, y: f32, radius: f32) -> Option<(ColourClass, SceneObject)> {
+        // Folding is 1-Lipschitz per axis: every folded point of the disk lies within `radius`
+        // of the folded centre, so the folded quadrant's paint can be tested alone.
+        let (x, y) = (x.abs(), y.abs());
+        if x - radius > self.carpet[0] || y - radius > self.carpet[1] {
+            return Some((ColourClass::Unknown, SceneObject::Background));
+        }
+        if x + radius >= self.carpet[0] || y + radius >= self.carpet[1] {
+            return None;
+        }
+        let reaches_stripe = self.stripes.iter().any(|s| {
+            let dx = (s.min[0] - x).max(x - s.max[0]).max(0.0);
+            let dy = (s.min[1] - y).max(y - s.max[1]).max(0.0);
+            dx * dx + dy * dy <= radius * radius
+        });
+        let centre = x.hypot(y);
+        let reaches_circle = centre + radius >= self.circle_inner.sqrt() && centre - radius <= self.circle_outer.sqrt();
+        (!reaches_stripe && !reaches_circle).then_some((ColourClass::Field, SceneObject::Carpet))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -92,5 +117,29 @@ mod tests {
         assert_eq!(ground.at(2.4, -0.5).1, SceneObject::Line, "penalty area front");
         assert_eq!(ground.at(3.5, 2.5).1, SceneObject::Carpet, "border carpet");
         assert_eq!(ground.at(4.0, 0.0).1, SceneObject::Background, "beyond the carpet");
+    }
+
+    #[test]
+    fn a_disk_is_uniform_only_away_from_paint_and_the_carpet_edge() {
+        let field = Field::new(&SimConfig::defaults().unwrap().field);
+        let ground = Ground::new(&field);
+        let carpet = Some((ColourClass::Field, SceneObject::Carpet));
+        assert_eq!(ground.uniform_in_disk(1.0, 0.5, 0.1), carpet);
+        assert_eq!(ground.uniform_in_disk(-1.0, -0.5, 0.1), carpet, "folded");
+        assert_eq!(ground.uniform_in_disk(0.1, 1.0, 0.1), None, "touches the half-way line");
+        assert_eq!(ground.uniform_in_disk(0.9, 0.0, 0.35), None, "touches the centre circle");
+        assert_eq!(ground.uniform_in_disk(1.5, 0.5, 0.4), carpet, "between circle and penalty area");
+        assert_eq!(ground.uniform_in_disk(3.6, 0.0, 0.2), None, "straddles the carpet edge");
+        assert_eq!(ground.uniform_in_disk(4.5, 0.0, 0.2), Some((ColourClass::Unknown, SceneObject::Background)));
+        // Every point of a uniform disk agrees with the pointwise test.
+        for (cx, cy, r) in [(1.0f32, 0.5f32, 0.1f32), (1.5, 0.5, 0.4), (4.5, 0.0, 0.2), (-2.0, 1.2, 0.2)] {
+            if let Some(class) = ground.uniform_in_disk(cx, cy, r) {
+                for k in 0..64 {
+                    let angle = k as f32 * 0.098;
+                    let (px, py) = (cx + r * 0.999 * angle.cos(), cy + r * 0.999 * angle.sin());
+                    assert_eq!(ground.at(px, py), class, "({px}, {py}) in the disk around ({cx}, {cy})");
+                }
+            }
+        }
     }
 }

@@ -28,6 +28,7 @@ pub mod scene;
 pub mod sensor;
 pub mod shapes;
 pub mod solids;
+pub mod uniform_tiles;
 pub mod world_cameras;
 
 pub use config::RenderConfig;

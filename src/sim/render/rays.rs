@@ -25,6 +25,8 @@ pub struct Tile {
     pub x1: u32,
     pub y1: u32,
     pub cone: Cone,
+    /// Every pixel of the tile lies inside the lens's image circle (has a ray).
+    pub complete: bool,
 }
 
 /// Every pixel's ray through one lens.
@@ -71,7 +73,8 @@ impl LensRays {
                 // A tile whose rays spread over a hemisphere: every object is a candidate.
                 let half_angle = if norm > 1e-6 { half_angle } else { std::f32::consts::PI };
                 let (sin_half, cos_half) = half_angle.sin_cos();
-                tiles.push(Tile { x0, y0, x1, y1, cone: Cone { axis, half_angle, cos_half, sin_half } });
+                let complete = members.len() == ((x1 - x0) * (y1 - y0)) as usize;
+                tiles.push(Tile { x0, y0, x1, y1, cone: Cone { axis, half_angle, cos_half, sin_half }, complete });
             }
         }
         LensRays { lens, rays, tiles }

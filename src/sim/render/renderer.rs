@@ -15,11 +15,12 @@ use super::frame_buffers::FrameBuffers;
 use super::ground::Ground;
 use super::labels::{LabelImage, SceneObject};
 use super::lighting::{Lighting, Shading};
-use super::rays::{LensRays, TILE};
+use super::rays::{Cone, LensRays, TILE};
 use super::scene::{CameraView, RenderScene};
 use super::sensor::{Planes, Sensor};
 use super::shapes::Shape;
 use super::solids::{fixed_solids, moving_solids, Solid};
+use super::uniform_tiles::uniform_class;
 use super::{bands, blur, RenderError};
 use crate::clock::Timestamp;
 use crate::hw::camera::{CameraFrame, CameraMount, ColourClass, HeadJoints, Lens, LensError, Yuv, YuyvImage};
@@ -48,6 +49,10 @@ pub struct Renderer {
     exposure_s: f64,
     shading: Shading,
     buffers: RefCell<FrameBuffers>,
+    /// The two shortcuts that change no byte: fill the tiles that show one thing without casting
+    /// their rays (see [`super::uniform_tiles`]), and drop a tile's candidate solids that lie
+    /// behind the floor for all of its rays.
+    shortcuts: bool,
 }
 
 impl Renderer {
@@ -62,7 +67,15 @@ impl Renderer {
             exposure_s,
             shading: Shading::new(&config.lighting),
             buffers: RefCell::new(FrameBuffers::new(lens.width(), lens.height())),
+            shortcuts: true,
         }
+    }
+
+    /// The same renderer casting every ray of every tile against every solid its cone reaches:
+    /// no shortcut (to check the shortcuts against, and to measure what they save).
+    pub fn casting_every_ray(mut self) -> Renderer {
+        self.shortcuts = false;
+        self
     }
 
     /// The camera of a generation profile at its configured resolution: lens kind and size from
@@ -171,6 +184,7 @@ impl Renderer {
             colours: &self.config.colours,
             frame,
             solids: relative,
+            uniform_tiles: self.shortcuts,
         };
         let (width, height) = (self.lens().width() as usize, self.lens().height() as usize);
         // A band is a row of tiles: TILE rows of pixels.
@@ -242,6 +256,32 @@ impl Renderer {
         Ok(CameraFrame { exposure, image, head: view.head })
     }
 
+    /// How many of the frame's tiles the uniform-tile shortcut fills without casting a ray, of
+    /// how many tiles (what the shortcut saves on this view; the frame is not rendered).
+    pub fn uniform_tile_count(&self, scene: &RenderScene, view: &CameraView) -> Result<(usize, usize), RenderError> {
+        let mut borrowed = self.buffers.try_borrow_mut();
+        let mut fresh = None;
+        let buffers: &mut FrameBuffers = match borrowed.as_deref_mut() {
+            Ok(buffers) => buffers,
+            Err(_) => fresh.insert(FrameBuffers::new(self.lens().width(), self.lens().height())),
+        };
+        let rotation = self.rotation(view, 0.0);
+        self.prepare(scene, view, &rotation, buffers)?;
+        let m = rotation.matrix();
+        let r: [[f32; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)] as f32));
+        let origin = [view.body.position.x as f32, view.body.position.y as f32, self.mount.height as f32];
+        let uniform = self
+            .rays
+            .tiles
+            .iter()
+            .zip(&buffers.candidates)
+            .filter(|(tile, &reached)| {
+                reached == 0 && tile.complete && uniform_class(&self.ground, &r, origin, &tile.cone).is_some()
+            })
+            .count();
+        Ok((uniform, self.rays.tiles.len()))
+    }
+
     /// The frame's solids relative to the optical centre and, per tile of rays, the solids
     /// whose bounding spheres its cone reaches.
     fn prepare(
@@ -264,10 +304,18 @@ impl Renderer {
         bounds.clear();
         bounds.extend(relative.iter().map(|s| self.camera_bounds(rotation, &s.shape)));
         candidates.clear();
+        let m = rotation.matrix();
+        let upward = [m[(2, 0)] as f32, m[(2, 1)] as f32, m[(2, 2)] as f32];
         candidates.extend(self.rays.tiles.iter().map(|tile| {
             let cone = &tile.cone;
+            let reach =
+                if self.shortcuts { floor_reach(upward, cone, self.mount.height as f32) } else { f32::INFINITY };
             let mut reached: u128 = 0;
-            for (index, &(direction, angle, cos, sin)) in bounds.iter().enumerate() {
+            for (index, &(direction, angle, cos, sin, near)) in bounds.iter().enumerate() {
+                // Behind the floor for every ray of the tile: the floor hides it.
+                if near > reach {
+                    continue;
+                }
                 let along = cone.axis[0] * direction[0] + cone.axis[1] * direction[1] + cone.axis[2] * direction[2];
                 // The angle between the axes is at most the two half angles together, compared
                 // by cosines (cos(a + b) = cos a cos b − sin a sin b, falling while a + b < π).
@@ -298,16 +346,40 @@ impl Renderer {
 
     /// A solid's bounding sphere seen from the camera: unit direction (camera frame), the angle
     /// its radius covers (π when the camera is inside it), that angle's cosine and sine.
-    fn camera_bounds(&self, rotation: &Rotation3<f64>, shape: &Shape) -> ([f32; 3], f32, f32, f32) {
+    fn camera_bounds(&self, rotation: &Rotation3<f64>, shape: &Shape) -> ([f32; 3], f32, f32, f32, f32) {
         let (centre, radius) = shape.bounds();
         let c = rotation.inverse() * Vector3::new(f64::from(centre[0]), f64::from(centre[1]), f64::from(centre[2]));
         let distance = c.norm();
         if distance <= f64::from(radius) + 1e-6 {
-            return ([1.0, 0.0, 0.0], std::f32::consts::PI, -1.0, 0.0);
+            return ([1.0, 0.0, 0.0], std::f32::consts::PI, -1.0, 0.0, 0.0);
         }
         let direction = c / distance;
         let angle = (f64::from(radius) / distance).asin() + 1e-4;
         let (sin, cos) = angle.sin_cos();
-        ([direction.x as f32, direction.y as f32, direction.z as f32], angle as f32, cos as f32, sin as f32)
+        // No point of the solid is nearer than the sphere's near side (with slack for `f32`).
+        let near = (distance - f64::from(radius)) * (1.0 - 1e-4) - 1e-3;
+        (
+            [direction.x as f32, direction.y as f32, direction.z as f32],
+            angle as f32,
+            cos as f32,
+            sin as f32,
+            near as f32,
+        )
     }
+}
+
+/// How far along its rays a tile's cone can see before the floor, `height` below the optical
+/// centre: every ray of the tile meets the floor within this distance (with slack for the
+/// pixels' `f32` arithmetic), or infinity when some ray may run level or upward. `upward` is
+/// the camera-frame direction of the field's +z (the rotation's third row).
+fn floor_reach(upward: [f32; 3], cone: &Cone, height: f32) -> f32 {
+    let sin_elevation =
+        (upward[0] * cone.axis[0] + upward[1] * cone.axis[1] + upward[2] * cone.axis[2]).clamp(-1.0, 1.0);
+    let elevation = sin_elevation.asin();
+    // The cone's highest ray, with a margin: it must point below the horizon.
+    let highest = elevation + cone.half_angle;
+    if highest > -1e-3 {
+        return f32::INFINITY;
+    }
+    height / -highest.sin() * (1.0 + 1e-3) + 1e-3
 }
