@@ -16,7 +16,10 @@ pub struct CameraConfig {
     pub fov_vertical: f64,
     pub camera_height: f64,
     pub min_range: f64,
+    /// The farthest a ball is found (m); from `ball_falloff_start` on it is found ever less
+    /// often, linearly down to never here.
     pub ball_max_range: f64,
+    pub ball_falloff_start: f64,
     pub goal_max_range: f64,
     pub pole_max_range: f64,
     pub robot_max_range: f64,
@@ -50,6 +53,16 @@ pub struct ObjectModel {
 }
 
 impl CameraConfig {
+    /// The share of `ball_detection_probability` left at `distance` (m): all of it up to
+    /// `ball_falloff_start`, then falling linearly to none at `ball_max_range`.
+    pub fn ball_detection_share(&self, distance: f64) -> f64 {
+        let span = self.ball_max_range - self.ball_falloff_start;
+        if distance <= self.ball_falloff_start || span <= 1e-9 {
+            return if distance <= self.ball_max_range { 1.0 } else { 0.0 };
+        }
+        ((self.ball_max_range - distance) / span).clamp(0.0, 1.0)
+    }
+
     /// The detection probability, noise line and range of `kind`.
     pub fn object(&self, kind: ObjectKind) -> ObjectModel {
         let (detection_probability, noise_base, noise_per_metre, max_range) = match kind {
@@ -106,6 +119,7 @@ impl CameraConfig {
         v.range("camera_height", self.camera_height, 0.1, 2.0);
         v.range("min_range", self.min_range, 0.0, 1.0);
         v.range("ball_max_range", self.ball_max_range, self.min_range, 20.0);
+        v.range("ball_falloff_start", self.ball_falloff_start, self.min_range, self.ball_max_range);
         v.range("goal_max_range", self.goal_max_range, self.min_range, 30.0);
         v.range("pole_max_range", self.pole_max_range, self.min_range, 30.0);
         v.range("robot_max_range", self.robot_max_range, self.min_range, 20.0);

@@ -305,7 +305,8 @@ impl Camera {
             let view = self.view(viewer, ball);
             let depression = ((h - scene.ball_radius) / view.distance.max(1e-6)).atan();
             let image = self.image(viewer, view.bearing, depression);
-            let hit = rng.gen::<f64>() < self.config.ball_detection_probability;
+            let chance = self.config.ball_detection_probability * self.config.ball_detection_share(view.distance);
+            let hit = rng.gen::<f64>() < chance;
             let sigma = self.ball_noise_sigma(view.distance, image);
             let (nx, ny): (f64, f64) = (rng.sample(StandardNormal), rng.sample(StandardNormal));
             let measured = BodyPosition::new(view.body.0 + sigma * nx, view.body.1 + sigma * ny);

@@ -3,11 +3,14 @@
 //! [`perception_scenes`](super::perception_scenes). The ball's parameters are read off its
 //! samples —
 //!
-//! * `ball_max_range`: the far end of the distance bins (from the robot outwards) in which the
-//!   vision finds at least half as many balls as close by;
-//! * `fov_edge`: the same along the image's border share (the larger image coordinate of the
-//!   model's ±1 image), where the fisheye squeezes the ball to a few pixels;
-//! * `ball_detection_probability`: the share of balls the vision finds inside both;
+//! * `ball_falloff_start` and `ball_max_range`: the distance up to which the vision finds the
+//!   ball at its near rate, and the one at which the rate, falling linearly, reaches none
+//!   (fitted to the distance bins' rates, [`falloff`]);
+//! * `fov_edge`: the far end of the border-share bins (the larger image coordinate of the
+//!   model's ±1 image) in which the vision finds at least half as many balls as close by, where
+//!   the fisheye squeezes the ball to a few pixels;
+//! * `ball_detection_probability`: the share of balls the vision finds nearer than the falloff
+//!   and inside the edge;
 //! * `ball_noise_base` + `ball_noise_per_metre` · distance: the per-axis error of the found
 //!   balls near the image centre, a line fitted through the distance bins, and
 //!   `image_edge_noise` the growth towards the border on top of it;
@@ -133,27 +136,23 @@ pub fn fit_ball(samples: &[BallSample], shipped: &CameraConfig) -> PerceptionFit
     };
     let (near_shown, near_found) = count(&|s| s.distance <= 2.0 && s.border <= 0.5);
     let reference = rate(near_found, near_shown);
-    let distance_bins = (FARTHEST / DISTANCE_BIN).ceil() as usize;
-    let range_bins: Vec<(f64, usize, usize)> = (0..distance_bins)
-        .map(|k| {
-            let (from, to) = (k as f64 * DISTANCE_BIN, (k + 1) as f64 * DISTANCE_BIN);
-            let (shown, found) = count(&|s| s.distance >= from && s.distance < to && s.border <= 0.6);
-            (to, shown, found)
-        })
-        .collect();
-    let ball_max_range = seeing_edge(&range_bins, reference).max(shipped.min_range);
+    let central: Vec<(f64, bool)> =
+        visible.iter().filter(|s| s.border <= 0.6).map(|s| (s.distance, s.error.is_some())).collect();
+    let (falloff_start, range) = falloff(&central);
+    let ball_max_range = range.max(shipped.min_range);
+    let ball_falloff_start = falloff_start.clamp(shipped.min_range, ball_max_range);
     let border_bins: Vec<(f64, usize, usize)> = (0..(1.0 / BORDER_BIN).round() as usize)
         .map(|k| {
             let (from, to) = (k as f64 * BORDER_BIN, (k + 1) as f64 * BORDER_BIN);
             let (shown, found) =
-                count(&|s| s.border >= from && s.border < to + 1e-9 && s.distance <= ball_max_range.min(3.0));
+                count(&|s| s.border >= from && s.border < to + 1e-9 && s.distance <= ball_falloff_start.min(3.0));
             (to, shown, found)
         })
         .collect();
     let fov_edge = seeing_edge(&border_bins, reference).clamp(0.1, 1.0);
-    let inside = |s: &BallSample| s.distance <= ball_max_range && s.border <= fov_edge;
-    let (shown, found) = count(&inside);
+    let (shown, found) = count(&|s| s.distance <= ball_falloff_start && s.border <= fov_edge);
     let detection_probability = rate(found, shown);
+    let inside = |s: &BallSample| s.distance <= ball_max_range && s.border <= fov_edge;
 
     // The noise near the image centre: a line through the distance bins' RMS errors.
     let errors: Vec<(f64, f64, f64)> = visible
@@ -186,6 +185,7 @@ pub fn fit_ball(samples: &[BallSample], shipped: &CameraConfig) -> PerceptionFit
     let false_balls = samples.iter().filter(|s| s.false_ball).count();
     let model = CameraConfig {
         ball_max_range,
+        ball_falloff_start,
         fov_edge,
         ball_detection_probability: detection_probability,
         ball_noise_base: noise_base,
@@ -203,6 +203,55 @@ pub fn fit_ball(samples: &[BallSample], shipped: &CameraConfig) -> PerceptionFit
         by_distance: by_distance(&visible),
         objects: Vec::new(),
     }
+}
+
+/// Width of the bins the falloff is fitted on (m), and the step of its grid search.
+const FALLOFF_BIN: f64 = 0.25;
+const FALLOFF_STEP: f64 = 0.05;
+
+/// The ball's detection falloff from `samples` (distance, found): the distance up to which the
+/// rate holds (`p0`, the rate nearer than it) and the range at which it has fallen linearly to
+/// none, the pair whose model `p0 · share(d)` is nearest to the bins' rates (squared
+/// differences weighed by the bins' samples), searched on a grid from the nearest bin out to
+/// two metres beyond the farthest sample. The first best pair wins: the same samples give the
+/// same fit.
+pub fn falloff(samples: &[(f64, bool)]) -> (f64, f64) {
+    let farthest = samples.iter().map(|s| s.0).fold(0.0, f64::max);
+    let bins: Vec<(f64, f64, f64)> = (0..(farthest / FALLOFF_BIN).ceil() as usize + 1)
+        .filter_map(|k| {
+            let (from, to) = (k as f64 * FALLOFF_BIN, (k + 1) as f64 * FALLOFF_BIN);
+            let bin: Vec<&(f64, bool)> = samples.iter().filter(|s| s.0 >= from && s.0 < to).collect();
+            let shown = bin.len();
+            (shown > 0).then(|| {
+                let mean = bin.iter().map(|s| s.0).sum::<f64>() / shown as f64;
+                (mean, shown as f64, rate(bin.iter().filter(|s| s.1).count(), shown))
+            })
+        })
+        .collect();
+    let steps = |from: f64, to: f64| {
+        let count = ((to - from) / FALLOFF_STEP).floor().max(0.0) as usize;
+        (0..=count).map(move |k| from + k as f64 * FALLOFF_STEP)
+    };
+    let mut best = (farthest, farthest, f64::INFINITY);
+    for start in steps(FALLOFF_BIN, farthest) {
+        let (near, found) =
+            samples.iter().filter(|s| s.0 <= start).fold((0, 0), |(n, f), s| (n + 1, f + usize::from(s.1)));
+        let p0 = rate(found, near);
+        for end in steps(start, farthest + 2.0) {
+            let share = |d: f64| {
+                if d <= start {
+                    1.0
+                } else {
+                    ((end - d) / (end - start).max(1e-9)).clamp(0.0, 1.0)
+                }
+            };
+            let cost: f64 = bins.iter().map(|&(d, w, r)| w * (r - p0 * share(d)).powi(2)).sum();
+            if cost < best.2 {
+                best = (start, end, cost);
+            }
+        }
+    }
+    (best.0, best.1)
 }
 
 /// Detection rate and errors by distance, over the model's whole image.
@@ -232,9 +281,10 @@ fn by_distance(visible: &[&BallSample]) -> Vec<DistanceBin> {
 /// The fitted values as the lines of `[perception.gen2009]` they replace.
 pub fn as_toml(model: &CameraConfig) -> String {
     let mut text = format!(
-        "edge_noise = {:.1}\nball_max_range = {:.2}\nball_noise_base = {:.4}\nball_noise_per_metre = {:.4}\nball_detection_probability = {:.3}\nfov_edge = {:.2}\nimage_edge_noise = {:.3}\nball_false_positive_rate = {:.4}\n",
+        "edge_noise = {:.1}\nball_max_range = {:.2}\nball_falloff_start = {:.2}\nball_noise_base = {:.4}\nball_noise_per_metre = {:.4}\nball_detection_probability = {:.3}\nfov_edge = {:.2}\nimage_edge_noise = {:.3}\nball_false_positive_rate = {:.4}\n",
         model.edge_noise,
         model.ball_max_range,
+        model.ball_falloff_start,
         model.ball_noise_base,
         model.ball_noise_per_metre,
         model.ball_detection_probability,

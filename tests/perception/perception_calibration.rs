@@ -1,7 +1,7 @@
 //! The simulator's analytic camera model (`[perception.gen2009]`) agrees with the robot's own
 //! vision: a fresh fit on a small set of rendered scenes (other seeds than the shipped fit's)
 //! lands within stated tolerances of the shipped parameters — the ball's and the goals',
-//! poles' and robots' — and the fit itself recovers a known detection rate, range,
+//! poles' and robots' — and the fit itself recovers a known detection rate, range, falloff,
 //! field-of-view edge and noise from synthetic samples.
 
 use csbp::sim::config::{ObjectModel, SimConfig};
@@ -24,7 +24,9 @@ fn the_shipped_camera_model_agrees_with_a_fresh_fit_to_the_vision() {
     let sim = SimConfig::defaults().unwrap();
     let renderer = Renderer::for_profile(Generation::Gen2009, &sim).unwrap();
     let vision = shipped_vision(&renderer).unwrap();
-    let samples = sample(&sim, &vision, 300, 77).unwrap();
+    // 1200 scenes: the ball's falloff (where it starts, where it ends) needs a few hundred balls
+    // beyond 2 m to be told apart from a step.
+    let samples = sample(&sim, &vision, 1200, 77).unwrap();
     let shipped = &sim.perception.gen2009;
     let fresh = fit(&samples, shipped);
     println!("fresh fit of {} scenes: {:?}", fresh.scenes, fresh.model);
@@ -47,7 +49,15 @@ fn the_shipped_camera_model_agrees_with_a_fresh_fit_to_the_vision() {
     assert_eq!(fresh.objects.len(), ObjectKind::ALL.len());
     let model = &fresh.model;
     within("ball_detection_probability", shipped.ball_detection_probability, model.ball_detection_probability, 0.1);
-    within("ball_max_range (m)", shipped.ball_max_range, model.ball_max_range, 0.75);
+    // Start and end of the falloff trade against each other (a later start with a nearer end
+    // draws nearly the same rates): loose on each, tight on the rate they give.
+    within("ball_max_range (m)", shipped.ball_max_range, model.ball_max_range, 1.0);
+    within("ball_falloff_start (m)", shipped.ball_falloff_start, model.ball_falloff_start, 0.75);
+    // The rate where it matters, near and in the falloff: model p0 · share(d) against p0' · share'(d).
+    for d in [1.5, 2.5, 3.25, 4.0] {
+        let chance = |c: &csbp::sim::config::CameraConfig| c.ball_detection_probability * c.ball_detection_share(d);
+        within(&format!("ball found at {d} m"), chance(shipped), chance(model), 0.15);
+    }
     within("fov_edge", shipped.fov_edge, model.fov_edge, 0.15);
     within("ball_false_positive_rate", shipped.ball_false_positive_rate, model.ball_false_positive_rate, 0.04);
     // The noise where it matters, at 1 m and 3 m near the image centre, and at the border.
@@ -81,11 +91,42 @@ fn the_fit_recovers_a_known_rate_range_edge_and_noise() {
     let shipped = SimConfig::defaults().unwrap().perception.gen2009;
     let model = fit_ball(&samples, &shipped).model;
     within("ball_detection_probability", 0.8, model.ball_detection_probability, 0.03);
-    within("ball_max_range", 3.0, model.ball_max_range, 0.01);
+    // A hard edge: the falloff is a step at 3 m (within a grid step).
+    within("ball_max_range", 3.0, model.ball_max_range, 0.1);
+    within("ball_falloff_start", 3.0, model.ball_falloff_start, 0.1);
     within("fov_edge", 0.7, model.fov_edge, 0.01);
     within("ball_noise_base", 0.02, model.ball_noise_base, 0.01);
     within("ball_noise_per_metre", 0.05, model.ball_noise_per_metre, 0.01);
     within("ball_false_positive_rate", 1.0 / 4001.0, model.ball_false_positive_rate, 1e-6);
+}
+
+#[test]
+fn the_fit_recovers_a_known_falloff_of_the_ball() {
+    // Found 9 times in 10 up to 2 m, then ever less often, linearly to never at 4 m (the
+    // samples found in turn so that each distance gets its share).
+    let mut samples = Vec::new();
+    for k in 0..6000 {
+        let distance = 0.25 + 4.5 * (k % 97) as f64 / 97.0;
+        let share = ((4.0 - distance) / 2.0).clamp(0.0, 1.0);
+        let chance = 0.9 * share;
+        // A low-discrepancy draw: the fractional part of k times the golden ratio.
+        let draw = (k as f64 * 0.618_033_988_75).fract();
+        samples.push(synthetic(distance, 0.2, draw < chance, 0.01));
+    }
+    let shipped = SimConfig::defaults().unwrap().perception.gen2009;
+    let model = fit_ball(&samples, &shipped).model;
+    within("ball_detection_probability", 0.9, model.ball_detection_probability, 0.03);
+    within("ball_falloff_start", 2.0, model.ball_falloff_start, 0.2);
+    within("ball_max_range", 4.0, model.ball_max_range, 0.2);
+    for d in [1.0, 2.5, 3.0, 3.5] {
+        let expected = 0.9 * ((4.0 - d) / 2.0_f64).clamp(0.0, 1.0);
+        within(
+            &format!("found at {d} m"),
+            expected,
+            model.ball_detection_probability * model.ball_detection_share(d),
+            0.05,
+        );
+    }
 }
 
 #[test]

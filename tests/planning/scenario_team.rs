@@ -144,17 +144,17 @@ fn two_wings_never_announce_the_same_side() {
 
 #[test]
 fn a_returning_robot_gets_the_free_wing_side() {
-    // Seed 5: robot 1 strikes, robots 2 and 3 are wings; robot 1 falls at 35 s, robot 3 takes
-    // over and robot 1, up again at 44 s, becomes the wing on the right. Robot 2 (the left wing)
-    // is powered off at 45 s and on again at 50 s: it lies down, stands up and must join as
-    // the wing on the side robot 1 does not hold.
+    // Robot 2 is powered off at 45 s and on again at 50 s while the game stays in play: it lies
+    // down, stands up and must join as the wing on the side the other wing does not hold. (Seed
+    // 3 keeps the game in play throughout since the model's ball detection falls off with
+    // distance; seed 5 did before.)
     let (killed_at, revived_at) = (45_000u64, 50_000u64);
     let outcome = play_scripted(
         team("two_wings", &[1, 2, 3]),
         team("naive", &[1, 2, 3]),
-        // The situation was found on seed 5 under the shipped pose model.
+        // The situation was found on seed 3 under the shipped pose model.
         quick_sim_with_the_pose_model(120.0),
-        5,
+        3,
         &["kill:home:2@45", "revive:home:2@50"],
         Some(75.0),
     );
