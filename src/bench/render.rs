@@ -81,7 +81,7 @@ fn scene(rng: &mut ChaCha8Rng, sim: &SimConfig) -> (RenderScene, CameraView, Lig
         turn_rate: rng.gen_range(-1.0..1.0),
     };
     let lighting = Lighting::draw(&sim.render.lighting, rng);
-    (RenderScene { ball: Some(ball), robots }, CameraView { body, head, motion }, lighting)
+    (RenderScene { ball: Some(ball), robots }, CameraView { body, head, motion, ..CameraView::default() }, lighting)
 }
 
 /// Per frame: wall ms and this thread's CPU ms.

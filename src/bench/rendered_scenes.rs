@@ -61,7 +61,7 @@ pub fn random_scene(
         CameraMotion::default()
     };
     let lighting = Lighting::draw(&config.lighting, rng);
-    let view = CameraView { body, head, motion };
+    let view = CameraView { body, head, motion, ..CameraView::default() };
     let scene = RenderScene { ball, robots };
     let rendered = renderer.render(&scene, &view, &lighting, Timestamp::ZERO, rng)?;
     let ball_body = ball.map(|ball| body.absolute_to_body(ball.position));
@@ -88,7 +88,7 @@ pub fn ball_scene(
             .map(|&r| SceneRobot { position: place(r), radius: 0.11, team: TeamColour::Red })
             .collect(),
     };
-    let view = CameraView { body, head, motion };
+    let view = CameraView { body, head, motion, ..CameraView::default() };
     let rendered = renderer.render(&scene, &view, lighting, Timestamp::ZERO, rng)?;
     Ok(TruthScene { rendered, view, ball_body: ball })
 }

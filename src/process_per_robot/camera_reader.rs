@@ -322,7 +322,7 @@ mod tests {
     /// A rendered frame of the 2009 camera with the ball 1 m straight ahead.
     fn ball_ahead() -> CameraFrame {
         use crate::sim::field::AbsolutePose;
-        use crate::sim::render::{CameraMotion, CameraView, Lighting, RenderScene, Renderer, SceneBall};
+        use crate::sim::render::{CameraView, Lighting, RenderScene, Renderer, SceneBall};
         use rand::SeedableRng;
         let sim = crate::sim::config::SimConfig::defaults().unwrap();
         let renderer = Renderer::for_profile(crate::vocabulary::robot::Generation::Gen2009, &sim).unwrap();
@@ -331,7 +331,7 @@ mod tests {
             ball: Some(SceneBall { position: body.body_to_absolute(1.0, 0.0), radius: 0.04 }),
             robots: vec![],
         };
-        let view = CameraView { body, head: HeadJoints { pan: 0.0, tilt: 0.4 }, motion: CameraMotion::default() };
+        let view = CameraView { body, head: HeadJoints { pan: 0.0, tilt: 0.4 }, ..CameraView::default() };
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
         renderer.render(&scene, &view, &Lighting::NEUTRAL, crate::clock::Timestamp::ZERO, &mut rng).unwrap().frame
     }

@@ -65,6 +65,10 @@ pub(super) async fn receive_camera(mut side: CameraSide) {
                 if restamp {
                     percepts.frame_time = now;
                 }
+                // While the real-time loop reports the body fallen, the frame brings nothing.
+                if side.perception.borrow().writer.read().sensors.fallen {
+                    percepts = percepts.without_detections();
+                }
                 {
                     let mut counts = side.counts.borrow_mut();
                     counts.camera.percepts += 1;

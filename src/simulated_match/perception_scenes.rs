@@ -168,7 +168,7 @@ pub fn sample(sim: &SimConfig, vision: &Vision, scenes: usize, seed: u64) -> any
             CameraMotion::default()
         };
         let lighting = Lighting::draw(&sim.render.lighting, &mut rng);
-        let view = CameraView { body, head, motion };
+        let view = CameraView { body, head, motion, ..CameraView::default() };
         let scene = RenderScene { ball, robots };
         let frame = renderer.render_frame(&scene, &view, &lighting, Timestamp::ZERO, &mut rng)?;
         let (percepts, _) = vision.see(&frame)?;

@@ -110,6 +110,15 @@ pub struct Percepts {
     pub localisation: Option<Pose>,
 }
 
+impl Percepts {
+    /// The frame as seen by a camera on a fallen body: its time and pose, no detections. Such a
+    /// camera looks along the floor or at the ceiling, and the vision's geometry (an upright
+    /// body, eq. 4.1) would put everything it sees in the wrong place.
+    pub fn without_detections(self) -> Percepts {
+        Percepts { frame_time: self.frame_time, localisation: self.localisation, ..Percepts::default() }
+    }
+}
+
 /// Body sensors as the perception side last read them.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct BodySensors {

@@ -37,7 +37,11 @@ pub fn scenes(sim: &SimConfig, count: usize) -> Vec<(RenderScene, CameraView, Li
             };
             let lighting = Lighting::draw(&sim.render.lighting, &mut rng);
             let body = AbsolutePose { heading, ..body };
-            (RenderScene { ball: Some(ball), robots }, CameraView { body, head, motion }, lighting)
+            (
+                RenderScene { ball: Some(ball), robots },
+                CameraView { body, head, motion, ..CameraView::default() },
+                lighting,
+            )
         })
         .collect()
 }

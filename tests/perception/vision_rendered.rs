@@ -129,7 +129,7 @@ fn the_rendered_ball_under_motion_blur_and_a_lighting_change() {
 
 /// What a robot at `body` sees of the field with no ball and no other robot.
 fn field_view(renderer: &Renderer, vision: &Vision, body: AbsolutePose, head: HeadJoints) -> (Percepts, Detections) {
-    let view = CameraView { body, head, motion: CameraMotion::default() };
+    let view = CameraView { body, head, ..CameraView::default() };
     let scene = RenderScene::default();
     let frame = renderer
         .render(&scene, &view, &Lighting::NEUTRAL, csbp::clock::Timestamp::ZERO, &mut ChaCha8Rng::seed_from_u64(9))

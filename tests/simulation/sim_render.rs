@@ -32,7 +32,7 @@ fn cameras() -> Vec<(&'static str, Renderer)> {
 
 /// A robot near the centre circle facing +x (the yellow goal) with its head as given.
 fn view(head: HeadJoints) -> CameraView {
-    CameraView { body: AbsolutePose::new(-1.0, 0.3, 0.0), head, motion: CameraMotion::default() }
+    CameraView { body: AbsolutePose::new(-1.0, 0.3, 0.0), head, ..CameraView::default() }
 }
 
 fn ball_at(body: &AbsolutePose, forward: f64, left: f64) -> SceneBall {
@@ -236,4 +236,37 @@ fn a_running_worlds_robots_are_rendered_from_their_pose_and_head() {
     let again = WorldCameras::new(world).unwrap().render(world, 0).unwrap().unwrap();
     assert_eq!(first.frame.image.bytes(), again.frame.image.bytes());
     assert!(cameras.render(world, world.robots.len()).is_none());
+}
+
+#[test]
+fn a_falling_or_lying_robots_camera_looks_where_its_leaning_head_points() {
+    use csbp::clock::Clock;
+    use csbp::sim::body::Posture;
+    use csbp::sim::headless::Headless;
+    use csbp::sim::render::WorldCameras;
+    use csbp::vocabulary::body::LyingPose;
+    let mut headless = Headless::walking(config(), 4, Generation::Gen2009, Clock::start()).unwrap();
+    headless.run_for(1.0);
+    let upright = headless.world.robots[0].body.posture;
+    let mut share = |posture: Option<Posture>, object: SceneObject| {
+        let world = &mut headless.world;
+        world.robots[0].body.posture = posture.unwrap_or(upright);
+        let labels = WorldCameras::new(world).unwrap().render(world, 0).unwrap().unwrap().labels;
+        let floor = labels.count(SceneObject::Carpet) + labels.count(SceneObject::Line);
+        let seen = floor + labels.count(SceneObject::Background);
+        let part = if object == SceneObject::Carpet { floor } else { labels.count(object) };
+        part as f64 / seen.max(1) as f64
+    };
+    let lying = |pose| Some(Posture::Lying { pose, since: 1.0, stand_up: None });
+    let upright_floor = share(None, SceneObject::Carpet);
+    assert!(upright_floor > 0.3 && upright_floor < 0.95, "upright: {upright_floor:.2} of the image is floor");
+    // On its back the camera looks up: mostly what is above the field.
+    let supine = share(lying(LyingPose::Supine), SceneObject::Background);
+    assert!(supine > 0.8, "supine: only {supine:.2} of the image is above the field");
+    // On its front it looks into the carpet right before it.
+    let prone = share(lying(LyingPose::Prone), SceneObject::Carpet);
+    assert!(prone > 0.9, "prone: only {prone:.2} of the image is floor");
+    // Half way through a fall forward the view has tipped towards the floor.
+    let falling = share(Some(Posture::Falling { pose: LyingPose::Prone, remaining: 0.05 }), SceneObject::Carpet);
+    assert!(falling > upright_floor, "falling forward: floor {falling:.2}, upright {upright_floor:.2}");
 }

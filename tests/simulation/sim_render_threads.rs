@@ -1,7 +1,7 @@
 //! Rendering on several threads: a frame's rows are cast, blurred and exposed in bands on
 //! scoped threads, and the bytes and labels are the same for any thread count; a rendered match
 //! plays the same (same event log hash) on one render thread as on two; the count is a
-//! validated key.
+//! validated key; a pushed robot keeps receiving frames while it lies.
 
 use csbp::clock::Timestamp;
 use csbp::sim::config::SimConfig;
@@ -73,4 +73,27 @@ fn the_render_thread_count_is_a_validated_key() {
     assert!(SimConfig::with_overrides("[render]\nthreads = 2\n").is_ok());
     let error = SimConfig::with_overrides("[render]\nthreads = 0\n").unwrap_err().to_string();
     assert!(error.contains("render.threads"), "{error}");
+}
+
+#[test]
+fn a_pushed_robot_keeps_receiving_camera_frames_while_it_lies() {
+    // Robot 1 of the home team is pushed over at 27 s, in play; robot 2 stays up. Both cameras
+    // run the whole match: the lying robot's frames show the floor or the ceiling, but they come.
+    let mut setup = rendered_match(2);
+    setup.faults = vec![csbp::sim::faults::FaultSpec::parse("push:home:1@27").unwrap()];
+    setup.limit = Some(std::time::Duration::from_secs(34));
+    let outcome = play(&setup).unwrap();
+    let robots = &outcome.result.robots;
+    let home = robots.first().map(|r| r.team).unwrap();
+    let robot = |number| robots.iter().find(|r| r.team == home && r.number == number).unwrap();
+    let (pushed, upright) = (robot(1), robot(2));
+    assert!(pushed.down_max_seconds > 1.0, "the pushed robot lay {} s", pushed.down_max_seconds);
+    assert!(upright.frames > 100, "{} frames", upright.frames);
+    assert!(
+        pushed.frames + 1 >= upright.frames,
+        "the pushed robot got {} frames, its teammate {} (it lay {:.1} s)",
+        pushed.frames,
+        upright.frames,
+        pushed.down_max_seconds
+    );
 }

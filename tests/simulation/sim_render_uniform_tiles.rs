@@ -6,7 +6,7 @@
 use csbp::clock::Timestamp;
 use csbp::hw::camera::HeadJoints;
 use csbp::sim::config::SimConfig;
-use csbp::sim::render::{CameraView, Renderer};
+use csbp::sim::render::{BodyLean, CameraView, Renderer};
 use csbp::vocabulary::robot::Generation;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -28,6 +28,21 @@ fn the_shortcut_changes_no_pixel_and_fills_a_good_share_of_the_tiles() {
         })
         .collect();
     views.extend(extra);
+    // Leaning and lying bodies: the camera low over the floor, looking into it or up.
+    let lying: Vec<_> = views
+        .iter()
+        .take(3)
+        .enumerate()
+        .map(|(k, (scene, view, lighting))| {
+            let lean = [
+                BodyLean { pitch: 1.5, roll: 0.0 },
+                BodyLean { pitch: -1.5, roll: 0.0 },
+                BodyLean { pitch: 0.4, roll: 1.5 },
+            ][k];
+            (scene.clone(), CameraView { lean, ..*view }, *lighting)
+        })
+        .collect();
+    views.extend(lying);
     for (generation, width, height) in
         [(Generation::Gen2009, 320, 240), (Generation::Gen2009, 640, 480), (Generation::Gen2008, 160, 120)]
     {

@@ -6,7 +6,7 @@
 //! ```text
 //! let renderer = Renderer::for_profile(Generation::Gen2009, &sim_config)?;   // once
 //! let scene = RenderScene { ball: Some(SceneBall { position, radius }), robots: vec![…] };
-//! let view = CameraView { body: pose, head: HeadJoints { pan, tilt }, motion: CameraMotion::default() };
+//! let view = CameraView { body: pose, head: HeadJoints { pan, tilt }, ..CameraView::default() };
 //! let rendered = renderer.render(&scene, &view, &Lighting::NEUTRAL, exposure, &mut rng)?;
 //! // rendered.frame: CameraFrame (YUYV image, exposure, head joints); rendered.labels: truth
 //! ```
@@ -35,7 +35,7 @@ pub use config::RenderConfig;
 pub use labels::{LabelImage, ObjectExtent, SceneObject};
 pub use lighting::Lighting;
 pub use renderer::{RenderedFrame, Renderer};
-pub use scene::{CameraMotion, CameraView, RenderScene, SceneBall, SceneRobot};
+pub use scene::{BodyLean, CameraMotion, CameraView, RenderScene, SceneBall, SceneRobot};
 pub use world_cameras::WorldCameras;
 
 /// A frame that cannot be rendered.

@@ -16,7 +16,7 @@ use super::ground::Ground;
 use super::labels::{LabelImage, SceneObject};
 use super::lighting::{Lighting, Shading};
 use super::rays::{Cone, LensRays, TILE};
-use super::scene::{CameraView, RenderScene};
+use super::scene::{BodyLean, CameraView, RenderScene};
 use super::sensor::{Planes, Sensor};
 use super::shapes::Shape;
 use super::solids::{fixed_solids, moving_solids, Solid};
@@ -27,6 +27,9 @@ use crate::hw::camera::{CameraFrame, CameraMount, ColourClass, HeadJoints, Lens,
 use crate::sim::config::SimConfig;
 use crate::sim::field::Field;
 use crate::vocabulary::robot::Generation;
+
+/// The lowest the optical centre gets (m): a lying robot's head holds the camera this high.
+const LYING_HEAD_HEIGHT: f64 = 0.06;
 
 /// How many solids one frame may hold (fixed ones, the ball and robots): one bit each per tile.
 pub const MAX_SOLIDS: usize = 128;
@@ -111,13 +114,37 @@ impl Renderer {
         &self.config
     }
 
-    /// Camera frame → absolute frame at the optical centre: the body heading adds to the pan.
+    /// Camera frame → absolute frame at the optical centre: upright, the body heading adds to
+    /// the pan; a leaning body turns the head's frame by its pitch and roll first.
     fn rotation(&self, view: &CameraView, dt: f64) -> Rotation3<f64> {
         let motion = view.motion;
-        CameraMount::rotation(HeadJoints {
-            pan: view.body.heading + view.head.pan + (motion.pan_rate + motion.turn_rate) * dt,
-            tilt: view.head.tilt + motion.tilt_rate * dt,
-        })
+        if view.lean == BodyLean::default() {
+            return CameraMount::rotation(HeadJoints {
+                pan: view.body.heading + view.head.pan + (motion.pan_rate + motion.turn_rate) * dt,
+                tilt: view.head.tilt + motion.tilt_rate * dt,
+            });
+        }
+        let head =
+            HeadJoints { pan: view.head.pan + motion.pan_rate * dt, tilt: view.head.tilt + motion.tilt_rate * dt };
+        Self::body_rotation(view, dt) * CameraMount::rotation(head)
+    }
+
+    /// Body frame → absolute frame: the heading about the vertical, then the lean.
+    fn body_rotation(view: &CameraView, dt: f64) -> Rotation3<f64> {
+        Rotation3::from_axis_angle(&Vector3::z_axis(), view.body.heading + view.motion.turn_rate * dt)
+            * Rotation3::from_axis_angle(&Vector3::y_axis(), view.lean.pitch)
+            * Rotation3::from_axis_angle(&Vector3::x_axis(), view.lean.roll)
+    }
+
+    /// The optical centre (absolute, z above the floor): the profile's height above the feet
+    /// along the body's axis, and never lower than a lying head holds it.
+    fn optical_centre(&self, view: &CameraView) -> [f32; 3] {
+        let (x, y) = (view.body.position.x, view.body.position.y);
+        if view.lean == BodyLean::default() {
+            return [x as f32, y as f32, self.mount.height as f32];
+        }
+        let centre = Self::body_rotation(view, 0.0) * Vector3::new(0.0, 0.0, self.mount.height);
+        [(x + centre.x) as f32, (y + centre.y) as f32, centre.z.max(LYING_HEAD_HEIGHT) as f32]
     }
 
     /// Renders one frame exposed around `exposure` with the truth behind every pixel. The
@@ -171,7 +198,7 @@ impl Renderer {
         let m = rotation.matrix();
         let frame = Frame {
             r: std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)] as f32)),
-            origin: [view.body.position.x as f32, view.body.position.y as f32, self.mount.height as f32],
+            origin: self.optical_centre(view),
             plain: self.plain_colours(lighting),
             lighting,
         };
@@ -269,7 +296,7 @@ impl Renderer {
         self.prepare(scene, view, &rotation, buffers)?;
         let m = rotation.matrix();
         let r: [[f32; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)] as f32));
-        let origin = [view.body.position.x as f32, view.body.position.y as f32, self.mount.height as f32];
+        let origin = self.optical_centre(view);
         let uniform = self
             .rays
             .tiles
@@ -298,7 +325,7 @@ impl Renderer {
         if solids.len() > MAX_SOLIDS {
             return Err(RenderError::TooManyObjects { solids: solids.len(), limit: MAX_SOLIDS });
         }
-        let origin = [view.body.position.x as f32, view.body.position.y as f32, self.mount.height as f32];
+        let origin = self.optical_centre(view);
         relative.clear();
         relative.extend(solids.iter().map(|s| Solid { shape: s.shape.translated(origin), ..*s }));
         bounds.clear();
@@ -308,8 +335,7 @@ impl Renderer {
         let upward = [m[(2, 0)] as f32, m[(2, 1)] as f32, m[(2, 2)] as f32];
         candidates.extend(self.rays.tiles.iter().map(|tile| {
             let cone = &tile.cone;
-            let reach =
-                if self.shortcuts { floor_reach(upward, cone, self.mount.height as f32) } else { f32::INFINITY };
+            let reach = if self.shortcuts { floor_reach(upward, cone, origin[2]) } else { f32::INFINITY };
             let mut reached: u128 = 0;
             for (index, &(direction, angle, cos, sin, near)) in bounds.iter().enumerate() {
                 // Behind the floor for every ray of the tile: the floor hides it.

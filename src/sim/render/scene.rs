@@ -38,11 +38,21 @@ pub struct CameraMotion {
     pub turn_rate: f64,
 }
 
-/// Where the camera is at the middle of the exposure: the body's pose on the floor and the
-/// head joints read back from the servos (the camera height is the profile's).
+/// How far the body leans from upright (rad): `pitch` forward (+) or backward, `roll` to the
+/// side. Zero for a standing robot; a falling one leans ever more, a lying one ~1.5 rad.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct BodyLean {
+    pub pitch: f64,
+    pub roll: f64,
+}
+
+/// Where the camera is at the middle of the exposure: the body's pose on the floor, how it
+/// leans and the head joints read back from the servos (the camera sits the profile's height
+/// above the feet along the body's axis).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct CameraView {
     pub body: AbsolutePose,
     pub head: HeadJoints,
     pub motion: CameraMotion,
+    pub lean: BodyLean,
 }

@@ -12,7 +12,7 @@ use rand_chacha::ChaCha8Rng;
 
 use super::lighting::Lighting;
 use super::renderer::{RenderedFrame, Renderer};
-use super::scene::{CameraMotion, CameraView, RenderScene, SceneBall, SceneRobot};
+use super::scene::{BodyLean, CameraMotion, CameraView, RenderScene, SceneBall, SceneRobot};
 use super::RenderError;
 use crate::clock::Timestamp;
 use crate::hw::camera::{CameraFrame, HeadJoints, LensError};
@@ -96,6 +96,8 @@ impl WorldCameras {
         let pose = robot.body.pose;
         let head = HeadJoints { pan: robot.body.state.head_pan, tilt: robot.body.state.head_tilt };
         let generation = robot.identity.generation;
+        // A falling or lying body leans: its camera looks where the leaning head points.
+        let lean = robot.body.load().tilt;
         let camera = self.camera(index)?;
         let motion = match camera.previous {
             Some((before, head_before, then)) if now > then => {
@@ -109,7 +111,7 @@ impl WorldCameras {
             _ => CameraMotion::default(),
         };
         camera.previous = Some((pose, head, now));
-        let view = CameraView { body: pose, head, motion };
+        let view = CameraView { body: pose, head, motion, lean: BodyLean { pitch: lean.pitch, roll: lean.roll } };
         let (lighting, mut rng) = (camera.lighting, camera.rng.clone());
         let shot = shoot(self.renderer(generation), &scene, &view, &lighting, Timestamp::from_millis(now_ms), &mut rng);
         if let Some(camera) = self.robots.get_mut(index) {

@@ -61,9 +61,10 @@ impl World {
 }
 
 impl World {
-    /// Mode `rendered`: each due robot's camera frame as pixels. A blind camera, a robot off the
-    /// field and one lying on the floor deliver no frame (the renderer knows only an upright
-    /// camera); the robot keeps what it saw last, as with a camera that stops delivering.
+    /// Mode `rendered`: each due robot's camera frame as pixels, also while it falls or lies
+    /// (the camera then looks where the leaning head points). A blind camera, a robot off the
+    /// field and one powered off deliver no frame; the robot keeps what it saw last, as with a
+    /// camera that stops delivering.
     fn rendered_frames(&mut self, now_ms: u64) {
         let Some(mut cameras) = self.cameras.take() else { return };
         for index in 0..self.robots.len() {
@@ -73,7 +74,7 @@ impl World {
             }
             robot.next_frame_ms += robot.camera.frame_period_ms();
             let blind = robot.blind_until.is_some_and(|until| now_ms < until);
-            if !robot.powered || blind || robot.removed || robot.body.down() || robot.attachment.is_none() {
+            if !robot.powered || blind || robot.removed || robot.attachment.is_none() {
                 continue;
             }
             let frame = match cameras.frame(self, index) {
