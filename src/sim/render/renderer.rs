@@ -185,19 +185,34 @@ impl Renderer {
         rng: &mut ChaCha8Rng,
         labels: Option<&mut LabelImage>,
     ) -> Result<CameraFrame, RenderError> {
-        // A renderer used from inside its own frame (it cannot be: nothing here calls out) would
-        // find its buffers taken; it then works in fresh ones rather than fail.
-        let mut borrowed = self.buffers.try_borrow_mut();
-        let mut fresh = None;
-        let buffers: &mut FrameBuffers = match borrowed.as_deref_mut() {
-            Ok(buffers) => buffers,
-            Err(_) => fresh.insert(FrameBuffers::new(self.lens().width(), self.lens().height())),
-        };
+        self.with_buffers(|buffers| self.render_in(buffers, scene, view, lighting, exposure, rng, labels))
+    }
+
+    /// Runs `work` in the renderer's frame buffers. A renderer used from inside its own frame
+    /// (it cannot be: nothing here calls out) would find them taken; it then works in fresh
+    /// ones rather than fail.
+    fn with_buffers<T>(&self, work: impl FnOnce(&mut FrameBuffers) -> T) -> T {
+        match self.buffers.try_borrow_mut() {
+            Ok(mut buffers) => work(&mut buffers),
+            Err(_) => work(&mut FrameBuffers::new(self.lens().width(), self.lens().height())),
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn render_in(
+        &self,
+        buffers: &mut FrameBuffers,
+        scene: &RenderScene,
+        view: &CameraView,
+        lighting: &Lighting,
+        exposure: Timestamp,
+        rng: &mut ChaCha8Rng,
+        labels: Option<&mut LabelImage>,
+    ) -> Result<CameraFrame, RenderError> {
         let rotation = self.rotation(view, 0.0);
         self.prepare(scene, view, &rotation, buffers)?;
-        let m = rotation.matrix();
         let frame = Frame {
-            r: std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)] as f32)),
+            r: single_precision(&rotation),
             origin: self.optical_centre(view),
             plain: self.plain_colours(lighting),
             lighting,
@@ -286,16 +301,18 @@ impl Renderer {
     /// How many of the frame's tiles the uniform-tile shortcut fills without casting a ray, of
     /// how many tiles (what the shortcut saves on this view; the frame is not rendered).
     pub fn uniform_tile_count(&self, scene: &RenderScene, view: &CameraView) -> Result<(usize, usize), RenderError> {
-        let mut borrowed = self.buffers.try_borrow_mut();
-        let mut fresh = None;
-        let buffers: &mut FrameBuffers = match borrowed.as_deref_mut() {
-            Ok(buffers) => buffers,
-            Err(_) => fresh.insert(FrameBuffers::new(self.lens().width(), self.lens().height())),
-        };
+        self.with_buffers(|buffers| self.count_uniform_tiles(buffers, scene, view))
+    }
+
+    fn count_uniform_tiles(
+        &self,
+        buffers: &mut FrameBuffers,
+        scene: &RenderScene,
+        view: &CameraView,
+    ) -> Result<(usize, usize), RenderError> {
         let rotation = self.rotation(view, 0.0);
         self.prepare(scene, view, &rotation, buffers)?;
-        let m = rotation.matrix();
-        let r: [[f32; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)] as f32));
+        let r = single_precision(&rotation);
         let origin = self.optical_centre(view);
         let uniform = self
             .rays
@@ -392,6 +409,12 @@ impl Renderer {
             near as f32,
         )
     }
+}
+
+/// The rotation's matrix in `f32`, as the pixels use it.
+fn single_precision(rotation: &Rotation3<f64>) -> [[f32; 3]; 3] {
+    let m = rotation.matrix();
+    std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)] as f32))
 }
 
 /// How far along its rays a tile's cone can see before the floor, `height` below the optical
