@@ -37,6 +37,14 @@ pub struct LocalisingPerception {
 }
 
 impl LocalisingPerception {
+    /// A frame the robot's own vision read: as [`Self::frame`], but while the real-time loop
+    /// reports the body fallen it brings no detections (a camera on a lying body looks along
+    /// the floor or up, and the vision's geometry assumes an upright body).
+    pub fn vision_frame(&mut self, percepts: Percepts) {
+        let fallen = self.writer.read().sensors.fallen;
+        self.frame(if fallen { percepts.without_detections() } else { percepts });
+    }
+
     pub fn frame(&mut self, mut percepts: Percepts) {
         if percepts.localisation.is_some() {
             // The simulator's pose model: its frames without a pose (a blind camera, a robot

@@ -55,11 +55,8 @@ impl RobotAttachment for StackAttachment {
         match vision.see(&image.frame) {
             Ok((mut percepts, detections)) => {
                 percepts.localisation = image.pose_oracle;
-                // While the real-time loop reports the body fallen, the frame brings nothing.
-                if self.perception.writer.read().sensors.fallen {
-                    percepts = percepts.without_detections();
-                }
-                self.camera_frame(percepts);
+                self.perception.vision_frame(percepts);
+                self.robot.world_changed(WorldChange::Percepts);
                 if let Some(sight) = &self.sight {
                     sight.put(SeenFrame { frame: image.frame, detections });
                 }

@@ -65,16 +65,12 @@ pub(super) async fn receive_camera(mut side: CameraSide) {
                 if restamp {
                     percepts.frame_time = now;
                 }
-                // While the real-time loop reports the body fallen, the frame brings nothing.
-                if side.perception.borrow().writer.read().sensors.fallen {
-                    percepts = percepts.without_detections();
-                }
                 {
                     let mut counts = side.counts.borrow_mut();
                     counts.camera.percepts += 1;
                     counts.camera.ball_sightings += u64::from(percepts.ball.is_some());
                 }
-                side.perception.borrow_mut().frame(percepts);
+                side.perception.borrow_mut().vision_frame(percepts);
                 side.robot.world_changed(WorldChange::Percepts);
             }
             CameraNews::Lost(error) => {
