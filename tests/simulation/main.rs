@@ -18,6 +18,7 @@ mod sim_perception;
 mod sim_perception_modes;
 mod sim_referee;
 mod sim_render;
+mod sim_render_pipeline;
 mod sim_render_threads;
 mod sim_render_uniform_tiles;
 mod sim_sensors;

@@ -1,7 +1,8 @@
 //! Rendering on several threads: a frame's rows are cast, blurred and exposed in bands on
 //! scoped threads, and the bytes and labels are the same for any thread count; a rendered match
-//! plays the same (same event log hash) on one render thread as on two; the count is a
-//! validated key; a pushed robot keeps receiving frames while it lies.
+//! (its frames rendered by helper threads while it goes on) plays the same (same event log hash)
+//! on one, two and three render threads; the count is a validated key; a pushed robot keeps
+//! receiving frames while it lies.
 
 use csbp::clock::Timestamp;
 use csbp::sim::config::SimConfig;
@@ -62,10 +63,12 @@ fn rendered_match(threads: u32) -> MatchSetup {
 }
 
 #[test]
-fn a_rendered_match_plays_the_same_on_one_and_on_two_render_threads() {
+fn a_rendered_match_plays_the_same_on_one_two_and_three_render_threads() {
     let one = play(&rendered_match(1)).unwrap();
-    let two = play(&rendered_match(2)).unwrap();
-    assert_eq!(one.result.log_hash, two.result.log_hash);
+    for threads in [2, 3] {
+        let many = play(&rendered_match(threads)).unwrap();
+        assert_eq!(one.result.log_hash, many.result.log_hash, "{threads} render threads");
+    }
 }
 
 #[test]

@@ -85,8 +85,9 @@ pub struct NoiseConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RenderConfig {
-    /// Threads one frame is rendered on (its rows split among them; the same bytes for any
-    /// count): 1 renders on the calling thread alone.
+    /// Threads a match renders its frames on (the match's own and `threads − 1` helpers,
+    /// `super::frame_pipeline`), and that one frame rendered alone splits its rows among; the
+    /// same bytes for any count. 1 renders on the calling thread alone.
     pub threads: u32,
     pub gen2009: ImageProfile,
     pub gen2008: ImageProfile,

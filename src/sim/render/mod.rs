@@ -11,14 +11,17 @@
 //! // rendered.frame: CameraFrame (YUYV image, exposure, head joints); rendered.labels: truth
 //! ```
 //!
-//! `WorldCameras` renders the robots of a running `World` the same way. Rendering draws only
-//! from the RNG it is handed, a fixed number of draws per frame: same seed, same bytes.
+//! `WorldCameras` renders the robots of a running `World` the same way, on a render thread of
+//! its own (`frame_pipeline`): a frame exposed at one body cycle reaches its robot at the next.
+//! Rendering draws only from the RNG it is handed, a fixed number of draws per frame: same
+//! seed, same bytes.
 
 pub mod bands;
 pub mod blur;
 pub mod cast;
 pub mod config;
 pub mod frame_buffers;
+pub mod frame_pipeline;
 pub mod ground;
 pub mod labels;
 pub mod lighting;
@@ -27,6 +30,7 @@ pub mod renderer;
 pub mod scene;
 pub mod sensor;
 pub mod shapes;
+pub mod shot;
 pub mod solids;
 pub mod uniform_tiles;
 pub mod world_cameras;
@@ -36,7 +40,8 @@ pub use labels::{LabelImage, ObjectExtent, SceneObject};
 pub use lighting::Lighting;
 pub use renderer::{RenderedFrame, Renderer};
 pub use scene::{BodyLean, CameraMotion, CameraView, RenderScene, SceneBall, SceneRobot};
-pub use world_cameras::WorldCameras;
+pub use shot::{Renderers, Shot};
+pub use world_cameras::{ExposedFrame, WorldCameras};
 
 /// A frame that cannot be rendered.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

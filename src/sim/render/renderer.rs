@@ -81,6 +81,13 @@ impl Renderer {
         self
     }
 
+    /// The same renderer splitting each frame's rows among `threads` threads (1: the frame is
+    /// rendered on the calling thread alone). The bytes are the same for any count.
+    pub fn on_threads(mut self, threads: u32) -> Renderer {
+        self.config.threads = threads.max(1);
+        self
+    }
+
     /// The camera of a generation profile at its configured resolution: lens kind and size from
     /// `[render.genXXXX]`, opening angle and height from `[perception.genXXXX]`.
     pub fn for_profile(generation: Generation, sim: &SimConfig) -> Result<Renderer, LensError> {

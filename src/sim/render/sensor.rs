@@ -61,7 +61,18 @@ impl Sensor {
     /// always takes the same number of draws.
     pub fn draw(pixels: usize, rng: &mut ChaCha8Rng, bits: &mut Vec<u64>) {
         bits.clear();
-        bits.extend((0..pixels / 2).map(|_| rng.next_u64()));
+        bits.extend((0..Self::draws(pixels)).map(|_| rng.next_u64()));
+    }
+
+    /// How many 64-bit draws [`Sensor::draw`] takes for a frame of `pixels` pixels.
+    pub fn draws(pixels: usize) -> usize {
+        pixels / 2
+    }
+
+    /// `rng` as [`Sensor::draw`] leaves it for a frame of `pixels` pixels, without drawing
+    /// (a 64-bit draw takes two of the stream's 32-bit words).
+    pub fn skip(pixels: usize, rng: &mut ChaCha8Rng) {
+        rng.set_word_pos(rng.get_word_pos() + 2 * Self::draws(pixels) as u128);
     }
 
     /// The YUYV bytes of whole pixel pairs of the planes `y`, `u`, `v` with the noise of
@@ -75,6 +86,27 @@ impl Sensor {
             let u = (u[0] + u[1]) / 2.0 + noise(bits >> 32, self.chroma);
             let v = (v[0] + v[1]) / 2.0 + noise(bits >> 48, self.chroma);
             out.copy_from_slice(&[quantise(y0), quantise(u), quantise(y1), quantise(v)]);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::SeedableRng;
+
+    use super::*;
+
+    #[test]
+    fn skipping_a_frame_leaves_the_generator_where_drawing_it_does() {
+        for (pixels, warm_up) in [(320 * 240, 0), (160 * 120, 3), (6, 1)] {
+            let mut drawn = ChaCha8Rng::seed_from_u64(7);
+            for _ in 0..warm_up {
+                drawn.next_u32();
+            }
+            let mut skipped = drawn.clone();
+            Sensor::draw(pixels, &mut drawn, &mut Vec::new());
+            Sensor::skip(pixels, &mut skipped);
+            assert_eq!(drawn.next_u64(), skipped.next_u64(), "{pixels} pixels after {warm_up} words");
         }
     }
 }

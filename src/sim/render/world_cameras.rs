@@ -7,18 +7,24 @@
 //! rendering never draws from the world's random numbers: a match plays the same with or
 //! without cameras rendering.
 
+use std::collections::VecDeque;
+
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
+use super::frame_pipeline::FramePipeline;
 use super::lighting::Lighting;
 use super::renderer::{RenderedFrame, Renderer};
 use super::scene::{BodyLean, CameraMotion, CameraView, RenderScene, SceneBall, SceneRobot};
+use super::sensor::Sensor;
+use super::shot::{Renderers, Shot};
 use super::RenderError;
 use crate::clock::Timestamp;
 use crate::hw::camera::{CameraFrame, HeadJoints, LensError};
 use crate::sim::field::AbsolutePose;
 use crate::sim::world::World;
 use crate::vocabulary::robot::Generation;
+use crate::world::Pose;
 
 /// The stream of a robot's rendering random numbers (ChaCha stream id), apart from any other.
 const RENDER_STREAM: u64 = 0x5265_6e64;
@@ -31,64 +37,93 @@ struct RobotCamera {
     previous: Option<(AbsolutePose, HeadJoints, f64)>,
 }
 
-/// Renderers per generation and per-robot camera state.
+/// A frame exposed at an earlier body cycle, rendered meanwhile, ready for its robot, with the
+/// pose the simulator's localisation model gave at the exposure.
+#[derive(Debug)]
+pub struct ExposedFrame {
+    pub robot: usize,
+    pub frame: Result<CameraFrame, RenderError>,
+    pub pose_oracle: Option<Pose>,
+}
+
+/// Per-robot camera state, and the renderers and render threads of the frames on their way to
+/// the robots.
 pub struct WorldCameras {
-    gen2009: Renderer,
-    gen2008: Renderer,
     robots: Vec<RobotCamera>,
     seed: u64,
+    pipeline: FramePipeline,
+    /// The localisation model's poses of the shots in the pipeline, in the same order.
+    oracles: VecDeque<Option<Pose>>,
 }
 
 impl WorldCameras {
     /// Cameras at the profiles' configured resolutions.
     pub fn new(world: &World) -> Result<WorldCameras, LensError> {
+        // The renderers render each frame on one thread: the pipeline spreads the frames.
+        let renderers = Renderers::new(&world.config)?.single_threaded();
         Ok(WorldCameras {
-            gen2009: Renderer::for_profile(Generation::Gen2009, &world.config)?,
-            gen2008: Renderer::for_profile(Generation::Gen2008, &world.config)?,
+            pipeline: FramePipeline::new(renderers, world.config.render.threads as usize),
             robots: Vec::new(),
             seed: world.seed,
+            oracles: VecDeque::new(),
         })
     }
 
     pub fn renderer(&self, generation: Generation) -> &Renderer {
-        match generation {
-            Generation::Gen2009 | Generation::Gen2010 => &self.gen2009,
-            Generation::Gen2008 => &self.gen2008,
-        }
+        self.pipeline.renderers().of(generation)
     }
 
     fn camera(&mut self, index: usize) -> Option<&mut RobotCamera> {
         while self.robots.len() <= index {
             let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
             rng.set_stream(RENDER_STREAM + self.robots.len() as u64);
-            let lighting = Lighting::draw(&self.gen2009.config().lighting, &mut rng);
+            let lighting =
+                Lighting::draw(&self.pipeline.renderers().of(Generation::Gen2009).config().lighting, &mut rng);
             self.robots.push(RobotCamera { rng, lighting, previous: None });
         }
         self.robots.get_mut(index)
     }
 
-    /// The frame robot `index` takes now with the truth behind its pixels, or None for a robot
-    /// not in the world.
+    /// The frame robot `index` takes now with the truth behind its pixels, rendered here and
+    /// now, or None for a robot not in the world.
     pub fn render(&mut self, world: &World, index: usize) -> Option<Result<RenderedFrame, RenderError>> {
-        self.take(world, index, |renderer, scene, view, lighting, exposure, rng| {
-            renderer.render(scene, view, lighting, exposure, rng)
-        })
+        let mut shot = self.shoot(world, index)?;
+        let renderer = self.pipeline.renderers().of(shot.generation);
+        Some(renderer.render(&shot.scene, &shot.view, &shot.lighting, shot.exposure, &mut shot.rng))
     }
 
-    /// The same frame alone, as the robot receives it (the same bytes as [`Self::render`]).
-    pub fn frame(&mut self, world: &World, index: usize) -> Option<Result<CameraFrame, RenderError>> {
-        self.take(world, index, |renderer, scene, view, lighting, exposure, rng| {
-            renderer.render_frame(scene, view, lighting, exposure, rng)
-        })
+    /// Robot `index` exposes a frame now: it is rendered on a render thread and comes back
+    /// from [`Self::developed_before`] (the same bytes as [`Self::render`]'s frame). False for a robot
+    /// not in the world.
+    pub fn expose(&mut self, world: &World, index: usize, pose_oracle: Option<Pose>) -> bool {
+        let Some(shot) = self.shoot(world, index) else { return false };
+        self.pipeline.submit(shot);
+        self.oracles.push_back(pose_oracle);
+        true
     }
 
-    /// Robot `index`'s view now, handed to `shoot` with its camera's renderer, light and noise.
-    fn take<T>(
-        &mut self,
-        world: &World,
-        index: usize,
-        shoot: impl FnOnce(&Renderer, &RenderScene, &CameraView, &Lighting, Timestamp, &mut ChaCha8Rng) -> T,
-    ) -> Option<T> {
+    /// Where this body cycle's exposures begin: [`Self::developed_before`] it are the frames
+    /// exposed at earlier cycles.
+    pub fn cycle_start(&self) -> u64 {
+        self.pipeline.next_number()
+    }
+
+    /// Every frame exposed before `cycle_start` and not yet taken, in the order of exposure
+    /// (rendering queued shots meanwhile, or waiting for the render threads).
+    pub fn developed_before(&mut self, cycle_start: u64) -> Vec<ExposedFrame> {
+        let developed = self.pipeline.developed_before(cycle_start);
+        let mut frames = Vec::with_capacity(developed.len());
+        for shot in developed {
+            let pose_oracle = self.oracles.pop_front().flatten();
+            frames.push(ExposedFrame { robot: shot.robot, frame: shot.frame, pose_oracle });
+        }
+        frames
+    }
+
+    /// Robot `index`'s view now with its camera's light and noise: the shot takes the noise
+    /// generator as it stands, the camera's own moves on past the frame's noise (so the next
+    /// shot needs nothing back from this one's rendering).
+    fn shoot(&mut self, world: &World, index: usize) -> Option<Shot> {
         let robot = world.robots.get(index)?;
         let scene = scene_for(world, index);
         let now_ms = world.ticks * world.tick_ms();
@@ -98,6 +133,8 @@ impl WorldCameras {
         let generation = robot.identity.generation;
         // A falling or lying body leans: its camera looks where the leaning head points.
         let lean = robot.body.load().tilt;
+        let lens = self.pipeline.renderers().of(generation).lens();
+        let pixels = lens.width() as usize * lens.height() as usize;
         let camera = self.camera(index)?;
         let motion = match camera.previous {
             Some((before, head_before, then)) if now > then => {
@@ -111,13 +148,18 @@ impl WorldCameras {
             _ => CameraMotion::default(),
         };
         camera.previous = Some((pose, head, now));
+        let rng = camera.rng.clone();
+        Sensor::skip(pixels, &mut camera.rng);
         let view = CameraView { body: pose, head, motion, lean: BodyLean { pitch: lean.pitch, roll: lean.roll } };
-        let (lighting, mut rng) = (camera.lighting, camera.rng.clone());
-        let shot = shoot(self.renderer(generation), &scene, &view, &lighting, Timestamp::from_millis(now_ms), &mut rng);
-        if let Some(camera) = self.robots.get_mut(index) {
-            camera.rng = rng;
-        }
-        Some(shot)
+        Some(Shot {
+            robot: index,
+            generation,
+            scene,
+            view,
+            lighting: camera.lighting,
+            exposure: Timestamp::from_millis(now_ms),
+            rng,
+        })
     }
 }
 

@@ -1,5 +1,6 @@
 //! Camera frames: at each robot's camera rate, its percepts (perception mode `model`) or its
-//! rendered frame (mode `rendered`; the analytic percepts are then not computed at all).
+//! rendered frame (mode `rendered`, delivered one body cycle after the exposure; the analytic
+//! percepts are then not computed at all).
 
 use super::*;
 use crate::sim::attachment::CameraImage;
@@ -61,12 +62,14 @@ impl World {
 }
 
 impl World {
-    /// Mode `rendered`: each due robot's camera frame as pixels, also while it falls or lies
-    /// (the camera then looks where the leaning head points). A blind camera, a robot off the
-    /// field and one powered off deliver no frame; the robot keeps what it saw last, as with a
-    /// camera that stops delivering.
+    /// Mode `rendered`: each due robot's camera exposes a frame, also while it falls or lies
+    /// (the camera then looks where the leaning head points); the frame is rendered on the
+    /// render threads while the match goes on and reaches the robot at the next body cycle. A
+    /// blind camera, a robot off the field and one powered off expose no frame; the robot keeps
+    /// what it saw last, as with a camera that stops delivering.
     fn rendered_frames(&mut self, now_ms: u64) {
         let Some(mut cameras) = self.cameras.take() else { return };
+        let cycle_start = cameras.cycle_start();
         for index in 0..self.robots.len() {
             let robot = &mut self.robots[index];
             if robot.next_frame_ms > now_ms {
@@ -77,21 +80,26 @@ impl World {
             if !robot.powered || blind || robot.removed || robot.attachment.is_none() {
                 continue;
             }
-            let frame = match cameras.frame(self, index) {
-                Some(Ok(frame)) => frame,
-                Some(Err(error)) => {
-                    tracing::warn!(%error, robot = index, "camera frame not rendered");
-                    continue;
-                }
-                None => continue,
-            };
             let end = self.end_of(self.robots[index].team);
             let robot = &mut self.robots[index];
             let pose = robot.body.pose;
             let pose_oracle = robot.localisation.as_mut().map(|l| l.estimate(pose, end, &mut robot.rng));
+            cameras.expose(self, index, pose_oracle);
+        }
+        // The previous cycle's frames, once this cycle's shots are queued: the render threads
+        // (and this one, while it waits) take those on while the robots read these.
+        for exposed in cameras.developed_before(cycle_start) {
+            let frame = match exposed.frame {
+                Ok(frame) => frame,
+                Err(error) => {
+                    tracing::warn!(%error, robot = exposed.robot, "camera frame not rendered");
+                    continue;
+                }
+            };
+            let Some(robot) = self.robots.get_mut(exposed.robot).filter(|robot| robot.powered) else { continue };
             robot.metrics.frames += 1;
             if let Some(attachment) = robot.attachment.as_mut() {
-                attachment.camera_image(CameraImage { frame, pose_oracle });
+                attachment.camera_image(CameraImage { frame, pose_oracle: exposed.pose_oracle });
             }
         }
         self.cameras = Some(cameras);
