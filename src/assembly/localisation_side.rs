@@ -39,10 +39,14 @@ pub struct LocalisingPerception {
 impl LocalisingPerception {
     /// A frame the robot's own vision read: as [`Self::frame`], but while the real-time loop
     /// reports the body fallen it brings no detections (a camera on a lying body looks along
-    /// the floor or up, and the vision's geometry assumes an upright body).
-    pub fn vision_frame(&mut self, percepts: Percepts) {
+    /// the floor or up, and the vision's geometry assumes an upright body). Returns whether
+    /// the ball the frame shows (if any) was taken.
+    pub fn vision_frame(&mut self, percepts: Percepts) -> bool {
         let fallen = self.writer.read().sensors.fallen;
-        self.frame(if fallen { percepts.without_detections() } else { percepts });
+        let percepts = if fallen { percepts.without_detections() } else { percepts };
+        let ball = percepts.ball.is_some();
+        self.frame(percepts);
+        ball
     }
 
     pub fn frame(&mut self, mut percepts: Percepts) {
@@ -74,5 +78,29 @@ impl LocalisingPerception {
         if let Some(localiser) = self.localiser.as_mut() {
             localiser.body_event(event);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::vocabulary::robot::RobotIdentity;
+    use crate::world::percepts::{ImagePoint, Sighting};
+    use crate::world::{BodyPosition, WorldModelHandles};
+
+    #[test]
+    fn a_fallen_robot_takes_no_ball_from_its_vision() {
+        let me = RobotIdentity { number: 2, team_number: 7, generation: Generation::Gen2008, goal_keeper: false };
+        let handles = WorldModelHandles::new(me);
+        let mut side = LocalisingPerception { writer: handles.perception, localiser: None, old_weight: 0.5 };
+        let seen = || Percepts {
+            ball: Some(Sighting { image: ImagePoint { x: 160.0, y: 200.0 }, body: BodyPosition::new(0.8, 0.1) }),
+            ..Percepts::default()
+        };
+        assert!(side.vision_frame(seen()), "upright: the ball is taken");
+        side.sensors(BodySensors { fallen: true, ..BodySensors::default() }, Timestamp::from_millis(100));
+        assert!(!side.vision_frame(seen()), "fallen: the frame brings no ball");
+        side.sensors(BodySensors::default(), Timestamp::from_millis(200));
+        assert!(side.vision_frame(seen()), "up again");
     }
 }

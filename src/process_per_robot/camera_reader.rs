@@ -68,7 +68,8 @@ pub struct CameraReport {
     pub frames: u64,
     /// Frames that could not be delivered (damaged, stalled, no device).
     pub errors: u64,
-    /// Frames the vision made percepts of, and those in which it saw the ball.
+    /// Frames the vision made percepts of, and those in which it saw the ball (and the robot,
+    /// not lying, took it).
     pub percepts: u64,
     pub ball_sightings: u64,
     /// Camera alarms raised, and the times the frames came back after one.

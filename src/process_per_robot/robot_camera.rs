@@ -65,12 +65,13 @@ pub(super) async fn receive_camera(mut side: CameraSide) {
                 if restamp {
                     percepts.frame_time = now;
                 }
+                // A ball the fallen-body rule dropped is no sighting.
+                let ball = side.perception.borrow_mut().vision_frame(percepts);
                 {
                     let mut counts = side.counts.borrow_mut();
                     counts.camera.percepts += 1;
-                    counts.camera.ball_sightings += u64::from(percepts.ball.is_some());
+                    counts.camera.ball_sightings += u64::from(ball);
                 }
-                side.perception.borrow_mut().vision_frame(percepts);
                 side.robot.world_changed(WorldChange::Percepts);
             }
             CameraNews::Lost(error) => {
