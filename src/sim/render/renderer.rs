@@ -5,6 +5,7 @@
 //! noise. The label image records what each pixel truly shows, sharp, at the exposure's middle.
 
 use std::cell::RefCell;
+use std::sync::Arc;
 
 use nalgebra::{Rotation3, Vector3};
 use rand_chacha::ChaCha8Rng;
@@ -44,7 +45,8 @@ pub struct RenderedFrame {
 /// The simulated camera of one profile and resolution.
 #[derive(Debug, Clone)]
 pub struct Renderer {
-    rays: LensRays,
+    /// Shared by the renderer's copies (a match's render helpers): they never change.
+    rays: Arc<LensRays>,
     mount: CameraMount,
     ground: Ground,
     fixed: Vec<Solid>,
@@ -62,7 +64,7 @@ impl Renderer {
     /// A renderer for `lens` on a camera at `mount` with the profile's exposure time.
     pub fn new(lens: Lens, mount: CameraMount, field: &Field, config: &RenderConfig, exposure_s: f64) -> Renderer {
         Renderer {
-            rays: LensRays::new(lens),
+            rays: Arc::new(LensRays::new(lens)),
             mount,
             ground: Ground::new(field),
             fixed: fixed_solids(field, &config.scene),
