@@ -40,8 +40,8 @@ pub use labels::{LabelImage, ObjectExtent, SceneObject};
 pub use lighting::Lighting;
 pub use renderer::{RenderedFrame, Renderer};
 pub use scene::{BodyLean, CameraMotion, CameraView, RenderScene, SceneBall, SceneRobot};
-pub use shot::{Renderers, Shot};
-pub use world_cameras::{ExposedFrame, WorldCameras};
+pub use shot::{Developed, Renderers, Shot};
+pub use world_cameras::WorldCameras;
 
 /// A frame that cannot be rendered.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -12,6 +12,7 @@ use crate::clock::Timestamp;
 use crate::hw::camera::{CameraFrame, LensError};
 use crate::sim::config::SimConfig;
 use crate::vocabulary::robot::Generation;
+use crate::world::Pose;
 
 /// The simulated cameras of both generations' profiles.
 #[derive(Debug, Clone)]
@@ -55,13 +56,18 @@ pub struct Shot {
     /// The camera's noise generator as the exposure finds it (the camera's own has moved on
     /// past this frame's noise).
     pub rng: ChaCha8Rng,
+    /// Carried along to the frame, not rendered: the pose the simulator's localisation model
+    /// gave at the exposure.
+    pub pose_oracle: Option<Pose>,
 }
 
-/// A rendered shot.
+/// A rendered shot: a frame exposed at an earlier body cycle, ready for its robot, with the
+/// shot's localisation-model pose.
 #[derive(Debug)]
 pub struct Developed {
     pub robot: usize,
     pub frame: Result<CameraFrame, RenderError>,
+    pub pose_oracle: Option<Pose>,
 }
 
 impl Shot {
@@ -69,6 +75,6 @@ impl Shot {
     pub fn develop(mut self, renderers: &Renderers) -> Developed {
         let renderer = renderers.of(self.generation);
         let frame = renderer.render_frame(&self.scene, &self.view, &self.lighting, self.exposure, &mut self.rng);
-        Developed { robot: self.robot, frame }
+        Developed { robot: self.robot, frame, pose_oracle: self.pose_oracle }
     }
 }

@@ -7,8 +7,6 @@
 //! rendering never draws from the world's random numbers: a match plays the same with or
 //! without cameras rendering.
 
-use std::collections::VecDeque;
-
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
@@ -17,10 +15,10 @@ use super::lighting::Lighting;
 use super::renderer::{RenderedFrame, Renderer};
 use super::scene::{BodyLean, CameraMotion, CameraView, RenderScene, SceneBall, SceneRobot};
 use super::sensor::Sensor;
-use super::shot::{Renderers, Shot};
+use super::shot::{Developed, Renderers, Shot};
 use super::RenderError;
 use crate::clock::Timestamp;
-use crate::hw::camera::{CameraFrame, HeadJoints, LensError};
+use crate::hw::camera::{HeadJoints, LensError};
 use crate::sim::field::AbsolutePose;
 use crate::sim::world::World;
 use crate::vocabulary::robot::Generation;
@@ -37,23 +35,12 @@ struct RobotCamera {
     previous: Option<(AbsolutePose, HeadJoints, f64)>,
 }
 
-/// A frame exposed at an earlier body cycle, rendered meanwhile, ready for its robot, with the
-/// pose the simulator's localisation model gave at the exposure.
-#[derive(Debug)]
-pub struct ExposedFrame {
-    pub robot: usize,
-    pub frame: Result<CameraFrame, RenderError>,
-    pub pose_oracle: Option<Pose>,
-}
-
 /// Per-robot camera state, and the renderers and render threads of the frames on their way to
 /// the robots.
 pub struct WorldCameras {
     robots: Vec<RobotCamera>,
     seed: u64,
     pipeline: FramePipeline,
-    /// The localisation model's poses of the shots in the pipeline, in the same order.
-    oracles: VecDeque<Option<Pose>>,
 }
 
 impl WorldCameras {
@@ -65,7 +52,6 @@ impl WorldCameras {
             pipeline: FramePipeline::new(renderers, world.config.render.threads as usize),
             robots: Vec::new(),
             seed: world.seed,
-            oracles: VecDeque::new(),
         })
     }
 
@@ -87,7 +73,7 @@ impl WorldCameras {
     /// The frame robot `index` takes now with the truth behind its pixels, rendered here and
     /// now, or None for a robot not in the world.
     pub fn render(&mut self, world: &World, index: usize) -> Option<Result<RenderedFrame, RenderError>> {
-        let mut shot = self.shoot(world, index)?;
+        let mut shot = self.shoot(world, index, None)?;
         let renderer = self.pipeline.renderers().of(shot.generation);
         Some(renderer.render(&shot.scene, &shot.view, &shot.lighting, shot.exposure, &mut shot.rng))
     }
@@ -96,9 +82,8 @@ impl WorldCameras {
     /// from [`Self::developed_before`] (the same bytes as [`Self::render`]'s frame). False for a robot
     /// not in the world.
     pub fn expose(&mut self, world: &World, index: usize, pose_oracle: Option<Pose>) -> bool {
-        let Some(shot) = self.shoot(world, index) else { return false };
+        let Some(shot) = self.shoot(world, index, pose_oracle) else { return false };
         self.pipeline.submit(shot);
-        self.oracles.push_back(pose_oracle);
         true
     }
 
@@ -110,20 +95,14 @@ impl WorldCameras {
 
     /// Every frame exposed before `cycle_start` and not yet taken, in the order of exposure
     /// (rendering queued shots meanwhile, or waiting for the render threads).
-    pub fn developed_before(&mut self, cycle_start: u64) -> Vec<ExposedFrame> {
-        let developed = self.pipeline.developed_before(cycle_start);
-        let mut frames = Vec::with_capacity(developed.len());
-        for shot in developed {
-            let pose_oracle = self.oracles.pop_front().flatten();
-            frames.push(ExposedFrame { robot: shot.robot, frame: shot.frame, pose_oracle });
-        }
-        frames
+    pub fn developed_before(&mut self, cycle_start: u64) -> Vec<Developed> {
+        self.pipeline.developed_before(cycle_start)
     }
 
     /// Robot `index`'s view now with its camera's light and noise: the shot takes the noise
     /// generator as it stands, the camera's own moves on past the frame's noise (so the next
     /// shot needs nothing back from this one's rendering).
-    fn shoot(&mut self, world: &World, index: usize) -> Option<Shot> {
+    fn shoot(&mut self, world: &World, index: usize, pose_oracle: Option<Pose>) -> Option<Shot> {
         let robot = world.robots.get(index)?;
         let scene = scene_for(world, index);
         let now_ms = world.ticks * world.tick_ms();
@@ -159,6 +138,7 @@ impl WorldCameras {
             lighting: camera.lighting,
             exposure: Timestamp::from_millis(now_ms),
             rng,
+            pose_oracle,
         })
     }
 }
