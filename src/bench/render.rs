@@ -3,8 +3,9 @@
 //! anywhere on the field looking anywhere, the ball, up to five other robots, head and body
 //! turning during the exposure, lighting drawn per scene. One core (`--threads 1`, the default);
 //! target ≤ 2 ms at 320×240. Each scene is rendered in turn by the renderer casting every ray
-//! (no shortcut: no uniform tiles, no solids dropped behind the floor), the reference the
-//! shortcuts' saving is read against.
+//! (no shortcut: no uniform tiles, every solid whose bounding sphere a tile's cone reaches tested
+//! by every ray of the tile in the scene's order), the reference the shortcuts' saving is read
+//! against.
 //! The times are the rendering thread's CPU time (what one core spends, also on a loaded
 //! machine), with the wall clock beside them.
 
@@ -181,7 +182,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             "cameras": results,
             "target_320x240_ms": TARGET_320_MS,
             "times": "p50/p99/mean are the rendering thread's CPU time (one core), wall_* the wall clock",
-            "reference": "every_ray_*: the same scenes in turn, frame by frame, on the renderer casting every ray (no shortcut: no uniform tiles, no solids dropped behind the floor)",
+            "reference": "every_ray_*: the same scenes in turn, frame by frame, on the renderer casting every ray (no shortcut: no uniform tiles, every solid whose bounding sphere a tile reaches tested by each of its rays)",
             "baseline": "12 fps leaves 83 ms per frame; target <= 2 ms per 320x240 frame on one core",
         });
         println!("{json}");

@@ -29,11 +29,21 @@ pub struct Caster<'a> {
     pub shading: &'a Shading,
     pub colours: &'a Colours,
     pub frame: Frame<'a>,
-    /// The frame's solids relative to the optical centre.
+    /// The frame's solids relative to the optical centre, in the order rays test them.
     pub solids: &'a [Solid],
+    pub depths: Depths<'a>,
     /// Tiles that show one thing are filled without casting their rays (the same bytes; off
     /// only to check that).
     pub uniform_tiles: bool,
+}
+
+/// Per solid of [`Caster::solids`]: its place in the scene's order (the lower wins when two
+/// solids meet a ray at the same distance, as when tested in that order) and the least
+/// distance at which a ray can meet it. Sorted by that distance, a ray stops at the first solid
+/// beyond the nearest hit so far (the floor's, at first); −∞ everywhere tests every candidate.
+pub struct Depths<'a> {
+    pub ranks: &'a [u8],
+    pub nears: &'a [f32],
 }
 
 /// One row of tiles: its tiles with their candidate solids (a bit each), and the image rows it
@@ -114,7 +124,11 @@ impl Caster<'_> {
                                 r[1][0] * ray[0] + r[1][1] * ray[1] + r[1][2] * ray[2],
                                 r[2][0] * ray[0] + r[2][1] * ray[1] + r[2][2] * ray[2],
                             ];
-                            let hit = if reached == 0 { None } else { nearest(self.solids, reached, d, height) };
+                            let hit = if reached == 0 {
+                                None
+                            } else {
+                                nearest(self.solids, &self.depths, reached, d, height)
+                            };
                             match hit {
                                 Some((index, t)) => self.shade(index, t, d),
                                 None => {
@@ -169,18 +183,26 @@ impl Caster<'_> {
 }
 
 /// The candidate solid met along `d` before the floor (camera `height` above it), and where;
-/// None when the ray meets the floor first or nothing.
-fn nearest(solids: &[Solid], mut candidates: u128, d: [f32; 3], height: f32) -> Option<(usize, f32)> {
+/// None when the ray meets the floor first or nothing. Of two at the same distance the floor
+/// wins, then the solid earlier in the scene's order.
+fn nearest(solids: &[Solid], depths: &Depths, mut candidates: u128, d: [f32; 3], height: f32) -> Option<(usize, f32)> {
     let mut best = None;
     let mut best_t = if d[2] < -1e-6 { height / -d[2] } else { f32::INFINITY };
+    // The floor's rank is below every solid's.
+    let mut best_rank = 0u32;
     while candidates != 0 {
         let index = candidates.trailing_zeros() as usize;
         candidates &= candidates - 1;
-        if let Some(t) = solids.get(index).and_then(|s| s.shape.hit(d)) {
-            if t < best_t {
-                best_t = t;
-                best = Some((index, t));
-            }
+        // Every later candidate lies beyond this one's near side: none can come nearer.
+        if depths.nears.get(index).is_some_and(|&near| near > best_t) {
+            break;
+        }
+        let Some(t) = solids.get(index).and_then(|s| s.shape.hit(d)) else {
+            continue;
+        };
+        let rank = depths.ranks.get(index).map_or(u32::MAX, |&rank| u32::from(rank) + 1);
+        if t < best_t || (t == best_t && rank < best_rank) {
+            (best, best_t, best_rank) = (Some((index, t)), t, rank);
         }
     }
     best

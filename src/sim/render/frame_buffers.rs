@@ -3,6 +3,7 @@
 //! colouring the pixels. Nothing in it carries over from one frame to the next but the memory:
 //! every pixel and every list is written before it is read.
 
+use super::culling::Culling;
 use super::sensor::Planes;
 use super::solids::Solid;
 
@@ -13,15 +14,11 @@ pub struct FrameBuffers {
     pub planes: Planes,
     /// The blur's output before the swap.
     pub blurred: Planes,
-    /// The frame's solids in the absolute frame, then relative to the optical centre.
+    /// The frame's solids in the scene's order, relative to the optical centre.
     pub solids: Vec<Solid>,
+    /// The same in the order the rays test them (see [`Culling`]).
     pub relative: Vec<Solid>,
-    /// Per solid the camera-frame direction of its bounding sphere, the angle the sphere covers
-    /// (π when the camera is inside it), that angle's cosine and sine, and the distance of its
-    /// near side from the optical centre (0 when inside).
-    pub bounds: Vec<([f32; 3], f32, f32, f32, f32)>,
-    /// Per tile of the lens's rays, a bit per solid its rays may meet.
-    pub candidates: Vec<u128>,
+    pub culling: Culling,
     /// The sensor noise's random bits, one per pixel pair.
     pub noise_bits: Vec<u64>,
 }
@@ -33,8 +30,7 @@ impl FrameBuffers {
             blurred: Planes::new(width, height),
             solids: Vec::new(),
             relative: Vec::new(),
-            bounds: Vec::new(),
-            candidates: Vec::new(),
+            culling: Culling::default(),
             noise_bits: Vec::new(),
         }
     }

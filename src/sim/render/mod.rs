@@ -20,6 +20,7 @@ pub mod bands;
 pub mod blur;
 pub mod cast;
 pub mod config;
+pub mod culling;
 pub mod frame_buffers;
 pub mod frame_pipeline;
 pub mod ground;

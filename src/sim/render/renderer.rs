@@ -10,16 +10,16 @@ use std::sync::Arc;
 use nalgebra::{Rotation3, Vector3};
 use rand_chacha::ChaCha8Rng;
 
-use super::cast::{Caster, Frame, TileRow};
+use super::cast::{Caster, Depths, Frame, TileRow};
 use super::config::RenderConfig;
+use super::culling::Culling;
 use super::frame_buffers::FrameBuffers;
 use super::ground::Ground;
 use super::labels::{LabelImage, SceneObject};
 use super::lighting::{Lighting, Shading};
-use super::rays::{Cone, LensRays, TILE};
+use super::rays::{LensRays, TILE};
 use super::scene::{BodyLean, CameraView, RenderScene};
 use super::sensor::{Planes, Sensor};
-use super::shapes::Shape;
 use super::solids::{fixed_solids, moving_solids, Solid};
 use super::uniform_tiles::uniform_class;
 use super::{bands, blur, RenderError};
@@ -54,9 +54,11 @@ pub struct Renderer {
     exposure_s: f64,
     shading: Shading,
     buffers: RefCell<FrameBuffers>,
-    /// The two shortcuts that change no byte: fill the tiles that show one thing without casting
-    /// their rays (see [`super::uniform_tiles`]), and drop a tile's candidate solids that lie
-    /// behind the floor for all of its rays.
+    /// The shortcuts that change no byte: fill the tiles that show one thing without casting
+    /// their rays (see [`super::uniform_tiles`]); drop a tile's candidate solids that lie behind
+    /// the floor for all of its rays or whose covering pieces its cone misses, and solids that
+    /// hold the camera; test a ray's candidates nearest first, stopping beyond its nearest hit
+    /// (see [`super::culling`]).
     shortcuts: bool,
 }
 
@@ -227,7 +229,8 @@ impl Renderer {
             lighting,
         };
         let threads = self.config.threads.max(1) as usize;
-        let FrameBuffers { planes, blurred, relative, candidates, noise_bits, .. } = buffers;
+        let FrameBuffers { planes, blurred, relative, culling, noise_bits, .. } = buffers;
+        let Culling { ranks, nears, candidates, .. } = culling;
         let caster = Caster {
             rays: &self.rays,
             ground: &self.ground,
@@ -235,6 +238,7 @@ impl Renderer {
             colours: &self.config.colours,
             frame,
             solids: relative,
+            depths: Depths { ranks, nears },
             uniform_tiles: self.shortcuts,
         };
         let (width, height) = (self.lens().width() as usize, self.lens().height() as usize);
@@ -327,7 +331,7 @@ impl Renderer {
             .rays
             .tiles
             .iter()
-            .zip(&buffers.candidates)
+            .zip(&buffers.culling.candidates)
             .filter(|(tile, &reached)| {
                 reached == 0 && tile.complete && uniform_class(&self.ground, &r, origin, &tile.cone).is_some()
             })
@@ -335,8 +339,8 @@ impl Renderer {
         Ok((uniform, self.rays.tiles.len()))
     }
 
-    /// The frame's solids relative to the optical centre and, per tile of rays, the solids
-    /// whose bounding spheres its cone reaches.
+    /// The frame's solids relative to the optical centre in the order rays test them, and per
+    /// tile of rays the solids they may meet (see [`Culling`]).
     fn prepare(
         &self,
         scene: &RenderScene,
@@ -344,7 +348,7 @@ impl Renderer {
         rotation: &Rotation3<f64>,
         buffers: &mut FrameBuffers,
     ) -> Result<(), RenderError> {
-        let FrameBuffers { solids, relative, bounds, candidates, .. } = buffers;
+        let FrameBuffers { solids, relative, culling, .. } = buffers;
         solids.clear();
         solids.extend_from_slice(&self.fixed);
         moving_solids(scene, &self.config.scene, solids);
@@ -352,33 +356,12 @@ impl Renderer {
             return Err(RenderError::TooManyObjects { solids: solids.len(), limit: MAX_SOLIDS });
         }
         let origin = self.optical_centre(view);
+        for solid in solids.iter_mut() {
+            solid.shape = solid.shape.translated(origin);
+        }
+        culling.prepare(solids, rotation, &self.rays.tiles, origin[2], self.shortcuts);
         relative.clear();
-        relative.extend(solids.iter().map(|s| Solid { shape: s.shape.translated(origin), ..*s }));
-        bounds.clear();
-        bounds.extend(relative.iter().map(|s| self.camera_bounds(rotation, &s.shape)));
-        candidates.clear();
-        let m = rotation.matrix();
-        let upward = [m[(2, 0)] as f32, m[(2, 1)] as f32, m[(2, 2)] as f32];
-        candidates.extend(self.rays.tiles.iter().map(|tile| {
-            let cone = &tile.cone;
-            let reach = if self.shortcuts { floor_reach(upward, cone, origin[2]) } else { f32::INFINITY };
-            let mut reached: u128 = 0;
-            for (index, &(direction, angle, cos, sin, near)) in bounds.iter().enumerate() {
-                // Behind the floor for every ray of the tile: the floor hides it.
-                if near > reach {
-                    continue;
-                }
-                let along = cone.axis[0] * direction[0] + cone.axis[1] * direction[1] + cone.axis[2] * direction[2];
-                // The angle between the axes is at most the two half angles together, compared
-                // by cosines (cos(a + b) = cos a cos b − sin a sin b, falling while a + b < π).
-                let inside = cone.half_angle + angle >= std::f32::consts::PI
-                    || along >= cone.cos_half * cos - cone.sin_half * sin;
-                if inside {
-                    reached |= 1 << index;
-                }
-            }
-            reached
-        }));
+        relative.extend(culling.ranks.iter().filter_map(|&rank| solids.get(usize::from(rank)).copied()));
         Ok(())
     }
 
@@ -395,49 +378,10 @@ impl Renderer {
             ]
         })
     }
-
-    /// A solid's bounding sphere seen from the camera: unit direction (camera frame), the angle
-    /// its radius covers (π when the camera is inside it), that angle's cosine and sine.
-    fn camera_bounds(&self, rotation: &Rotation3<f64>, shape: &Shape) -> ([f32; 3], f32, f32, f32, f32) {
-        let (centre, radius) = shape.bounds();
-        let c = rotation.inverse() * Vector3::new(f64::from(centre[0]), f64::from(centre[1]), f64::from(centre[2]));
-        let distance = c.norm();
-        if distance <= f64::from(radius) + 1e-6 {
-            return ([1.0, 0.0, 0.0], std::f32::consts::PI, -1.0, 0.0, 0.0);
-        }
-        let direction = c / distance;
-        let angle = (f64::from(radius) / distance).asin() + 1e-4;
-        let (sin, cos) = angle.sin_cos();
-        // No point of the solid is nearer than the sphere's near side (with slack for `f32`).
-        let near = (distance - f64::from(radius)) * (1.0 - 1e-4) - 1e-3;
-        (
-            [direction.x as f32, direction.y as f32, direction.z as f32],
-            angle as f32,
-            cos as f32,
-            sin as f32,
-            near as f32,
-        )
-    }
 }
 
 /// The rotation's matrix in `f32`, as the pixels use it.
 fn single_precision(rotation: &Rotation3<f64>) -> [[f32; 3]; 3] {
     let m = rotation.matrix();
     std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)] as f32))
-}
-
-/// How far along its rays a tile's cone can see before the floor, `height` below the optical
-/// centre: every ray of the tile meets the floor within this distance (with slack for the
-/// pixels' `f32` arithmetic), or infinity when some ray may run level or upward. `upward` is
-/// the camera-frame direction of the field's +z (the rotation's third row).
-fn floor_reach(upward: [f32; 3], cone: &Cone, height: f32) -> f32 {
-    let sin_elevation =
-        (upward[0] * cone.axis[0] + upward[1] * cone.axis[1] + upward[2] * cone.axis[2]).clamp(-1.0, 1.0);
-    let elevation = sin_elevation.asin();
-    // The cone's highest ray, with a margin: it must point below the horizon.
-    let highest = elevation + cone.half_angle;
-    if highest > -1e-3 {
-        return f32::INFINITY;
-    }
-    height / -highest.sin() * (1.0 + 1e-3) + 1e-3
 }

@@ -97,6 +97,16 @@ impl Shape {
         }
     }
 
+    /// Whether the origin lies inside the shape where [`Shape::hit`] meets nothing in any
+    /// direction (a ray starting inside a solid sees nothing of it): the same tests as there.
+    pub fn holds_origin(&self) -> bool {
+        match *self {
+            Shape::Sphere { centre, radius } => dot(centre, centre) - radius * radius < 0.0,
+            Shape::Cylinder { x, y, radius, .. } => x * x + y * y - radius * radius < 0.0,
+            Shape::Cuboid { min, max } => (0..3).all(|axis| min[axis] < 0.0 && max[axis] > 0.0),
+        }
+    }
+
     /// The same shape with `origin` as the new origin.
     pub fn translated(&self, origin: [f32; 3]) -> Shape {
         let [ox, oy, oz] = origin;
@@ -150,5 +160,29 @@ mod tests {
         let cuboid = Shape::Cuboid { min: [2.0, -1.0, -1.0], max: [3.0, 1.0, 1.0] };
         assert!((cuboid.hit(ahead).unwrap() - 2.0).abs() < 1e-6);
         assert_eq!(cuboid.hit([0.0, 1.0, 0.0]), None);
+    }
+
+    #[test]
+    fn a_shape_holding_the_origin_is_met_by_no_ray() {
+        let shapes = [
+            Shape::Sphere { centre: [0.1, 0.0, 0.0], radius: 0.5 },
+            // Inside the cylinder's circle, below its top and above it.
+            Shape::Cylinder { x: 0.05, y: 0.0, radius: 0.1, bottom: -0.5, top: 0.2 },
+            Shape::Cylinder { x: 0.05, y: 0.0, radius: 0.1, bottom: -0.5, top: -0.2 },
+            Shape::Cuboid { min: [-0.1, -0.2, -0.3], max: [0.1, 0.2, 0.01] },
+        ];
+        let directions = (0..200).map(|k| {
+            let (a, b) = (k as f32 * 0.731, k as f32 * 0.377 - 1.5);
+            [a.cos() * b.cos(), a.sin() * b.cos(), b.sin()]
+        });
+        for shape in shapes {
+            assert!(shape.holds_origin(), "{shape:?}");
+            for d in directions.clone() {
+                assert_eq!(shape.hit(d), None, "{shape:?} along {d:?}");
+            }
+        }
+        let outside = Shape::Cuboid { min: [0.2, -0.2, -0.3], max: [0.4, 0.2, 0.3] };
+        assert!(!outside.holds_origin());
+        assert!(outside.hit([1.0, 0.0, 0.0]).is_some());
     }
 }
