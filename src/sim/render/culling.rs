@@ -17,6 +17,11 @@ use super::solids::Solid;
 /// The longest edge (m) of a piece's cell (a solid thinner than this is not cut across).
 pub const PIECE_EDGE: f32 = 0.1;
 
+/// A solid whose bounding sphere covers less than this angle (rad) from the camera is not cut
+/// into pieces: it spans a few tiles at most, and seeing its pieces would cost more than the
+/// rays they spare.
+const PIECES_FROM_ANGLE: f32 = 0.15;
+
 /// At most this many cells along one axis of a solid's box.
 const MAX_CELLS_PER_AXIS: u32 = 8;
 
@@ -147,7 +152,7 @@ impl Culling {
             let (centre, radius) = solid.shape.bounds();
             let mut bound = SphereBound::seen(&inverse, centre, radius);
             let first = pieces.len();
-            if shortcuts {
+            if shortcuts && bound.angle > PIECES_FROM_ANGLE {
                 spheres.clear();
                 self::pieces(&solid.shape, spheres);
                 pieces.extend(spheres.iter().map(|&(centre, radius)| SphereBound::seen(&inverse, centre, radius)));

@@ -39,9 +39,23 @@ pub struct Sensor {
     chroma: f32,
 }
 
-/// To the nearest byte (adding a half and truncating: no call into libm per pixel).
+/// 2²³: adding it to a float in 0..2²³ rounds it to a whole number (its unit in the last place
+/// is 1), whose value then sits in the low bits of the sum's mantissa.
+const WHOLE: f32 = 8_388_608.0;
+
+/// To the nearest byte: clamped, plus a half, truncated — without a float-to-integer cast, whose
+/// saturation keeps the loop below from compiling to vector code. The sum with [`WHOLE`] rounds
+/// to the nearest whole number, one less when that lies above (truncation of a positive
+/// number), and the byte is read off the mantissa. NaN reads 0, as the cast would give it;
+/// every `f32` gives the byte of `(value.clamp(0.0, 255.0) + 0.5) as u8` (checked in a test
+/// for every float from 0.25 to 258 and a sample of all others).
+// `max` then `min`, not `clamp`: clamp keeps NaN, whose bits would read as a byte.
+#[allow(clippy::manual_clamp)]
 fn quantise(value: f32) -> u8 {
-    (value.clamp(0.0, 255.0) + 0.5) as u8
+    let x = value.max(0.0).min(255.0) + 0.5;
+    let nearest = (x + WHOLE) - WHOLE;
+    let whole = if nearest > x { nearest - 1.0 } else { nearest };
+    (whole + WHOLE).to_bits() as u8
 }
 
 /// Zero-mean noise of standard deviation `sigma` from 16 random bits (two bytes summed: a
@@ -77,24 +91,103 @@ impl Sensor {
 
     /// The YUYV bytes of whole pixel pairs of the planes `y`, `u`, `v` with the noise of
     /// `bits` (one per pair, from [`Sensor::draw`]) into `out` (four bytes per pair).
-    pub fn pack(&self, (y, u, v): (&[f32], &[f32], &[f32]), bits: &[u64], out: &mut [u8]) {
-        // Whole pairs of each plane side by side: no bounds check per pixel.
-        let (ys, us, vs) = (y.chunks_exact(2), u.chunks_exact(2), v.chunks_exact(2));
+    pub fn pack<'a>(&self, (y, u, v): (&'a [f32], &'a [f32], &'a [f32]), bits: &[u64], out: &mut [u8]) {
+        // Blocks of pairs side by side (no bounds check per pixel, vector code), then the rest.
+        let blocks = out
+            .chunks_exact_mut(4 * BLOCK)
+            .zip(y.chunks_exact(2 * BLOCK))
+            .zip(u.chunks_exact(2 * BLOCK))
+            .zip(v.chunks_exact(2 * BLOCK))
+            .zip(bits.chunks_exact(BLOCK));
+        let whole_blocks = blocks.len();
+        for ((((out, y), u), v), bits) in blocks {
+            let mut values = [0.0f32; 4 * BLOCK];
+            for ((values, pair), &bits) in values.chunks_exact_mut(4).zip(0..BLOCK).zip(bits) {
+                let pixels = [2 * pair, 2 * pair + 1];
+                values.copy_from_slice(&self.pair(
+                    pixels.map(|k| y[k]),
+                    pixels.map(|k| u[k]),
+                    pixels.map(|k| v[k]),
+                    bits,
+                ));
+            }
+            for (out, &value) in out.iter_mut().zip(&values) {
+                *out = quantise(value);
+            }
+        }
+        let (done, pixels_done) = (4 * BLOCK * whole_blocks, 2 * BLOCK * whole_blocks);
+        let rest = |plane: &'a [f32]| -> &'a [f32] { plane.get(pixels_done..).unwrap_or(&[]) };
+        let (ys, us, vs) = (rest(y).chunks_exact(2), rest(u).chunks_exact(2), rest(v).chunks_exact(2));
+        let out = out.get_mut(done..).unwrap_or(&mut []);
+        let bits = bits.get(BLOCK * whole_blocks..).unwrap_or(&[]);
         for ((((out, y), u), v), &bits) in out.chunks_exact_mut(4).zip(ys).zip(us).zip(vs).zip(bits) {
-            let y0 = y[0] + noise(bits, self.luma);
-            let y1 = y[1] + noise(bits >> 16, self.luma);
-            let u = (u[0] + u[1]) / 2.0 + noise(bits >> 32, self.chroma);
-            let v = (v[0] + v[1]) / 2.0 + noise(bits >> 48, self.chroma);
-            out.copy_from_slice(&[quantise(y0), quantise(u), quantise(y1), quantise(v)]);
+            let values = self.pair([y[0], y[1]], [u[0], u[1]], [v[0], v[1]], bits);
+            out.copy_from_slice(&values.map(quantise));
         }
     }
+
+    /// One pixel pair's Y0, U, Y1, V with noise, before quantisation.
+    #[inline(always)]
+    fn pair(&self, y: [f32; 2], u: [f32; 2], v: [f32; 2], bits: u64) -> [f32; 4] {
+        [
+            y[0] + noise(bits, self.luma),
+            (u[0] + u[1]) / 2.0 + noise(bits >> 32, self.chroma),
+            y[1] + noise(bits >> 16, self.luma),
+            (v[0] + v[1]) / 2.0 + noise(bits >> 48, self.chroma),
+        ]
+    }
 }
+
+/// Pixel pairs packed at a time.
+const BLOCK: usize = 8;
 
 #[cfg(test)]
 mod tests {
     use rand::SeedableRng;
 
     use super::*;
+
+    #[test]
+    fn quantising_gives_every_float_the_byte_of_the_saturating_cast() {
+        // Every float from 0.25 to 258 (where rounding decides), every 4099th of all the others,
+        // and the special ones.
+        let dense = 0.25f32.to_bits()..=258.0f32.to_bits();
+        let sparse = (0..=u32::MAX).step_by(4099);
+        let special = [f32::NAN, -f32::NAN, f32::INFINITY, f32::NEG_INFINITY, -0.0, 0.0, 255.5, 254.5, 0.5];
+        let mismatches = dense
+            .chain(sparse)
+            .map(f32::from_bits)
+            .chain(special)
+            .filter(|&value| quantise(value) != (value.clamp(0.0, 255.0) + 0.5) as u8)
+            .take(3)
+            .collect::<Vec<_>>();
+        assert!(mismatches.is_empty(), "{mismatches:?}");
+    }
+
+    #[test]
+    fn packing_in_blocks_gives_the_bytes_pair_by_pair() {
+        let sensor = Sensor { luma: 3.0, chroma: 2.0 };
+        // 8 whole blocks and 5 pairs more; values beyond the byte range on both sides.
+        let pixels = 2 * (8 * BLOCK + 5);
+        let plane = |seed: f32| (0..pixels).map(|k| (k as f32 * seed).sin() * 160.0 + 128.0).collect::<Vec<_>>();
+        let (y, u, v) = (plane(0.37), plane(0.71), plane(1.13));
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let mut bits = Vec::new();
+        Sensor::draw(pixels, &mut rng, &mut bits);
+        let mut packed = vec![0u8; pixels * 2];
+        sensor.pack((&y, &u, &v), &bits, &mut packed);
+        for (pair, &bits) in bits.iter().enumerate() {
+            let (a, b) = (2 * pair, 2 * pair + 1);
+            let expected = [
+                (y[a] + noise(bits, 3.0)).clamp(0.0, 255.0),
+                ((u[a] + u[b]) / 2.0 + noise(bits >> 32, 2.0)).clamp(0.0, 255.0),
+                (y[b] + noise(bits >> 16, 3.0)).clamp(0.0, 255.0),
+                ((v[a] + v[b]) / 2.0 + noise(bits >> 48, 2.0)).clamp(0.0, 255.0),
+            ]
+            .map(|value| (value + 0.5) as u8);
+            assert_eq!(packed[4 * pair..4 * pair + 4], expected, "pair {pair}");
+        }
+    }
 
     #[test]
     fn skipping_a_frame_leaves_the_generator_where_drawing_it_does() {
