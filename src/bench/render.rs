@@ -7,7 +7,8 @@
 //! by every ray of the tile in the scene's order), the reference the shortcuts' saving is read
 //! against.
 //! The times are the rendering thread's CPU time (what one core spends, also on a loaded
-//! machine), with the wall clock beside them.
+//! machine), with the wall clock beside them; each scene is rendered with its label image (as
+//! calibration and the tests render) and as the frame alone (what a match renders for a robot).
 
 use std::time::Instant;
 
@@ -98,33 +99,51 @@ fn summary(mut times: Vec<f64>) -> (f64, f64, f64) {
     (percentile(&times, 0.5), percentile(&times, 0.99), mean)
 }
 
-/// Milliseconds per frame for one camera, and the same scenes rendered by `reference` (the
-/// renderer casting every ray) in turn with it, frame by frame, so that a busy machine slows
-/// both alike; the share of tiles the uniform-tile shortcut filled.
+/// Per scene: the renderer's frame with its label image, the same by `reference`, and the
+/// renderer's frame alone.
+struct Measured {
+    labelled: Times,
+    reference: Times,
+    frame_only: Times,
+    uniform_share: f64,
+}
+
+/// Milliseconds per frame for one camera: each scene rendered with its label image (what
+/// calibration renders), by `reference` (the renderer casting every ray) and as the frame alone
+/// (what a robot's camera delivers in a match), in turn, frame by frame, so that a busy machine
+/// slows all alike; the share of tiles the uniform-tile shortcut filled.
 fn measure(
     renderer: &Renderer,
     reference: &Renderer,
     sim: &SimConfig,
     frames: usize,
     seed: u64,
-) -> anyhow::Result<(Times, Times, f64)> {
+) -> anyhow::Result<Measured> {
     let mut scenes = ChaCha8Rng::seed_from_u64(seed);
     let mut noise = ChaCha8Rng::seed_from_u64(seed ^ 0x9e37_79b9);
     let new_times = || Times { wall: Vec::with_capacity(frames), cpu: Vec::with_capacity(frames) };
-    let (mut times, mut reference_times) = (new_times(), new_times());
+    let (mut labelled, mut reference_times, mut frame_only) = (new_times(), new_times(), new_times());
     let (mut uniform, mut tiles) = (0usize, 0usize);
     let mut checksum = 0u64;
     for _ in 0..frames {
         let (scene, view, lighting) = scene(&mut scenes, sim);
-        // Both draw the same noise; the stream then moves on by one frame's draws.
+        // All draw the same noise; the stream then moves on by one frame's draws.
         let mut drawn = noise.clone();
-        for (renderer, times) in [(renderer, &mut times), (reference, &mut reference_times)] {
+        for (renderer, times, labels) in [
+            (renderer, &mut labelled, true),
+            (reference, &mut reference_times, true),
+            (renderer, &mut frame_only, false),
+        ] {
             let mut frame_noise = noise.clone();
             let (started, cpu_started) = (Instant::now(), thread_cpu_seconds());
-            let rendered = renderer.render(&scene, &view, &lighting, Timestamp::ZERO, &mut frame_noise)?;
+            let frame = if labels {
+                renderer.render(&scene, &view, &lighting, Timestamp::ZERO, &mut frame_noise)?.frame
+            } else {
+                renderer.render_frame(&scene, &view, &lighting, Timestamp::ZERO, &mut frame_noise)?
+            };
             times.cpu.push((thread_cpu_seconds() - cpu_started) * 1e3);
             times.wall.push(started.elapsed().as_secs_f64() * 1e3);
-            checksum = checksum.wrapping_add(rendered.frame.image.bytes().iter().map(|&b| u64::from(b)).sum::<u64>());
+            checksum = checksum.wrapping_add(frame.image.bytes().iter().map(|&b| u64::from(b)).sum::<u64>());
             drawn = frame_noise;
         }
         noise = drawn;
@@ -132,7 +151,12 @@ fn measure(
         (uniform, tiles) = (uniform + filled, tiles + of);
     }
     std::hint::black_box(checksum);
-    Ok((times, reference_times, uniform as f64 / tiles.max(1) as f64))
+    Ok(Measured {
+        labelled,
+        reference: reference_times,
+        frame_only,
+        uniform_share: uniform as f64 / tiles.max(1) as f64,
+    })
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -151,24 +175,27 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         // One untimed frame first: page in the ray table.
         let reference = renderer.clone().casting_every_ray();
         measure(&renderer, &reference, &sim, 1, args.seed)?;
-        let (times, reference_times, uniform_share) =
+        let Measured { labelled, reference, frame_only, uniform_share } =
             measure(&renderer, &reference, &sim, args.frames.max(1), args.seed)?;
-        let (p50, p99, mean) = summary(times.cpu);
-        let (wall_p50, wall_p99, _) = summary(times.wall);
-        let (every_p50, every_p99, every_mean) = summary(reference_times.cpu);
+        let (p50, p99, mean) = summary(labelled.cpu);
+        let (wall_p50, wall_p99, _) = summary(labelled.wall);
+        let (every_p50, every_p99, every_mean) = summary(reference.cpu);
+        let (frame_p50, frame_p99, frame_mean) = summary(frame_only.cpu);
         let ratio = mean / every_mean.max(1e-9);
         results.insert(
             name.to_string(),
             serde_json::json!({
                 "p50_ms": p50, "p99_ms": p99, "mean_ms": mean,
                 "wall_p50_ms": wall_p50, "wall_p99_ms": wall_p99,
+                "frame_only_p50_ms": frame_p50, "frame_only_p99_ms": frame_p99, "frame_only_mean_ms": frame_mean,
                 "every_ray_p50_ms": every_p50, "every_ray_p99_ms": every_p99, "every_ray_mean_ms": every_mean,
                 "mean_ratio_to_every_ray": ratio, "uniform_tile_share": uniform_share,
             }),
         );
         lines.push(format!(
-            "{name}: p50 {p50:.3} ms, p99 {p99:.3} ms, mean {mean:.3} ms of CPU per frame \
-             (wall clock p50 {wall_p50:.3}, p99 {wall_p99:.3} ms); casting every ray p50 {every_p50:.3}, \
+            "{name}: p50 {p50:.3} ms, p99 {p99:.3} ms, mean {mean:.3} ms of CPU per frame with its label image \
+             (wall clock p50 {wall_p50:.3}, p99 {wall_p99:.3} ms); the frame alone p50 {frame_p50:.3}, \
+             p99 {frame_p99:.3}, mean {frame_mean:.3} ms; casting every ray p50 {every_p50:.3}, \
              p99 {every_p99:.3}, mean {every_mean:.3} ms: {ratio:.2}x ({:.0} % of tiles uniform)",
             uniform_share * 100.0
         ));
@@ -181,7 +208,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             "render_threads": args.threads,
             "cameras": results,
             "target_320x240_ms": TARGET_320_MS,
-            "times": "p50/p99/mean are the rendering thread's CPU time (one core), wall_* the wall clock",
+            "times": "p50/p99/mean are the rendering thread's CPU time (one core) for a frame with its label image (as calibration renders), frame_only_* for the frame alone (as a robot's camera delivers it in a match), wall_* the wall clock",
             "reference": "every_ray_*: the same scenes in turn, frame by frame, on the renderer casting every ray (no shortcut: no uniform tiles, every solid whose bounding sphere a tile reaches tested by each of its rays)",
             "baseline": "12 fps leaves 83 ms per frame; target <= 2 ms per 320x240 frame on one core",
         });
