@@ -28,6 +28,10 @@ pub struct CameraConfig {
     pub goal_detection_probability: f64,
     pub goal_noise_base: f64,
     pub goal_noise_per_metre: f64,
+    /// The share by which the vision's goal distance comes out too far (the measured body
+    /// position is the true one times 1 + this, before the noise). Poles' and robots' are not
+    /// modelled: their mean distance errors stay within ±0.5 % (`csbp calibrate perception`).
+    pub goal_distance_bias: f64,
     pub pole_detection_probability: f64,
     pub pole_noise_base: f64,
     pub pole_noise_per_metre: f64,
@@ -50,6 +54,8 @@ pub struct ObjectModel {
     pub noise_base: f64,
     pub noise_per_metre: f64,
     pub max_range: f64,
+    /// The share by which the measured distance comes out too far (goals only; 0 for the others).
+    pub distance_bias: f64,
 }
 
 impl CameraConfig {
@@ -79,10 +85,12 @@ impl CameraConfig {
                 self.robot_max_range,
             ),
         };
-        ObjectModel { detection_probability, noise_base, noise_per_metre, max_range }
+        let distance_bias = if kind == ObjectKind::Goal { self.goal_distance_bias } else { 0.0 };
+        ObjectModel { detection_probability, noise_base, noise_per_metre, max_range, distance_bias }
     }
 
-    /// This profile with `kind`'s detection probability, noise line and range set to `model`.
+    /// This profile with `kind`'s detection probability, noise line and range set to `model`
+    /// (and the goals' distance bias).
     pub fn with_object(&self, kind: ObjectKind, model: ObjectModel) -> CameraConfig {
         let mut config = self.clone();
         let fields = match kind {
@@ -107,6 +115,9 @@ impl CameraConfig {
         };
         (*fields.0, *fields.1, *fields.2, *fields.3) =
             (model.detection_probability, model.noise_base, model.noise_per_metre, model.max_range);
+        if kind == ObjectKind::Goal {
+            config.goal_distance_bias = model.distance_bias;
+        }
         config
     }
 }
@@ -132,6 +143,7 @@ impl CameraConfig {
             v.range(&format!("{name}_noise_base"), model.noise_base, 0.0, 1.0);
             v.range(&format!("{name}_noise_per_metre"), model.noise_per_metre, 0.0, 1.0);
         }
+        v.range("goal_distance_bias", self.goal_distance_bias, -0.3, 0.3);
         v.range("edge_noise", self.edge_noise, 0.0, 5.0);
         v.range("fov_edge", self.fov_edge, 0.1, 1.0);
         v.range("image_edge_noise", self.image_edge_noise, 0.0, 10.0);

@@ -9,8 +9,9 @@
 //! object is seen only within ±`fov_edge` of them (the vision loses what the lens squeezes at
 //! its border); a goal only when both its posts' feet are in the image, as the vision finds it
 //! from them. The noise grows towards the border by `image_edge_noise`, and now and then the
-//! vision sees a ball that is not there (`ball_false_positive_rate`). These parameters are fitted
-//! to the robot's own vision on rendered frames by `csbp calibrate perception`.
+//! vision sees a ball that is not there (`ball_false_positive_rate`); a goal's distance comes
+//! out too far by `goal_distance_bias`, as the vision's does. These parameters are fitted to the
+//! robot's own vision on rendered frames by `csbp calibrate perception`.
 
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
@@ -216,12 +217,14 @@ impl Camera {
         1.0 + self.config.image_edge_noise * border * border
     }
 
-    /// Noisy body-frame position of a seen object (two draws, always).
+    /// Noisy body-frame position of a seen object (two draws, always): along its direction
+    /// too far by the kind's distance bias, then the noise.
     fn measure(&self, kind: ObjectKind, view: &View, image: Option<ImagePoint>, rng: &mut ChaCha8Rng) -> BodyPosition {
         let sigma = self.noise_sigma(kind, view.distance, image);
+        let scale = 1.0 + self.config.object(kind).distance_bias;
         let nx: f64 = rng.sample(StandardNormal);
         let ny: f64 = rng.sample(StandardNormal);
-        BodyPosition::new(view.body.0 + sigma * nx, view.body.1 + sigma * ny)
+        BodyPosition::new(view.body.0 * scale + sigma * nx, view.body.1 * scale + sigma * ny)
     }
 
     /// Where the model places the ball for the viewer, before the dice.

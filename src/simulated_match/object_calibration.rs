@@ -94,13 +94,36 @@ pub fn fit_object(samples: &Samples, kind: ObjectKind, fov_edge: f64, shipped: &
     let found = inside.iter().filter(|s| s.error.is_some()).count();
     let detection_probability =
         if inside.is_empty() { shipped_model.detection_probability } else { rate(found, inside.len()) };
-    let errors: Vec<(f64, f64)> =
-        inside.iter().filter(|s| s.border <= 0.5).filter_map(|s| s.error.map(|e| (s.distance, squared(e)))).collect();
+    // The goals' distance bias: the least-squares share of the distance by which the found
+    // ones come out too far (their error along the true direction against the distance).
+    let distance_bias = if kind == ObjectKind::Goal {
+        let (along, squares) =
+            inside.iter().filter_map(|s| s.error.map(|e| (s, e))).fold((0.0, 0.0), |(a, q), (s, e)| {
+                (a + (e.0 * s.bearing.cos() + e.1 * s.bearing.sin()) * s.distance, q + s.distance * s.distance)
+            });
+        if squares > 0.0 {
+            along / squares
+        } else {
+            shipped_model.distance_bias
+        }
+    } else {
+        0.0
+    };
+    // The noise around the biased position.
+    let unbiased = |s: &ObjectSample, e: (f64, f64)| {
+        let reach = distance_bias * s.distance;
+        (e.0 - reach * s.bearing.cos(), e.1 - reach * s.bearing.sin())
+    };
+    let errors: Vec<(f64, f64)> = inside
+        .iter()
+        .filter(|s| s.border <= 0.5)
+        .filter_map(|s| s.error.map(|e| (s.distance, squared(unbiased(s, e)))))
+        .collect();
     let (noise_base, noise_per_metre) =
         noise_line(&errors, FARTHEST_OBJECT).unwrap_or((shipped_model.noise_base, shipped_model.noise_per_metre));
     ObjectFit {
         kind,
-        model: ObjectModel { detection_probability, noise_base, noise_per_metre, max_range },
+        model: ObjectModel { detection_probability, noise_base, noise_per_metre, max_range, distance_bias },
         visible: visible.len(),
         found: visible.iter().filter(|s| s.error.is_some()).count(),
         false_detections: samples.false_objects[kind as usize],

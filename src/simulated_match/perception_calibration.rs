@@ -298,6 +298,9 @@ pub fn as_toml(model: &CameraConfig) -> String {
             "{name}_max_range = {:.1}\n{name}_detection_probability = {:.3}\n{name}_noise_base = {:.4}\n{name}_noise_per_metre = {:.4}\n",
             object.max_range, object.detection_probability, object.noise_base, object.noise_per_metre
         );
+        if kind == ObjectKind::Goal {
+            text += &format!("goal_distance_bias = {:.4}\n", object.distance_bias);
+        }
     }
     text
 }

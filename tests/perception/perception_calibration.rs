@@ -40,6 +40,8 @@ fn the_shipped_camera_model_agrees_with_a_fresh_fit_to_the_vision() {
         let sampling = 4.0 * (p * (1.0 - p) / shown.max(1) as f64).sqrt() + 0.01;
         within(&format!("{name}_detection_probability"), old.detection_probability, p, sampling);
         within(&format!("{name}_max_range (m)"), old.max_range, new.max_range, 1.0);
+        // The distance bias (goals; 0 for the others) to within a percent of the distance.
+        within(&format!("{name} distance bias"), old.distance_bias, new.distance_bias, 0.01);
         for d in [1.0, 3.0, 5.0] {
             let (s, f) = (old.noise_base + old.noise_per_metre * d, new.noise_base + new.noise_per_metre * d);
             within(&format!("{name} noise sigma at {d} m (m)"), s, f, 0.3 * s.max(f) + 0.01);
@@ -170,4 +172,37 @@ fn the_fit_recovers_a_known_object_rate_range_and_noise() {
         fit_object(&always, ObjectKind::Robot, 1.0, &shipped).model.max_range,
         1e-9,
     );
+}
+
+#[test]
+fn the_fit_recovers_a_known_goal_distance_bias_and_the_noise_around_it() {
+    // Goals seen 3 % too far, with a per-axis noise of 0.02 m around that (alternating signs
+    // across the direction), at bearings all round.
+    let (bias, noise) = (0.03, 0.02);
+    let objects: Vec<ObjectSample> = (0..6000)
+        .map(|k| {
+            let distance = 0.5 + 5.5 * (k % 97) as f64 / 97.0;
+            let bearing = -1.5 + 3.0 * (k % 89) as f64 / 89.0;
+            let (cos, sin) = (bearing.cos(), bearing.sin());
+            let side = if k % 2 == 0 { noise } else { -noise };
+            let along = bias * distance + if k % 4 < 2 { noise } else { -noise };
+            ObjectSample {
+                kind: ObjectKind::Goal,
+                visible: true,
+                distance,
+                bearing,
+                border: 0.2,
+                error: Some((along * cos - side * sin, along * sin + side * cos)),
+            }
+        })
+        .collect();
+    let samples = Samples { balls: Vec::new(), objects, false_objects: [0, 0, 0] };
+    let shipped = SimConfig::defaults().unwrap().perception.gen2009;
+    let model = fit_object(&samples, ObjectKind::Goal, 1.0, &shipped).model;
+    within("goal distance bias", bias, model.distance_bias, 0.002);
+    for d in [1.0, 3.0, 5.0] {
+        within(&format!("goal noise at {d} m"), noise, model.noise_base + model.noise_per_metre * d, 0.005);
+    }
+    // The other kinds carry none.
+    assert_eq!(fit_object(&samples, ObjectKind::Robot, 1.0, &shipped).model.distance_bias, 0.0);
 }

@@ -249,6 +249,7 @@ fn duplicated_and_reordered_packets() {
 
 #[test]
 fn a_blind_robot_is_benched_with_an_alarm_and_the_others_reassign_roles() {
+    // Seeds 36 to 43 all pass; 37 is kept (in it robot 1 sits out a referee's penalty from 69 s).
     let outcome = play(37, &["blind:home:2@20"], quick_sim(120.0), 100.0);
     let events = events(&outcome);
     let alarms: Vec<(u64, MatchEvent)> = match_events(events, CAPTAIN_TEAM, 2)
@@ -264,9 +265,12 @@ fn a_blind_robot_is_benched_with_an_alarm_and_the_others_reassign_roles() {
     // The others play on: a striker and a wing between them, none benched.
     let (one, three) = (roles(events, 1), roles(events, 3));
     let playing = playing_stretches(events, end);
+    // While the game is on and neither of them sits out a referee's penalty (Inactive).
+    let in_play = |t: u64| [&one, &three].iter().all(|roles| role_in(roles, t) != Some(RoleId::Inactive));
     let settled = (alarm_ms + 3000..end)
         .step_by(1000)
-        .filter(|t| playing.iter().any(|(start, stop)| (start + 3000..*stop).contains(t)));
+        .filter(|t| playing.iter().any(|(start, stop)| (start + 3000..*stop).contains(t)))
+        .filter(|&t| in_play(t));
     let both_roles = settled.clone().filter(|&t| {
         let field = |role: Option<RoleId>| matches!(role, Some(RoleId::Striker | RoleId::Wing));
         let (a, b) = (role_in(&one, t), role_in(&three, t));
