@@ -94,21 +94,8 @@ pub fn fit_object(samples: &Samples, kind: ObjectKind, fov_edge: f64, shipped: &
     let found = inside.iter().filter(|s| s.error.is_some()).count();
     let detection_probability =
         if inside.is_empty() { shipped_model.detection_probability } else { rate(found, inside.len()) };
-    // The goals' distance bias: the least-squares share of the distance by which the found
-    // ones come out too far (their error along the true direction against the distance).
-    let distance_bias = if kind == ObjectKind::Goal {
-        let (along, squares) =
-            inside.iter().filter_map(|s| s.error.map(|e| (s, e))).fold((0.0, 0.0), |(a, q), (s, e)| {
-                (a + (e.0 * s.bearing.cos() + e.1 * s.bearing.sin()) * s.distance, q + s.distance * s.distance)
-            });
-        if squares > 0.0 {
-            along / squares
-        } else {
-            shipped_model.distance_bias
-        }
-    } else {
-        0.0
-    };
+    let distance_bias =
+        if kind == ObjectKind::Goal { distance_bias(&inside).unwrap_or(shipped_model.distance_bias) } else { 0.0 };
     // The noise around the biased position.
     let unbiased = |s: &ObjectSample, e: (f64, f64)| {
         let reach = distance_bias * s.distance;
@@ -131,6 +118,24 @@ pub fn fit_object(samples: &Samples, kind: ObjectKind, fov_edge: f64, shipped: &
     }
 }
 
+/// A found sample's error (body frame) turned into the truth's direction: along it (positive
+/// farther) and across it.
+fn along_and_across(sample: &ObjectSample, error: (f64, f64)) -> (f64, f64) {
+    let (cos, sin) = (sample.bearing.cos(), sample.bearing.sin());
+    (error.0 * cos + error.1 * sin, error.1 * cos - error.0 * sin)
+}
+
+/// The share of the distance by which the found samples come out too far: the least-squares
+/// slope through the origin of their error along the truth's direction against the distance.
+/// None without a found sample.
+fn distance_bias(samples: &[&ObjectSample]) -> Option<f64> {
+    let (along, squares) = samples
+        .iter()
+        .filter_map(|s| s.error.map(|e| (s.distance, along_and_across(s, e).0)))
+        .fold((0.0, 0.0), |(a, q), (distance, along)| (a + along * distance, q + distance * distance));
+    (squares > 0.0).then(|| along / squares)
+}
+
 /// Detection rate and errors by distance, over the model's whole image.
 fn by_distance(visible: &[&ObjectSample]) -> Vec<ObjectBin> {
     bins()
@@ -141,8 +146,7 @@ fn by_distance(visible: &[&ObjectSample]) -> Vec<ObjectBin> {
                 .iter()
                 .filter_map(|s| {
                     s.error.map(|e| {
-                        let (cos, sin) = (s.bearing.cos(), s.bearing.sin());
-                        let (along, across) = (e.0 * cos + e.1 * sin, e.1 * cos - e.0 * sin);
+                        let (along, across) = along_and_across(s, e);
                         ((s.distance + along).hypot(across) - s.distance, across.atan2(s.distance + along), e)
                     })
                 })

@@ -1,7 +1,8 @@
 //! Which solids each tile's rays may meet, and in which order a ray tests them. A solid is
-//! bounded by one sphere and, finer, by pieces: spheres around the cells of its box, no cell
-//! edge longer than [`PIECE_EDGE`]. A tile keeps a solid when its cone reaches the sphere and
-//! (with the shortcuts) one of the pieces in front of the floor: a camera standing in a goal
+//! bounded by one sphere and, when it looks large from the camera, finer by pieces: spheres
+//! around the cells of its box (cell edges of [`PIECE_EDGE`], at most eight cells per axis). A
+//! tile keeps a solid when its cone reaches the sphere and (with the shortcuts) one of the
+//! pieces in front of the floor; a solid holding the camera is dropped. A camera standing in a goal
 //! is inside the bounding spheres of its walls and crossbar, and without the pieces every one
 //! of its rays would test them all. The pieces cover the solid, so no ray that meets it is
 //! dropped; the rays then compute every hit exactly on the shape.
