@@ -38,6 +38,14 @@ pub struct CameraConfig {
     pub robot_detection_probability: f64,
     pub robot_noise_base: f64,
     pub robot_noise_per_metre: f64,
+    /// Per kind: the probability per frame that the vision sees one where there is none, and
+    /// the farthest such a sighting is put (uniformly in distance out to it, anywhere in view).
+    pub goal_false_positive_rate: f64,
+    pub goal_false_range: f64,
+    pub pole_false_positive_rate: f64,
+    pub pole_false_range: f64,
+    pub robot_false_positive_rate: f64,
+    pub robot_false_range: f64,
     pub edge_noise: f64,
     pub fov_edge: f64,
     pub image_edge_noise: f64,
@@ -56,6 +64,9 @@ pub struct ObjectModel {
     pub max_range: f64,
     /// The share by which the measured distance comes out too far (goals only; 0 for the others).
     pub distance_bias: f64,
+    /// Sightings per frame of one where there is none, and the farthest they are put (m).
+    pub false_positive_rate: f64,
+    pub false_range: f64,
 }
 
 impl CameraConfig {
@@ -67,6 +78,11 @@ impl CameraConfig {
             return if distance <= self.ball_max_range { 1.0 } else { 0.0 };
         }
         ((self.ball_max_range - distance) / span).clamp(0.0, 1.0)
+    }
+
+    /// The nearest a false sighting is put (m): where the vision starts finding things.
+    pub fn false_near(&self) -> f64 {
+        self.min_range.max(0.2)
     }
 
     /// The detection probability, noise line and range of `kind`.
@@ -86,11 +102,24 @@ impl CameraConfig {
             ),
         };
         let distance_bias = if kind == ObjectKind::Goal { self.goal_distance_bias } else { 0.0 };
-        ObjectModel { detection_probability, noise_base, noise_per_metre, max_range, distance_bias }
+        let (false_positive_rate, false_range) = match kind {
+            ObjectKind::Goal => (self.goal_false_positive_rate, self.goal_false_range),
+            ObjectKind::Pole => (self.pole_false_positive_rate, self.pole_false_range),
+            ObjectKind::Robot => (self.robot_false_positive_rate, self.robot_false_range),
+        };
+        ObjectModel {
+            detection_probability,
+            noise_base,
+            noise_per_metre,
+            max_range,
+            distance_bias,
+            false_positive_rate,
+            false_range,
+        }
     }
 
-    /// This profile with `kind`'s detection probability, noise line and range set to `model`
-    /// (and the goals' distance bias).
+    /// This profile with `kind`'s detection probability, noise line, range and false sightings
+    /// set to `model` (and the goals' distance bias).
     pub fn with_object(&self, kind: ObjectKind, model: ObjectModel) -> CameraConfig {
         let mut config = self.clone();
         let fields = match kind {
@@ -115,6 +144,12 @@ impl CameraConfig {
         };
         (*fields.0, *fields.1, *fields.2, *fields.3) =
             (model.detection_probability, model.noise_base, model.noise_per_metre, model.max_range);
+        let false_fields = match kind {
+            ObjectKind::Goal => (&mut config.goal_false_positive_rate, &mut config.goal_false_range),
+            ObjectKind::Pole => (&mut config.pole_false_positive_rate, &mut config.pole_false_range),
+            ObjectKind::Robot => (&mut config.robot_false_positive_rate, &mut config.robot_false_range),
+        };
+        (*false_fields.0, *false_fields.1) = (model.false_positive_rate, model.false_range);
         if kind == ObjectKind::Goal {
             config.goal_distance_bias = model.distance_bias;
         }
@@ -142,6 +177,8 @@ impl CameraConfig {
             v.range(&format!("{name}_detection_probability"), model.detection_probability, 0.0, 1.0);
             v.range(&format!("{name}_noise_base"), model.noise_base, 0.0, 1.0);
             v.range(&format!("{name}_noise_per_metre"), model.noise_per_metre, 0.0, 1.0);
+            v.range(&format!("{name}_false_positive_rate"), model.false_positive_rate, 0.0, 1.0);
+            v.range(&format!("{name}_false_range"), model.false_range, self.min_range, model.max_range);
         }
         v.range("goal_distance_bias", self.goal_distance_bias, -0.3, 0.3);
         v.range("edge_noise", self.edge_noise, 0.0, 5.0);

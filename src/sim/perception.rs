@@ -21,7 +21,7 @@ use serde::Serialize;
 use super::config::{CameraConfig, FieldConfig};
 use super::field::{AbsolutePose, AbsolutePosition, Field, Goal};
 use crate::clock::Timestamp;
-use crate::world::percepts::{FeetSighting, GoalSighting, ImagePoint, PoleSighting, RobotSighting};
+use crate::world::percepts::{FeetSighting, GoalColour, GoalSighting, ImagePoint, PoleSighting, RobotSighting};
 use crate::world::{BodyPosition, Percepts, Sighting};
 
 /// Where the head points, read back from the head servos.
@@ -56,9 +56,13 @@ pub struct Camera {
     /// The false balls' own random numbers: a frame's other draws stay what they were without
     /// them, so a false ball changes only the frame it appears in.
     false_balls: std::cell::RefCell<ChaCha8Rng>,
+    /// The false goals', poles' and robots' random numbers, one stream per kind (in
+    /// [`ObjectKind::ALL`]'s order) for the same reason.
+    false_objects: std::cell::RefCell<[ChaCha8Rng; 3]>,
 }
 
-/// The false balls' stream (ChaCha stream id), apart from the frame's draws.
+/// The false balls' stream (ChaCha stream id), apart from the frame's draws; the other kinds'
+/// false sightings take the next three.
 const FALSE_BALL_STREAM: u64 = 0x4661_6c73;
 
 /// A robot that may hide objects behind it: distance and bearing from the camera, and the
@@ -114,9 +118,16 @@ impl Camera {
 
     /// A camera whose false balls are drawn from a stream of `seed`.
     pub fn seeded(config: &CameraConfig, seed: u64) -> Camera {
-        let mut rng = <ChaCha8Rng as rand::SeedableRng>::seed_from_u64(seed);
-        rng.set_stream(FALSE_BALL_STREAM);
-        Camera { config: config.clone(), false_balls: std::cell::RefCell::new(rng) }
+        let stream = |offset: u64| {
+            let mut rng = <ChaCha8Rng as rand::SeedableRng>::seed_from_u64(seed);
+            rng.set_stream(FALSE_BALL_STREAM + offset);
+            rng
+        };
+        Camera {
+            config: config.clone(),
+            false_balls: std::cell::RefCell::new(stream(0)),
+            false_objects: std::cell::RefCell::new([stream(1), stream(2), stream(3)]),
+        }
     }
 
     /// The period between two frames.
@@ -276,17 +287,44 @@ impl Camera {
     /// somewhere in view within the ball's range. Three draws of the camera's own, always.
     fn false_ball(&self, viewer: &Viewer) -> Option<Sighting> {
         let Ok(mut rng) = self.false_balls.try_borrow_mut() else { return None };
+        let view =
+            self.false_view(viewer, &mut rng, self.config.ball_false_positive_rate, self.config.ball_max_range)?;
+        let depression = (self.config.camera_height / view.distance).atan();
+        let image = self.image(viewer, view.bearing, depression)?;
+        Some(Sighting { image, body: BodyPosition::new(view.body.0, view.body.1) })
+    }
+
+    /// Where a false sighting with `rate` per frame lies, out to `range`: three draws of `rng`,
+    /// always (whether it is there, its distance from the nearest the vision sees, its bearing
+    /// within the horizontal view).
+    fn false_view(&self, viewer: &Viewer, rng: &mut ChaCha8Rng, rate: f64, range: f64) -> Option<View> {
         let (chance, along, across): (f64, f64, f64) = (rng.gen(), rng.gen(), rng.gen());
-        if chance >= self.config.ball_false_positive_rate {
+        if chance >= rate {
             return None;
         }
-        let near = self.config.min_range.max(0.2);
-        let distance = near + (self.config.ball_max_range - near).max(0.0) * along;
+        let near = self.config.false_near();
+        let distance = near + (range - near).max(0.0) * along;
         let half = self.config.fov_horizontal / 2.0 * self.config.fov_edge;
         let bearing = viewer.head.pan + half * (2.0 * across - 1.0);
-        let depression = (self.config.camera_height / distance).atan();
-        let image = self.image(viewer, bearing, depression)?;
-        Some(Sighting { image, body: BodyPosition::new(distance * bearing.cos(), distance * bearing.sin()) })
+        Some(View { body: (distance * bearing.cos(), distance * bearing.sin()), distance, bearing })
+    }
+
+    /// A goal, pole or robot the vision sees where there is none, with the kind's false-positive
+    /// rate per frame, in view out to its false range; a goal or pole of either colour. Four
+    /// draws of the kind's own stream, always.
+    fn false_object(&self, kind: ObjectKind, viewer: &Viewer, field: &FieldConfig) -> Option<(Sighting, GoalColour)> {
+        let Ok(mut streams) = self.false_objects.try_borrow_mut() else { return None };
+        let rng = &mut streams[kind as usize];
+        let model = self.config.object(kind);
+        let view = self.false_view(viewer, rng, model.false_positive_rate, model.false_range);
+        let colour = if rng.gen::<bool>() { GoalColour::Yellow } else { GoalColour::Blue };
+        let view = view?;
+        let image = match kind {
+            ObjectKind::Goal => self.image_of_upright(viewer, &view, field.goal_height),
+            ObjectKind::Pole => self.image_of_upright(viewer, &view, field.pole_height),
+            ObjectKind::Robot => self.image(viewer, view.bearing, (self.config.camera_height / view.distance).atan()),
+        }?;
+        Some((Sighting { image, body: BodyPosition::new(view.body.0, view.body.1) }, colour))
     }
 
     fn detected(&self, kind: ObjectKind, rng: &mut ChaCha8Rng) -> bool {
@@ -337,6 +375,9 @@ impl Camera {
                 }
             }
         }
+        if let Some((sighting, colour)) = self.false_object(ObjectKind::Goal, viewer, field_config) {
+            percepts.goals.push(GoalSighting { colour, sighting });
+        }
 
         for &(colour, pole) in &scene.field.poles {
             let view = self.view(viewer, pole);
@@ -348,6 +389,9 @@ impl Camera {
                     percepts.poles.push(PoleSighting { colour, sighting: Sighting { image, body: measured } });
                 }
             }
+        }
+        if let Some((sighting, colour)) = self.false_object(ObjectKind::Pole, viewer, field_config) {
+            percepts.poles.push(PoleSighting { colour, sighting });
         }
 
         for (index, &(centre, _)) in scene.robots.iter().enumerate() {
@@ -364,6 +408,9 @@ impl Camera {
                     percepts.robots.push(RobotSighting { sighting: Sighting { image, body: measured } });
                 }
             }
+        }
+        if let Some((sighting, _)) = self.false_object(ObjectKind::Robot, viewer, field_config) {
+            percepts.robots.push(RobotSighting { sighting });
         }
 
         if let Some((left, right)) = viewer.feet {

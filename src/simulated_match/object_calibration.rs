@@ -108,14 +108,36 @@ pub fn fit_object(samples: &Samples, kind: ObjectKind, fov_edge: f64, shipped: &
         .collect();
     let (noise_base, noise_per_metre) =
         noise_line(&errors, FARTHEST_OBJECT).unwrap_or((shipped_model.noise_base, shipped_model.noise_per_metre));
+    let false_distances = &samples.false_objects[kind as usize];
+    let false_positive_rate = rate(false_distances.len(), samples.scenes());
+    let near = shipped.false_near().min(max_range);
+    let false_range =
+        false_range(false_distances, near, max_range).unwrap_or(shipped_model.false_range.clamp(near, max_range));
     ObjectFit {
         kind,
-        model: ObjectModel { detection_probability, noise_base, noise_per_metre, max_range, distance_bias },
+        model: ObjectModel {
+            detection_probability,
+            noise_base,
+            noise_per_metre,
+            max_range,
+            distance_bias,
+            false_positive_rate,
+            false_range,
+        },
         visible: visible.len(),
         found: visible.iter().filter(|s| s.error.is_some()).count(),
-        false_detections: samples.false_objects[kind as usize],
+        false_detections: false_distances.len(),
         by_distance: by_distance(&visible),
     }
+}
+
+/// How far out the model puts false sightings, drawn uniformly in distance from `near`: the
+/// range that gives the mean distance of the false detections within `max_range` (those beyond
+/// it the model cannot draw), clamped to `near..=max_range`. None without one.
+fn false_range(distances: &[f64], near: f64, max_range: f64) -> Option<f64> {
+    let inside: Vec<f64> = distances.iter().copied().filter(|d| *d <= max_range).collect();
+    let mean = inside.iter().sum::<f64>() / inside.len() as f64;
+    (!inside.is_empty()).then(|| (near + 2.0 * (mean - near)).clamp(near, max_range))
 }
 
 /// A found sample's error (body frame) turned into the truth's direction: along it (positive

@@ -16,7 +16,8 @@
 //!   `image_edge_noise` the growth towards the border on top of it;
 //! * `ball_false_positive_rate`: frames with a ball the vision saw where none was;
 //!
-//! and the goals', poles' and robots' detection probability, noise line and range alike, inside
+//! and the goals', poles' and robots' detection probability, noise line, range and false
+//! sightings (rate per frame, and how far out they lie) alike, inside
 //! the ball's field-of-view edge ([`object_calibration`](super::object_calibration)). The
 //! fitted lines hold the noise's growth with distance, so `edge_noise` is 0 in a fitted model.
 
@@ -295,8 +296,13 @@ pub fn as_toml(model: &CameraConfig) -> String {
     for kind in ObjectKind::ALL {
         let (name, object) = (kind.name(), model.object(kind));
         text += &format!(
-            "{name}_max_range = {:.1}\n{name}_detection_probability = {:.3}\n{name}_noise_base = {:.4}\n{name}_noise_per_metre = {:.4}\n",
-            object.max_range, object.detection_probability, object.noise_base, object.noise_per_metre
+            "{name}_max_range = {:.1}\n{name}_detection_probability = {:.3}\n{name}_noise_base = {:.4}\n{name}_noise_per_metre = {:.4}\n{name}_false_positive_rate = {:.4}\n{name}_false_range = {:.2}\n",
+            object.max_range,
+            object.detection_probability,
+            object.noise_base,
+            object.noise_per_metre,
+            object.false_positive_rate,
+            object.false_range
         );
         if kind == ObjectKind::Goal {
             text += &format!("goal_distance_bias = {:.4}\n", object.distance_bias);

@@ -55,9 +55,10 @@ pub struct ObjectSample {
 pub struct Samples {
     pub balls: Vec<BallSample>,
     pub objects: Vec<ObjectSample>,
-    /// Detections of each kind (in [`ObjectKind::ALL`]'s order) that matched no object of the
-    /// scene: goals, poles and robots the vision saw where there were none.
-    pub false_objects: [usize; 3],
+    /// The distances (m) of the detections of each kind (in [`ObjectKind::ALL`]'s order) that
+    /// matched no object of the scene: goals, poles and robots the vision saw where there were
+    /// none.
+    pub false_objects: [Vec<f64>; 3],
 }
 
 impl Samples {
@@ -108,9 +109,9 @@ fn judged(view: ObjectView, min_range: f64) -> (bool, f64) {
 }
 
 /// Matches `truths` (body frame) with `seen` one to one, nearest pairs first, each within the
-/// gate of its truth's distance: the error of each truth's detection, and how many detections
-/// matched none.
-fn matched(truths: &[(f64, f64)], seen: &[(f64, f64)]) -> (Vec<Option<(f64, f64)>>, usize) {
+/// gate of its truth's distance: the error of each truth's detection, and the distances of the
+/// detections that matched none.
+fn matched(truths: &[(f64, f64)], seen: &[(f64, f64)]) -> (Vec<Option<(f64, f64)>>, Vec<f64>) {
     let mut pairs = Vec::new();
     for (t, truth) in truths.iter().enumerate() {
         for (s, sighting) in seen.iter().enumerate() {
@@ -130,7 +131,8 @@ fn matched(truths: &[(f64, f64)], seen: &[(f64, f64)]) -> (Vec<Option<(f64, f64)
             used[s] = true;
         }
     }
-    (errors, used.iter().filter(|u| !**u).count())
+    let unmatched = seen.iter().zip(used).filter(|(_, used)| !used).map(|(s, _)| s.0.hypot(s.1)).collect();
+    (errors, unmatched)
 }
 
 fn body_of(sighting: &Sighting) -> (f64, f64) {
@@ -207,7 +209,7 @@ pub fn sample(sim: &SimConfig, vision: &Vision, scenes: usize, seed: u64) -> any
                 let (distance, bearing) = (view.distance, truth.1.atan2(truth.0));
                 samples.objects.push(ObjectSample { kind, visible, distance, bearing, border, error });
             }
-            samples.false_objects[kind as usize] += unmatched;
+            samples.false_objects[kind as usize].extend(unmatched);
         };
         for colour in [GoalColour::Yellow, GoalColour::Blue] {
             let goals = field.goals.iter().filter(|g| g.colour == colour);

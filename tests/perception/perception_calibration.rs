@@ -42,6 +42,14 @@ fn the_shipped_camera_model_agrees_with_a_fresh_fit_to_the_vision() {
         within(&format!("{name}_max_range (m)"), old.max_range, new.max_range, 1.0);
         // The distance bias (goals; 0 for the others) to within a percent of the distance.
         within(&format!("{name} distance bias"), old.distance_bias, new.distance_bias, 0.01);
+        // False sightings per frame: a count of n is known to about sqrt(n); four of those.
+        let (rate, scenes) = (new.false_positive_rate.max(old.false_positive_rate), fresh.scenes as f64);
+        let sampling = 4.0 * (rate / scenes).sqrt() + 0.002;
+        within(&format!("{name}_false_positive_rate"), old.false_positive_rate, new.false_positive_rate, sampling);
+        // How far out they lie, when the fresh scenes saw enough of them to tell.
+        if object.false_detections >= 5 {
+            within(&format!("{name}_false_range (m)"), old.false_range, new.false_range, 1.5);
+        }
         for d in [1.0, 3.0, 5.0] {
             let (s, f) = (old.noise_base + old.noise_per_metre * d, new.noise_base + new.noise_per_metre * d);
             within(&format!("{name} noise sigma at {d} m (m)"), s, f, 0.3 * s.max(f) + 0.01);
@@ -151,7 +159,10 @@ fn the_fit_recovers_a_known_object_rate_range_and_noise() {
             error: found.then_some((error, -error)),
         });
     }
-    let samples = Samples { balls: Vec::new(), objects, false_objects: [0, 0, 7] };
+    // 1000 scenes, with 7 false robots at 0.5 to 1.1 m (mean 0.8 m) and one beyond the range.
+    let scene = BallSample { visible: false, distance: 1.0, border: 0.0, error: None, false_ball: false };
+    let false_robots = vec![0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 9.0];
+    let samples = Samples { balls: vec![scene; 1000], objects, false_objects: [vec![], vec![], false_robots] };
     let shipped = SimConfig::defaults().unwrap().perception.gen2009;
     let fitted = fit_object(&samples, ObjectKind::Robot, 1.0, &shipped);
     let model = fitted.model;
@@ -161,7 +172,11 @@ fn the_fit_recovers_a_known_object_rate_range_and_noise() {
     // Inside 4 m: 0.9 beyond 1 m, 0.5 nearer (a ninth of the samples inside).
     let expected = (0.5 * 0.75 + 0.9 * 3.0) / 3.75;
     within("robot_detection_probability", expected, model.detection_probability, 0.03);
-    assert_eq!(fitted.false_detections, 7);
+    assert_eq!(fitted.false_detections, 8);
+    within("robot_false_positive_rate", 0.008, model.false_positive_rate, 1e-9);
+    // Uniform from the nearest (0.2 m) out to the range has the mean of those within it.
+    within("robot_false_range", 0.2 + 2.0 * (0.8 - 0.2), model.false_range, 1e-9);
+    assert_eq!(fit_object(&samples, ObjectKind::Pole, 1.0, &shipped).model.false_positive_rate, 0.0);
     // Never dropping: the range is the farthest the scenes bin.
     let always: Vec<ObjectSample> =
         samples.objects.iter().map(|s| ObjectSample { error: Some((0.01, 0.01)), ..*s }).collect();
@@ -196,7 +211,7 @@ fn the_fit_recovers_a_known_goal_distance_bias_and_the_noise_around_it() {
             }
         })
         .collect();
-    let samples = Samples { balls: Vec::new(), objects, false_objects: [0, 0, 0] };
+    let samples = Samples { balls: Vec::new(), objects, false_objects: Default::default() };
     let shipped = SimConfig::defaults().unwrap().perception.gen2009;
     let model = fit_object(&samples, ObjectKind::Goal, 1.0, &shipped).model;
     within("goal distance bias", bias, model.distance_bias, 0.002);

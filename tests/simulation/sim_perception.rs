@@ -102,3 +102,49 @@ fn profiles_differ_in_rate_lens_and_localisation() {
         assert!(recorder.frames.iter().all(|f| f.localisation.is_some() == localised));
     }
 }
+
+#[test]
+fn false_poles_and_robots_come_at_their_rate_in_view_and_range_and_leave_the_rest_alone() {
+    // No pole is ever found and no robot is on the field: every pole or robot sighting is false.
+    let overrides = "[perception.gen2009]\npole_detection_probability = 0.0\n\
+                     pole_false_positive_rate = 0.1\npole_false_range = 3.0\n\
+                     robot_false_positive_rate = 0.05\nrobot_false_range = 1.4\n";
+    let with_false = SimConfig::with_overrides(overrides).unwrap_or_else(|e| panic!("{e}"));
+    let without = SimConfig::with_overrides(
+        "[perception.gen2009]\npole_detection_probability = 0.0\npole_false_positive_rate = 0.0\nrobot_false_positive_rate = 0.0\n",
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let field = Field::new(&with_false.field);
+    let (camera, plain) = (
+        Camera::seeded(with_false.perception.camera(Generation::Gen2009), 5),
+        Camera::seeded(without.perception.camera(Generation::Gen2009), 5),
+    );
+    let viewer =
+        Viewer { pose: AbsolutePose::new(0.0, 0.0, 0.3), head: HeadAngles { pan: 0.4, tilt: 0.3 }, feet: None };
+    let scene = Scene { field: &field, ball: Some(AbsolutePosition::new(1.0, 0.5)), ball_radius: 0.04, robots: &[] };
+    let (mut rng, mut plain_rng) = (ChaCha8Rng::seed_from_u64(3), ChaCha8Rng::seed_from_u64(3));
+    let frames = 4000;
+    let (mut poles, mut robots) = (Vec::new(), Vec::new());
+    for _ in 0..frames {
+        let seen = camera.frame(Timestamp::ZERO, &viewer, &scene, &mut rng);
+        let plain_seen = plain.frame(Timestamp::ZERO, &viewer, &scene, &mut plain_rng);
+        // The false sightings draw from their own streams: everything else is as without them.
+        assert_eq!(seen.ball, plain_seen.ball);
+        assert_eq!(seen.goals, plain_seen.goals);
+        assert!(plain_seen.poles.is_empty() && plain_seen.robots.is_empty());
+        for sighting in seen.poles.iter().map(|p| &p.sighting).chain(seen.robots.iter().map(|r| &r.sighting)) {
+            // In the image, in front of the head (the fisheye's half opening angle is 1.53 rad).
+            assert!(sighting.image.x.abs() <= 1.0 && sighting.image.y.abs() <= 1.0);
+            let bearing = sighting.body.y.atan2(sighting.body.x);
+            assert!((bearing - 0.4).abs() <= 1.53, "bearing {bearing}");
+        }
+        poles.extend(seen.poles.iter().map(|p| p.sighting.body.x.hypot(p.sighting.body.y)));
+        robots.extend(seen.robots.iter().map(|r| r.sighting.body.x.hypot(r.sighting.body.y)));
+    }
+    let rate = |n: usize| n as f64 / frames as f64;
+    assert!((0.085..=0.105).contains(&rate(poles.len())), "false poles in {} frames of {frames}", poles.len());
+    assert!((0.04..=0.06).contains(&rate(robots.len())), "false robots in {} frames of {frames}", robots.len());
+    let mean = |d: &[f64]| d.iter().sum::<f64>() / d.len() as f64;
+    assert!(poles.iter().all(|d| (0.2..=3.0).contains(d)) && (mean(&poles) - 1.6).abs() < 0.15);
+    assert!(robots.iter().all(|d| (0.2..=1.4).contains(d)) && (mean(&robots) - 0.8).abs() < 0.1);
+}
