@@ -83,54 +83,118 @@ pub fn blur_rows(
     let weight = 1.0 / offsets.len().max(1) as f32;
     for (row, to) in target.chunks_exact_mut(width).enumerate() {
         let y = first_row + row;
-        // The first tap is copied, the others added: the sum in the same order as from zero.
+        // The first tap is copied, the others added: the sum in the same order as from zero;
+        // the last tap's pass also scales (the same operations, one pass fewer).
+        let last = offsets.len().saturating_sub(1);
         for (tap, &(ox, oy)) in offsets.iter().enumerate() {
             let sy = (y as i64 + oy).clamp(0, height as i64 - 1) as usize;
             let Some(from) = source.get(sy * width..(sy + 1) * width) else {
                 continue;
             };
-            if tap == 0 {
-                copy_shifted(to, from, ox);
-            } else {
-                add_shifted(to, from, ox);
+            match (tap == 0, tap == last) {
+                (true, true) => copy_shifted(to, from, ox, Some(weight)),
+                (true, false) => copy_shifted(to, from, ox, None),
+                (false, true) => add_shifted(to, from, ox, Some(weight)),
+                (false, false) => add_shifted(to, from, ox, None),
             }
         }
-        to.iter_mut().for_each(|value| *value *= weight);
     }
 }
 
-/// `to[x] = from[clamp(x + shift)]` for a row.
-fn copy_shifted(to: &mut [f32], from: &[f32], shift: i64) {
+/// `to[x] = from[clamp(x + shift)]` for a row, times `scale` when given.
+fn copy_shifted(to: &mut [f32], from: &[f32], shift: i64, scale: Option<f32>) {
     let width = to.len().min(from.len());
     if width == 0 {
         return;
     }
     let (first, last) = (from[0], from[width - 1]);
     let magnitude = (shift.unsigned_abs() as usize).min(width);
-    if shift >= 0 {
-        let inner = width - magnitude;
-        to[..inner].copy_from_slice(&from[magnitude..width]);
-        to[inner..width].fill(last);
+    let (to, from) = (&mut to[..width], &from[..width]);
+    // The row's sources: its part of `from` shifted, and the clamped edge repeated.
+    let (inner, edge, fill): (std::ops::Range<usize>, std::ops::Range<usize>, f32) = if shift >= 0 {
+        (magnitude..width, width - magnitude..width, last)
     } else {
-        to[..magnitude].fill(first);
-        to[magnitude..width].copy_from_slice(&from[..width - magnitude]);
+        (0..width - magnitude, 0..magnitude, first)
+    };
+    let target = if shift >= 0 { 0..width - magnitude } else { magnitude..width };
+    match scale {
+        None => {
+            to[target].copy_from_slice(&from[inner]);
+            to[edge].fill(fill);
+        }
+        Some(scale) => {
+            to[target].iter_mut().zip(&from[inner]).for_each(|(t, f)| *t = f * scale);
+            to[edge].fill(fill * scale);
+        }
     }
 }
 
-/// `to[x] += from[clamp(x + shift)]` for a row.
-fn add_shifted(to: &mut [f32], from: &[f32], shift: i64) {
+/// `to[x] += from[clamp(x + shift)]` for a row, the sum then times `scale` when given.
+fn add_shifted(to: &mut [f32], from: &[f32], shift: i64, scale: Option<f32>) {
     let width = to.len().min(from.len());
     if width == 0 {
         return;
     }
     let (first, last) = (from[0], from[width - 1]);
     let magnitude = (shift.unsigned_abs() as usize).min(width);
-    if shift >= 0 {
-        let inner = width - magnitude;
-        to[..inner].iter_mut().zip(&from[magnitude..width]).for_each(|(t, f)| *t += f);
-        to[inner..width].iter_mut().for_each(|t| *t += last);
+    let (to, from) = (&mut to[..width], &from[..width]);
+    let (inner, edge, fill): (std::ops::Range<usize>, std::ops::Range<usize>, f32) = if shift >= 0 {
+        (magnitude..width, width - magnitude..width, last)
     } else {
-        to[..magnitude].iter_mut().for_each(|t| *t += first);
-        to[magnitude..width].iter_mut().zip(&from[..width - magnitude]).for_each(|(t, f)| *t += f);
+        (0..width - magnitude, 0..magnitude, first)
+    };
+    let target = if shift >= 0 { 0..width - magnitude } else { magnitude..width };
+    match scale {
+        None => {
+            to[target].iter_mut().zip(&from[inner]).for_each(|(t, f)| *t += f);
+            to[edge].iter_mut().for_each(|t| *t += fill);
+        }
+        Some(scale) => {
+            to[target].iter_mut().zip(&from[inner]).for_each(|(t, f)| *t = (*t + f) * scale);
+            to[edge].iter_mut().for_each(|t| *t = (*t + fill) * scale);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Each pixel as the mean of its taps, one pixel at a time: the sum in the taps' order from
+    /// the first, then scaled, with the source clamped at the plane's edges.
+    fn pixel_by_pixel(source: &[f32], (width, height): (usize, usize), offsets: &[(i64, i64)]) -> Vec<f32> {
+        let weight = 1.0 / offsets.len() as f32;
+        let mut out = Vec::with_capacity(width * height);
+        for y in 0..height as i64 {
+            for x in 0..width as i64 {
+                let at = |&(ox, oy): &(i64, i64)| {
+                    let (sx, sy) = ((x + ox).clamp(0, width as i64 - 1), (y + oy).clamp(0, height as i64 - 1));
+                    source[sy as usize * width + sx as usize]
+                };
+                let mut taps = offsets.iter();
+                let first = taps.next().map_or(0.0, at);
+                out.push(taps.fold(first, |sum, tap| sum + at(tap)) * weight);
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn the_rows_equal_the_mean_of_the_taps_bit_for_bit() {
+        let (width, height) = (37, 11);
+        let source: Vec<f32> = (0..width * height).map(|k| ((k * 7919) % 1013) as f32 * 0.37 + 0.011).collect();
+        let motions = [(0.7, 0.0), (3.4, -1.2), (-5.0, 2.5), (-0.2, 0.6), (60.0, 0.0), (-2.0, -30.0)];
+        for motion in motions {
+            let offsets = taps(motion, 8).unwrap_or_else(|| panic!("{motion:?} blurs"));
+            let mut blurred = vec![f32::NAN; width * height];
+            blur_rows(&source, &mut blurred, 0, (width, height), &offsets);
+            let expected = pixel_by_pixel(&source, (width, height), &offsets);
+            let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&blurred), bits(&expected), "motion {motion:?}, taps {offsets:?}");
+        }
+        // One tap (a motion rounding to no shift at all): the sharp row itself.
+        let mut single = vec![0.0; width * height];
+        blur_rows(&source, &mut single, 0, (width, height), &[(0, 0)]);
+        assert_eq!(single, source);
     }
 }
