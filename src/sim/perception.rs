@@ -314,7 +314,7 @@ impl Camera {
     /// draws of the kind's own stream, always.
     fn false_object(&self, kind: ObjectKind, viewer: &Viewer, field: &FieldConfig) -> Option<(Sighting, GoalColour)> {
         let Ok(mut streams) = self.false_objects.try_borrow_mut() else { return None };
-        let rng = &mut streams[kind as usize];
+        let rng = streams.get_mut(kind as usize)?;
         let model = self.config.object(kind);
         let view = self.false_view(viewer, rng, model.false_positive_rate, model.false_range);
         let colour = if rng.gen::<bool>() { GoalColour::Yellow } else { GoalColour::Blue };

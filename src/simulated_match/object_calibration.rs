@@ -136,8 +136,11 @@ pub fn fit_object(samples: &Samples, kind: ObjectKind, fov_edge: f64, shipped: &
 /// it the model cannot draw), clamped to `near..=max_range`. None without one.
 fn false_range(distances: &[f64], near: f64, max_range: f64) -> Option<f64> {
     let inside: Vec<f64> = distances.iter().copied().filter(|d| *d <= max_range).collect();
+    if inside.is_empty() {
+        return None;
+    }
     let mean = inside.iter().sum::<f64>() / inside.len() as f64;
-    (!inside.is_empty()).then(|| (near + 2.0 * (mean - near)).clamp(near, max_range))
+    Some((near + 2.0 * (mean - near)).clamp(near, max_range))
 }
 
 /// A found sample's error (body frame) turned into the truth's direction: along it (positive
