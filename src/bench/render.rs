@@ -106,6 +106,30 @@ struct Measured {
     reference: Times,
     frame_only: Times,
     uniform_share: f64,
+    /// Per scene: where the viewer stood and looked, and how many other robots it had.
+    views: Vec<(CameraView, usize)>,
+}
+
+/// The `count` scenes whose frame alone took longest (what sets the p99): their milliseconds,
+/// the viewer's pose and head, the other robots; slowest first.
+fn slowest(measured: &Measured, count: usize) -> Vec<serde_json::Value> {
+    let times = &measured.frame_only.cpu;
+    let mut order: Vec<usize> = (0..times.len()).collect();
+    order.sort_by(|&a, &b| times[b].total_cmp(&times[a]).then(a.cmp(&b)));
+    order
+        .into_iter()
+        .take(count)
+        .filter_map(|index| {
+            let (view, robots) = measured.views.get(index)?;
+            Some(serde_json::json!({
+                "scene": index,
+                "frame_only_ms": times.get(index)?,
+                "viewer": [view.body.position.x, view.body.position.y, view.body.heading],
+                "head_pan_tilt": [view.head.pan, view.head.tilt],
+                "other_robots": robots,
+            }))
+        })
+        .collect()
 }
 
 /// Milliseconds per frame for one camera: each scene rendered with its label image (what
@@ -124,6 +148,7 @@ fn measure(
     let new_times = || Times { wall: Vec::with_capacity(frames), cpu: Vec::with_capacity(frames) };
     let (mut labelled, mut reference_times, mut frame_only) = (new_times(), new_times(), new_times());
     let (mut uniform, mut tiles) = (0usize, 0usize);
+    let mut views = Vec::with_capacity(frames);
     let mut checksum = 0u64;
     for _ in 0..frames {
         let (scene, view, lighting) = scene(&mut scenes, sim);
@@ -149,6 +174,7 @@ fn measure(
         noise = drawn;
         let (filled, of) = renderer.uniform_tile_count(&scene, &view)?;
         (uniform, tiles) = (uniform + filled, tiles + of);
+        views.push((view, scene.robots.len()));
     }
     std::hint::black_box(checksum);
     Ok(Measured {
@@ -156,6 +182,7 @@ fn measure(
         reference: reference_times,
         frame_only,
         uniform_share: uniform as f64 / tiles.max(1) as f64,
+        views,
     })
 }
 
@@ -175,8 +202,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         // One untimed frame first: page in the ray table.
         let reference = renderer.clone().casting_every_ray();
         measure(&renderer, &reference, &sim, 1, args.seed)?;
-        let Measured { labelled, reference, frame_only, uniform_share } =
-            measure(&renderer, &reference, &sim, args.frames.max(1), args.seed)?;
+        let measured = measure(&renderer, &reference, &sim, args.frames.max(1), args.seed)?;
+        let slowest_frames = slowest(&measured, 3);
+        let Measured { labelled, reference, frame_only, uniform_share, .. } = measured;
         let (p50, p99, mean) = summary(labelled.cpu);
         let (wall_p50, wall_p99, _) = summary(labelled.wall);
         let (every_p50, every_p99, every_mean) = summary(reference.cpu);
@@ -190,6 +218,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                 "frame_only_p50_ms": frame_p50, "frame_only_p99_ms": frame_p99, "frame_only_mean_ms": frame_mean,
                 "every_ray_p50_ms": every_p50, "every_ray_p99_ms": every_p99, "every_ray_mean_ms": every_mean,
                 "mean_ratio_to_every_ray": ratio, "uniform_tile_share": uniform_share,
+                "slowest_frames": slowest_frames,
             }),
         );
         lines.push(format!(
@@ -209,6 +238,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             "cameras": results,
             "target_320x240_ms": TARGET_320_MS,
             "times": "p50/p99/mean are the rendering thread's CPU time (one core) for a frame with its label image (as calibration renders), frame_only_* for the frame alone (as a robot's camera delivers it in a match), wall_* the wall clock",
+            "slowest": "slowest_frames: the three scenes whose frame alone took longest (what sets the p99 of 300 frames): the viewer (x, y m, heading rad), its head pan and tilt (rad) and how many other robots the scene holds",
             "reference": "every_ray_*: the same scenes in turn, frame by frame, on the renderer casting every ray (no shortcut: no uniform tiles, every solid whose bounding sphere a tile reaches tested by each of its rays)",
             "baseline": "12 fps leaves 83 ms per frame; target <= 2 ms per 320x240 frame on one core",
         });
