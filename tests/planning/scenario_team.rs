@@ -191,7 +191,15 @@ fn a_returning_robot_gets_the_free_wing_side() {
             assert!(conflict_ms <= 400, "LEFT/LEFT or RIGHT/RIGHT for {conflict_ms} ms at {t} ms: {mine:?}");
         }
     }
-    let (first, mine, theirs) = *sides_at.first().expect("robot 2 takes a side beside the other wing within 15 s");
+    let Some(&(first, mine, theirs)) = sides_at.first() else {
+        // Say whether the situation arose at all: with the other wing penalised or striker,
+        // there is no side to share (a seed to change, not a failure of the rule).
+        let with_other_wing = (up..up + 15_000).step_by(100).filter(|&t| other_wing(t).is_some()).count();
+        panic!(
+            "robot 2 takes a side beside the other wing within 15 s (another wing was on the field in \
+             {with_other_wing} of the 150 samples)"
+        );
+    };
     assert!(first <= up + 5_000, "it took a side only {} ms after standing up", first - up);
     assert_ne!(mine, theirs, "robot 2 took the side the other wing holds");
     let (_, mine_last, theirs_last) = *sides_at.last().expect("sides");
