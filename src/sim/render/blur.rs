@@ -101,29 +101,47 @@ pub fn blur_rows(
     }
 }
 
+/// A row of `width` read at `x + shift`, clamped at its ends: the target range read from the
+/// source range, and the target range repeating the edge value `from[edge_source]`.
+struct Shifted {
+    target: std::ops::Range<usize>,
+    source: std::ops::Range<usize>,
+    edge: std::ops::Range<usize>,
+    edge_source: usize,
+}
+
+impl Shifted {
+    fn new(width: usize, shift: i64) -> Shifted {
+        let magnitude = (shift.unsigned_abs() as usize).min(width);
+        if shift >= 0 {
+            Shifted {
+                target: 0..width - magnitude,
+                source: magnitude..width,
+                edge: width - magnitude..width,
+                edge_source: width - 1,
+            }
+        } else {
+            Shifted { target: magnitude..width, source: 0..width - magnitude, edge: 0..magnitude, edge_source: 0 }
+        }
+    }
+}
+
 /// `to[x] = from[clamp(x + shift)]` for a row, times `scale` when given.
 fn copy_shifted(to: &mut [f32], from: &[f32], shift: i64, scale: Option<f32>) {
     let width = to.len().min(from.len());
     if width == 0 {
         return;
     }
-    let (first, last) = (from[0], from[width - 1]);
-    let magnitude = (shift.unsigned_abs() as usize).min(width);
     let (to, from) = (&mut to[..width], &from[..width]);
-    // The row's sources: its part of `from` shifted, and the clamped edge repeated.
-    let (inner, edge, fill): (std::ops::Range<usize>, std::ops::Range<usize>, f32) = if shift >= 0 {
-        (magnitude..width, width - magnitude..width, last)
-    } else {
-        (0..width - magnitude, 0..magnitude, first)
-    };
-    let target = if shift >= 0 { 0..width - magnitude } else { magnitude..width };
+    let Shifted { target, source, edge, edge_source } = Shifted::new(width, shift);
+    let fill = from[edge_source];
     match scale {
         None => {
-            to[target].copy_from_slice(&from[inner]);
+            to[target].copy_from_slice(&from[source]);
             to[edge].fill(fill);
         }
         Some(scale) => {
-            to[target].iter_mut().zip(&from[inner]).for_each(|(t, f)| *t = f * scale);
+            to[target].iter_mut().zip(&from[source]).for_each(|(t, f)| *t = f * scale);
             to[edge].fill(fill * scale);
         }
     }
@@ -135,22 +153,16 @@ fn add_shifted(to: &mut [f32], from: &[f32], shift: i64, scale: Option<f32>) {
     if width == 0 {
         return;
     }
-    let (first, last) = (from[0], from[width - 1]);
-    let magnitude = (shift.unsigned_abs() as usize).min(width);
     let (to, from) = (&mut to[..width], &from[..width]);
-    let (inner, edge, fill): (std::ops::Range<usize>, std::ops::Range<usize>, f32) = if shift >= 0 {
-        (magnitude..width, width - magnitude..width, last)
-    } else {
-        (0..width - magnitude, 0..magnitude, first)
-    };
-    let target = if shift >= 0 { 0..width - magnitude } else { magnitude..width };
+    let Shifted { target, source, edge, edge_source } = Shifted::new(width, shift);
+    let fill = from[edge_source];
     match scale {
         None => {
-            to[target].iter_mut().zip(&from[inner]).for_each(|(t, f)| *t += f);
+            to[target].iter_mut().zip(&from[source]).for_each(|(t, f)| *t += f);
             to[edge].iter_mut().for_each(|t| *t += fill);
         }
         Some(scale) => {
-            to[target].iter_mut().zip(&from[inner]).for_each(|(t, f)| *t = (*t + f) * scale);
+            to[target].iter_mut().zip(&from[source]).for_each(|(t, f)| *t = (*t + f) * scale);
             to[edge].iter_mut().for_each(|t| *t = (*t + fill) * scale);
         }
     }
