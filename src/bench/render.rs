@@ -106,6 +106,7 @@ struct Measured {
     reference: Times,
     frame_only: Times,
     uniform_share: f64,
+    wall_share: f64,
     /// Per scene: where the viewer stood and looked, and how many other robots it had.
     views: Vec<(CameraView, usize)>,
 }
@@ -135,7 +136,7 @@ fn slowest(measured: &Measured, count: usize) -> Vec<serde_json::Value> {
 /// Milliseconds per frame for one camera: each scene rendered with its label image (what
 /// calibration renders), by `reference` (the renderer casting every ray) and as the frame alone
 /// (what a robot's camera delivers in a match), in turn, frame by frame, so that a busy machine
-/// slows all alike; the share of tiles the uniform-tile shortcut filled.
+/// slows all alike; the shares of tiles the uniform-tile and wall-tile shortcuts filled.
 fn measure(
     renderer: &Renderer,
     reference: &Renderer,
@@ -147,7 +148,7 @@ fn measure(
     let mut noise = ChaCha8Rng::seed_from_u64(seed ^ 0x9e37_79b9);
     let new_times = || Times { wall: Vec::with_capacity(frames), cpu: Vec::with_capacity(frames) };
     let (mut labelled, mut reference_times, mut frame_only) = (new_times(), new_times(), new_times());
-    let (mut uniform, mut tiles) = (0usize, 0usize);
+    let (mut uniform, mut walls, mut tiles) = (0usize, 0usize, 0usize);
     let mut views = Vec::with_capacity(frames);
     let mut checksum = 0u64;
     for _ in 0..frames {
@@ -172,8 +173,8 @@ fn measure(
             drawn = frame_noise;
         }
         noise = drawn;
-        let (filled, of) = renderer.uniform_tile_count(&scene, &view)?;
-        (uniform, tiles) = (uniform + filled, tiles + of);
+        let shortcuts = renderer.tile_shortcuts(&scene, &view)?;
+        (uniform, walls, tiles) = (uniform + shortcuts.plain, walls + shortcuts.wall, tiles + shortcuts.tiles);
         views.push((view, scene.robots.len()));
     }
     std::hint::black_box(checksum);
@@ -182,6 +183,7 @@ fn measure(
         reference: reference_times,
         frame_only,
         uniform_share: uniform as f64 / tiles.max(1) as f64,
+        wall_share: walls as f64 / tiles.max(1) as f64,
         views,
     })
 }
@@ -204,7 +206,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         measure(&renderer, &reference, &sim, 1, args.seed)?;
         let measured = measure(&renderer, &reference, &sim, args.frames.max(1), args.seed)?;
         let slowest_frames = slowest(&measured, 3);
-        let Measured { labelled, reference, frame_only, uniform_share, .. } = measured;
+        let Measured { labelled, reference, frame_only, uniform_share, wall_share, .. } = measured;
         let (p50, p99, mean) = summary(labelled.cpu);
         let (wall_p50, wall_p99, _) = summary(labelled.wall);
         let (every_p50, every_p99, every_mean) = summary(reference.cpu);
@@ -217,7 +219,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                 "wall_p50_ms": wall_p50, "wall_p99_ms": wall_p99,
                 "frame_only_p50_ms": frame_p50, "frame_only_p99_ms": frame_p99, "frame_only_mean_ms": frame_mean,
                 "every_ray_p50_ms": every_p50, "every_ray_p99_ms": every_p99, "every_ray_mean_ms": every_mean,
-                "mean_ratio_to_every_ray": ratio, "uniform_tile_share": uniform_share,
+                "mean_ratio_to_every_ray": ratio, "uniform_tile_share": uniform_share, "wall_tile_share": wall_share,
                 "slowest_frames": slowest_frames,
             }),
         );
@@ -225,8 +227,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             "{name}: p50 {p50:.3} ms, p99 {p99:.3} ms, mean {mean:.3} ms of CPU per frame with its label image \
              (wall clock p50 {wall_p50:.3}, p99 {wall_p99:.3} ms); the frame alone p50 {frame_p50:.3}, \
              p99 {frame_p99:.3}, mean {frame_mean:.3} ms; casting every ray p50 {every_p50:.3}, \
-             p99 {every_p99:.3}, mean {every_mean:.3} ms: {ratio:.2}x ({:.0} % of tiles uniform)",
-            uniform_share * 100.0
+             p99 {every_p99:.3}, mean {every_mean:.3} ms: {ratio:.2}x ({:.0} % of tiles uniform, {:.1} % wholly \
+             on a wall)",
+            uniform_share * 100.0,
+            wall_share * 100.0
         ));
     }
     if args.json {

@@ -53,7 +53,7 @@ fn the_shortcut_changes_no_pixel_and_fills_a_good_share_of_the_tiles() {
     {
         let shortcut = Renderer::with_resolution(generation, &sim, width, height).unwrap();
         let every_ray = shortcut.clone().casting_every_ray();
-        let (mut uniform, mut tiles) = (0, 0);
+        let (mut uniform, mut walls, mut tiles) = (0, 0, 0);
         for (index, (scene, view, lighting)) in views.iter().enumerate() {
             let shot = |renderer: &Renderer| {
                 let mut noise = ChaCha8Rng::seed_from_u64(index as u64);
@@ -63,11 +63,13 @@ fn the_shortcut_changes_no_pixel_and_fills_a_good_share_of_the_tiles() {
                 shot(&shortcut) == shot(&every_ray),
                 "{generation:?} {width}x{height} view {index}: the shortcut changed the frame or its labels"
             );
-            let (filled, of) = shortcut.uniform_tile_count(scene, view).unwrap();
-            (uniform, tiles) = (uniform + filled, tiles + of);
+            let shortcuts = shortcut.tile_shortcuts(scene, view).unwrap();
+            (uniform, walls, tiles) = (uniform + shortcuts.plain, walls + shortcuts.wall, tiles + shortcuts.tiles);
         }
         let share = uniform as f64 / tiles as f64;
         assert!(share > 0.25, "{generation:?} {width}x{height}: only {:.0} % of tiles filled", share * 100.0);
+        // The views in and before the goals have tiles wholly on a wall, filled without rays.
+        assert!(walls >= 10, "{generation:?} {width}x{height}: only {walls} tiles filled as wholly on a wall");
     }
 }
 

@@ -11,6 +11,7 @@ use super::rays::{LensRays, Tile};
 use super::shapes::Shape;
 use super::solids::Solid;
 use super::uniform_tiles::uniform_class;
+use super::wall_tiles::covering_wall;
 use crate::hw::camera::{ColourClass, Yuv};
 
 /// What every pixel of one frame shares: the camera's rotation (camera → absolute frame) and
@@ -79,9 +80,15 @@ impl Caster<'_> {
         for (tile, &reached) in tiles.iter().zip(candidates) {
             let uniform = (self.uniform_tiles && reached == 0 && tile.complete)
                 .then(|| uniform_class(self.ground, &r, origin, &tile.cone))
-                .flatten();
-            if let Some((class, object)) = uniform {
-                let colour = frame.plain[class as usize];
+                .flatten()
+                .map(|(class, object)| (class, object, frame.plain[class as usize]))
+                .or_else(|| {
+                    self.uniform_tiles
+                        .then(|| covering_wall(self.rays, self.solids, &self.depths, &r, height, tile, reached))
+                        .flatten()
+                        .map(|(index, t, d)| self.shade(index, t, d))
+                });
+            if let Some((class, object, colour)) = uniform {
                 for y in tile.y0.max(first_row)..tile.y1 {
                     let local = ((y - first_row) * width) as usize;
                     let span = local + tile.x0 as usize..local + tile.x1 as usize;
@@ -119,11 +126,7 @@ impl Caster<'_> {
                         // Outside the lens's image circle: black, and nothing of the scene.
                         None => (ColourClass::Unknown, SceneObject::Background, [16.0, 128.0, 128.0]),
                         Some(ray) => {
-                            let d = [
-                                r[0][0] * ray[0] + r[0][1] * ray[1] + r[0][2] * ray[2],
-                                r[1][0] * ray[0] + r[1][1] * ray[1] + r[1][2] * ray[2],
-                                r[2][0] * ray[0] + r[2][1] * ray[1] + r[2][2] * ray[2],
-                            ];
+                            let d = turn(&r, *ray);
                             let hit = if reached == 0 {
                                 None
                             } else {
@@ -182,10 +185,25 @@ impl Caster<'_> {
     }
 }
 
+/// `ray` (camera frame) turned into the field by `r`.
+pub fn turn(r: &[[f32; 3]; 3], ray: [f32; 3]) -> [f32; 3] {
+    [
+        r[0][0] * ray[0] + r[0][1] * ray[1] + r[0][2] * ray[2],
+        r[1][0] * ray[0] + r[1][1] * ray[1] + r[1][2] * ray[2],
+        r[2][0] * ray[0] + r[2][1] * ray[1] + r[2][2] * ray[2],
+    ]
+}
+
 /// The candidate solid met along `d` before the floor (camera `height` above it), and where;
 /// None when the ray meets the floor first or nothing. Of two at the same distance the floor
 /// wins, then the solid earlier in the scene's order.
-fn nearest(solids: &[Solid], depths: &Depths, mut candidates: u128, d: [f32; 3], height: f32) -> Option<(usize, f32)> {
+pub fn nearest(
+    solids: &[Solid],
+    depths: &Depths,
+    mut candidates: u128,
+    d: [f32; 3],
+    height: f32,
+) -> Option<(usize, f32)> {
     let mut best = None;
     let mut best_t = if d[2] < -1e-6 { height / -d[2] } else { f32::INFINITY };
     // The floor's rank is below every solid's.

@@ -34,6 +34,7 @@ pub mod shapes;
 pub mod shot;
 pub mod solids;
 pub mod uniform_tiles;
+pub mod wall_tiles;
 pub mod world_cameras;
 
 pub use config::RenderConfig;

@@ -22,6 +22,7 @@ use super::scene::{BodyLean, CameraView, RenderScene};
 use super::sensor::{Planes, Sensor};
 use super::solids::{fixed_solids, moving_solids, Solid};
 use super::uniform_tiles::uniform_class;
+use super::wall_tiles::covering_wall;
 use super::{bands, blur, RenderError};
 use crate::clock::Timestamp;
 use crate::hw::camera::{CameraFrame, CameraMount, ColourClass, HeadJoints, Lens, LensError, Yuv, YuyvImage};
@@ -55,11 +56,21 @@ pub struct Renderer {
     shading: Shading,
     buffers: RefCell<FrameBuffers>,
     /// The shortcuts that change no byte: fill the tiles that show one thing without casting
-    /// their rays (see [`super::uniform_tiles`]); drop a tile's candidate solids that lie behind
+    /// their rays (see [`super::uniform_tiles`] and [`super::wall_tiles`]); drop a tile's candidate solids that lie behind
     /// the floor for all of its rays or whose covering pieces its cone misses, and solids that
     /// hold the camera; test a ray's candidates nearest first, stopping beyond its nearest hit
     /// (see [`super::culling`]).
     shortcuts: bool,
+}
+
+/// Of a frame's tiles, how many the shortcuts fill without casting their rays.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct TileShortcuts {
+    /// Tiles of sky or plain carpet (see [`super::uniform_tiles`]).
+    pub plain: usize,
+    /// Tiles wholly on one goal wall or crossbar (see [`super::wall_tiles`]).
+    pub wall: usize,
+    pub tiles: usize,
 }
 
 impl Renderer {
@@ -311,32 +322,33 @@ impl Renderer {
         Ok(CameraFrame { exposure, image, head: view.head })
     }
 
-    /// How many of the frame's tiles the uniform-tile shortcut fills without casting a ray, of
-    /// how many tiles (what the shortcut saves on this view; the frame is not rendered).
-    pub fn uniform_tile_count(&self, scene: &RenderScene, view: &CameraView) -> Result<(usize, usize), RenderError> {
-        self.with_buffers(|buffers| self.count_uniform_tiles(buffers, scene, view))
+    /// How many of the frame's tiles the shortcuts fill without casting their rays (what they
+    /// save on this view; the frame is not rendered).
+    pub fn tile_shortcuts(&self, scene: &RenderScene, view: &CameraView) -> Result<TileShortcuts, RenderError> {
+        self.with_buffers(|buffers| self.count_tile_shortcuts(buffers, scene, view))
     }
 
-    fn count_uniform_tiles(
+    fn count_tile_shortcuts(
         &self,
         buffers: &mut FrameBuffers,
         scene: &RenderScene,
         view: &CameraView,
-    ) -> Result<(usize, usize), RenderError> {
+    ) -> Result<TileShortcuts, RenderError> {
         let rotation = self.rotation(view, 0.0);
         self.prepare(scene, view, &rotation, buffers)?;
         let r = single_precision(&rotation);
         let origin = self.optical_centre(view);
-        let uniform = self
-            .rays
-            .tiles
-            .iter()
-            .zip(&buffers.culling.candidates)
-            .filter(|(tile, &reached)| {
-                reached == 0 && tile.complete && uniform_class(&self.ground, &r, origin, &tile.cone).is_some()
-            })
-            .count();
-        Ok((uniform, self.rays.tiles.len()))
+        let FrameBuffers { relative, culling, .. } = buffers;
+        let depths = Depths { ranks: &culling.ranks, nears: &culling.nears };
+        let mut count = TileShortcuts { tiles: self.rays.tiles.len(), ..TileShortcuts::default() };
+        for (tile, &reached) in self.rays.tiles.iter().zip(&culling.candidates) {
+            if reached == 0 && tile.complete && uniform_class(&self.ground, &r, origin, &tile.cone).is_some() {
+                count.plain += 1;
+            } else if covering_wall(&self.rays, relative, &depths, &r, origin[2], tile, reached).is_some() {
+                count.wall += 1;
+            }
+        }
+        Ok(count)
     }
 
     /// The frame's solids relative to the optical centre in the order rays test them, and per
