@@ -36,6 +36,11 @@ pub struct Args {
     /// with more only the wall clock means anything.
     #[arg(long, default_value_t = 1)]
     pub threads: u32,
+    /// Times each scene's frame alone is rendered in a row: `frame_only_best_*` are the
+    /// percentiles of each scene's fastest (a shared machine only ever adds time to a frame's
+    /// fixed work; the single renders are reported as they are).
+    #[arg(long, default_value_t = 1)]
+    pub repeats: usize,
 }
 
 /// The 320×240 target (ms per frame).
@@ -105,6 +110,8 @@ struct Measured {
     labelled: Times,
     reference: Times,
     frame_only: Times,
+    /// Per scene: the least CPU ms of its frame alone over the repeats.
+    frame_only_best: Vec<f64>,
     uniform_share: f64,
     wall_share: f64,
     /// Per scene: where the viewer stood and looked, and how many other robots it had.
@@ -143,11 +150,13 @@ fn measure(
     sim: &SimConfig,
     frames: usize,
     seed: u64,
+    repeats: usize,
 ) -> anyhow::Result<Measured> {
     let mut scenes = ChaCha8Rng::seed_from_u64(seed);
     let mut noise = ChaCha8Rng::seed_from_u64(seed ^ 0x9e37_79b9);
     let new_times = || Times { wall: Vec::with_capacity(frames), cpu: Vec::with_capacity(frames) };
     let (mut labelled, mut reference_times, mut frame_only) = (new_times(), new_times(), new_times());
+    let mut frame_only_best = Vec::with_capacity(frames);
     let (mut uniform, mut walls, mut tiles) = (0usize, 0usize, 0usize);
     let mut views = Vec::with_capacity(frames);
     let mut checksum = 0u64;
@@ -172,6 +181,14 @@ fn measure(
             checksum = checksum.wrapping_add(frame.image.bytes().iter().map(|&b| u64::from(b)).sum::<u64>());
             drawn = frame_noise;
         }
+        let mut best = frame_only.cpu.last().copied().unwrap_or(f64::INFINITY);
+        for _ in 1..repeats {
+            let mut frame_noise = noise.clone();
+            let cpu_started = thread_cpu_seconds();
+            renderer.render_frame(&scene, &view, &lighting, Timestamp::ZERO, &mut frame_noise)?;
+            best = best.min((thread_cpu_seconds() - cpu_started) * 1e3);
+        }
+        frame_only_best.push(best);
         noise = drawn;
         let shortcuts = renderer.tile_shortcuts(&scene, &view)?;
         (uniform, walls, tiles) = (uniform + shortcuts.plain, walls + shortcuts.wall, tiles + shortcuts.tiles);
@@ -182,6 +199,7 @@ fn measure(
         labelled,
         reference: reference_times,
         frame_only,
+        frame_only_best,
         uniform_share: uniform as f64 / tiles.max(1) as f64,
         wall_share: walls as f64 / tiles.max(1) as f64,
         views,
@@ -191,6 +209,7 @@ fn measure(
 pub fn run(args: Args) -> anyhow::Result<()> {
     let mut sim = SimConfig::defaults()?;
     anyhow::ensure!((1..=64).contains(&args.threads), "--threads {}: expected 1 to 64", args.threads);
+    anyhow::ensure!((1..=20).contains(&args.repeats), "--repeats {}: expected 1 to 20", args.repeats);
     sim.render.threads = args.threads;
     let cameras = [
         ("gen2009_320x240", Generation::Gen2009, 320, 240),
@@ -203,14 +222,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         let renderer = Renderer::with_resolution(generation, &sim, width, height)?;
         // One untimed frame first: page in the ray table.
         let reference = renderer.clone().casting_every_ray();
-        measure(&renderer, &reference, &sim, 1, args.seed)?;
-        let measured = measure(&renderer, &reference, &sim, args.frames.max(1), args.seed)?;
+        measure(&renderer, &reference, &sim, 1, args.seed, 1)?;
+        let measured = measure(&renderer, &reference, &sim, args.frames.max(1), args.seed, args.repeats)?;
         let slowest_frames = slowest(&measured, 3);
-        let Measured { labelled, reference, frame_only, uniform_share, wall_share, .. } = measured;
+        let Measured { labelled, reference, frame_only, frame_only_best, uniform_share, wall_share, .. } = measured;
         let (p50, p99, mean) = summary(labelled.cpu);
         let (wall_p50, wall_p99, _) = summary(labelled.wall);
         let (every_p50, every_p99, every_mean) = summary(reference.cpu);
         let (frame_p50, frame_p99, frame_mean) = summary(frame_only.cpu);
+        let (best_p50, best_p99, best_mean) = summary(frame_only_best);
         let ratio = mean / every_mean.max(1e-9);
         results.insert(
             name.to_string(),
@@ -218,6 +238,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                 "p50_ms": p50, "p99_ms": p99, "mean_ms": mean,
                 "wall_p50_ms": wall_p50, "wall_p99_ms": wall_p99,
                 "frame_only_p50_ms": frame_p50, "frame_only_p99_ms": frame_p99, "frame_only_mean_ms": frame_mean,
+                "frame_only_best_p50_ms": best_p50, "frame_only_best_p99_ms": best_p99,
+                "frame_only_best_mean_ms": best_mean,
                 "every_ray_p50_ms": every_p50, "every_ray_p99_ms": every_p99, "every_ray_mean_ms": every_mean,
                 "mean_ratio_to_every_ray": ratio, "uniform_tile_share": uniform_share, "wall_tile_share": wall_share,
                 "slowest_frames": slowest_frames,
@@ -232,6 +254,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             uniform_share * 100.0,
             wall_share * 100.0
         ));
+        if args.repeats > 1 {
+            lines.push(format!(
+                "{name}: the frame alone, each scene's fastest of {} renders: p50 {best_p50:.3}, p99 {best_p99:.3}, \
+                 mean {best_mean:.3} ms",
+                args.repeats
+            ));
+        }
     }
     if args.json {
         let json = serde_json::json!({
@@ -239,9 +268,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             "frames_per_camera": args.frames,
             "seed": args.seed,
             "render_threads": args.threads,
+            "repeats": args.repeats,
             "cameras": results,
             "target_320x240_ms": TARGET_320_MS,
-            "times": "p50/p99/mean are the rendering thread's CPU time (one core) for a frame with its label image (as calibration renders), frame_only_* for the frame alone (as a robot's camera delivers it in a match), wall_* the wall clock",
+            "times": "p50/p99/mean are the rendering thread's CPU time (one core) for a frame with its label image (as calibration renders), frame_only_* for the frame alone (as a robot's camera delivers it in a match), wall_* the wall clock; frame_only_best_* over each scene's fastest of `repeats` renders of the frame alone (the same as frame_only_* with one)",
             "slowest": "slowest_frames: the three scenes whose frame alone took longest (what sets the p99 of 300 frames): the viewer (x, y m, heading rad), its head pan and tilt (rad) and how many other robots the scene holds",
             "reference": "every_ray_*: the same scenes in turn, frame by frame, on the renderer casting every ray (no shortcut: no uniform tiles, every solid whose bounding sphere a tile reaches tested by each of its rays)",
             "baseline": "12 fps leaves 83 ms per frame; target <= 2 ms per 320x240 frame on one core",
