@@ -35,6 +35,7 @@ impl World {
             self.invariants.violated(PACKET_TOO_LONG, at, 0, 0, &self.log);
         }
         let playing = self.referee.state.phase == crate::world::GamePhase::Playing;
+        self.invariants.check_ball(at, playing, self.ball.position, &self.log);
         for index in 0..self.robots.len() {
             let r = &self.robots[index];
             let key = (r.identity.team_number, r.identity.number);
