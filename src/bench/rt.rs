@@ -11,6 +11,12 @@
 //!
 //! Lateness = time from the deadline to the start of the cycle. The CPU time the loops spend
 //! spinning is reported as a share of their wall time.
+//!
+//! The four loops of one rate and load take turns: each run is cut into [`SLICES`] slices,
+//! the loops run one slice each in an order that rotates from slice to slice, and each loop's
+//! slices are pooled. A virtual machine's own bursts of lateness (its host busy for a second or
+//! two) then fall on all four alike instead of on whichever loop happened to run then, which
+//! made the real-time / floor ratio of one run swing from 1 to 245 between two runs.
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
@@ -36,7 +42,8 @@ pub struct Args {
     /// Print one JSON object.
     #[arg(long)]
     pub json: bool,
-    /// Seconds of each run (8 runs: 2 rates × idle/load × real-time/tokio).
+    /// Seconds of each loop's run (2 rates × idle/load × 4 loops: the floor, the fixed-spin
+    /// floor, the real-time loop and the tokio interval, taking turns in slices).
     #[arg(long, default_value_t = 5.0)]
     pub seconds: f64,
 }
@@ -181,25 +188,85 @@ fn spinners(stop: &Arc<AtomicBool>) -> Vec<std::thread::JoinHandle<u64>> {
         .collect()
 }
 
+/// Slices each loop's run is cut into (see the module's text).
+pub const SLICES: usize = 5;
+
+/// One loop's slices pooled: lateness samples, time spun, time looped, the last margin.
+#[derive(Debug, Default)]
+struct Pooled {
+    lateness: LatenessRecord,
+    spun_ns: u64,
+    loop_ns: u64,
+    margin_ns: u64,
+}
+
+impl Pooled {
+    fn add(&mut self, slice: Pooled) {
+        self.lateness.absorb(&slice.lateness);
+        self.spun_ns += slice.spun_ns;
+        self.loop_ns += slice.loop_ns;
+        self.margin_ns = slice.margin_ns;
+    }
+
+    fn spinning(&self) -> SpinningLoop {
+        SpinningLoop {
+            lateness: summary(&self.lateness),
+            spin_cpu_percent: 100.0 * self.spun_ns as f64 / self.loop_ns.max(1) as f64,
+            final_margin_us: self.margin_ns as f64 / 1e3,
+        }
+    }
+}
+
+/// The four loops compared in one run, in the order of [`Run`]'s fields.
+#[derive(Debug, Clone, Copy)]
+enum Contender {
+    Floor,
+    FloorFixedSpin,
+    Realtime,
+    Tokio,
+}
+
+const CONTENDERS: [Contender; 4] = [Contender::Floor, Contender::FloorFixedSpin, Contender::Realtime, Contender::Tokio];
+
 fn measure(seconds: f64) -> anyhow::Result<RtBench> {
     let hardware: HardwareConfig = default_layers()?.section("hardware")?;
     let mut runs = Vec::new();
     let mut setup = None;
+    let slice_seconds = seconds / SLICES as f64;
     for rate_hz in [100u32, 200] {
         for loaded in [false, true] {
             let stop = Arc::new(AtomicBool::new(false));
             let load = if loaded { spinners(&stop) } else { Vec::new() };
             let mut options = RealtimeOptions::from_config(&hardware);
             options.rate_hz = rate_hz;
-            let floor = floor_run(&options, seconds, true)?;
-            let floor_fixed_spin = floor_run(&options, seconds, false)?;
-            let (realtime, thread_setup) = realtime_run(&hardware, rate_hz, seconds)?;
-            setup = Some(thread_setup);
-            let tokio_interval = tokio_run(&hardware, rate_hz, seconds)?;
+            let mut pooled: [Pooled; 4] = Default::default();
+            for slice in 0..SLICES {
+                for turn in 0..CONTENDERS.len() {
+                    let index = (slice + turn) % CONTENDERS.len();
+                    let Some(&contender) = CONTENDERS.get(index) else {
+                        continue;
+                    };
+                    let measured = match contender {
+                        Contender::Floor => floor_run(&options, slice_seconds, true)?,
+                        Contender::FloorFixedSpin => floor_run(&options, slice_seconds, false)?,
+                        Contender::Realtime => {
+                            let (measured, thread_setup) = realtime_run(&hardware, rate_hz, slice_seconds)?;
+                            setup = Some(thread_setup);
+                            measured
+                        }
+                        Contender::Tokio => tokio_run(&hardware, rate_hz, slice_seconds)?,
+                    };
+                    if let Some(pool) = pooled.get_mut(index) {
+                        pool.add(measured);
+                    }
+                }
+            }
             stop.store(true, Ordering::Relaxed);
             for spinner in load {
                 let _spun = spinner.join();
             }
+            let [floor, floor_fixed_spin, realtime, tokio_interval] = pooled.map(|pool| pool.spinning());
+            let tokio_interval = tokio_interval.lateness;
             let ratio = f64::from(tokio_interval.p99_us) / f64::from(realtime.lateness.p99_us.max(1));
             let over_floor = f64::from(realtime.lateness.p99_us.max(1)) / f64::from(floor.lateness.p99_us.max(1));
             runs.push(Run {
@@ -232,17 +299,9 @@ fn measure(seconds: f64) -> anyhow::Result<RtBench> {
     })
 }
 
-fn spinning(lateness: &LatenessRecord, spun_ns: u64, loop_ns: u64, margin_ns: u64) -> SpinningLoop {
-    SpinningLoop {
-        lateness: summary(lateness),
-        spin_cpu_percent: 100.0 * spun_ns as f64 / loop_ns.max(1) as f64,
-        final_margin_us: margin_ns as f64 / 1e3,
-    }
-}
-
 /// The bare loop: the real-time thread's setup, sleep and spin, and nothing else. `adaptive`
 /// false: the margin stays at `spin_us` (a budget of exactly that).
-fn floor_run(options: &RealtimeOptions, seconds: f64, adaptive: bool) -> anyhow::Result<SpinningLoop> {
+fn floor_run(options: &RealtimeOptions, seconds: f64, adaptive: bool) -> anyhow::Result<Pooled> {
     let options = *options;
     let period_ns = 1_000_000_000 / u64::from(options.rate_hz.max(1));
     let cycles = (seconds * f64::from(options.rate_hz)) as usize;
@@ -267,7 +326,12 @@ fn floor_run(options: &RealtimeOptions, seconds: f64, adaptive: bool) -> anyhow:
                 deadline = now + period_ns;
             }
         }
-        spinning(&record, margin.spun_total_ns, now_ns().saturating_sub(started), margin.margin_ns())
+        Pooled {
+            lateness: record,
+            spun_ns: margin.spun_total_ns,
+            loop_ns: now_ns().saturating_sub(started),
+            margin_ns: margin.margin_ns(),
+        }
     })?;
     thread.join().map_err(|_| anyhow::anyhow!("the floor loop thread panicked"))
 }
@@ -276,7 +340,7 @@ fn realtime_run(
     hardware: &HardwareConfig,
     rate_hz: u32,
     seconds: f64,
-) -> anyhow::Result<(SpinningLoop, crate::hw::realtime::thread::ThreadSetup)> {
+) -> anyhow::Result<(Pooled, crate::hw::realtime::thread::ThreadSetup)> {
     let (engine, chain) = walking_engine(hardware)?;
     let mut options = RealtimeOptions::from_config(hardware);
     options.rate_hz = rate_hz;
@@ -287,10 +351,17 @@ fn realtime_run(
     body.command(BodyCommand::Walk(WALK));
     std::thread::sleep(Duration::from_secs_f64(seconds));
     let stats = body.shutdown();
-    Ok((spinning(&stats.lateness, stats.spun_ns, stats.loop_ns, stats.final_margin_ns), stats.setup))
+    let measured = Pooled {
+        lateness: stats.lateness,
+        spun_ns: stats.spun_ns,
+        loop_ns: stats.loop_ns,
+        margin_ns: stats.final_margin_ns,
+    };
+    Ok((measured, stats.setup))
 }
 
-fn tokio_run(hardware: &HardwareConfig, rate_hz: u32, seconds: f64) -> anyhow::Result<Lateness> {
+/// The tokio interval doing the same work (it does not spin).
+fn tokio_run(hardware: &HardwareConfig, rate_hz: u32, seconds: f64) -> anyhow::Result<Pooled> {
     let (mut engine, mut chain) = walking_engine(hardware)?;
     let period = Duration::from_nanos(1_000_000_000 / u64::from(rate_hz));
     let cycles = (seconds * f64::from(rate_hz)) as u64;
@@ -309,5 +380,5 @@ fn tokio_run(hardware: &HardwareConfig, rate_hz: u32, seconds: f64) -> anyhow::R
             chain.step(period);
         }
     });
-    Ok(summary(&record))
+    Ok(Pooled { lateness: record, ..Pooled::default() })
 }

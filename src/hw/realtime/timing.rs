@@ -63,6 +63,15 @@ impl LatenessRecord {
         }
     }
 
+    /// Takes in `other`'s kept samples, count and maximum: the record of two runs one after
+    /// the other (it grows to hold them: for pooling runs afterwards, not inside a loop).
+    pub fn absorb(&mut self, other: &LatenessRecord) {
+        self.count += other.count;
+        self.max_us = self.max_us.max(other.max_us);
+        self.capacity += other.samples.len();
+        self.samples.extend_from_slice(&other.samples);
+    }
+
     pub fn samples(&self) -> &[u32] {
         &self.samples
     }
@@ -79,5 +88,31 @@ impl LatenessRecord {
             sorted.get(index).copied().unwrap_or(0)
         };
         (at(0.5), at(0.99), self.max_us)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_pooled_record_holds_both_runs_samples_count_and_maximum() {
+        let mut first = LatenessRecord::with_capacity(2);
+        for lateness_ns in [1_000, 250_000, 7_000] {
+            first.record(lateness_ns);
+        }
+        let mut second = LatenessRecord::with_capacity(4);
+        for lateness_ns in [2_000, 3_000] {
+            second.record(lateness_ns);
+        }
+        let mut pooled = LatenessRecord::default();
+        pooled.absorb(&first);
+        pooled.absorb(&second);
+        // The first run kept two of its three samples; its maximum counts all three.
+        assert_eq!(pooled.samples(), [1, 250, 2, 3]);
+        assert_eq!(pooled.count, 5);
+        assert_eq!(pooled.max_us, 250);
+        // Sorted 1, 2, 3, 250: the median rounds to the third.
+        assert_eq!(pooled.percentiles(), (3, 250, 250));
     }
 }
