@@ -78,15 +78,13 @@ impl Caster<'_> {
         };
         let TileRow { tiles, candidates, first_row, y: plane_y, u: plane_u, v: plane_v, classes, objects } = row;
         for (tile, &reached) in tiles.iter().zip(candidates) {
-            let uniform = (self.uniform_tiles && reached == 0 && tile.complete)
-                .then(|| uniform_class(self.ground, &r, origin, &tile.cone))
+            let uniform = self
+                .uniform_tiles
+                .then(|| tile_fill(self.rays, self.ground, self.solids, &self.depths, &r, origin, tile, reached))
                 .flatten()
-                .map(|(class, object)| (class, object, frame.plain[class as usize]))
-                .or_else(|| {
-                    self.uniform_tiles
-                        .then(|| covering_wall(self.rays, self.solids, &self.depths, &r, height, tile, reached))
-                        .flatten()
-                        .map(|(index, t, d)| self.shade(index, t, d))
+                .map(|fill| match fill {
+                    TileFill::Plain(class, object) => (class, object, frame.plain[class as usize]),
+                    TileFill::Wall { index, t, d } => self.shade(index, t, d),
                 });
             if let Some((class, object, colour)) = uniform {
                 for y in tile.y0.max(first_row)..tile.y1 {
@@ -182,6 +180,41 @@ impl Caster<'_> {
             128.0 + (f32::from(base.v) - 128.0) * scale + lighting.v_shift as f32,
         ];
         (class, object, colour)
+    }
+}
+
+/// How a tile is filled without casting its rays: one class of the floor or sky everywhere
+/// (see [`super::uniform_tiles`]), or wholly one goal wall or crossbar, shaded from the tile's
+/// first ray, solid `index` met `t` along its field direction `d` (see [`super::wall_tiles`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum TileFill {
+    Plain(ColourClass, SceneObject),
+    Wall { index: usize, t: f32, d: [f32; 3] },
+}
+
+/// The shortcut that fills `tile` (its candidates `reached`), if one does: plain floor or sky
+/// when no solid is a candidate, else a covering wall. The one decision the caster and
+/// [`super::Renderer::tile_shortcuts`] share. `r` turns camera-frame rays into the field; the
+/// optical centre is at `origin`.
+#[allow(clippy::too_many_arguments)]
+pub fn tile_fill(
+    rays: &LensRays,
+    ground: &Ground,
+    solids: &[Solid],
+    depths: &Depths,
+    r: &[[f32; 3]; 3],
+    origin: [f32; 3],
+    tile: &Tile,
+    reached: u128,
+) -> Option<TileFill> {
+    let plain = (reached == 0 && tile.complete).then(|| uniform_class(ground, r, origin, &tile.cone)).flatten();
+    match plain {
+        Some((class, object)) => Some(TileFill::Plain(class, object)),
+        None => covering_wall(rays, solids, depths, r, origin[2], tile, reached).map(|(index, t, d)| TileFill::Wall {
+            index,
+            t,
+            d,
+        }),
     }
 }
 

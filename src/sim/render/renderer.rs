@@ -10,7 +10,7 @@ use std::sync::Arc;
 use nalgebra::{Rotation3, Vector3};
 use rand_chacha::ChaCha8Rng;
 
-use super::cast::{Caster, Depths, Frame, TileRow};
+use super::cast::{tile_fill, Caster, Depths, Frame, TileFill, TileRow};
 use super::config::RenderConfig;
 use super::culling::Culling;
 use super::frame_buffers::FrameBuffers;
@@ -21,8 +21,6 @@ use super::rays::{LensRays, TILE};
 use super::scene::{BodyLean, CameraView, RenderScene};
 use super::sensor::{Planes, Sensor};
 use super::solids::{fixed_solids, moving_solids, Solid};
-use super::uniform_tiles::uniform_class;
-use super::wall_tiles::covering_wall;
 use super::{bands, blur, RenderError};
 use crate::clock::Timestamp;
 use crate::hw::camera::{CameraFrame, CameraMount, ColourClass, HeadJoints, Lens, LensError, Yuv, YuyvImage};
@@ -342,10 +340,10 @@ impl Renderer {
         let depths = Depths { ranks: &culling.ranks, nears: &culling.nears };
         let mut count = TileShortcuts { tiles: self.rays.tiles.len(), ..TileShortcuts::default() };
         for (tile, &reached) in self.rays.tiles.iter().zip(&culling.candidates) {
-            if reached == 0 && tile.complete && uniform_class(&self.ground, &r, origin, &tile.cone).is_some() {
-                count.plain += 1;
-            } else if covering_wall(&self.rays, relative, &depths, &r, origin[2], tile, reached).is_some() {
-                count.wall += 1;
+            match tile_fill(&self.rays, &self.ground, relative, &depths, &r, origin, tile, reached) {
+                Some(TileFill::Plain(..)) => count.plain += 1,
+                Some(TileFill::Wall { .. }) => count.wall += 1,
+                None => {}
             }
         }
         Ok(count)
