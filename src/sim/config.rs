@@ -91,6 +91,9 @@ impl PhysicsConfig {
 pub struct PerceptionConfig {
     /// `perception.mode`: analytic percepts or rendered frames read by the robot's vision.
     pub mode: super::perception_mode::PerceptionMode,
+    /// Body cycles from a camera frame's exposure to its delivery to the robot (the camera's
+    /// readout and transfer); rendered frames are rendered meanwhile.
+    pub delivery_cycles: u32,
     pub gen2009: CameraConfig,
     pub gen2008: CameraConfig,
 }
@@ -246,10 +249,11 @@ impl SimConfig {
     fn from_layers(layers: &Layers) -> Result<SimConfig, ConfigError> {
         let config: SimConfig = layers.section("")?;
         type Check<'a> = (&'a str, &'a dyn Fn(&mut Validation));
-        let checks: [Check; 11] = [
+        let checks: [Check; 12] = [
             ("field", &|v| config.field.validate(v)),
             ("ball", &|v| config.ball.validate(v)),
             ("physics", &|v| config.physics.validate(v)),
+            ("perception", &|v| v.range("delivery_cycles", config.perception.delivery_cycles, 1, 10)),
             ("perception.gen2009", &|v| config.perception.gen2009.validate(v)),
             ("perception.gen2008", &|v| config.perception.gen2008.validate(v)),
             ("localisation", &|v| config.localisation.validate(v)),

@@ -116,6 +116,9 @@ pub struct World {
     pub(super) contacts: std::collections::BTreeSet<(usize, usize)>,
     /// The robots' rendered cameras (perception mode `rendered`; None in mode `model`).
     pub(super) cameras: Option<super::render::WorldCameras>,
+    /// Mode `model`: percepts of frames exposed and not yet delivered (the tick they are due
+    /// at, the robot), in the order of exposure.
+    pub(super) percepts_on_the_way: std::collections::VecDeque<(u64, usize, crate::world::Percepts)>,
 }
 
 impl World {
@@ -180,6 +183,7 @@ impl World {
             over: false,
             contacts: std::collections::BTreeSet::new(),
             cameras: None,
+            percepts_on_the_way: std::collections::VecDeque::new(),
             config,
         };
         if world.config.perception.mode == PerceptionMode::Rendered {

@@ -146,15 +146,16 @@ fn two_wings_never_announce_the_same_side() {
 fn a_returning_robot_gets_the_free_wing_side() {
     // Robot 2 is powered off at 45 s and on again at 50 s while the game stays in play: it lies
     // down, stands up and must join as the wing on the side the other wing does not hold. (Seed
-    // 12 keeps the game in play throughout, with the other wing on the field, since the model
-    // sees false poles and robots; seed 3 did before, seed 5 before that.)
+    // 2 keeps the game in play throughout, with the other wing on the field, since the frames
+    // arrive two body cycles after the exposure; seed 12 did before, since the model sees false
+    // poles and robots; seed 3 before that, seed 5 before that.)
     let (killed_at, revived_at) = (45_000u64, 50_000u64);
     let outcome = play_scripted(
         team("two_wings", &[1, 2, 3]),
         team("naive", &[1, 2, 3]),
-        // The situation was found on seed 12 under the shipped pose model.
+        // The situation was found on seed 2 under the shipped pose model.
         quick_sim_with_the_pose_model(120.0),
-        12,
+        2,
         &["kill:home:2@45", "revive:home:2@50"],
         Some(75.0),
     );

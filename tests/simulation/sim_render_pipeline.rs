@@ -1,7 +1,7 @@
 //! Rendering while the match goes on: a running world's cameras queue their shots, render
 //! threads (and the world while it waits) render them, and the frames come back in the order of
 //! exposure with the bytes rendering on the spot gives, whatever the number of threads; a robot
-//! receives a frame at the body cycle after its exposure.
+//! receives a frame the configured number of body cycles after its exposure.
 
 use csbp::clock::{Clock, Timestamp};
 use csbp::sim::config::SimConfig;
@@ -57,27 +57,53 @@ fn queued_shots_come_back_in_order_with_the_bytes_of_rendering_on_the_spot() {
     }
 }
 
-#[test]
-fn a_robot_receives_each_frame_at_the_body_cycle_after_its_exposure() {
+/// The frame times of what each robot received in `ticks` body cycles, with the body cycle
+/// each arrived at: rendered images in mode `rendered`, percepts in mode `model`.
+fn deliveries(mode: PerceptionMode, delivery_cycles: u32, ticks: u64) -> Vec<(u64, Timestamp)> {
     let mut config = SimConfig::defaults().unwrap();
-    config.perception.mode = PerceptionMode::Rendered;
+    config.perception.mode = mode;
+    config.perception.delivery_cycles = delivery_cycles;
     let mut headless = Headless::walking(config, 5, Generation::Gen2009, Clock::start()).unwrap();
     for recorder in &headless.recorders {
         recorder.0.borrow_mut().counts_only = false;
     }
-    let cycle = headless.world.tick_ms();
-    let mut delivered = 0;
-    for _ in 0..60 {
+    let mut delivered = Vec::new();
+    for _ in 0..ticks {
         let now = headless.world.now_ms();
-        let before: Vec<usize> = headless.recorders.iter().map(|r| r.0.borrow().images.len()).collect();
+        let before: Vec<(usize, usize)> =
+            headless.recorders.iter().map(|r| (r.0.borrow().images.len(), r.0.borrow().frames.len())).collect();
         headless.world.run_ticks(1);
-        for (recorder, before) in headless.recorders.iter().zip(before) {
-            for image in recorder.0.borrow().images.iter().skip(before) {
-                assert_eq!(image.frame.exposure, Timestamp::from_millis(now - cycle), "delivered at {now} ms");
-                delivered += 1;
-            }
+        for (recorder, (images, frames)) in headless.recorders.iter().zip(before) {
+            let recorder = recorder.0.borrow();
+            delivered.extend(recorder.images.iter().skip(images).map(|image| (now, image.frame.exposure)));
+            delivered.extend(recorder.frames.iter().skip(frames).map(|percepts| (now, percepts.frame_time)));
         }
     }
-    // Six robots at 12 fps for 1.2 s, less the frames still on their way.
-    assert!(delivered >= 6 * 13, "{delivered} frames delivered");
+    delivered
+}
+
+#[test]
+fn a_robot_receives_each_frame_the_configured_body_cycles_after_its_exposure() {
+    let cycle = 1000 / u64::from(SimConfig::defaults().unwrap().physics.body_cycle_hz);
+    for mode in [PerceptionMode::Rendered, PerceptionMode::Model] {
+        for delivery_cycles in [1u32, 2, 3] {
+            let delivered = deliveries(mode, delivery_cycles, 60);
+            for &(at, exposed) in &delivered {
+                let expected = Timestamp::from_millis(at - u64::from(delivery_cycles) * cycle);
+                assert_eq!(exposed, expected, "{mode:?}, {delivery_cycles} cycles: delivered at {at} ms");
+            }
+            // Six robots at 12 fps for 1.2 s, less the frames still on their way.
+            let count = delivered.len();
+            assert!(count >= 6 * 12, "{mode:?}, {delivery_cycles} cycles: {count} frames delivered");
+        }
+    }
+}
+
+#[test]
+fn the_delivery_delay_is_a_validated_key() {
+    assert!(SimConfig::with_overrides("[perception]\ndelivery_cycles = 3\n").is_ok());
+    for bad in ["0", "11"] {
+        let error = SimConfig::with_overrides(&format!("[perception]\ndelivery_cycles = {bad}\n")).unwrap_err();
+        assert!(error.to_string().contains("perception.delivery_cycles"), "{error}");
+    }
 }

@@ -12,7 +12,8 @@
 //! ```
 //!
 //! `WorldCameras` renders the robots of a running `World` the same way, on a render thread of
-//! its own (`frame_pipeline`): a frame exposed at one body cycle reaches its robot at the next.
+//! its own (`frame_pipeline`): a frame exposed at one body cycle reaches its robot
+//! `perception.delivery_cycles` body cycles later (the camera's readout and transfer).
 //! Rendering draws only from the RNG it is handed, a fixed number of draws per frame: same
 //! seed, same bytes.
 

@@ -7,6 +7,8 @@
 //! rendering never draws from the world's random numbers: a match plays the same with or
 //! without cameras rendering.
 
+use std::collections::VecDeque;
+
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
@@ -41,6 +43,9 @@ pub struct WorldCameras {
     robots: Vec<RobotCamera>,
     seed: u64,
     pipeline: FramePipeline,
+    /// Where the exposures of the last `delivery_cycles` body cycles begin, oldest first.
+    cycle_starts: VecDeque<u64>,
+    delivery_cycles: usize,
 }
 
 impl WorldCameras {
@@ -52,6 +57,8 @@ impl WorldCameras {
             pipeline: FramePipeline::new(renderers, world.config.render.threads as usize),
             robots: Vec::new(),
             seed: world.seed,
+            cycle_starts: VecDeque::new(),
+            delivery_cycles: world.config.perception.delivery_cycles.max(1) as usize,
         })
     }
 
@@ -87,16 +94,28 @@ impl WorldCameras {
         true
     }
 
-    /// Where this body cycle's exposures begin: [`Self::developed_before`] it are the frames
-    /// exposed at earlier cycles.
+    /// Where the exposures from now on begin: [`Self::developed_before`] it are the frames
+    /// exposed so far.
     pub fn cycle_start(&self) -> u64 {
         self.pipeline.next_number()
     }
 
-    /// Every frame exposed before `cycle_start` and not yet taken, in the order of exposure
-    /// (rendering queued shots meanwhile, or waiting for the render threads).
-    pub fn developed_before(&mut self, cycle_start: u64) -> Vec<Developed> {
-        self.pipeline.developed_before(cycle_start)
+    /// A body cycle begins, before its exposures: returns where the exposures of the cycle
+    /// `delivery_cycles − 1` cycles back begin (this one's with one cycle of delivery), so
+    /// [`Self::developed_before`] it are the frames due now, exposed `delivery_cycles` or more
+    /// cycles ago.
+    pub fn begin_cycle(&mut self) -> u64 {
+        self.cycle_starts.push_back(self.pipeline.next_number());
+        while self.cycle_starts.len() > self.delivery_cycles {
+            self.cycle_starts.pop_front();
+        }
+        self.cycle_starts.front().copied().unwrap_or_else(|| self.pipeline.next_number())
+    }
+
+    /// Every frame exposed before `due` (from [`Self::begin_cycle`]) and not yet taken, in the
+    /// order of exposure (rendering queued shots meanwhile, or waiting for the render threads).
+    pub fn developed_before(&mut self, due: u64) -> Vec<Developed> {
+        self.pipeline.developed_before(due)
     }
 
     /// Robot `index`'s view now with its camera's light and noise: the shot takes the noise

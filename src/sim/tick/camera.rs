@@ -1,6 +1,6 @@
 //! Camera frames: at each robot's camera rate, its percepts (perception mode `model`) or its
-//! rendered frame (mode `rendered`, delivered one body cycle after the exposure; the analytic
-//! percepts are then not computed at all).
+//! rendered frame (mode `rendered`; the analytic percepts are then not computed at all), either
+//! delivered `perception.delivery_cycles` body cycles after the exposure.
 
 use super::*;
 use crate::sim::attachment::CameraImage;
@@ -53,6 +53,17 @@ impl World {
                 }
                 percepts
             };
+            let due = self.ticks + u64::from(self.config.perception.delivery_cycles);
+            self.percepts_on_the_way.push_back((due, index, percepts));
+        }
+        // The percepts due now, exposed `perception.delivery_cycles` ago: the camera's readout
+        // and transfer take as long as for a rendered frame.
+        while let Some(&(due, index, _)) = self.percepts_on_the_way.front() {
+            if due > self.ticks {
+                break;
+            }
+            let Some((_, _, percepts)) = self.percepts_on_the_way.pop_front() else { break };
+            let Some(robot) = self.robots.get_mut(index).filter(|robot| robot.powered) else { continue };
             robot.metrics.frames += 1;
             if let Some(attachment) = robot.attachment.as_mut() {
                 attachment.camera_frame(percepts);
@@ -64,12 +75,13 @@ impl World {
 impl World {
     /// Mode `rendered`: each due robot's camera exposes a frame, also while it falls or lies
     /// (the camera then looks where the leaning head points); the frame is rendered on the
-    /// render threads while the match goes on and reaches the robot at the next body cycle. A
+    /// render threads while the match goes on and reaches the robot `perception.delivery_cycles`
+    /// body cycles later (the camera's readout and transfer). A
     /// blind camera, a robot off the field and one powered off expose no frame; the robot keeps
     /// what it saw last, as with a camera that stops delivering.
     fn rendered_frames(&mut self, now_ms: u64) {
         let Some(mut cameras) = self.cameras.take() else { return };
-        let cycle_start = cameras.cycle_start();
+        let due = cameras.begin_cycle();
         for index in 0..self.robots.len() {
             let robot = &mut self.robots[index];
             if robot.next_frame_ms > now_ms {
@@ -86,9 +98,9 @@ impl World {
             let pose_oracle = robot.localisation.as_mut().map(|l| l.estimate(pose, end, &mut robot.rng));
             cameras.expose(self, index, pose_oracle);
         }
-        // The previous cycle's frames, once this cycle's shots are queued: the render threads
-        // (and this one, while it waits) take those on while the robots read these.
-        for exposed in cameras.developed_before(cycle_start) {
+        // The frames due now, once this cycle's shots are queued: the render threads (and this
+        // one, while it waits) take those on while the robots read these.
+        for exposed in cameras.developed_before(due) {
             let frame = match exposed.frame {
                 Ok(frame) => frame,
                 Err(error) => {
