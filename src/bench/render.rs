@@ -1,6 +1,7 @@
 //! `csbp bench render`: milliseconds per rendered camera frame (p50/p99) for the 2009 fisheye at
 //! 320×240 and 640×480 and the 2008 pinhole at 160×120, over seeded varied scenes: the viewer
-//! anywhere on the field looking anywhere, the ball, up to five other robots, head and body
+//! anywhere on the field looking anywhere, the ball, up to five other robots (laid out as a
+//! match can show them: no body inside another or inside a post or pole), head and body
 //! turning during the exposure, lighting drawn per scene. One core (`--threads 1`, the default);
 //! target ≤ 2 ms at 320×240. Each scene is rendered in turn by the renderer casting every ray
 //! (no shortcut: no uniform tiles, every solid whose bounding sphere a tile's cone reaches tested
@@ -18,7 +19,7 @@ use rand_chacha::ChaCha8Rng;
 use crate::clock::Timestamp;
 use crate::hw::camera::HeadJoints;
 use crate::sim::config::SimConfig;
-use crate::sim::field::{AbsolutePose, AbsolutePosition};
+use crate::sim::field::{AbsolutePose, AbsolutePosition, Field};
 use crate::sim::render::{CameraMotion, CameraView, Lighting, RenderScene, Renderer, SceneBall, SceneRobot};
 use crate::vocabulary::robot::{Generation, TeamColour};
 
@@ -65,22 +66,38 @@ fn percentile(sorted: &[f64], p: f64) -> f64 {
     sorted[rank.min(sorted.len() - 1)]
 }
 
-/// A varied scene on the carpet and a view into it.
-fn scene(rng: &mut ChaCha8Rng, sim: &SimConfig) -> (RenderScene, CameraView, Lighting) {
+/// A varied scene on the carpet and a view into it, laid out as a match can show it: the
+/// viewer and up to five other robots where bodies can stand (none inside another or inside a
+/// goal post or pole: the world keeps them apart), the ball clear of them all.
+fn scene(rng: &mut ChaCha8Rng, sim: &SimConfig, field: &Field) -> (RenderScene, CameraView, Lighting) {
     let (half_length, half_width) = (sim.field.length / 2.0, sim.field.width / 2.0);
     let spot = |rng: &mut ChaCha8Rng| {
         AbsolutePosition::new(rng.gen_range(-half_length..half_length), rng.gen_range(-half_width..half_width))
     };
-    let body =
-        AbsolutePose { position: spot(rng), heading: rng.gen_range(-std::f64::consts::PI..std::f64::consts::PI) };
-    let ball = SceneBall { position: spot(rng), radius: sim.ball.radius };
-    let robots = (0..rng.gen_range(0..=5))
-        .map(|i| SceneRobot {
-            position: spot(rng),
-            radius: sim.physics.robot_radius,
-            team: if i % 2 == 0 { TeamColour::Blue } else { TeamColour::Red },
+    // What stands on the carpet so far: the posts and poles, then each body placed.
+    let mut taken: Vec<(AbsolutePosition, f64)> = field.round_obstacles().to_vec();
+    // A free spot for something of `radius`, drawn up to `PLACING_TRIES` times (None: the field
+    // is too full for it; it is left out).
+    let place = |rng: &mut ChaCha8Rng, taken: &mut Vec<(AbsolutePosition, f64)>, radius: f64| {
+        for _ in 0..PLACING_TRIES {
+            let at = spot(rng);
+            if taken.iter().all(|&(other, other_radius)| at.distance(other) >= radius + other_radius) {
+                taken.push((at, radius));
+                return Some(at);
+            }
+        }
+        None
+    };
+    let radius = sim.physics.robot_radius;
+    let viewer = place(rng, &mut taken, radius).unwrap_or_else(|| spot(rng));
+    let body = AbsolutePose { position: viewer, heading: rng.gen_range(-std::f64::consts::PI..std::f64::consts::PI) };
+    let robots: Vec<SceneRobot> = (0..rng.gen_range(0..=5))
+        .filter_map(|i| {
+            let position = place(rng, &mut taken, radius)?;
+            Some(SceneRobot { position, radius, team: if i % 2 == 0 { TeamColour::Blue } else { TeamColour::Red } })
         })
         .collect();
+    let ball = place(rng, &mut taken, sim.ball.radius).map(|position| SceneBall { position, radius: sim.ball.radius });
     let head = HeadJoints { pan: rng.gen_range(-1.4..1.4), tilt: rng.gen_range(-0.1..0.9) };
     let motion = CameraMotion {
         pan_rate: rng.gen_range(-3.0..3.0),
@@ -88,8 +105,11 @@ fn scene(rng: &mut ChaCha8Rng, sim: &SimConfig) -> (RenderScene, CameraView, Lig
         turn_rate: rng.gen_range(-1.0..1.0),
     };
     let lighting = Lighting::draw(&sim.render.lighting, rng);
-    (RenderScene { ball: Some(ball), robots }, CameraView { body, head, motion, ..CameraView::default() }, lighting)
+    (RenderScene { ball, robots }, CameraView { body, head, motion, ..CameraView::default() }, lighting)
 }
+
+/// Draws of a free spot before a scene leaves a robot (or the ball) out.
+const PLACING_TRIES: usize = 64;
 
 /// Per frame: wall ms and this thread's CPU ms.
 struct Times {
@@ -153,6 +173,7 @@ fn measure(
     repeats: usize,
 ) -> anyhow::Result<Measured> {
     let mut scenes = ChaCha8Rng::seed_from_u64(seed);
+    let field = Field::new(&sim.field);
     let mut noise = ChaCha8Rng::seed_from_u64(seed ^ 0x9e37_79b9);
     let new_times = || Times { wall: Vec::with_capacity(frames), cpu: Vec::with_capacity(frames) };
     let (mut labelled, mut reference_times, mut frame_only) = (new_times(), new_times(), new_times());
@@ -161,7 +182,7 @@ fn measure(
     let mut views = Vec::with_capacity(frames);
     let mut checksum = 0u64;
     for _ in 0..frames {
-        let (scene, view, lighting) = scene(&mut scenes, sim);
+        let (scene, view, lighting) = scene(&mut scenes, sim, &field);
         // All draw the same noise; the stream then moves on by one frame's draws.
         let mut drawn = noise.clone();
         for (renderer, times, labels) in [
@@ -284,4 +305,40 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         println!("(target <= {TARGET_320_MS} ms per 320x240 frame on one core; 12 fps leaves 83 ms)");
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every scene is one a match can show: no body inside another or inside a post or pole,
+    /// the ball clear of them all — and the scenes still hold the ball and up to five robots.
+    #[test]
+    fn the_scenes_keep_bodies_apart_as_the_world_does() {
+        let sim = SimConfig::defaults().unwrap();
+        let field = Field::new(&sim.field);
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let radius = sim.physics.robot_radius;
+        let (mut most_robots, mut balls) = (0, 0);
+        for index in 0..300 {
+            let (scene, view, _) = scene(&mut rng, &sim, &field);
+            let mut bodies = vec![(view.body.position, radius)];
+            bodies.extend(scene.robots.iter().map(|robot| (robot.position, robot.radius)));
+            most_robots = most_robots.max(scene.robots.len());
+            let mut things = bodies.clone();
+            if let Some(ball) = scene.ball {
+                things.push((ball.position, ball.radius));
+                balls += 1;
+            }
+            let obstacles = field.round_obstacles();
+            for (k, &(at, size)) in things.iter().enumerate() {
+                for &(other, other_size) in things.iter().skip(k + 1).chain(obstacles.iter()) {
+                    let gap = at.distance(other) - size - other_size;
+                    assert!(gap >= 0.0, "scene {index}: {at:?} and {other:?} overlap by {} m", -gap);
+                }
+            }
+        }
+        assert_eq!(most_robots, 5);
+        assert!(balls >= 290, "{balls} of 300 scenes have the ball");
+    }
 }
