@@ -37,9 +37,10 @@ pub struct Args {
     /// with more only the wall clock means anything.
     #[arg(long, default_value_t = 1)]
     pub threads: u32,
-    /// Times each scene's frame alone is rendered in a row: `frame_only_best_*` are the
-    /// percentiles of each scene's fastest (a shared machine only ever adds time to a frame's
-    /// fixed work; the single renders are reported as they are).
+    /// Times each scene's frame alone is rendered, in that many passes over all scenes:
+    /// `frame_only_best_*` are the percentiles of each scene's fastest (a shared machine only
+    /// ever adds time to a frame's fixed work, and a burst of load does not last a pass; the
+    /// single renders are reported as they are).
     #[arg(long, default_value_t = 1)]
     pub repeats: usize,
 }
@@ -178,6 +179,8 @@ fn measure(
     let new_times = || Times { wall: Vec::with_capacity(frames), cpu: Vec::with_capacity(frames) };
     let (mut labelled, mut reference_times, mut frame_only) = (new_times(), new_times(), new_times());
     let mut frame_only_best = Vec::with_capacity(frames);
+    // Each scene with the noise its frames draw, for the repeats.
+    let mut rendered = Vec::with_capacity(frames);
     let (mut uniform, mut walls, mut tiles) = (0usize, 0usize, 0usize);
     let mut views = Vec::with_capacity(frames);
     let mut checksum = 0u64;
@@ -202,18 +205,23 @@ fn measure(
             checksum = checksum.wrapping_add(frame.image.bytes().iter().map(|&b| u64::from(b)).sum::<u64>());
             drawn = frame_noise;
         }
-        let mut best = frame_only.cpu.last().copied().unwrap_or(f64::INFINITY);
-        for _ in 1..repeats {
-            let mut frame_noise = noise.clone();
-            let cpu_started = thread_cpu_seconds();
-            renderer.render_frame(&scene, &view, &lighting, Timestamp::ZERO, &mut frame_noise)?;
-            best = best.min((thread_cpu_seconds() - cpu_started) * 1e3);
-        }
-        frame_only_best.push(best);
-        noise = drawn;
+        frame_only_best.push(frame_only.cpu.last().copied().unwrap_or(f64::INFINITY));
         let shortcuts = renderer.tile_shortcuts(&scene, &view)?;
         (uniform, walls, tiles) = (uniform + shortcuts.plain, walls + shortcuts.wall, tiles + shortcuts.tiles);
         views.push((view, scene.robots.len()));
+        rendered.push((scene, view, lighting, noise));
+        noise = drawn;
+    }
+    // The repeats are further passes over all scenes, not renders of one scene in a row: a
+    // burst of the machine's own load (it lasts longer than a few frames) then cannot fall on
+    // every render of one scene, and each scene's fastest is its frame's own cost.
+    for _ in 1..repeats {
+        for ((scene, view, lighting, noise), best) in rendered.iter().zip(frame_only_best.iter_mut()) {
+            let mut frame_noise = noise.clone();
+            let cpu_started = thread_cpu_seconds();
+            renderer.render_frame(scene, view, lighting, Timestamp::ZERO, &mut frame_noise)?;
+            *best = best.min((thread_cpu_seconds() - cpu_started) * 1e3);
+        }
     }
     std::hint::black_box(checksum);
     Ok(Measured {
