@@ -330,10 +330,9 @@ mod tests {
         let (mut most_robots, mut balls) = (0, 0);
         for index in 0..300 {
             let (scene, view, _) = scene(&mut rng, &sim, &field);
-            let mut bodies = vec![(view.body.position, radius)];
-            bodies.extend(scene.robots.iter().map(|robot| (robot.position, robot.radius)));
+            let mut things = vec![(view.body.position, radius)];
+            things.extend(scene.robots.iter().map(|robot| (robot.position, robot.radius)));
             most_robots = most_robots.max(scene.robots.len());
-            let mut things = bodies.clone();
             if let Some(ball) = scene.ball {
                 things.push((ball.position, ball.radius));
                 balls += 1;

@@ -1,13 +1,13 @@
 //! Rendering a running match's frames while the match goes on: frames exposed at one body
 //! cycle are rendered by helper threads while the arbiter runs the robots' vision,
 //! self-localisation and planning, and are taken back when the world delivers them, a few body
-//! cycles later — a real camera's readout and transfer take time too (`perception.delivery_cycles`;
-//! each cycle of delay lets the threads even out a busy cycle's frames over the quieter ones).
-//! The world queues a cycle's shots before it takes the frames due back; while one of those is
-//! still being rendered it renders a queued shot itself (a due frame no thread has started,
-//! else a later one) instead of waiting idle. Each frame is rendered whole
-//! by one thread (splitting a frame's rows among threads costs more in joins than it gains when
-//! the arbiter keeps a core busy meanwhile).
+//! cycles later — a real camera's readout and transfer take time too
+//! (`perception.delivery_cycles`; each cycle of delay lets the threads even out a busy cycle's
+//! frames over the quieter ones). The world queues a cycle's shots before it takes the frames
+//! due back; while one of those is still being rendered it renders a queued shot itself (a due
+//! frame no thread has started, else a later one) instead of waiting idle. Each frame is
+//! rendered whole by one thread (splitting a frame's rows among threads costs more in joins
+//! than it gains when the arbiter keeps a core busy meanwhile).
 //!
 //! Determinism: a frame's bytes depend only on its [`Shot`] (taken on the arbiter at the
 //! exposure, with the robot's own noise generator), and the world takes every frame back, in

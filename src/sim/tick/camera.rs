@@ -76,9 +76,9 @@ impl World {
     /// Mode `rendered`: each due robot's camera exposes a frame, also while it falls or lies
     /// (the camera then looks where the leaning head points); the frame is rendered on the
     /// render threads while the match goes on and reaches the robot `perception.delivery_cycles`
-    /// body cycles later (the camera's readout and transfer). A
-    /// blind camera, a robot off the field and one powered off expose no frame; the robot keeps
-    /// what it saw last, as with a camera that stops delivering.
+    /// body cycles later (the camera's readout and transfer). A blind camera, a robot off the
+    /// field and one powered off expose no frame; the robot keeps what it saw last, as with a
+    /// camera that stops delivering.
     fn rendered_frames(&mut self, now_ms: u64) {
         let Some(mut cameras) = self.cameras.take() else { return };
         let due = cameras.begin_cycle();
