@@ -139,12 +139,13 @@ struct Measured {
     views: Vec<(CameraView, usize)>,
 }
 
-/// The `count` scenes whose frame alone took longest (what sets the p99): their milliseconds,
-/// the viewer's pose and head, the other robots; slowest first.
+/// The `count` scenes whose frame alone took longest at its fastest (the frame's own cost,
+/// what sets the `frame_only_best` p99; with one repeat, its single render): their
+/// milliseconds, the viewer's pose and head, the other robots; slowest first.
 fn slowest(measured: &Measured, count: usize) -> Vec<serde_json::Value> {
-    let times = &measured.frame_only.cpu;
-    let mut order: Vec<usize> = (0..times.len()).collect();
-    order.sort_by(|&a, &b| times[b].total_cmp(&times[a]).then(a.cmp(&b)));
+    let (times, best) = (&measured.frame_only.cpu, &measured.frame_only_best);
+    let mut order: Vec<usize> = (0..best.len()).collect();
+    order.sort_by(|&a, &b| best[b].total_cmp(&best[a]).then(a.cmp(&b)));
     order
         .into_iter()
         .take(count)
@@ -153,6 +154,7 @@ fn slowest(measured: &Measured, count: usize) -> Vec<serde_json::Value> {
             Some(serde_json::json!({
                 "scene": index,
                 "frame_only_ms": times.get(index)?,
+                "frame_only_best_ms": best.get(index)?,
                 "viewer": [view.body.position.x, view.body.position.y, view.body.heading],
                 "head_pan_tilt": [view.head.pan, view.head.tilt],
                 "other_robots": robots,
@@ -301,7 +303,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             "cameras": results,
             "target_320x240_ms": TARGET_320_MS,
             "times": "p50/p99/mean are the rendering thread's CPU time (one core) for a frame with its label image (as calibration renders), frame_only_* for the frame alone (as a robot's camera delivers it in a match), wall_* the wall clock; frame_only_best_* over each scene's fastest of `repeats` renders of the frame alone (the same as frame_only_* with one)",
-            "slowest": "slowest_frames: the three scenes whose frame alone took longest (what sets the p99 of 300 frames): the viewer (x, y m, heading rad), its head pan and tilt (rad) and how many other robots the scene holds",
+            "slowest": "slowest_frames: the three scenes whose frame alone took longest at its fastest of the repeats (what sets the frame_only_best p99 of 300 frames; frame_only_ms is its first render): the viewer (x, y m, heading rad), its head pan and tilt (rad) and how many other robots the scene holds",
             "reference": "every_ray_*: the same scenes in turn, frame by frame, on the renderer casting every ray (no shortcut: no uniform tiles, every solid whose bounding sphere a tile reaches tested by each of its rays)",
             "baseline": "12 fps leaves 83 ms per frame; target <= 2 ms per 320x240 frame on one core",
         });
