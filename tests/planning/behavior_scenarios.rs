@@ -1,5 +1,6 @@
-//! Behavior scenarios (R-BEH-1, R-BEH-3, R-ARCH-6) in scripted situations: FindBall's scans,
-//! StandUp's arm test and repetitions, Fallen forwarded from the motion level.
+//! Behavior scenarios (R-BEH-1, R-BEH-3, R-ARCH-6) in scripted situations: FindBall's scans
+//! (also on rendered frames through the robot's vision), StandUp's arm test and repetitions,
+//! Fallen forwarded from the motion level.
 
 use crate::behavior_harness;
 use crate::common;
@@ -97,6 +98,68 @@ fn find_ball_centres_a_ball_that_appears_during_the_scan_and_succeeds() {
         let (pan_after, _) = heads[2];
         assert!(pan_after < pan_before, "ball on the right: the head turns right to centre it");
     });
+}
+
+/// FindBall from pixels: every frame is rendered with the head where FindBall turned it and
+/// read by the robot's own vision (its shipped colour table); the ball lies where the scan's
+/// first head position does not see it. The 2009 robot finds it with its one-row scan, the
+/// 2008 robot with its square wave over two tilts.
+#[test]
+fn find_ball_s_scans_find_a_ball_in_rendered_frames_through_the_robot_s_vision() {
+    use csbp::bench::rendered_scenes::ball_scene;
+    use csbp::hw::camera::HeadJoints;
+    use csbp::sim::config::SimConfig;
+    use csbp::sim::render::{CameraMotion, Lighting, Renderer};
+    use csbp::vision::{table_file, Vision, VisionConfig};
+    use rand::SeedableRng;
+    // The ball in the body frame: 1 m away, 0.9 rad (2009) or 0.6 rad (2008) to the left.
+    for (generation, bearing) in [(Generation::Gen2009, 0.9f64), (Generation::Gen2008, 0.6)] {
+        run_paused(move || async move {
+            let sim = SimConfig::defaults().unwrap();
+            let renderer = Renderer::for_profile(generation, &sim).unwrap();
+            let config = VisionConfig::shipped().unwrap();
+            let table = table_file::load(&config.colour_table_file(generation, 1)).unwrap();
+            let vision = Vision::new(config, table, *renderer.lens(), renderer.mount());
+            let ball = (bearing.cos(), bearing.sin());
+            let mut noise = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+            let mut me = identity(1);
+            me.generation = generation;
+            let robot = TestRobot::new(me);
+            start_behavior(&robot, Box::new(FindBall::new()));
+            advance(0.1).await;
+            let mut seen_at = None;
+            for step in 0..200 {
+                follow_head(&robot);
+                let (pan, tilt) = head_commands(&robot).last().copied().unwrap_or((0.0, 0.0));
+                let head = HeadJoints { pan, tilt };
+                let scene = ball_scene(
+                    &renderer,
+                    Some(ball),
+                    &[],
+                    head,
+                    &Lighting::NEUTRAL,
+                    CameraMotion::default(),
+                    &mut noise,
+                )
+                .unwrap();
+                let (percepts, _) = vision.see(&scene.rendered.frame).unwrap();
+                if let Some(sighting) = percepts.ball.filter(|_| seen_at.is_none()) {
+                    seen_at = Some((step, head_commands(&robot).len(), sighting.body));
+                }
+                frame(&robot, percepts);
+                advance(1.0 / 12.0).await;
+                if !behavior_reports(&robot).is_empty() {
+                    break;
+                }
+            }
+            assert_eq!(behavior_reports(&robot), vec![Report::new(Status::Success)], "{generation:?}");
+            let (step, scan_steps, found) = seen_at.expect("the vision saw the ball");
+            // Not in view at the scan's first head position: the scan had to turn the head.
+            assert!(step > 0 && scan_steps > 1, "{generation:?}: seen at frame {step}, scan step {scan_steps}");
+            let error = (found.x - ball.0).hypot(found.y - ball.1);
+            assert!(error < 0.15, "{generation:?}: the ball seen at {found:?}, truly at {ball:?}");
+        });
+    }
 }
 
 /// A scripted body for StandUp: answers the idle motion, the arm test (with the given results
