@@ -99,6 +99,11 @@ pub struct PerceptionConfig {
 }
 
 impl PerceptionConfig {
+    /// Checks the keys of `[perception]` itself (its profiles check their own).
+    pub fn validate(&self, v: &mut Validation) {
+        v.range("delivery_cycles", self.delivery_cycles, 1, 10);
+    }
+
     pub fn camera(&self, generation: Generation) -> &CameraConfig {
         match generation {
             Generation::Gen2009 | Generation::Gen2010 => &self.gen2009,
@@ -253,7 +258,7 @@ impl SimConfig {
             ("field", &|v| config.field.validate(v)),
             ("ball", &|v| config.ball.validate(v)),
             ("physics", &|v| config.physics.validate(v)),
-            ("perception", &|v| v.range("delivery_cycles", config.perception.delivery_cycles, 1, 10)),
+            ("perception", &|v| config.perception.validate(v)),
             ("perception.gen2009", &|v| config.perception.gen2009.validate(v)),
             ("perception.gen2008", &|v| config.perception.gen2008.validate(v)),
             ("localisation", &|v| config.localisation.validate(v)),
