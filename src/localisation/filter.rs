@@ -49,7 +49,8 @@ pub struct Hypothesis {
 pub struct MonteCarloFilter {
     params: LocalisationParams,
     map: FieldMap,
-    lines: LineMap,
+    /// Distances to the nearest line: one table for every filter of the process on this map.
+    lines: std::sync::Arc<LineMap>,
     crossings: Vec<MapCrossing>,
     particles: Vec<Particle>,
     /// The buffer resampling draws into (kept: no allocation per resampling).
@@ -77,7 +78,7 @@ impl MonteCarloFilter {
         let mut filter = MonteCarloFilter {
             params: params.clone(),
             map: FieldMap::new(&params.map),
-            lines: LineMap::new(&params.map, &params.lines),
+            lines: LineMap::shared(&params.map, &params.lines),
             crossings: crossing_measurement::map_crossings(&params.map),
             particles: Vec::with_capacity(params.particles),
             spare: Vec::with_capacity(params.particles),

@@ -1,6 +1,8 @@
-//! The painted lines of the map and, precomputed once per filter, the distance from any point of
-//! the carpet to the nearest line: a table of cells `grid_step` wide, so that a line point costs
-//! one lookup per particle however many lines there are.
+//! The painted lines of the map and, precomputed once per process for each map and grid, the
+//! distance from any point of the carpet to the nearest line: a table of cells `grid_step` wide,
+//! so that a line point costs one lookup per particle however many lines there are.
+
+use std::sync::{Arc, Mutex, Weak};
 
 use super::config::{LineParams, MapParams};
 use super::map::MapPoint;
@@ -61,6 +63,16 @@ pub fn painted_points(map: &MapParams, spacing: f64) -> Vec<MapPoint> {
     points
 }
 
+/// A table built in this process and what it was built from (the grid step by its bits).
+struct Built {
+    map: MapParams,
+    step: u64,
+    table: Weak<LineMap>,
+}
+
+/// The tables still held by a filter (see [`LineMap::shared`]).
+static TABLES: Mutex<Vec<Built>> = Mutex::new(Vec::new());
+
 /// Distances to the nearest line over the carpet.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LineMap {
@@ -91,6 +103,23 @@ impl LineMap {
         LineMap { step, extent, columns, rows, distances }
     }
 
+    /// The table of this map and grid, shared with every filter of the process that asked for the
+    /// same: a match runs a filter per robot on one map, and the table (about 400 KB at 2 cm) is a
+    /// function of the map and the grid alone. Built on the first request (later ones for the
+    /// same wait for it instead of building their own), freed when the last holder is gone.
+    pub fn shared(map: &MapParams, lines: &LineParams) -> Arc<LineMap> {
+        let mut tables = TABLES.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+        tables.retain(|built| built.table.strong_count() > 0);
+        let step = lines.grid_step.to_bits();
+        let same = |built: &&Built| built.map == *map && built.step == step;
+        if let Some(table) = tables.iter().find(same).and_then(|built| built.table.upgrade()) {
+            return table;
+        }
+        let table = Arc::new(LineMap::new(map, lines));
+        tables.push(Built { map: map.clone(), step, table: Arc::downgrade(&table) });
+        table
+    }
+
     /// The distance from `p` to the nearest line (to the cell's precision); None off the carpet.
     pub fn distance(&self, p: MapPoint) -> Option<f64> {
         let column = ((p.x + self.extent[0]) / self.step).round();
@@ -116,5 +145,26 @@ mod tests {
         assert!(at(2.4, -0.5) < 0.02, "penalty area front");
         assert!((at(1.5, 1.0) - 0.9).abs() < 0.03, "{}", at(1.5, 1.0));
         assert_eq!(lines.distance(MapPoint { x: 4.0, y: 0.0 }), None, "beyond the carpet");
+    }
+
+    #[test]
+    fn filters_on_one_map_share_one_table_and_another_grid_gets_its_own() {
+        let params = LocalisationParams::defaults().unwrap();
+        let first = LineMap::shared(&params.map, &params.lines);
+        let second = LineMap::shared(&params.map, &params.lines);
+        assert!(Arc::ptr_eq(&first, &second), "the same map and grid: one table");
+        assert_eq!(*first, LineMap::new(&params.map, &params.lines), "the table a filter would build");
+        let mut coarse = params.lines.clone();
+        coarse.grid_step = 0.05;
+        let other = LineMap::shared(&params.map, &coarse);
+        assert!(!Arc::ptr_eq(&first, &other));
+        assert_eq!(other.step, 0.05);
+        let mut wider = params.map.clone();
+        wider.border = 1.0;
+        assert!(!Arc::ptr_eq(&first, &LineMap::shared(&wider, &params.lines)), "another carpet");
+        // Freed with its last holder: a later request builds it again.
+        let weak = Arc::downgrade(&other);
+        drop(other);
+        assert!(weak.upgrade().is_none());
     }
 }
