@@ -63,63 +63,81 @@ struct RobotTrack {
 /// Computes the metrics of a match. `teams` are the two team numbers, `robots` the
 /// (team, robot) pairs taking part.
 pub fn compute(events: &[Event], teams: &[u8], robots: &[(u8, u8)], end_ms: u64) -> Metrics {
-    let mut tracks: BTreeMap<(u8, u8), RobotTrack> = robots
-        .iter()
-        .map(|&(team, id)| {
-            (
-                (team, id),
-                RobotTrack { metrics: RobotMetrics { team, id, ..RobotMetrics::default() }, ..RobotTrack::default() },
-            )
-        })
-        .collect();
-    let mut playing = false;
-    let mut phase_since_ms = 0u64;
-    let mut playing_ms = 0u64;
-    // Per team: time with exactly one striker, current no-striker stretch start, longest.
-    let mut one_striker_ms: BTreeMap<u8, u64> = teams.iter().map(|&t| (t, 0)).collect();
-    let mut no_striker_since: BTreeMap<u8, Option<u64>> = teams.iter().map(|&t| (t, None)).collect();
-    let mut no_striker_max: BTreeMap<u8, u64> = teams.iter().map(|&t| (t, 0)).collect();
-    let mut last_ms = 0u64;
-    let mut invariant_violations = 0u32;
+    let mut tracker = MetricsTracker::new(teams, robots);
+    for event in events {
+        tracker.observe(event);
+    }
+    tracker.finish(end_ms)
+}
 
-    let advance = |to_ms: u64,
-                   playing: bool,
-                   tracks: &BTreeMap<(u8, u8), RobotTrack>,
-                   one: &mut BTreeMap<u8, u64>,
-                   last: &mut u64,
-                   playing_total: &mut u64| {
-        if playing && to_ms > *last {
-            let dt = to_ms - *last;
-            *playing_total += dt;
-            for (&team, total) in one.iter_mut() {
-                let strikers = active_strikers(tracks, team);
-                if strikers == 1 {
+/// The metrics of a match as its events come, one at a time: what [`compute`] does over a
+/// whole log, without keeping the log (a live match feeds it from the log's tap).
+#[derive(Default)]
+pub struct MetricsTracker {
+    teams: Vec<u8>,
+    tracks: BTreeMap<(u8, u8), RobotTrack>,
+    playing: bool,
+    playing_ms: u64,
+    // Per team: time with exactly one striker, current no-striker stretch start, longest.
+    one_striker_ms: BTreeMap<u8, u64>,
+    no_striker_since: BTreeMap<u8, Option<u64>>,
+    no_striker_max: BTreeMap<u8, u64>,
+    last_ms: u64,
+    invariant_violations: u32,
+}
+
+impl MetricsTracker {
+    /// Nothing seen yet. `teams` are the two team numbers, `robots` the (team, robot) pairs
+    /// taking part.
+    pub fn new(teams: &[u8], robots: &[(u8, u8)]) -> Self {
+        let track = |&(team, id): &(u8, u8)| {
+            let metrics = RobotMetrics { team, id, ..RobotMetrics::default() };
+            ((team, id), RobotTrack { metrics, ..RobotTrack::default() })
+        };
+        Self {
+            teams: teams.to_vec(),
+            tracks: robots.iter().map(track).collect(),
+            one_striker_ms: teams.iter().map(|&t| (t, 0)).collect(),
+            no_striker_since: teams.iter().map(|&t| (t, None)).collect(),
+            no_striker_max: teams.iter().map(|&t| (t, 0)).collect(),
+            ..Self::default()
+        }
+    }
+
+    /// Counts PLAYING time (and time with one striker) up to `to_ms`.
+    fn advance(&mut self, to_ms: u64) {
+        if self.playing && to_ms > self.last_ms {
+            let dt = to_ms - self.last_ms;
+            self.playing_ms += dt;
+            for (&team, total) in self.one_striker_ms.iter_mut() {
+                if active_strikers(&self.tracks, team) == 1 {
                     *total += dt;
                 }
             }
         }
-        *last = to_ms.max(*last);
-    };
+        self.last_ms = to_ms.max(self.last_ms);
+    }
 
-    for event in events {
-        advance(event.time_ms, playing, &tracks, &mut one_striker_ms, &mut last_ms, &mut playing_ms);
+    /// The next event of the match (events come in log order).
+    pub fn observe(&mut self, event: &Event) {
+        self.advance(event.time_ms);
+        let playing = self.playing;
         match (&event.kind, event.level) {
             (EventKind::Match(MatchEvent::Phase(phase)), None) => {
                 let now_playing = *phase == GamePhase::Playing;
                 if now_playing != playing {
                     // Close role time of the stretch that ends, open the one that starts.
-                    for track in tracks.values_mut() {
+                    for track in self.tracks.values_mut() {
                         if playing {
                             close_role_time(track, event.time_ms);
                         }
                         track.role_since_ms = event.time_ms;
                     }
-                    phase_since_ms = event.time_ms;
-                    playing = now_playing;
+                    self.playing = now_playing;
                 }
             }
             (EventKind::Id(id), Some(Level::Role)) => {
-                let Some(track) = tracks.get_mut(&(event.team, event.robot)) else { continue };
+                let Some(track) = self.tracks.get_mut(&(event.team, event.robot)) else { return };
                 let new_role = match id {
                     Some(ScenarioId::Role(role)) => Some(*role),
                     _ => None,
@@ -142,13 +160,13 @@ pub fn compute(events: &[Event], teams: &[u8], robots: &[(u8, u8)], end_ms: u64)
                 track.role_since_ms = event.time_ms;
             }
             (EventKind::Match(MatchEvent::Fall(_)), None) => {
-                if let Some(track) = tracks.get_mut(&(event.team, event.robot)) {
+                if let Some(track) = self.tracks.get_mut(&(event.team, event.robot)) {
                     track.metrics.falls += 1;
                     track.down_since_ms.get_or_insert(event.time_ms);
                 }
             }
             (EventKind::Match(MatchEvent::StoodUp), None) => {
-                if let Some(track) = tracks.get_mut(&(event.team, event.robot)) {
+                if let Some(track) = self.tracks.get_mut(&(event.team, event.robot)) {
                     track.metrics.standups += 1;
                     if let Some(since) = track.down_since_ms.take() {
                         let down = (event.time_ms - since) as f64 / 1000.0;
@@ -157,21 +175,21 @@ pub fn compute(events: &[Event], teams: &[u8], robots: &[(u8, u8)], end_ms: u64)
                 }
             }
             (EventKind::Match(MatchEvent::Goal { .. }), None) => {
-                if let Some(track) = tracks.get_mut(&(event.team, event.robot)) {
+                if let Some(track) = self.tracks.get_mut(&(event.team, event.robot)) {
                     track.metrics.goals += 1;
                 }
             }
-            (EventKind::Match(MatchEvent::Invariant(_)), None) => invariant_violations += 1,
+            (EventKind::Match(MatchEvent::Invariant(_)), None) => self.invariant_violations += 1,
             _ => {}
         }
         // No-striker stretches, per team, only while playing.
-        for &team in teams {
-            let strikers = active_strikers(&tracks, team);
-            let since = no_striker_since.entry(team).or_insert(None);
-            match (playing && strikers == 0, *since) {
+        for &team in &self.teams {
+            let strikers = active_strikers(&self.tracks, team);
+            let since = self.no_striker_since.entry(team).or_insert(None);
+            match (self.playing && strikers == 0, *since) {
                 (true, None) => *since = Some(event.time_ms),
                 (false, Some(start)) => {
-                    let longest = no_striker_max.entry(team).or_insert(0);
+                    let longest = self.no_striker_max.entry(team).or_insert(0);
                     *longest = (*longest).max(event.time_ms - start);
                     *since = None;
                 }
@@ -179,56 +197,61 @@ pub fn compute(events: &[Event], teams: &[u8], robots: &[(u8, u8)], end_ms: u64)
             }
         }
     }
-    advance(end_ms, playing, &tracks, &mut one_striker_ms, &mut last_ms, &mut playing_ms);
-    let _ = phase_since_ms;
-    for track in tracks.values_mut() {
-        if playing {
-            close_role_time(track, end_ms);
-        }
-        if let Some(since) = track.down_since_ms {
-            let down = end_ms.saturating_sub(since) as f64 / 1000.0;
-            track.metrics.down_max_seconds = track.metrics.down_max_seconds.max(down);
-        }
-    }
-    for (&team, since) in &no_striker_since {
-        if let Some(start) = since {
-            let longest = no_striker_max.entry(team).or_insert(0);
-            *longest = (*longest).max(end_ms.saturating_sub(*start));
-        }
-    }
 
-    let playing_seconds = playing_ms as f64 / 1000.0;
-    let robots: Vec<RobotMetrics> = tracks.into_values().map(|t| t.metrics).collect();
-    let teams = teams
-        .iter()
-        .map(|&team| {
-            let members: Vec<_> = robots.iter().filter(|r| r.team == team).collect();
-            let switches: u32 = members.iter().map(|r| r.role_switches).sum();
-            let robot_minutes = members.len() as f64 * playing_seconds / 60.0;
-            TeamMetrics {
-                team,
-                one_striker_fraction: if playing_ms > 0 {
-                    one_striker_ms.get(&team).copied().unwrap_or(0) as f64 / playing_ms as f64
-                } else {
-                    0.0
-                },
-                no_striker_max_seconds: no_striker_max.get(&team).copied().unwrap_or(0) as f64 / 1000.0,
-                role_switches_per_robot_minute: if robot_minutes > 0.0 {
-                    f64::from(switches) / robot_minutes
-                } else {
-                    0.0
-                },
+    /// The metrics of the match that ended at `end_ms`.
+    pub fn finish(mut self, end_ms: u64) -> Metrics {
+        self.advance(end_ms);
+        let (playing, playing_ms) = (self.playing, self.playing_ms);
+        for track in self.tracks.values_mut() {
+            if playing {
+                close_role_time(track, end_ms);
             }
-        })
-        .collect();
-    Metrics {
-        playing_seconds,
-        falls: robots.iter().map(|r| r.falls).sum(),
-        standups: robots.iter().map(|r| r.standups).sum(),
-        down_max_seconds: robots.iter().map(|r| r.down_max_seconds).fold(0.0, f64::max),
-        invariant_violations,
-        teams,
-        robots,
+            if let Some(since) = track.down_since_ms {
+                let down = end_ms.saturating_sub(since) as f64 / 1000.0;
+                track.metrics.down_max_seconds = track.metrics.down_max_seconds.max(down);
+            }
+        }
+        for (&team, since) in &self.no_striker_since {
+            if let Some(start) = since {
+                let longest = self.no_striker_max.entry(team).or_insert(0);
+                *longest = (*longest).max(end_ms.saturating_sub(*start));
+            }
+        }
+
+        let playing_seconds = playing_ms as f64 / 1000.0;
+        let robots: Vec<RobotMetrics> = self.tracks.into_values().map(|t| t.metrics).collect();
+        let teams = self
+            .teams
+            .iter()
+            .map(|&team| {
+                let members: Vec<_> = robots.iter().filter(|r| r.team == team).collect();
+                let switches: u32 = members.iter().map(|r| r.role_switches).sum();
+                let robot_minutes = members.len() as f64 * playing_seconds / 60.0;
+                TeamMetrics {
+                    team,
+                    one_striker_fraction: if playing_ms > 0 {
+                        self.one_striker_ms.get(&team).copied().unwrap_or(0) as f64 / playing_ms as f64
+                    } else {
+                        0.0
+                    },
+                    no_striker_max_seconds: self.no_striker_max.get(&team).copied().unwrap_or(0) as f64 / 1000.0,
+                    role_switches_per_robot_minute: if robot_minutes > 0.0 {
+                        f64::from(switches) / robot_minutes
+                    } else {
+                        0.0
+                    },
+                }
+            })
+            .collect();
+        Metrics {
+            playing_seconds,
+            falls: robots.iter().map(|r| r.falls).sum(),
+            standups: robots.iter().map(|r| r.standups).sum(),
+            down_max_seconds: robots.iter().map(|r| r.down_max_seconds).fold(0.0, f64::max),
+            invariant_violations: self.invariant_violations,
+            teams,
+            robots,
+        }
     }
 }
 

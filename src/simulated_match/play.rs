@@ -13,7 +13,7 @@ use anyhow::Context as _;
 use serde::Serialize;
 
 use super::frame_log::{FrameLog, FrameLogging};
-use super::metrics::{self, Metrics};
+use super::metrics::{Metrics, MetricsTracker};
 use crate::actors::robot::{Robot, RobotSetup};
 use crate::assembly::localisation_side::{localiser_for, LocalisingPerception};
 use crate::assembly::robot_config::{RobotConfig, TeamConfig};
@@ -146,7 +146,19 @@ async fn play_on_arbiter(
     frames: Option<FrameLogging>,
 ) -> anyhow::Result<(MatchResult, Metrics, Vec<Event>)> {
     let clock = Clock::start();
-    let log = EventLog::in_memory();
+    let teams = [setup.home.team().number, setup.away.team().number];
+    let members: Vec<(u8, u8)> = [&setup.home, &setup.away]
+        .iter()
+        .flat_map(|t| t.robots.iter().map(|r| (r.team.number, r.robot.number)))
+        .collect();
+    // The log keeps its events in memory only for those who read them back: the caller
+    // (`keep_events`) and observers (the live viewer's snapshots and end report). The metrics
+    // are taken from the log's tap as the events are recorded, so a plain match holds neither
+    // the encoded log nor a decoded copy of it (the hash and the log file are the same).
+    let log = if setup.keep_events || make.is_some() { EventLog::in_memory() } else { EventLog::hash_only() };
+    let tracker = Rc::new(RefCell::new(MetricsTracker::new(&teams, &members)));
+    let feed = tracker.clone();
+    log.tap(Box::new(move |event| feed.borrow_mut().observe(event)));
     if let Some(path) = &setup.log_file {
         let file = std::fs::File::create(path).with_context(|| format!("{}: cannot create the log", path.display()))?;
         log.set_sink(Box::new(std::io::BufWriter::new(file)));
@@ -199,14 +211,9 @@ async fn play_on_arbiter(
     };
     drop(observe);
     log.flush();
-    let teams = [setup.home.team().number, setup.away.team().number];
-    let members: Vec<(u8, u8)> = [&setup.home, &setup.away]
-        .iter()
-        .flat_map(|t| t.robots.iter().map(|r| (r.team.number, r.robot.number)))
-        .collect();
     let end_ms = (result.sim_seconds * 1000.0).round() as u64;
-    let events = log.events();
-    let metrics = metrics::compute(&events, &teams, &members, end_ms);
+    let metrics = std::mem::take(&mut *tracker.borrow_mut()).finish(end_ms);
+    let events = if setup.keep_events { log.events() } else { Vec::new() };
     drop(robots);
     Ok((result, metrics, events))
 }

@@ -10,6 +10,7 @@ mod common;
 
 mod fault_scenarios;
 mod live_match;
+mod match_metrics;
 mod sim_ball;
 mod sim_faults;
 mod sim_idle_offsets;
