@@ -316,6 +316,30 @@ fn status_return_level_decides_what_is_answered() {
 }
 
 #[test]
+fn a_read_cycle_answers_as_the_reads_one_by_one_whichever_servos_it_reads() {
+    let mut chain = chain_2009();
+    let goals: Vec<GoalCommand> =
+        (1..=21).map(|id| GoalCommand { id, position: 480 + u16::from(id), speed: 0 }).collect();
+    assert_eq!(chain.sync_write_goals(&goals), Ok(()));
+    step_for(&mut chain, 0.3);
+    assert_eq!(chain.set_failed(7, Some(FaultMode::NoAnswer)), Ok(()));
+    // The same list twice (its packets reused), others, a servo not on the chain, the first again.
+    let lists: [&[u8]; 6] =
+        [&[1, 2, 3, 7, 21], &[1, 2, 3, 7, 21], &[21, 3, 1], &[4, 99, 5], &[1, 2], &[1, 2, 3, 7, 21]];
+    for ids in lists {
+        let mut cycle = [Err(BusError::NoAnswer { id: 0 }); 5];
+        chain.read_states(ids, &mut cycle);
+        for (&id, got) in ids.iter().zip(&cycle) {
+            assert_eq!(*got, chain.read_state(id), "servo {id} of {ids:?}");
+        }
+        assert_eq!(cycle[0].map(|s| s.position), chain.read_state(ids[0]).map(|s| s.position));
+    }
+    let mut cycle = [Err(BusError::NoAnswer { id: 0 }); 3];
+    chain.read_states(&[21, 3, 1], &mut cycle);
+    assert_eq!(cycle.map(|r| r.map(|s| s.position)), [Ok(501), Ok(483), Ok(481)]);
+}
+
+#[test]
 fn one_bus_cycle_allocates_nothing() {
     let mut chain = chain_2009();
     let goals: Vec<GoalCommand> = (1..=21).map(|id| GoalCommand { id, position: 500, speed: 200 }).collect();

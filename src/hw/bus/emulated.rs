@@ -347,6 +347,42 @@ pub struct EmulatedChain {
     /// Answers not yet read by the in-process client (capacity kept: no allocation per call).
     pending: Vec<u8>,
     read_offset: usize,
+    read_line: ReadLine,
+}
+
+/// The READ packets of the last read cycle, back to back: the engine reads the same servos
+/// every cycle, so the bytes are encoded again only when the ids change.
+#[derive(Debug)]
+struct ReadLine {
+    ids: [u8; CYCLE_READS],
+    count: usize,
+    bytes: [u8; CYCLE_READS * READ_PACKET],
+}
+
+impl ReadLine {
+    fn new() -> Self {
+        Self { ids: [0; CYCLE_READS], count: 0, bytes: [0; CYCLE_READS * READ_PACKET] }
+    }
+
+    /// The line that reads the state of `ids` (at most [`CYCLE_READS`]), one READ each.
+    fn for_ids(&mut self, ids: &[u8]) -> &[u8] {
+        let count = ids.len().min(CYCLE_READS);
+        let ids = ids.get(..count).unwrap_or(&[]);
+        if self.ids.get(..self.count) != Some(ids) {
+            let mut packet = PacketBuffer::new();
+            let read = Instruction::Read { address: address::PRESENT_POSITION, length: READ_STATE_BYTES as u8 };
+            for (&id, slot) in ids.iter().zip(self.bytes.chunks_exact_mut(READ_PACKET)) {
+                if read.encode(id, &mut packet).is_ok() && packet.as_bytes().len() == READ_PACKET {
+                    slot.copy_from_slice(packet.as_bytes());
+                }
+            }
+            if let Some(target) = self.ids.get_mut(..count) {
+                target.copy_from_slice(ids);
+            }
+            self.count = count;
+        }
+        self.bytes.get(..count * READ_PACKET).unwrap_or(&[])
+    }
 }
 
 impl EmulatedChain {
@@ -360,6 +396,7 @@ impl EmulatedChain {
             client: Transactor::new(0, 2),
             pending: Vec::with_capacity(4096),
             read_offset: 0,
+            read_line: ReadLine::new(),
         }
     }
 
@@ -521,20 +558,13 @@ impl EmulatedChain {
             }
             return;
         }
-        let mut line = [0u8; CYCLE_READS * READ_PACKET];
-        let mut packet = PacketBuffer::new();
-        for (&id, slot) in ids.iter().take(count).zip(line.chunks_exact_mut(READ_PACKET)) {
-            let read = Instruction::Read { address: address::PRESENT_POSITION, length: READ_STATE_BYTES as u8 };
-            if read.encode(id, &mut packet).is_ok() && packet.as_bytes().len() == READ_PACKET {
-                slot.copy_from_slice(packet.as_bytes());
-            }
-        }
+        let line = self.read_line.for_ids(ids.get(..count).unwrap_or(&[]));
         self.pending.clear();
         self.read_offset = 0;
         let mut ends = [0usize; CYCLE_READS];
         let mut frames = 0;
         let (servos, pending) = (&mut self.servos, &mut self.pending);
-        self.decoder.decode(line.get(..count * READ_PACKET).unwrap_or(&[]), |event| {
+        self.decoder.decode(line, |event| {
             servos.receive(event, pending);
             if let Some(end) = ends.get_mut(frames) {
                 *end = pending.len();
