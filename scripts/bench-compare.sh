@@ -66,6 +66,12 @@ tree_target="${CARGO_TARGET_DIR:-$tree/target}"
 (cd "$tree" && cargo build --release --quiet --bin csbp)
 tree_bin="$compare_dir/csbp-tree"
 cp "$tree_target/release/csbp" "$tree_bin"
+# Peak memory counts the pages of the binary the process maps, and how many the kernel maps
+# depends on how the file came into the page cache (just written, or read from disk): a kept
+# base binary read back from disk mapped about 1 MB less than the same bytes freshly copied.
+# Both sides run from a fresh copy, so only the code differs.
+base_run="$compare_dir/csbp-base-run"
+cp "$base_bin" "$base_run"
 tree_label="tree ($(git -C "$tree" rev-parse --short HEAD)$(git -C "$tree" diff --quiet HEAD || echo '+dirty'))"
 
 results="$compare_dir/results.jsonl"
@@ -74,7 +80,7 @@ read -r -a extra <<<"${CSBP_BENCH_ARGS:-}"
 for round in $(seq 1 "$rounds"); do
     for bench in match sim-world; do
         for side in base tree; do
-            if [ "$side" = base ]; then bin="$base_bin"; else bin="$tree_bin"; fi
+            if [ "$side" = base ]; then bin="$base_run"; else bin="$tree_bin"; fi
             echo "bench-compare: round $round/$rounds: $side bench $bench" >&2
             # The child's CPU time (user + system, from wait4) is recorded beside its own
             # figures: on a machine other people load, wall time measures them as much as the
