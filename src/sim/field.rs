@@ -210,18 +210,17 @@ impl Field {
         ]
     }
 
-    /// The goals' walls as segments (side walls and back): the ball bounces off them.
-    pub fn goal_walls(&self) -> Vec<(AbsolutePosition, AbsolutePosition)> {
-        let mut walls = Vec::with_capacity(6);
-        for goal in &self.goals {
+    /// The goals' walls as segments (side walls and back): the ball bounces off them, robots
+    /// stop at them.
+    pub fn goal_walls(&self) -> [(AbsolutePosition, AbsolutePosition); 6] {
+        let walls = |goal: &Goal| {
             let (l, r) = (goal.left_post, goal.right_post);
             let bl = AbsolutePosition::new(goal.back_x, l.y);
             let br = AbsolutePosition::new(goal.back_x, r.y);
-            walls.push((l, bl));
-            walls.push((bl, br));
-            walls.push((br, r));
-        }
-        walls
+            [(l, bl), (bl, br), (br, r)]
+        };
+        let ([a, b, c], [d, e, f]) = (walls(&self.goals[0]), walls(&self.goals[1]));
+        [a, b, c, d, e, f]
     }
 
     /// The field lines as segments (for drawing and line percepts): outer lines, half-way line,

@@ -3,14 +3,16 @@
 //! packets at their arrival times.
 //!
 //! This file holds the order of a tick; each system is in its own part: `fault_injection`,
-//! `bodies`, `contacts` (kicks, collisions, ball), `referee_bridge` (referee and GameController),
-//! `camera`, `checks` (ground-truth samples, invariants).
+//! `bodies`, `contacts` (kicks, collisions, ball), `obstacles` (robots against posts, poles and
+//! goal nets), `referee_bridge` (referee and GameController), `camera`, `checks` (ground-truth
+//! samples, invariants).
 
 mod bodies;
 mod camera;
 mod checks;
 mod contacts;
 mod fault_injection;
+mod obstacles;
 mod referee_bridge;
 
 use rand::Rng;
@@ -52,6 +54,7 @@ impl World {
         self.cycle_bodies(now_ms, dt);
         self.kicks();
         self.collisions(at);
+        self.keep_off_obstacles();
         self.step_ball(dt);
         self.run_referee(now_ms);
         self.send_game_controller(now_ms);
