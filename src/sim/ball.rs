@@ -141,13 +141,7 @@ fn bounce_off_segment(
     radius: f64,
     restitution: f64,
 ) -> bool {
-    let (ex, ey) = (b.x - a.x, b.y - a.y);
-    let length2 = ex * ex + ey * ey;
-    if length2 <= 0.0 {
-        return false;
-    }
-    let t = (((ball.position.x - a.x) * ex + (ball.position.y - a.y) * ey) / length2).clamp(0.0, 1.0);
-    let closest = AbsolutePosition::new(a.x + t * ex, a.y + t * ey);
+    let Some(closest) = ball.position.closest_on_segment(a, b) else { return false };
     bounce_off_circle(ball, closest, radius, (0.0, 0.0), restitution)
 }
 

@@ -27,6 +27,17 @@ impl AbsolutePosition {
     pub fn distance(self, other: AbsolutePosition) -> f64 {
         (self.x - other.x).hypot(self.y - other.y)
     }
+
+    /// The point of the segment a–b nearest to this one (None for a segment of no length).
+    pub fn closest_on_segment(self, a: AbsolutePosition, b: AbsolutePosition) -> Option<AbsolutePosition> {
+        let (ex, ey) = (b.x - a.x, b.y - a.y);
+        let length2 = ex * ex + ey * ey;
+        if length2 <= 0.0 {
+            return None;
+        }
+        let t = (((self.x - a.x) * ex + (self.y - a.y) * ey) / length2).clamp(0.0, 1.0);
+        Some(AbsolutePosition::new(a.x + t * ex, a.y + t * ey))
+    }
 }
 
 /// A robot's ground-truth position and heading (radians, counter-clockwise from +x).

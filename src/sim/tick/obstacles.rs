@@ -16,14 +16,10 @@ impl World {
                 position = out_of_circle(position, radius, centre, obstacle_radius);
             }
             for &(a, b) in &walls {
-                let (ex, ey) = (b.x - a.x, b.y - a.y);
-                let length2 = ex * ex + ey * ey;
-                if length2 <= 0.0 {
-                    continue;
-                }
-                let t = (((position.x - a.x) * ex + (position.y - a.y) * ey) / length2).clamp(0.0, 1.0);
                 // A wall is a thin net: the footprint stays on the side its centre is on.
-                position = out_of_circle(position, radius, AbsolutePosition::new(a.x + t * ex, a.y + t * ey), 0.0);
+                if let Some(closest) = position.closest_on_segment(a, b) {
+                    position = out_of_circle(position, radius, closest, 0.0);
+                }
             }
             robot.body.pose.position = position;
         }
