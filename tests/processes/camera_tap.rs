@@ -237,8 +237,12 @@ fn a_running_robot_s_camera_is_calibrated_on_the_page_and_takes_the_saved_table(
     post(port, "/api/calibration/save", "");
     wait_for(&robot_lines, "robot1.ctab reloaded", 10);
 
-    // A corrupt table file is refused; the robot keeps running and tapping.
-    std::fs::write(&table, b"CSBPCTAB but not a table").unwrap();
+    // A corrupt table file is refused; the robot keeps running and tapping. It arrives whole
+    // (written beside, renamed over, as the page saves): written in place, the robot may read it
+    // truncated first and refuse it twice.
+    let partial = table.with_extension("ctab.partial");
+    std::fs::write(&partial, b"CSBPCTAB but not a table").unwrap();
+    std::fs::rename(&partial, &table).unwrap();
     let refused = wait_for(&robot_lines, "colour table alarm", 10);
     assert!(refused.contains("robot1.ctab") && refused.contains("keeping the table in use"), "{refused}");
     from_tap.frame();
