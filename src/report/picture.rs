@@ -5,6 +5,8 @@ use std::path::{Path, PathBuf};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use crate::viewer::picture::RgbImage;
+
 pub type DrawResult<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
 
 pub trait Picture {
@@ -17,11 +19,18 @@ pub trait Picture {
 pub fn write_both(dir: &Path, stem: &str, picture: &impl Picture) -> anyhow::Result<Vec<PathBuf>> {
     super::font::ensure_registered()?;
     let png = dir.join(format!("{stem}.png"));
+    // Drawn into pixels, encoded by the PNG writer the viewer's camera frames use (plotters'
+    // own file encoder would bring in a whole image library for this one call).
+    let (width, height) = picture.size();
+    let mut pixels = vec![0; width as usize * height as usize * 3];
     {
-        let root = BitMapBackend::new(&png, picture.size()).into_drawing_area();
+        let root = BitMapBackend::with_buffer(&mut pixels, (width, height)).into_drawing_area();
         picture.draw(&root).map_err(|e| anyhow::anyhow!("{}: {e}", png.display()))?;
         root.present().map_err(|e| anyhow::anyhow!("{}: {e}", png.display()))?;
     }
+    let encoded = crate::viewer::picture::png(&RgbImage { width, height, pixels })
+        .map_err(|e| anyhow::anyhow!("{}: {e}", png.display()))?;
+    std::fs::write(&png, encoded).map_err(|e| anyhow::anyhow!("{}: {e}", png.display()))?;
     let svg = dir.join(format!("{stem}.svg"));
     {
         let root = SVGBackend::new(&svg, picture.size()).into_drawing_area();
