@@ -8,7 +8,11 @@
 # both in release, then runs `csbp bench match --json` and `csbp bench sim-world --json` for
 # both binaries interleaved (base, tree, base, tree, … ROUNDS times, default 3) on the same
 # machine in the same run, and prints a table: each figure's median over the rounds for both
-# revisions and the ratio tree / base. The machine is noisy; only the ratios of one run mean
+# revisions and the ratio tree / base. Each round also starts each side's robot process on its
+# own servo emulator's pty (`csbp servo-emulator`, `--serial`, team and GameController ports on
+# loopback), lets it stand for CSBP_COMPARE_ROBOT_SECONDS (default 20) and reads its peak
+# resident memory (VmHWM): `csbp robot` of both sides, and the tree's `csbp-robot` (the program a
+# robot runs) against the base's `csbp-robot`, or its `csbp robot` when the base has none. The machine is noisy; only the ratios of one run mean
 # anything. Each run's CPU time (user + system) is measured from outside too, and virtual
 # seconds per CPU second printed beside the wall figures: on a loaded machine those move less.
 #
@@ -17,6 +21,8 @@
 #                      (default: target/bench-compare inside the working tree; the target
 #                      directory is kept so a second run only rebuilds what changed)
 #   CSBP_BENCH_ARGS    extra arguments for both benches (e.g. "--seed 3")
+#   CSBP_COMPARE_ROBOT_SECONDS  how long each robot process stands before its peak memory is
+#                      read (default 20)
 #   CSBP_COMPARE_REBUILD  set: rebuild the base even if its binary (named by the full commit
 #                      hash, so it cannot be stale) is already there
 set -euo pipefail
@@ -57,21 +63,32 @@ if [ -x "$base_bin" ] && [ -z "${CSBP_COMPARE_REBUILD:-}" ]; then
     echo "bench-compare: base $short already built ($base_bin; CSBP_COMPARE_REBUILD=1 rebuilds it)" >&2
 else
     echo "bench-compare: building base $short in $base_checkout (target $base_target)" >&2
-    (cd "$base_checkout" && CARGO_TARGET_DIR="$base_target" cargo build --release --quiet --bin csbp)
+    (cd "$base_checkout" && CARGO_TARGET_DIR="$base_target" cargo build --release --quiet --bins)
     cp "$base_target/release/csbp" "$base_bin"
+    if [ -x "$base_target/release/csbp-robot" ]; then
+        cp "$base_target/release/csbp-robot" "$base_bin-robot"
+    fi
 fi
 
 echo "bench-compare: building the working tree" >&2
 tree_target="${CARGO_TARGET_DIR:-$tree/target}"
-(cd "$tree" && cargo build --release --quiet --bin csbp)
+(cd "$tree" && cargo build --release --quiet --bins)
 tree_bin="$compare_dir/csbp-tree"
 cp "$tree_target/release/csbp" "$tree_bin"
+cp "$tree_target/release/csbp-robot" "$tree_bin-robot"
 # Peak memory counts the pages of the binary the process maps, and how many the kernel maps
 # depends on how the file came into the page cache (just written, or read from disk): a kept
 # base binary read back from disk mapped about 1 MB less than the same bytes freshly copied.
 # Both sides run from a fresh copy, so only the code differs.
 base_run="$compare_dir/csbp-base-run"
 cp "$base_bin" "$base_run"
+base_robot_program=()
+if [ -x "$base_bin-robot" ]; then
+    cp "$base_bin-robot" "$base_run-robot"
+    base_robot_program=("$base_run-robot")
+else
+    base_robot_program=("$base_run" robot)
+fi
 tree_label="tree ($(git -C "$tree" rev-parse --short HEAD)$(git -C "$tree" diff --quiet HEAD || echo '+dirty'))"
 
 results="$compare_dir/results.jsonl"
@@ -103,6 +120,49 @@ print(json.dumps({"side": side, "bench": bench, "round": round_, "result": resul
 ' "$side" "$bench" "$round" "$bin" bench "$bench" --json "${extra[@]}" >>"$results"
         done
     done
+    for side in base tree; do
+        if [ "$side" = base ]; then
+            bin="$base_run"; dir="$base_checkout"; program=("${base_robot_program[@]}")
+        else
+            bin="$tree_bin"; dir="$tree"; program=("$tree_bin-robot")
+        fi
+        for bench in robot robot-program; do
+            if [ "$bench" = robot ]; then command=("$bin" robot); else command=("${program[@]}"); fi
+            echo "bench-compare: round $round/$rounds: $side ${command[*]##*/} standing ${CSBP_COMPARE_ROBOT_SECONDS:-20} s" >&2
+            # The robot on its own side's emulator, from its own side's source tree (a revision
+            # without built-in configs reads them from there).
+            python3 -c '
+import json, socket, subprocess, sys, time
+side, bench, round_, seconds, directory, emulator = sys.argv[1], sys.argv[2], int(sys.argv[3]), float(sys.argv[4]), sys.argv[5], sys.argv[6]
+command = sys.argv[7:]
+def free_port():
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return str(s.getsockname()[1])
+body = subprocess.Popen([emulator, "servo-emulator"], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, cwd=directory)
+robot = None
+try:
+    pty = body.stdout.readline().decode().strip()
+    if not pty.startswith("/dev/"):
+        sys.exit(f"bench-compare: the servo emulator printed {pty!r}, not its pty")
+    robot = subprocess.Popen(command + ["--config", "configs/two_wings/robot1.toml", "--serial", pty,
+                             "--group-interface", "127.0.0.1", "--team-port", free_port(),
+                             "--gc-port", free_port(), "--gc-return-port", free_port()],
+                             stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=directory)
+    time.sleep(seconds)
+    if robot.poll() is not None:
+        sys.exit(f"bench-compare: {command} stopped with status {robot.returncode} before its memory was read")
+    status = open(f"/proc/{robot.pid}/status").read()
+    peak = next(int(line.split()[1]) for line in status.splitlines() if line.startswith("VmHWM:"))
+finally:
+    for process in (robot, body):
+        if process is not None:
+            process.kill()
+            process.wait()
+print(json.dumps({"side": side, "bench": bench, "round": round_, "result": {"peak_memory_kb": peak}}))
+' "$side" "$bench" "$round" "${CSBP_COMPARE_ROBOT_SECONDS:-20}" "$dir" "$bin" "${command[@]}" >>"$results"
+        done
+    done
 done
 
 python3 - "$results" "$short" "$tree_label" <<'PY'
@@ -123,13 +183,15 @@ FIGURES = [
     ("sim-world", "wall_us_per_robot_tick", False),
     ("sim-world", "cpu_seconds", False),
     ("sim-world", "peak_memory_kb", False),
+    ("robot", "peak_memory_kb", False),
+    ("robot-program", "peak_memory_kb", False),
 ]
 
 def values(bench, figure, side):
     return [r["result"][figure] for r in rows
             if r["bench"] == bench and r["side"] == side and isinstance(r["result"].get(figure), (int, float))]
 
-print(f"{'bench':<10} {'figure':<34} {'base ' + base_label:>14} {tree_label:>20} {'tree/base':>10}")
+print(f"{'bench':<13} {'figure':<34} {'base ' + base_label:>14} {tree_label:>20} {'tree/base':>10}")
 for bench, figure, higher in FIGURES:
     base, tree = values(bench, figure, "base"), values(bench, figure, "tree")
     if not base or not tree:
@@ -137,14 +199,16 @@ for bench, figure, higher in FIGURES:
     b, t = statistics.median(base), statistics.median(tree)
     ratio = t / b if b else float("nan")
     better = "higher is better" if higher else "lower is better"
-    print(f"{bench:<10} {figure:<34} {b:>14.2f} {t:>20.2f} {ratio:>9.2f}x  ({better})")
+    print(f"{bench:<13} {figure:<34} {b:>14.2f} {t:>20.2f} {ratio:>9.2f}x  ({better})")
 
 # Same configuration, same seed: the simulation itself must not have changed.
 for bench, key in [("sim-world", "log_hash"), ("match", "events"), ("match", "score")]:
     seen = {side: {json.dumps(r["result"].get(key)) for r in rows if r["bench"] == bench and r["side"] == side}
             for side in ("base", "tree")}
     same = seen["base"] == seen["tree"]
-    print(f"{bench:<10} {key:<34} {'identical' if same else 'DIFFERENT: ' + str(seen)}")
+    print(f"{bench:<13} {key:<34} {'identical' if same else 'DIFFERENT: ' + str(seen)}")
 rounds = max((r["round"] for r in rows), default=0)
 print(f"(median of {rounds} interleaved rounds per figure, base and tree alternating on the same machine)")
+print("(robot: `csbp robot` on both sides; robot-program: the tree's `csbp-robot` against the base's, or the")
+print(" base's `csbp robot` when it has none; each standing on its side's servo emulator, peak resident memory)")
 PY

@@ -182,7 +182,8 @@ fn violations(src: &Path, layers: &BTreeMap<String, usize>) -> Vec<String> {
         else {
             continue;
         };
-        if top == "lib" || top == "main" {
+        // The crate root and the programs' entry points (`main.rs`, `bin/`) sit above the layers.
+        if top == "lib" || top == "main" || top == "bin" {
             continue;
         }
         let Some(&own) = layers.get(&top) else {

@@ -34,6 +34,38 @@ pub struct Args {
     /// The robot's file.
     #[arg(long, default_value = "configs/two_wings/robot1.toml")]
     pub config: String,
+    /// The robot's program: `csbp-robot` (beside this program, as a robot runs it) or `csbp`
+    /// (this program's `robot` subcommand, with the whole of `csbp` mapped).
+    #[arg(long, value_enum, default_value_t = Program::CsbpRobot)]
+    pub program: Program,
+}
+
+/// Which program runs the robot.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Program {
+    CsbpRobot,
+    Csbp,
+}
+
+/// The robot's command: its program and the arguments before the robot's own.
+fn robot_command(program: Program) -> anyhow::Result<Command> {
+    let exe = std::env::current_exe().context("the path of this program")?;
+    Ok(match program {
+        Program::Csbp => {
+            let mut command = Command::new(exe);
+            command.arg("robot");
+            command
+        }
+        Program::CsbpRobot => {
+            let robot = exe.with_file_name("csbp-robot");
+            anyhow::ensure!(
+                robot.is_file(),
+                "{} not found (build it: cargo build --release; or measure `csbp robot`: --program csbp)",
+                robot.display()
+            );
+            Command::new(robot)
+        }
+    })
 }
 
 /// Which process a line came from.
@@ -94,6 +126,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     anyhow::ensure!(args.falls > 0 && args.spacing >= 5.0, "--falls ≥ 1 and --spacing ≥ 5 s");
     let hardware: HardwareConfig = crate::config::default_layers()?.section("hardware")?;
     let exe = std::env::current_exe().context("the path of this program")?;
+    let mut robot_command = robot_command(args.program)?;
     let mut children = Children(Vec::new());
     let (sender, lines) = channel();
 
@@ -112,8 +145,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     children.0.push(emulator);
 
     let ports = [held_port()?, held_port()?, held_port()?];
-    let mut robot = Command::new(&exe)
-        .args(["robot", "--config", &args.config, "--serial", &path, "--group-interface", "127.0.0.1"])
+    let mut robot = robot_command
+        .args(["--config", &args.config, "--serial", &path, "--group-interface", "127.0.0.1"])
         .args(["--team-port", &ports[0].1, "--gc-port", &ports[1].1, "--gc-return-port", &ports[2].1])
         .stdin(Stdio::null())
         .stdout(Stdio::piped())
@@ -130,8 +163,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let robot_peak_kb = children.0.last().and_then(|robot| peak_memory_kb_of(robot.id()));
     drop(children);
     report(samples, &hardware, args.falls);
+    let program = match args.program {
+        Program::CsbpRobot => "csbp-robot",
+        Program::Csbp => "csbp robot",
+    };
     println!(
-        "robot process peak memory (VmHWM): {} kB (baseline: the same line of a base revision; 8 MiB when this was first measured)",
+        "robot process ({program}) peak memory (VmHWM): {} kB (baseline: the same line of a base revision, \
+         or of --program csbp; 8 MiB when this was first measured)",
         robot_peak_kb.map_or("?".to_string(), |kb| kb.to_string())
     );
     Ok(())

@@ -1,6 +1,10 @@
 //! `csbp robot`: one robot's whole stack in this process (four levels, team communication
 //! over UDP multicast, the GameController link, the motion engine on the real-time thread),
 //! its body simulated by `csbp world` (`--world`) or on a real servo bus (`--serial`).
+//!
+//! The same command is the whole of `csbp-robot` ([`RobotProgram`]), the program a robot runs:
+//! it links only what a robot needs (no simulator world, tournaments, reports or benches), so
+//! fewer pages of code are mapped into the robot's memory.
 
 use std::net::{Ipv4Addr, SocketAddr};
 use std::path::{Path, PathBuf};
@@ -75,6 +79,29 @@ pub struct Args {
     /// The viewer's port on 127.0.0.1 (0: any free port).
     #[arg(long, default_value_t = 8701, requires = "viewer")]
     pub viewer_port: u16,
+}
+
+/// `csbp-robot`: the robot's own program, `csbp robot` without the rest of `csbp`.
+#[derive(Debug, clap::Parser)]
+#[command(name = "csbp-robot", version, long_about = None)]
+#[command(
+    about = "One robot's whole stack (csbp robot): body on a serial bus (--serial) or simulated by `csbp world` (--world)"
+)]
+pub struct RobotProgram {
+    /// Asset directory mirroring configs/ (motions/, defaults/, <team>/ …): its files win over
+    /// the ones built into the binary; default: the CSBP_ASSETS environment variable.
+    #[arg(long, value_name = "DIR")]
+    pub assets: Option<PathBuf>,
+    #[command(flatten)]
+    pub args: Args,
+}
+
+/// Runs `csbp-robot`.
+pub fn run_program(program: RobotProgram) -> anyhow::Result<()> {
+    if let Some(directory) = &program.assets {
+        crate::assets::set_asset_directory(directory)?;
+    }
+    run(program.args)
 }
 
 /// The `[network]` overrides the flags ask for, as a TOML layer.

@@ -1,7 +1,8 @@
 //! A `csbp` binary copied into an empty folder (as onto a robot) still finds its motions, team
 //! files, body profiles and defaults — it plays a match, shows a motion and checks a body on a
 //! serial line there: they are built into it (`src/assets.rs`); an asset directory
-//! (`--assets DIR` / `CSBP_ASSETS`) overrides them file by file.
+//! (`--assets DIR` / `CSBP_ASSETS`) overrides them file by file. The same holds for
+//! `csbp-robot`, the robot's own program, copied alone.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -11,13 +12,18 @@ use std::sync::Mutex;
 /// "text file busy" for that moment (the child inherits the open file until it execs).
 static ONE_AT_A_TIME: Mutex<()> = Mutex::new(());
 
-/// An empty folder holding only a copy of the built binary.
+/// An empty folder holding only a copy of the built `csbp`.
 fn lonely_binary(name: &str) -> (PathBuf, PathBuf) {
+    lonely_copy(name, env!("CARGO_BIN_EXE_csbp"), "csbp")
+}
+
+/// An empty folder holding only a copy of the built program `built`, named `file_name`.
+fn lonely_copy(name: &str, built: &str, file_name: &str) -> (PathBuf, PathBuf) {
     let folder = std::env::temp_dir().join(format!("csbp-anywhere-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&folder);
     std::fs::create_dir_all(&folder).expect("temp folder");
-    let binary = folder.join("csbp");
-    std::fs::copy(env!("CARGO_BIN_EXE_csbp"), &binary).expect("copy the binary");
+    let binary = folder.join(file_name);
+    std::fs::copy(built, &binary).expect("copy the binary");
     (folder, binary)
 }
 
@@ -111,6 +117,28 @@ fn the_asset_directory_overrides_a_built_in_motion_file_by_file() {
 
     // A not-a-folder asset directory is an error naming it.
     let wrong = run(&binary, &folder, &["--assets", "nowhere", "motion", "show", file]);
+    assert!(!wrong.status.success() && text(&wrong.stderr).contains("--assets nowhere"), "{}", text(&wrong.stderr));
+    let _ = std::fs::remove_dir_all(&folder);
+}
+
+#[test]
+fn the_robot_program_alone_in_an_empty_folder_loads_its_configs_and_checks_a_body() {
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+    let (folder, binary) = lonely_copy("robot-program", env!("CARGO_BIN_EXE_csbp-robot"), "csbp-robot");
+    // Every layer built in; without a body link it stops with the message about the link.
+    let robot = run(&binary, &folder, &["--config", "configs/two_wings/robot2.toml"]);
+    let said = text(&robot.stderr);
+    assert!(!robot.status.success());
+    assert!(said.starts_with("csbp-robot: ") && said.contains("--world") && said.contains("--serial"), "{said}");
+    let emulator = crate::emulator_process::EmulatorProcess::start("2009");
+    let check =
+        run(&binary, &folder, &["--config", "configs/two_wings/robot1.toml", "--serial", &emulator.path, "--check"]);
+    let table = text(&check.stdout);
+    assert!(check.status.success(), "csbp-robot --check failed: {table}\n{}", text(&check.stderr));
+    assert!(table.contains("23 of 23 devices answered") && table.contains("the robot may start"), "{table}");
+    drop(emulator);
+    // Its asset directory flag is checked as `csbp`'s is.
+    let wrong = run(&binary, &folder, &["--assets", "nowhere", "--config", "configs/two_wings/robot1.toml"]);
     assert!(!wrong.status.success() && text(&wrong.stderr).contains("--assets nowhere"), "{}", text(&wrong.stderr));
     let _ = std::fs::remove_dir_all(&folder);
 }

@@ -3,7 +3,8 @@
 //! GameController link up on loopback) must sense each fall through the foot modules on the
 //! bus, tell prone from supine by the arm test (the floor blocks a prone robot's shoulders),
 //! play the matching stand-up motion, and be confirmed standing by its feet. The assertions are
-//! on what the two processes print, in order; the deadline only ends a hung test.
+//! on what the two processes print, in order; the deadline only ends a hung test. The fall on
+//! the back is played by `csbp-robot`, the program a robot runs, the other by `csbp robot`.
 
 use std::io::{BufRead, BufReader};
 use std::process::{Child, Command, Stdio};
@@ -24,11 +25,23 @@ struct RobotProcess {
 }
 
 impl RobotProcess {
+    /// `csbp robot` on the emulator's line.
     fn start(emulator: &EmulatorProcess) -> RobotProcess {
+        let mut command = Command::new(env!("CARGO_BIN_EXE_csbp"));
+        command.arg("robot");
+        RobotProcess::start_as(command, emulator)
+    }
+
+    /// The robot's own program, `csbp-robot`, on the emulator's line.
+    fn start_program(emulator: &EmulatorProcess) -> RobotProcess {
+        RobotProcess::start_as(Command::new(env!("CARGO_BIN_EXE_csbp-robot")), emulator)
+    }
+
+    fn start_as(mut command: Command, emulator: &EmulatorProcess) -> RobotProcess {
         let ports = [HeldPort::bind(), HeldPort::bind(), HeldPort::bind()];
-        let mut child = Command::new(env!("CARGO_BIN_EXE_csbp"))
+        let mut child = command
             .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .args(["robot", "--config", "configs/two_wings/robot1.toml", "--serial", &emulator.path])
+            .args(["--config", "configs/two_wings/robot1.toml", "--serial", &emulator.path])
             .args(["--group-interface", "127.0.0.1", "--team-port", &ports[0].port.to_string()])
             .args(["--gc-port", &ports[1].port.to_string(), "--gc-return-port", &ports[2].port.to_string()])
             .stdin(Stdio::null())
@@ -102,7 +115,7 @@ fn a_robot_on_a_scripted_body_senses_its_falls_and_stands_up_with_the_matching_m
 #[test]
 fn a_robot_on_its_back_tests_its_arms_free_and_stands_up_from_supine() {
     let emulator = EmulatorProcess::start_with(&["--profile", "2009", "--script", "fall-supine@3,stand@3.1"]);
-    let robot = RobotProcess::start(&emulator);
+    let robot = RobotProcess::start_program(&emulator);
     let mut console = Console { seen: Vec::new() };
     let (body, me) = (&emulator.lines, &robot.lines);
 
