@@ -53,24 +53,48 @@ fn weights_near(particles: &[Particle], centres: &[MapPose], params: &EstimatePa
         }
         return sums;
     }
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the processor has AVX2, checked just above.
+        return unsafe { sums_in_blocks_avx2(particles, centres, params) };
+    }
+    sums_in_blocks(particles, centres, params)
+}
+
+/// [`sums_in_blocks`] compiled for AVX2: four candidates' sums in one register. The same
+/// operations on the same values in the same order (no fused multiply-add), so the same bits.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn sums_in_blocks_avx2(particles: &[Particle], centres: &[MapPose], params: &EstimateParams) -> [f64; CANDIDATES] {
+    sums_in_blocks(particles, centres, params)
+}
+
+/// The sums for at most [`CANDIDATES`] centres, all headings wrapped.
+#[inline(always)]
+fn sums_in_blocks(particles: &[Particle], centres: &[MapPose], params: &EstimateParams) -> [f64; CANDIDATES] {
+    let mut sums = [0.0; CANDIDATES];
     let radius_squared = params.cluster_radius * params.cluster_radius;
     // Four candidates at a time: four sums in registers, no branch per particle. For wrapped
     // headings the turn between two of them is within a turn either way, so its wrapped size
     // is the smaller of |turn| and a turn minus |turn|, the same bits as the wrap (a turn minus
-    // |turn| is exactly |turn ∓ a turn|); a weight not near is masked to zero.
+    // |turn| is exactly |turn ∓ a turn|); a weight not near is masked to zero. The centres'
+    // coordinates lie in one array each, lane by lane.
     for (block, block_sums) in centres.chunks(4).zip(sums.chunks_mut(4)) {
-        let mut centre = [MapPose::default(); 4];
-        centre[..block.len()].copy_from_slice(block);
+        let (mut x, mut y, mut heading) = ([0.0f64; 4], [0.0f64; 4], [0.0f64; 4]);
+        for (lane, centre) in block.iter().enumerate().take(4) {
+            (x[lane], y[lane], heading[lane]) = (centre.x, centre.y, centre.heading);
+        }
         let mut acc = [0.0f64; 4];
         for particle in particles {
             let pose = particle.pose;
-            for (sum, c) in acc.iter_mut().zip(&centre) {
-                let (dx, dy) = (pose.x - c.x, pose.y - c.y);
-                let turn = (pose.heading - c.heading).abs();
+            let weight = particle.weight.to_bits();
+            for lane in 0..4 {
+                let (dx, dy) = (pose.x - x[lane], pose.y - y[lane]);
+                let turn = (pose.heading - heading[lane]).abs();
                 let turn = turn.min(std::f64::consts::TAU - turn);
                 let is_near = (dx * dx + dy * dy <= radius_squared) & (turn <= params.cluster_heading);
                 let mask = u64::from(is_near).wrapping_neg();
-                *sum += f64::from_bits(particle.weight.to_bits() & mask);
+                acc[lane] += f64::from_bits(weight & mask);
             }
         }
         for (out, sum) in block_sums.iter_mut().zip(acc) {
