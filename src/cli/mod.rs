@@ -21,10 +21,8 @@ pub mod world;
 #[derive(Debug, Parser)]
 #[command(name = "csbp", version, about, long_about = None)]
 pub struct Cli {
-    /// Asset directory mirroring configs/ (motions/, defaults/, <team>/ …): its files win over
-    /// the ones built into the binary; default: the CSBP_ASSETS environment variable.
-    #[arg(long, global = true, value_name = "DIR")]
-    pub assets: Option<std::path::PathBuf>,
+    #[command(flatten)]
+    pub assets: AssetDirectory,
     #[command(subcommand)]
     pub command: Option<Command>,
 }
@@ -58,10 +56,27 @@ pub enum Command {
     Vision(vision::Args),
 }
 
-pub fn run(cli: Cli) -> anyhow::Result<()> {
-    if let Some(directory) = &cli.assets {
-        crate::assets::set_asset_directory(directory)?;
+/// The `--assets` option of both programs (`csbp`, `csbp-robot`).
+#[derive(Debug, Clone, clap::Args)]
+pub struct AssetDirectory {
+    /// Asset directory mirroring configs/ (motions/, defaults/, <team>/ …): its files win over
+    /// the ones built into the binary; default: the CSBP_ASSETS environment variable.
+    #[arg(long = "assets", global = true, value_name = "DIR")]
+    pub directory: Option<std::path::PathBuf>,
+}
+
+impl AssetDirectory {
+    /// Makes the directory, when given, the one asset lookups read first.
+    pub fn apply(&self) -> anyhow::Result<()> {
+        if let Some(directory) = &self.directory {
+            crate::assets::set_asset_directory(directory)?;
+        }
+        Ok(())
     }
+}
+
+pub fn run(cli: Cli) -> anyhow::Result<()> {
+    cli.assets.apply()?;
     match cli.command {
         Some(Command::Motion(args)) => motion::run(args),
         Some(Command::Bench(args)) => bench::run(args),

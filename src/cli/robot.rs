@@ -88,19 +88,15 @@ pub struct Args {
     about = "One robot's whole stack (csbp robot): body on a serial bus (--serial) or simulated by `csbp world` (--world)"
 )]
 pub struct RobotProgram {
-    /// Asset directory mirroring configs/ (motions/, defaults/, <team>/ …): its files win over
-    /// the ones built into the binary; default: the CSBP_ASSETS environment variable.
-    #[arg(long, value_name = "DIR")]
-    pub assets: Option<PathBuf>,
+    #[command(flatten)]
+    pub assets: super::AssetDirectory,
     #[command(flatten)]
     pub args: Args,
 }
 
 /// Runs `csbp-robot`.
 pub fn run_program(program: RobotProgram) -> anyhow::Result<()> {
-    if let Some(directory) = &program.assets {
-        crate::assets::set_asset_directory(directory)?;
-    }
+    program.assets.apply()?;
     run(program.args)
 }
 
