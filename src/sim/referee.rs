@@ -324,13 +324,16 @@ impl Referee {
         let ball = seen.ball;
         match exit {
             Exit::TouchLine => {
-                // Back towards the own goal of the team that touched it last.
+                // Back towards the own goal of the team that touched it last, but no nearer to
+                // a goal line than a corner placement: a ball put on the corner point itself
+                // is out again at the first touch, and put back on the corner, again and again.
                 let back = match seen.last_touch_team {
                     Some(team) if self.state.teams[team].end.attacks == GoalColour::Yellow => -1.0,
                     Some(_) => 1.0,
                     None => 0.0,
                 };
-                let x = (ball.x + back * self.config.throw_in_back).clamp(-hl, hl);
+                let limit = (hl - self.config.corner_inset).max(0.0);
+                let x = (ball.x + back * self.config.throw_in_back).clamp(-limit, limit);
                 AbsolutePosition::new(x, hw.copysign(ball.y))
             }
             Exit::GoalLine(colour) => {
@@ -401,5 +404,64 @@ impl Referee {
             .penalties
             .get(&(team, number))
             .map_or(0, |&until| (until.saturating_sub(now_ms) / 1000).min(255) as u8)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::config::SimConfig;
+
+    /// A referee of the default configuration in PLAYING, and the time it got there (ms).
+    fn playing() -> (Referee, u64) {
+        let config = SimConfig::with_overrides("").unwrap();
+        let mut referee = Referee::new(&config.referee, &config.field, (11, TeamColour::Blue), (12, TeamColour::Red));
+        let quiet =
+            Observation { ball: AbsolutePosition::new(0.0, 0.0), ball_exit: None, last_touch_team: None, robots: &[] };
+        let mut now = 0;
+        while referee.state.phase != GamePhase::Playing {
+            now += 20;
+            referee.step(now, 20, &quiet);
+        }
+        (referee, now)
+    }
+
+    /// Where the ball is put back after leaving at `ball` over `exit`, last touched by `team`.
+    fn placed_after(exit: Exit, ball: AbsolutePosition, team: usize) -> AbsolutePosition {
+        let (mut referee, mut now) = playing();
+        let out = Observation { ball, ball_exit: Some(exit), last_touch_team: Some(team), robots: &[] };
+        assert!(referee.step(now + 20, 20, &out).contains(&RefereeAction::BallOut));
+        let away =
+            Observation { ball: AbsolutePosition::new(9.0, 9.0), ball_exit: None, last_touch_team: None, robots: &[] };
+        for _ in 0..200 {
+            now += 20;
+            for action in referee.step(now, 20, &away) {
+                if let RefereeAction::PlaceBall(at) = action {
+                    return at;
+                }
+            }
+        }
+        panic!("the ball was not put back within 4 s");
+    }
+
+    #[test]
+    fn a_ball_out_over_the_touch_line_goes_back_a_metre_but_never_onto_the_corner() {
+        let config = SimConfig::with_overrides("").unwrap();
+        let (hl, hw) = (config.field.length / 2.0, config.field.width / 2.0);
+        let inset = config.referee.corner_inset;
+        // Home (blue) attacks yellow (+x) in the first half: its own goal is at -x.
+        let (referee, _) = playing();
+        assert_eq!(referee.state.teams[0].end.attacks, GoalColour::Yellow);
+        // In midfield: a metre back towards the goal of the team that touched it last.
+        let at = placed_after(Exit::TouchLine, AbsolutePosition::new(0.5, -hw - 0.1), 0);
+        assert!((at.x - (0.5 - config.referee.throw_in_back)).abs() < 1e-9 && at.y == -hw, "{at:?}");
+        let at = placed_after(Exit::TouchLine, AbsolutePosition::new(0.5, hw + 0.1), 1);
+        assert!((at.x - (0.5 + config.referee.throw_in_back)).abs() < 1e-9 && at.y == hw, "{at:?}");
+        // Near a corner: a metre back would be on or past the goal line; it goes to the
+        // corner placement's distance from the goal line instead, on the touch line.
+        let at = placed_after(Exit::TouchLine, AbsolutePosition::new(hl - 0.3, -hw - 0.1), 1);
+        assert!((at.x - (hl - inset)).abs() < 1e-9 && at.y == -hw, "{at:?}");
+        let at = placed_after(Exit::TouchLine, AbsolutePosition::new(-hl + 0.3, hw + 0.1), 0);
+        assert!((at.x + (hl - inset)).abs() < 1e-9 && at.y == hw, "{at:?}");
     }
 }
