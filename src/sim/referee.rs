@@ -430,7 +430,8 @@ mod tests {
     fn placed_after(exit: Exit, ball: AbsolutePosition, team: usize) -> AbsolutePosition {
         let (mut referee, mut now) = playing();
         let out = Observation { ball, ball_exit: Some(exit), last_touch_team: Some(team), robots: &[] };
-        assert!(referee.step(now + 20, 20, &out).contains(&RefereeAction::BallOut));
+        now += 20;
+        assert!(referee.step(now, 20, &out).contains(&RefereeAction::BallOut));
         let away =
             Observation { ball: AbsolutePosition::new(9.0, 9.0), ball_exit: None, last_touch_team: None, robots: &[] };
         for _ in 0..200 {
