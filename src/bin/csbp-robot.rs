@@ -4,11 +4,5 @@ use clap::Parser;
 
 fn main() -> std::process::ExitCode {
     csbp::cli::tracing_setup::init();
-    match csbp::cli::robot::run_program(csbp::cli::robot::RobotProgram::parse()) {
-        Ok(()) => std::process::ExitCode::SUCCESS,
-        Err(error) => {
-            eprintln!("csbp-robot: {error:#}");
-            std::process::ExitCode::FAILURE
-        }
-    }
+    csbp::cli::exit_code("csbp-robot", csbp::cli::robot::run_program(csbp::cli::robot::RobotProgram::parse()))
 }

@@ -75,6 +75,17 @@ impl AssetDirectory {
     }
 }
 
+/// A program's exit: success, or its error on stderr after the program's name, and failure.
+pub fn exit_code(program: &str, result: anyhow::Result<()>) -> std::process::ExitCode {
+    match result {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(error) => {
+            eprintln!("{program}: {error:#}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
+
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     cli.assets.apply()?;
     match cli.command {
