@@ -25,7 +25,7 @@ use super::line_map::LineMap;
 use super::map::{FieldMap, MapPose};
 use super::particle::{normalise, Particle};
 use super::sensor_reset::{draw, FitAverages};
-use super::{line_measurement, measurement_update, motion_update, resampling};
+use super::{line_measurement, measurement_blocks, measurement_update, motion_update, resampling};
 use crate::world::geometry::normalize_angle;
 use crate::world::odometry::OdometryStep;
 use crate::world::{Percepts, PoseCertainty};
@@ -177,7 +177,7 @@ impl MonteCarloFilter {
             let mut fit = 1.0;
             if !observations.is_empty() {
                 let params = &self.params.measurement;
-                fit *= measurement_update::apply(&mut self.particles, &observations, &self.map, params, trig);
+                fit *= measurement_blocks::apply(&mut self.particles, &observations, &self.map, params, trig);
             }
             if !line_points.is_empty() {
                 // The frame's fit for the sensor resetting: the product of the two means

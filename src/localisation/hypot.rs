@@ -8,28 +8,38 @@
 
 /// Beyond these the library scales its inputs or returns the larger one; the bounds here are
 /// inside its own, with room (its limits: 2^511, 2^-459, and a ratio of 2^-54).
-const LARGEST: f64 = 1.0e150;
-const SMALLEST: f64 = 1.0e-130;
-const RATIO: f64 = 1.0 / 1_099_511_627_776.0; // 2^-40
+pub(super) const LARGEST: f64 = 1.0e150;
+pub(super) const SMALLEST: f64 = 1.0e-130;
+pub(super) const RATIO: f64 = 1.0 / 1_099_511_627_776.0; // 2^-40
 
 /// `x.hypot(y)`, bit for bit.
 #[inline]
 pub fn hypot(x: f64, y: f64) -> f64 {
+    let (h, in_range) = corrected(x, y);
+    if in_range {
+        h
+    } else {
+        x.hypot(y)
+    }
+}
+
+/// The corrected square root of `x² + y²` without a branch (both corrections computed, one
+/// kept), and whether the inputs lie in the range where it is the library's bits; outside it
+/// the first value means nothing. What [`hypot`] and the filter's four-particle blocks share:
+/// with no branch, four of them fill one vector register.
+#[inline(always)]
+pub fn corrected(x: f64, y: f64) -> (f64, bool) {
     let (x, y) = (x.abs(), y.abs());
     let (ax, ay) = if x < y { (y, x) } else { (x, y) };
-    // Comparisons with NaN fail: a NaN takes the library path.
-    if !(ax <= LARGEST && ay >= SMALLEST && ay > ax * RATIO) {
-        return x.hypot(y);
-    }
+    // Comparisons with NaN fail: a NaN is out of range.
+    let in_range = (ax <= LARGEST) & (ay >= SMALLEST) & (ay > ax * RATIO);
     let h = (ax * ax + ay * ay).sqrt();
-    let (t1, t2) = if h <= 2.0 * ay {
-        let delta = h - ay;
-        (ax * (2.0 * delta - ax), (delta - 2.0 * (ax - ay)) * delta)
-    } else {
-        let delta = h - ax;
-        (2.0 * delta * (ax - 2.0 * ay), (4.0 * delta - ay) * ay + delta * delta)
-    };
-    h - (t1 + t2) / (2.0 * h)
+    let near = h <= 2.0 * ay;
+    let delta_y = h - ay;
+    let delta_x = h - ax;
+    let t1 = if near { ax * (2.0 * delta_y - ax) } else { 2.0 * delta_x * (ax - 2.0 * ay) };
+    let t2 = if near { (delta_y - 2.0 * (ax - ay)) * delta_y } else { (4.0 * delta_x - ay) * ay + delta_x * delta_x };
+    (h - (t1 + t2) / (2.0 * h), in_range)
 }
 
 #[cfg(test)]

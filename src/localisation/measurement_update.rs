@@ -2,24 +2,19 @@
 //! well the particle's pose predicts the sighting's body-frame position — a Gaussian whose
 //! spread grows with the distance, floored by the outlier weight so that one false detection
 //! cannot wipe out the right particles. A sighting of unknown colour is explained by the better
-//! of the two landmarks of its kind.
+//! of the two landmarks of its kind. [`super::measurement_blocks`] runs it over the particle set,
+//! four particles at a time.
 
 use super::config::MeasurementParams;
-use super::heading_trig::ParticleTrig;
 use super::hypot::hypot;
-use super::map::{FieldMap, MapPose, PoseFrame};
+use super::map::{FieldMap, MapPose};
 use super::observation::{LandmarkKind, Observation};
-use super::particle::{weigh, Particle};
 use crate::world::percepts::GoalColour;
 
 /// How well `pose` explains one observation (1: perfectly; `outlier_weight` at worst, before
 /// the carpet check).
 pub fn likelihood(pose: MapPose, observation: &Observation, map: &FieldMap, params: &MeasurementParams) -> f64 {
-    likelihood_in(pose.frame(), observation, map, params)
-}
-
-/// [`likelihood`] from the pose's body frame (its trigonometry taken once for all sightings).
-fn likelihood_in(pose: PoseFrame, observation: &Observation, map: &FieldMap, params: &MeasurementParams) -> f64 {
+    let pose = pose.frame();
     if observation.kind == LandmarkKind::Post {
         return super::post_measurement::likelihood(pose, observation, map, params);
     }
@@ -49,25 +44,4 @@ pub(super) fn gauss_exponent(predicted: (f64, f64), observation: &Observation, p
     let sigma = params.noise_base + params.noise_per_metre * hypot(forward, left);
     let squared = (forward - observation.forward).powi(2) + (left - observation.left).powi(2);
     -0.5 * squared / (sigma * sigma)
-}
-
-/// Weighs every particle by the frame's observations (a particle off the carpet weighs
-/// nothing). Returns the mean fit of the frame (the average unnormalised weight factor), what
-/// the sensor resetting compares over time.
-pub fn apply(
-    particles: &mut [Particle],
-    observations: &[Observation],
-    map: &FieldMap,
-    params: &MeasurementParams,
-    trig: &mut ParticleTrig,
-) -> f64 {
-    weigh(particles, |index, particle| {
-        if map.on_carpet(particle.pose.x, particle.pose.y) {
-            let (sin, cos) = trig.sin_cos(index, particle.pose.heading);
-            let frame = particle.pose.frame_from(sin, cos);
-            observations.iter().map(|o| likelihood_in(frame, o, map, params)).product()
-        } else {
-            0.0
-        }
-    })
 }

@@ -10,7 +10,8 @@
 //! * [`map`]: the landmarks in the filter's map frame, and the team frame it publishes in;
 //!   [`line_map`]: the painted lines and the distance to them;
 //! * [`observation`], [`input_check`]: the percepts the filter uses, checked and counted;
-//! * [`particle`], [`motion_update`], [`measurement_update`], [`post_measurement`],
+//! * [`particle`], [`motion_update`], [`measurement_update`] (run four particles at a time by
+//!   [`measurement_blocks`], `measurement_avx2`), [`post_measurement`],
 //!   [`line_measurement`], [`crossing_measurement`], [`resampling`],
 //!   [`sensor_reset`], [`estimate`]: the filter's parts; [`filter`]: the filter;
 //! * [`game_knowledge`]: resets from the game state and the body;
@@ -31,6 +32,9 @@ pub mod line_map;
 pub mod line_measurement;
 pub mod localiser;
 pub mod map;
+#[cfg(target_arch = "x86_64")]
+mod measurement_avx2;
+pub mod measurement_blocks;
 pub mod measurement_update;
 pub mod motion_update;
 pub mod observation;
