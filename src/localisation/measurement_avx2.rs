@@ -8,11 +8,11 @@
 use std::arch::x86_64::*;
 
 use super::config::MeasurementParams;
-use super::hypot::{LARGEST, RATIO, SMALLEST};
 use super::map::MapPoint;
 use super::measurement_blocks::{Frames, LANES};
 use super::measurement_update::gauss_exponent;
 use super::observation::Observation;
+use crate::world::hypot::{LARGEST, RATIO, SMALLEST};
 
 /// [`super::measurement_blocks`]'s exponents of `landmark` for the block's four lanes; a lane
 /// outside the inlined `hypot`'s range is computed again on its own with the library's.

@@ -8,11 +8,11 @@
 
 use super::config::MeasurementParams;
 use super::heading_trig::ParticleTrig;
-use super::hypot::corrected;
 use super::map::{FieldMap, MapPoint, MapPose};
 use super::measurement_update::gauss_exponent;
 use super::observation::{LandmarkKind, Observation};
 use super::particle::Particle;
+use crate::world::hypot::corrected;
 use crate::world::percepts::GoalColour;
 
 pub(super) const LANES: usize = 4;

@@ -6,9 +6,9 @@
 //! four particles at a time.
 
 use super::config::MeasurementParams;
-use super::hypot::hypot;
 use super::map::{FieldMap, MapPose};
 use super::observation::{LandmarkKind, Observation};
+use crate::world::hypot::hypot;
 use crate::world::percepts::GoalColour;
 
 /// How well `pose` explains one observation (1: perfectly; `outlier_weight` at worst, before

@@ -16,7 +16,6 @@
 //!   [`sensor_reset`], [`estimate`]: the filter's parts; [`filter`]: the filter;
 //! * [`game_knowledge`]: resets from the game state and the body;
 //! * [`heading_trig`]: the sine and cosine of a run of equal headings taken once;
-//!   [`hypot`]: the library's `hypot`, inlined;
 //! * [`team_ball`]: the own and the teammates' balls fused;
 //! * [`localiser`]: all of it as the robot's perception side runs it.
 
@@ -26,7 +25,6 @@ pub mod estimate;
 pub mod filter;
 pub mod game_knowledge;
 pub mod heading_trig;
-pub mod hypot;
 pub mod input_check;
 pub mod line_map;
 pub mod line_measurement;

@@ -3,6 +3,7 @@
 
 use super::config::BallConfig;
 use super::field::{AbsolutePosition, Field};
+use crate::world::hypot::hypot;
 
 /// A circle the ball can hit this step: a robot's footprint with its velocity.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -38,7 +39,7 @@ impl Ball {
     }
 
     pub fn speed(&self) -> f64 {
-        self.velocity.0.hypot(self.velocity.1)
+        hypot(self.velocity.0, self.velocity.1)
     }
 
     /// Sets the ball rolling in `direction` (radians, absolute) at `speed` (m/s).
@@ -117,7 +118,7 @@ fn bounce_off_circle(
     restitution: f64,
 ) -> bool {
     let (dx, dy) = (ball.position.x - centre.x, ball.position.y - centre.y);
-    let distance = dx.hypot(dy);
+    let distance = hypot(dx, dy);
     if distance >= reach {
         return false;
     }

@@ -23,6 +23,7 @@ use super::hardware::{FootPoint, HardwareState, SimulatedHardware};
 use super::sensors::{BodyLoad, SensorModel};
 use crate::hw::walk::fall::Tilt;
 use crate::vocabulary::body::{BodyCommand, BodyEvent, BodyPort, LyingPose, StaticMotion};
+use crate::world::hypot::hypot;
 
 /// How the body is on the floor.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -358,12 +359,12 @@ impl SimBody {
         let rotated = (cos * is.x - sin * is.y, sin * is.x + cos * is.y);
         let mut forward = was.x - rotated.0;
         let mut left = was.y - rotated.1;
-        let step = forward.hypot(left);
+        let step = hypot(forward, left);
         forward += physics.slip_translation * step * slip.0;
         left += physics.slip_translation * step * slip.1;
         let turn = turn + physics.slip_rotation * turn.abs() * slip.2;
         let intended = self.state.intended;
-        self.distance_intended += intended.forward.hypot(intended.left);
+        self.distance_intended += hypot(intended.forward, intended.left);
         let (sin, cos) = self.pose.heading.sin_cos();
         let w = &mut self.window;
         w[0] += cos * forward - sin * left;
@@ -374,7 +375,7 @@ impl SimBody {
         w[5] += intended.turn;
         w[6] += dt;
         if w[6] >= 1.0 {
-            self.odometry_error.0 += (w[0] - w[3]).hypot(w[1] - w[4]);
+            self.odometry_error.0 += hypot(w[0] - w[3], w[1] - w[4]);
             self.odometry_error.1 += (w[2] - w[5]).abs();
             *w = [0.0; 7];
         }
@@ -382,7 +383,7 @@ impl SimBody {
         self.pose.position = self.pose.body_to_absolute(forward, left);
         self.pose.heading = crate::world::geometry::normalize_angle(self.pose.heading + turn);
         let (dx, dy) = (self.pose.position.x - start.x, self.pose.position.y - start.y);
-        self.distance_walked += dx.hypot(dy);
+        self.distance_walked += hypot(dx, dy);
         if dt > 0.0 {
             let alpha = (dt / physics.velocity_smoothing_s).min(1.0);
             self.velocity = (

@@ -10,6 +10,7 @@ use serde::{Deserialize, Serialize};
 
 use super::config::FieldConfig;
 use crate::world::geometry::normalize_angle;
+use crate::world::hypot::hypot;
 use crate::world::percepts::GoalColour;
 use crate::world::{FieldPosition, Pose};
 
@@ -25,7 +26,7 @@ impl AbsolutePosition {
         AbsolutePosition { x, y }
     }
     pub fn distance(self, other: AbsolutePosition) -> f64 {
-        (self.x - other.x).hypot(self.y - other.y)
+        hypot(self.x - other.x, self.y - other.y)
     }
 
     /// The point of the segment a–b nearest to this one (None for a segment of no length).

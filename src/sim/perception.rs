@@ -21,6 +21,7 @@ use serde::Serialize;
 use super::config::{CameraConfig, FieldConfig};
 use super::field::{AbsolutePose, AbsolutePosition, Field, Goal};
 use crate::clock::Timestamp;
+use crate::world::hypot::hypot;
 use crate::world::percepts::{FeetSighting, GoalColour, GoalSighting, ImagePoint, PoleSighting, RobotSighting};
 use crate::world::{BodyPosition, Percepts, Sighting};
 
@@ -137,7 +138,7 @@ impl Camera {
 
     fn view(&self, viewer: &Viewer, point: AbsolutePosition) -> View {
         let body = viewer.pose.absolute_to_body(point);
-        View { body, distance: body.0.hypot(body.1), bearing: body.1.atan2(body.0) }
+        View { body, distance: hypot(body.0, body.1), bearing: body.1.atan2(body.0) }
     }
 
     /// Image point of a floor point at `depression` below the horizon, or None when outside.

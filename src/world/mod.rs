@@ -16,6 +16,7 @@ pub mod belief;
 pub mod change;
 pub mod game_state;
 pub mod geometry;
+pub mod hypot;
 pub mod line_crossing;
 pub mod odometry;
 pub mod percepts;

@@ -4,15 +4,16 @@
 
 use super::imu::ImuReading;
 use crate::hw::walk::Tilt;
+use crate::world::hypot::hypot;
 
 /// The tilt the accelerometer says (valid at rest): pitch positive leaning forwards, roll
 /// positive leaning to the left (the frame of [`Tilt`]).
 pub fn tilt_of_gravity(reading: &ImuReading) -> Option<Tilt> {
     let a = reading.acceleration();
-    if a.x.hypot(a.y).hypot(a.z) < 1e-6 {
+    if hypot(hypot(a.x, a.y), a.z) < 1e-6 {
         return None;
     }
-    Some(Tilt { pitch: (-a.x).atan2(a.z.hypot(a.y)), roll: (-a.y).atan2(a.z) })
+    Some(Tilt { pitch: (-a.x).atan2(hypot(a.z, a.y)), roll: (-a.y).atan2(a.z) })
 }
 
 /// The filter's state.

@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::config::Validation;
 use crate::vocabulary::body::LyingPose;
+use crate::world::hypot::hypot;
 
 /// `[hardware.fall]`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -131,7 +132,7 @@ impl FallDetector {
     pub fn observe(&mut self, config: &FallConfig, inputs: &BodyInputs, dt: f64) -> Option<LyingPose> {
         if config.use_tilt {
             if let Some(tilt) = inputs.tilt {
-                if tilt.pitch.hypot(tilt.roll) > config.tilt_limit {
+                if hypot(tilt.pitch, tilt.roll) > config.tilt_limit {
                     return Some(pose_of_tilt(tilt));
                 }
             }

@@ -13,6 +13,7 @@
 
 use super::config::GaitParameters;
 use crate::vocabulary::body::WalkRequest;
+use crate::world::hypot::hypot;
 
 /// A walk speed after the filter: m/s forwards and left, rad/s counter-clockwise.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -66,7 +67,7 @@ impl WalkFilter {
 fn limit_vector(request: &WalkRequest, max_length: f64) -> WalkSpeed {
     let finite = |x: f64| if x.is_finite() { x } else { 0.0 };
     let (forward, sideways, rotation) = (finite(request.forward), finite(request.sideways), finite(request.rotation));
-    let length = forward.hypot(sideways);
+    let length = hypot(forward, sideways);
     let scale = if length > max_length && length > 0.0 { max_length / length } else { 1.0 };
     WalkSpeed { forward: forward * scale, sideways: sideways * scale, rotation }
 }

@@ -2,6 +2,7 @@
 //! motion.
 
 use super::*;
+use crate::world::hypot::hypot;
 
 impl World {
     /// A kicking foot moving forwards through the ball sets it rolling.
@@ -64,7 +65,7 @@ impl World {
             for &b in &on_field[n + 1..] {
                 let (pa, pb) = (self.robots[a].body.pose.position, self.robots[b].body.pose.position);
                 let (dx, dy) = (pb.x - pa.x, pb.y - pa.y);
-                let distance = dx.hypot(dy);
+                let distance = hypot(dx, dy);
                 // In contact (with a little hysteresis, so robots pressing on each other are one
                 // contact, not a new one every tick).
                 if distance >= 2.0 * radius + CONTACT_MARGIN {
@@ -106,7 +107,7 @@ impl World {
     pub(super) fn separate(&mut self, a: usize, b: usize, radius: f64) -> bool {
         let (pa, pb) = (self.robots[a].body.pose.position, self.robots[b].body.pose.position);
         let (dx, dy) = (pb.x - pa.x, pb.y - pa.y);
-        let distance = dx.hypot(dy);
+        let distance = hypot(dx, dy);
         if distance >= 2.0 * radius {
             return false;
         }

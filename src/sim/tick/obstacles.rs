@@ -3,6 +3,7 @@
 //! them (`sim::ball`); robots walked through them.
 
 use super::*;
+use crate::world::hypot::hypot;
 
 impl World {
     /// Pushes every robot on the field out of the posts, poles and goal walls it overlaps.
@@ -36,7 +37,7 @@ fn out_of_circle(
     obstacle_radius: f64,
 ) -> AbsolutePosition {
     let (dx, dy) = (position.x - centre.x, position.y - centre.y);
-    let distance = dx.hypot(dy);
+    let distance = hypot(dx, dy);
     let reach = radius + obstacle_radius;
     if distance >= reach {
         return position;

@@ -1,6 +1,7 @@
 //! `hypot` without the library call, the same bits as the platform's: the filter takes the
 //! distance of every landmark from every particle (hundreds of thousands a second in a match),
-//! and the call with its range checks costs more than its arithmetic. For inputs in the common
+//! the simulator the distances between robots, obstacles and cameras every tick, and the call
+//! with its range checks costs more than its arithmetic. For inputs in the common
 //! range this is the correction step of glibc's `hypot` (Borges, "An improved algorithm for
 //! hypot(a, b)", the variant without fused multiply-add), written out so that it inlines;
 //! everything else (tiny, huge, far apart, not finite) goes to [`f64::hypot`]. The test
@@ -8,9 +9,9 @@
 
 /// Beyond these the library scales its inputs or returns the larger one; the bounds here are
 /// inside its own, with room (its limits: 2^511, 2^-459, and a ratio of 2^-54).
-pub(super) const LARGEST: f64 = 1.0e150;
-pub(super) const SMALLEST: f64 = 1.0e-130;
-pub(super) const RATIO: f64 = 1.0 / 1_099_511_627_776.0; // 2^-40
+pub(crate) const LARGEST: f64 = 1.0e150;
+pub(crate) const SMALLEST: f64 = 1.0e-130;
+pub(crate) const RATIO: f64 = 1.0 / 1_099_511_627_776.0; // 2^-40
 
 /// `x.hypot(y)`, bit for bit.
 #[inline]
