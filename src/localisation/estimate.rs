@@ -12,6 +12,10 @@ use crate::world::PoseCertainty;
 
 const CANDIDATES: usize = 32;
 
+/// Candidates summed in one pass over the particles: eight, two AVX2 registers of sums, so that
+/// two independent additions overlap per particle.
+const BLOCK: usize = 8;
+
 /// The estimate in the map frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MapEstimate {
@@ -61,7 +65,8 @@ fn weights_near(particles: &[Particle], centres: &[MapPose], params: &EstimatePa
     sums_in_blocks(particles, centres, params)
 }
 
-/// [`sums_in_blocks`] compiled for AVX2: four candidates' sums in one register. The same
+/// [`sums_in_blocks`] compiled for AVX2: four candidates' sums in one register, two registers
+/// per block. The same
 /// operations on the same values in the same order (no fused multiply-add), so the same bits.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
@@ -74,21 +79,21 @@ fn sums_in_blocks_avx2(particles: &[Particle], centres: &[MapPose], params: &Est
 fn sums_in_blocks(particles: &[Particle], centres: &[MapPose], params: &EstimateParams) -> [f64; CANDIDATES] {
     let mut sums = [0.0; CANDIDATES];
     let radius_squared = params.cluster_radius * params.cluster_radius;
-    // Four candidates at a time: four sums in registers, no branch per particle. For wrapped
+    // A block of candidates at a time: its sums in registers, no branch per particle. For wrapped
     // headings the turn between two of them is within a turn either way, so its wrapped size
     // is the smaller of |turn| and a turn minus |turn|, the same bits as the wrap (a turn minus
     // |turn| is exactly |turn ∓ a turn|); a weight not near is masked to zero. The centres'
     // coordinates lie in one array each, lane by lane.
-    for (block, block_sums) in centres.chunks(4).zip(sums.chunks_mut(4)) {
-        let (mut x, mut y, mut heading) = ([0.0f64; 4], [0.0f64; 4], [0.0f64; 4]);
-        for (lane, centre) in block.iter().enumerate().take(4) {
+    for (block, block_sums) in centres.chunks(BLOCK).zip(sums.chunks_mut(BLOCK)) {
+        let (mut x, mut y, mut heading) = ([0.0f64; BLOCK], [0.0f64; BLOCK], [0.0f64; BLOCK]);
+        for (lane, centre) in block.iter().enumerate().take(BLOCK) {
             (x[lane], y[lane], heading[lane]) = (centre.x, centre.y, centre.heading);
         }
-        let mut acc = [0.0f64; 4];
+        let mut acc = [0.0f64; BLOCK];
         for particle in particles {
             let pose = particle.pose;
             let weight = particle.weight.to_bits();
-            for lane in 0..4 {
+            for lane in 0..BLOCK {
                 let (dx, dy) = (pose.x - x[lane], pose.y - y[lane]);
                 let turn = (pose.heading - heading[lane]).abs();
                 let turn = turn.min(std::f64::consts::TAU - turn);
