@@ -1,6 +1,7 @@
 //! The measurement update four particles at a time: [`super::measurement_update`]'s arithmetic
-//! for four particles side by side, so that the predicted positions, distances,
-//! spreads and exponents of a block fill one vector register (two on a processor without AVX2).
+//! for four particles side by side, so that the predicted positions, distances, spreads and
+//! exponents of a block fill one AVX2 register (`measurement_avx2`); on a processor without it
+//! the same lanes run one after the other.
 //! Each lane does the same operations on the same values in the same order as the particle's own
 //! [`super::measurement_update::likelihood`] (no fused multiply-add, the library's `hypot` bits,
 //! the same maximum), so the weights are the same bits and the match does not change. The
