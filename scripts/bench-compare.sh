@@ -21,6 +21,9 @@
 #                      (default: target/bench-compare inside the working tree; the target
 #                      directory is kept so a second run only rebuilds what changed)
 #   CSBP_BENCH_ARGS    extra arguments for both benches (e.g. "--seed 3")
+#   CSBP_COMPARE_WORLD_SECONDS  virtual seconds of each `bench sim-world` run (default 1200: the
+#                      bench's own default of 300 is well under a second of CPU, too short
+#                      for a shared machine's swings)
 #   CSBP_COMPARE_ROBOT_SECONDS  how long each robot process stands before its peak memory is
 #                      read (default 20)
 #   CSBP_COMPARE_REBUILD  set: rebuild the base even if its binary (named by the full commit
@@ -35,6 +38,10 @@ rev_name="$1"
 rounds="${2:-3}"
 case "$rounds" in
     '' | *[!0-9]* | 0) echo "bench-compare: ROUNDS must be a positive integer, got '$rounds'" >&2; exit 2 ;;
+esac
+world_seconds="${CSBP_COMPARE_WORLD_SECONDS:-1200}"
+case "$world_seconds" in
+    '' | *[!0-9]* | 0) echo "bench-compare: CSBP_COMPARE_WORLD_SECONDS must be a positive whole number of seconds, got '$world_seconds'" >&2; exit 2 ;;
 esac
 
 tree="$(git rev-parse --show-toplevel)"
@@ -96,6 +103,8 @@ results="$compare_dir/results.jsonl"
 read -r -a extra <<<"${CSBP_BENCH_ARGS:-}"
 for round in $(seq 1 "$rounds"); do
     for bench in match sim-world; do
+        bench_args=()
+        if [ "$bench" = sim-world ]; then bench_args=(--seconds "$world_seconds"); fi
         for side in base tree; do
             if [ "$side" = base ]; then bin="$base_run"; else bin="$tree_bin"; fi
             echo "bench-compare: round $round/$rounds: $side bench $bench" >&2
@@ -117,7 +126,7 @@ result["cpu_seconds"] = cpu
 if isinstance(virtual, (int, float)) and cpu > 0:
     result["virtual_seconds_per_cpu_second"] = virtual / cpu
 print(json.dumps({"side": side, "bench": bench, "round": round_, "result": result}))
-' "$side" "$bench" "$round" "$bin" bench "$bench" --json "${extra[@]}" >>"$results"
+' "$side" "$bench" "$round" "$bin" bench "$bench" --json "${bench_args[@]}" "${extra[@]}" >>"$results"
         done
     done
     for side in base tree; do
