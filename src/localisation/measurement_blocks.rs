@@ -82,7 +82,8 @@ fn apply_avx2(
     params: &MeasurementParams,
     trig: &mut ParticleTrig,
 ) -> f64 {
-    // A closure here has this function's AVX2, so it may call the AVX2 exponents.
+    // A closure here has this function's AVX2, so it may call the AVX2 exponents; it is
+    // called only by the `apply_in_blocks` below, inlined here, so only where AVX2 was found.
     let exponents = |frame: &Frames, landmark, seen: &Observation, params: &MeasurementParams| {
         super::measurement_avx2::block_exponents(frame, landmark, seen, params)
     };
