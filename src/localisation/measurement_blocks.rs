@@ -12,7 +12,7 @@ use super::heading_trig::ParticleTrig;
 use super::map::{FieldMap, MapPoint, MapPose};
 use super::measurement_update::gauss_exponent;
 use super::observation::{LandmarkKind, Observation};
-use super::particle::Particle;
+use super::particle::{weigh, Particle};
 use crate::world::hypot::corrected;
 use crate::world::percepts::GoalColour;
 
@@ -64,50 +64,61 @@ pub fn apply(
     trig: &mut ParticleTrig,
 ) -> f64 {
     let sightings: Vec<Sighting> = observations.iter().map(|o| Sighting::new(o, map)).collect();
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the processor has AVX2, checked just above.
-        return unsafe { apply_avx2(particles, &sightings, map, params, trig) };
-    }
-    apply_in_blocks(particles, &sightings, map, params, trig, block_exponents)
+    let factors = factors(particles, &sightings, map, params, trig);
+    weigh(particles, |index, _| factors.get(index).copied().unwrap_or(0.0))
 }
 
-/// [`apply_in_blocks`] compiled for AVX2, with the exponents of a block in one register.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn apply_avx2(
-    particles: &mut [Particle],
+/// Every particle's fit, in blocks (AVX2 where the processor has it).
+fn factors(
+    particles: &[Particle],
     sightings: &[Sighting],
     map: &FieldMap,
     params: &MeasurementParams,
     trig: &mut ParticleTrig,
-) -> f64 {
+) -> Vec<f64> {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the processor has AVX2, checked just above.
+        return unsafe { factors_avx2(particles, sightings, map, params, trig) };
+    }
+    factors_in_blocks(particles, sightings, map, params, trig, block_exponents)
+}
+
+/// [`factors_in_blocks`] compiled for AVX2, with the exponents of a block in one register.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn factors_avx2(
+    particles: &[Particle],
+    sightings: &[Sighting],
+    map: &FieldMap,
+    params: &MeasurementParams,
+    trig: &mut ParticleTrig,
+) -> Vec<f64> {
     // A closure here has this function's AVX2, so it may call the AVX2 exponents; it is
-    // called only by the `apply_in_blocks` below, inlined here, so only where AVX2 was found.
+    // called only by the `factors_in_blocks` below, inlined here, so only where AVX2 was found.
     let exponents = |frame: &Frames, landmark, seen: &Observation, params: &MeasurementParams| {
         super::measurement_avx2::block_exponents(frame, landmark, seen, params)
     };
-    apply_in_blocks(particles, sightings, map, params, trig, exponents)
+    factors_in_blocks(particles, sightings, map, params, trig, exponents)
 }
 
 /// How a block's exponents of one landmark are computed: [`block_exponents`] lane by lane, or
 /// in one AVX2 register.
 type Exponents = fn(&Frames, MapPoint, &Observation, &MeasurementParams) -> [f64; LANES];
 
-/// The update block by block (a short last block's missing lanes are computed on defaults and
-/// never written back).
+/// The fits block by block, 0 off the carpet (a short last block's missing lanes are computed on
+/// defaults and left out).
 #[inline(always)]
-fn apply_in_blocks(
-    particles: &mut [Particle],
+fn factors_in_blocks(
+    particles: &[Particle],
     sightings: &[Sighting],
     map: &FieldMap,
     params: &MeasurementParams,
     trig: &mut ParticleTrig,
     exponents: Exponents,
-) -> f64 {
-    let mut fit_sum = 0.0;
-    let count = particles.len();
-    for (block_index, block) in particles.chunks_mut(LANES).enumerate() {
+) -> Vec<f64> {
+    let mut all = Vec::with_capacity(particles.len());
+    for (block_index, block) in particles.chunks(LANES).enumerate() {
         let first = block_index * LANES;
         let mut frame = Frames { x: [0.0; LANES], y: [0.0; LANES], sin: [0.0; LANES], cos: [1.0; LANES] };
         let mut on_carpet = [false; LANES];
@@ -120,14 +131,11 @@ fn apply_in_blocks(
             }
         }
         let factors = block_factors(&frame, sightings, params, exponents);
-        // In particle order, as the particles' own weighing adds them.
-        for (lane, particle) in block.iter_mut().enumerate() {
-            let factor = if on_carpet[lane] { factors[lane] } else { 0.0 };
-            fit_sum += factor;
-            particle.weight *= factor;
+        for lane in 0..block.len() {
+            all.push(if on_carpet[lane] { factors[lane] } else { 0.0 });
         }
     }
-    fit_sum / count.max(1) as f64
+    all
 }
 
 /// Four particles' body frames, lane by lane.
@@ -258,7 +266,8 @@ mod tests {
                         _ => {
                             let sightings: Vec<Sighting> = frame.iter().map(|o| Sighting::new(o, &map)).collect();
                             let trig = &mut ParticleTrig::default();
-                            apply_in_blocks(&mut weighed, &sightings, &map, m, trig, block_exponents)
+                            let factors = factors_in_blocks(&weighed, &sightings, &map, m, trig, block_exponents);
+                            weigh(&mut weighed, |index, _| factors[index])
                         }
                     };
                     let case = format!("path {path}, {count} particles, {} sightings", frame.len());
