@@ -7,8 +7,12 @@ pub const MAX_PACKET: usize = 4 + 255;
 /// The protocol 1.0 checksum over the bytes after the header and before the checksum:
 /// `!(ID + LEN + B + ΣP) & 0xFF`.
 pub fn checksum(body: &[u8]) -> u8 {
-    let sum = body.iter().fold(0u8, |acc, b| acc.wrapping_add(*b));
-    !sum
+    !byte_sum(body)
+}
+
+/// The sum of the bytes, modulo 256.
+fn byte_sum(bytes: &[u8]) -> u8 {
+    bytes.iter().fold(0u8, |acc, b| acc.wrapping_add(*b))
 }
 
 /// Why a packet could not be built.
@@ -24,11 +28,15 @@ pub enum PacketError {
 pub struct PacketBuffer {
     bytes: [u8; MAX_PACKET],
     length: usize,
+    /// The sum of the bytes after the header so far, kept as they are written: summing them
+    /// again from the buffer read back bytes stored a moment before, one word over several
+    /// byte stores, which the processor cannot forward and waits for.
+    sum: u8,
 }
 
 impl Default for PacketBuffer {
     fn default() -> Self {
-        Self { bytes: [0; MAX_PACKET], length: 0 }
+        Self { bytes: [0; MAX_PACKET], length: 0, sum: 0 }
     }
 }
 
@@ -68,6 +76,7 @@ impl PacketBuffer {
         self.bytes[3] = length;
         self.bytes[4] = first;
         self.length = 5;
+        self.sum = id.wrapping_add(length).wrapping_add(first);
         Ok(())
     }
 
@@ -77,6 +86,7 @@ impl PacketBuffer {
         let take = end - self.length;
         if let (Some(target), Some(source)) = (self.bytes.get_mut(self.length..end), data.get(..take)) {
             target.copy_from_slice(source);
+            self.sum = self.sum.wrapping_add(byte_sum(source));
         }
         self.length = end;
     }
@@ -86,11 +96,10 @@ impl PacketBuffer {
         self.push(&[byte]);
     }
 
-    /// Writes the checksum; the packet is complete.
+    /// Writes the checksum (of the sum kept while writing); the packet is complete.
     pub(crate) fn finish(&mut self) {
-        let sum = checksum(self.bytes.get(2..self.length).unwrap_or(&[]));
         if let Some(slot) = self.bytes.get_mut(self.length) {
-            *slot = sum;
+            *slot = !self.sum;
             self.length += 1;
         }
     }
@@ -104,6 +113,31 @@ mod tests {
     fn checksum_of_the_ping_example() {
         // FF FF 01 02 01 FB: !(0x01 + 0x02 + 0x01) = 0xFB.
         assert_eq!(checksum(&[0x01, 0x02, 0x01]), 0xFB);
+    }
+
+    /// The checksum kept while writing is the one of the written bytes, for every split of the
+    /// parameters into pushes and for a packet cut at the longest length.
+    #[test]
+    fn the_kept_checksum_is_the_checksum_of_the_bytes() {
+        let parameters: Vec<u8> = (0..=252u8).map(|k| k.wrapping_mul(37).wrapping_add(11)).collect();
+        for (count, split) in [(0, 0), (1, 0), (1, 1), (7, 3), (100, 99), (253, 128)] {
+            let mut packet = PacketBuffer::new();
+            assert!(packet.begin(0xFE, 0x83, count).is_ok());
+            packet.push(&parameters[..split]);
+            packet.push(&parameters[split..count]);
+            packet.finish();
+            let bytes = packet.as_bytes();
+            let (body, last) = (&bytes[2..bytes.len() - 1], bytes[bytes.len() - 1]);
+            assert_eq!(last, checksum(body), "{count} parameters split at {split}");
+        }
+        // More bytes than were announced are cut at the longest packet; the sum counts only those.
+        let mut packet = PacketBuffer::new();
+        assert!(packet.begin(1, 3, 253).is_ok());
+        packet.push(&[0xAB; 300]);
+        packet.finish();
+        let bytes = packet.as_bytes();
+        assert_eq!(bytes.len(), MAX_PACKET);
+        assert_eq!(bytes[MAX_PACKET - 1], checksum(&bytes[2..MAX_PACKET - 1]));
     }
 
     #[test]
