@@ -11,9 +11,10 @@
 # revisions and the ratio tree / base. Each round also starts each side's robot process on its
 # own servo emulator's pty (`csbp servo-emulator`, `--serial`, team and GameController ports on
 # loopback), lets it stand for CSBP_COMPARE_ROBOT_SECONDS (default 20) and reads its peak
-# resident memory (VmHWM): `csbp robot` of both sides, and the tree's `csbp-robot` (the program a
-# robot runs) against the base's `csbp-robot`, or its `csbp robot` when the base has none. The machine is noisy; only the ratios of one run mean
-# anything. Each run's CPU time (user + system) is measured from outside too, and virtual
+# resident memory (VmHWM): `csbp robot` of both sides, and the tree's `csbp-robot` as a robot
+# runs it (built with `--profile robot`, docs/deployment.md) against the base's release
+# `csbp-robot`, or its `csbp robot` when the base has none. The machine is noisy; only the
+# ratios of one run mean anything. Each run's CPU time (user + system) is measured from outside too, and virtual
 # seconds per CPU second printed beside the wall figures: on a loaded machine those move less.
 #
 # Environment:
@@ -80,9 +81,12 @@ fi
 echo "bench-compare: building the working tree" >&2
 tree_target="${CARGO_TARGET_DIR:-$tree/target}"
 (cd "$tree" && cargo build --release --quiet --bins)
+# The robot's program as it is deployed: the `robot` profile (its first build compiles every
+# dependency again, for that profile).
+(cd "$tree" && cargo build --profile robot --quiet --bin csbp-robot)
 tree_bin="$compare_dir/csbp-tree"
 cp "$tree_target/release/csbp" "$tree_bin"
-cp "$tree_target/release/csbp-robot" "$tree_bin-robot"
+cp "$tree_target/robot/csbp-robot" "$tree_bin-robot"
 # Peak memory counts the pages of the binary the process maps, and how many the kernel maps
 # depends on how the file came into the page cache (just written, or read from disk): a kept
 # base binary read back from disk mapped about 1 MB less than the same bytes freshly copied.
@@ -218,6 +222,7 @@ for bench, key in [("sim-world", "log_hash"), ("match", "events"), ("match", "sc
     print(f"{bench:<13} {key:<34} {'identical' if same else 'DIFFERENT: ' + str(seen)}")
 rounds = max((r["round"] for r in rows), default=0)
 print(f"(median of {rounds} interleaved rounds per figure, base and tree alternating on the same machine)")
-print("(robot: `csbp robot` on both sides; robot-program: the tree's `csbp-robot` against the base's, or the")
-print(" base's `csbp robot` when it has none; each standing on its side's servo emulator, peak resident memory)")
+print("(robot: `csbp robot` on both sides; robot-program: the tree's `csbp-robot` of the robot profile against")
+print(" the base's release `csbp-robot`, or its `csbp robot` when it has none; each standing on its side's servo")
+print(" emulator, peak resident memory)")
 PY
