@@ -14,8 +14,9 @@
 # resident memory (VmHWM): `csbp robot` of both sides, and the tree's `csbp-robot` as a robot
 # runs it (built with `--profile robot`, docs/deployment.md) against the base's release
 # `csbp-robot`, or its `csbp robot` when the base has none. The machine is noisy; only the
-# ratios of one run mean anything. Each run's CPU time (user + system) is measured from outside too, and virtual
-# seconds per CPU second printed beside the wall figures: on a loaded machine those move less.
+# ratios of one run mean anything. Each run's CPU time (user + system) is measured from outside
+# too, and virtual seconds per CPU second printed beside the wall figures: on a loaded machine
+# those move less.
 #
 # Environment:
 #   CSBP_COMPARE_DIR   where the base worktree and its target directory live
