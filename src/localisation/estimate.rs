@@ -66,8 +66,8 @@ fn weights_near(particles: &[Particle], centres: &[MapPose], params: &EstimatePa
 }
 
 /// [`sums_in_blocks`] compiled for AVX2: four candidates' sums in one register, two registers
-/// per block. The same
-/// operations on the same values in the same order (no fused multiply-add), so the same bits.
+/// per block. The same operations on the same values in the same order (no fused multiply-add),
+/// so the same bits.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 fn sums_in_blocks_avx2(particles: &[Particle], centres: &[MapPose], params: &EstimateParams) -> [f64; CANDIDATES] {
